@@ -65,6 +65,11 @@
     <Category name="logCalls" description="Every call of an fmi2 function (when debug logging is on)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.002"/>
+  <VendorAnnotations>
+    <Tool name="iso2631">
+      <Rating variable="seat_acceleration" axis="z"/>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
       <Real unit="s"/>

@@ -1,23 +1,52 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need on a fresh machine that has only the Rust
-# toolchain, gcc and Python 3: libclang (for fmi-sys's bindgen) and a Python virtual
-# environment with the pinned fmpy. Safe to run again: it installs only what is missing.
+# toolchain, gcc and Python 3: libclang and clang's resource headers (for the bindgen run
+# in fmi-sys's build script) and a Python virtual environment with the pinned fmpy.
+# Safe to run again: it installs only what is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# What bindgen (through clang-sys) loads: libclang.so, libclang-N.so or libclang.so.N,
+# never libclang-cpp.so.N (the C++ library some images ship, which bindgen cannot use).
 have_libclang() {
-    ldconfig -p 2>/dev/null | grep -q 'libclang[-.0-9]*\.so' && return 0
-    ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1
+    local candidates
+    candidates="$(
+        {
+            ldconfig -p 2>/dev/null | awk '{print $NF}'
+            ls /usr/lib/llvm-*/lib/libclang* /usr/lib/x86_64-linux-gnu/libclang* 2>/dev/null
+            if [ -n "${LIBCLANG_PATH:-}" ]; then ls "$LIBCLANG_PATH"/libclang* 2>/dev/null; fi
+        } | sed 's|.*/||' | sort -u
+    )"
+    grep -Eq '^libclang(-[0-9.]+)?\.so(\.[0-9.]+)*$' <<<"$candidates"
 }
 
-if ! have_libclang; then
-    echo "bootstrap: installing libclang-dev (needed by bindgen in fmi-sys)"
-    sudo_prefix=""
-    if [ "$(id -u)" -ne 0 ]; then
-        sudo_prefix="sudo"
+# clang's own headers (stddef.h, ...), which libclang needs to parse the FMI headers.
+have_clang_resource_headers() {
+    ls /usr/lib/llvm-*/lib/clang/*/include/stddef.h /usr/lib/clang/*/include/stddef.h \
+        >/dev/null 2>&1
+}
+
+as_root() {
+    if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+apt_updated=0
+apt_install() {
+    echo "bootstrap: installing $* with apt-get"
+    if [ "$apt_updated" -eq 0 ]; then
+        as_root apt-get update -qq
+        apt_updated=1
     fi
-    $sudo_prefix apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo_prefix apt-get install -y -qq libclang-dev >/dev/null
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@" \
+        >/dev/null
+}
+
+if ! have_libclang || ! have_clang_resource_headers; then
+    apt_install libclang-dev
+    if ! have_libclang; then
+        echo "bootstrap: libclang-dev is installed but no libclang.so was found" >&2
+        exit 1
+    fi
 fi
 
 if [ ! -x .venv/bin/python ]; then

@@ -17,7 +17,8 @@ fn all_34_functions_are_exported() {
     // SAFETY: only symbol look-ups.
     let library = unsafe { libloading::Library::new(library_path()) }.unwrap();
     for name in seat_harvester::fmi2::exports::EXPORTED_FUNCTIONS {
-        let symbol: Result<libloading::Symbol<unsafe extern "C" fn()>, _> = unsafe { library.get(name.as_bytes()) };
+        let symbol: Result<libloading::Symbol<unsafe extern "C" fn()>, _> =
+            unsafe { library.get(name.as_bytes()) };
         assert!(symbol.is_ok(), "{name} is not exported");
     }
 }
@@ -33,16 +34,41 @@ fn platform_and_version() {
 #[test]
 fn instantiate_refuses_a_wrong_guid_and_model_exchange_and_says_why() {
     assert!(Instance::try_new("wrong-guid", fmi2Type_fmi2CoSimulation, "{not-this-one}").is_none());
-    assert!(messages_for("wrong-guid").iter().any(|message| message.text.contains("GUID")));
-    assert!(Instance::try_new("model-exchange", fmi2Type_fmi2ModelExchange, seat_harvester::GUID).is_none());
-    assert!(messages_for("model-exchange").iter().any(|message| message.text.contains("Co-Simulation")));
+    assert!(messages_for("wrong-guid")
+        .iter()
+        .any(|message| message.text.contains("GUID")));
+    assert!(Instance::try_new(
+        "model-exchange",
+        fmi2Type_fmi2ModelExchange,
+        seat_harvester::GUID
+    )
+    .is_none());
+    assert!(messages_for("model-exchange")
+        .iter()
+        .any(|message| message.text.contains("Co-Simulation")));
     let guid = CString::new(seat_harvester::GUID).unwrap();
     let callbacks = callbacks();
     unsafe {
-        let no_name = binding_ref().fmi2Instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let no_name = binding_ref().fmi2Instantiate(
+            std::ptr::null(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(no_name.is_null());
         let name = CString::new("no-callbacks").unwrap();
-        let no_callbacks = binding_ref().fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0);
+        let no_callbacks = binding_ref().fmi2Instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        );
         assert!(no_callbacks.is_null());
     }
 }
@@ -53,7 +79,15 @@ fn the_instance_name_is_copied() {
     let guid = CString::new(seat_harvester::GUID).unwrap();
     let mut name = CString::new("copied-name").unwrap().into_bytes_with_nul();
     let component = unsafe {
-        binding_ref().fmi2Instantiate(name.as_ptr() as *const _, fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0)
+        binding_ref().fmi2Instantiate(
+            name.as_ptr() as *const _,
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        )
     };
     assert!(!component.is_null());
     name.fill(b'x');
@@ -62,7 +96,9 @@ fn the_instance_name_is_copied() {
         assert_eq!(binding_ref().fmi2DoStep(component, 0.0, 0.1, 1), ERROR);
         binding_ref().fmi2FreeInstance(component);
     }
-    assert!(messages_for("copied-name").iter().any(|message| message.text.contains("fmi2DoStep")));
+    assert!(messages_for("copied-name")
+        .iter()
+        .any(|message| message.text.contains("fmi2DoStep")));
 }
 
 /// Each call that the state machine forbids in a state returns fmi2Error and says so.
@@ -88,12 +124,27 @@ fn calls_in_the_wrong_state_are_refused_with_a_message() {
         assert_eq!(instance.terminate(), OK);
     };
     let cases: [Case; 12] = [
-        ("instantiated", &instantiated, exit, "fmi2ExitInitializationMode"),
+        (
+            "instantiated",
+            &instantiated,
+            exit,
+            "fmi2ExitInitializationMode",
+        ),
         ("instantiated", &instantiated, step, "fmi2DoStep"),
         ("instantiated", &instantiated, terminate, "fmi2Terminate"),
         ("instantiated", &instantiated, get, "fmi2GetReal"),
-        ("initialization", &initializing, setup, "fmi2SetupExperiment"),
-        ("initialization", &initializing, enter, "fmi2EnterInitializationMode"),
+        (
+            "initialization",
+            &initializing,
+            setup,
+            "fmi2SetupExperiment",
+        ),
+        (
+            "initialization",
+            &initializing,
+            enter,
+            "fmi2EnterInitializationMode",
+        ),
         ("initialization", &initializing, step, "fmi2DoStep"),
         ("stepping", &stepping, enter, "fmi2EnterInitializationMode"),
         ("stepping", &stepping, exit, "fmi2ExitInitializationMode"),
@@ -146,9 +197,21 @@ fn bad_values_are_refused_naming_the_variable_and_nothing_is_half_applied() {
     for (index, (name, value)) in cases.into_iter().enumerate() {
         let instance = Instance::new(&format!("bad-value-{index}"));
         // A good value first in the same call: it must not be applied either.
-        assert_eq!(instance.set_real(&["c2", name], &[123.0, value]), ERROR, "{name} = {value}");
-        assert!(instance.logged(&["fmi2SetReal", name]), "{name}: {:?}", instance.messages());
-        assert_eq!(instance.get_real("c2"), Ok(400.0), "c2 was applied although {name} = {value} was refused");
+        assert_eq!(
+            instance.set_real(&["c2", name], &[123.0, value]),
+            ERROR,
+            "{name} = {value}"
+        );
+        assert!(
+            instance.logged(&["fmi2SetReal", name]),
+            "{name}: {:?}",
+            instance.messages()
+        );
+        assert_eq!(
+            instance.get_real("c2"),
+            Ok(400.0),
+            "c2 was applied although {name} = {value} was refused"
+        );
     }
     let instance = Instance::new("unknown-reference");
     assert_eq!(instance.set_real_by_reference(&[9999], &[1.0]), ERROR);
@@ -176,7 +239,10 @@ fn fixed_parameters_cannot_change_after_initialisation_but_tunable_ones_can() {
     let seed = 5;
     let other = Instance::new("seed-after-init");
     other.initialize(None);
-    assert_eq!(unsafe { binding_ref().fmi2SetInteger(other.component, &reference, 1, &seed) }, ERROR);
+    assert_eq!(
+        unsafe { binding_ref().fmi2SetInteger(other.component, &reference, 1, &seed) },
+        ERROR
+    );
     assert!(other.logged(&["seed", "fixed parameter"]));
 }
 
@@ -185,10 +251,16 @@ fn the_seed_is_an_integer_parameter() {
     let reference = Instance::reference("seed");
     let run = |name: &str, seed: i32| {
         let instance = Instance::new(name);
-        assert_eq!(unsafe { binding_ref().fmi2SetInteger(instance.component, &reference, 1, &seed) }, OK);
+        assert_eq!(
+            unsafe { binding_ref().fmi2SetInteger(instance.component, &reference, 1, &seed) },
+            OK
+        );
         instance.initialize(None);
         let mut read = 0;
-        assert_eq!(unsafe { binding_ref().fmi2GetInteger(instance.component, &reference, 1, &mut read) }, OK);
+        assert_eq!(
+            unsafe { binding_ref().fmi2GetInteger(instance.component, &reference, 1, &mut read) },
+            OK
+        );
         assert_eq!(read, seed);
         instance.seat_trace(0.002, 1.0)
     };
@@ -246,7 +318,11 @@ fn reset_returns_to_the_start_values_and_state() {
     instance.initialize(None);
     instance.seat_trace(0.01, 0.5);
     assert_eq!(instance.reset(), OK);
-    assert_eq!(instance.get_real("m2").err(), Some(ERROR), "GetReal is not allowed before initialisation");
+    assert_eq!(
+        instance.get_real("m2").err(),
+        Some(ERROR),
+        "GetReal is not allowed before initialisation"
+    );
     instance.initialize(None);
     assert_eq!(instance.get_real("m2"), Ok(80.0));
     assert_eq!(instance.get_real("k2"), Ok(10000.0));
@@ -266,7 +342,10 @@ fn a_restored_fmu_state_reproduces_the_later_steps_bit_for_bit() {
     instance.initialize(None);
     instance.seat_trace(0.002, 1.0);
     let mut state: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { b.fmi2GetFMUstate(instance.component, &mut state) }, OK);
+    assert_eq!(
+        unsafe { b.fmi2GetFMUstate(instance.component, &mut state) },
+        OK
+    );
     let continue_trace = |instance: &Instance| -> Vec<f64> {
         (0..500)
             .map(|n| {
@@ -282,24 +361,39 @@ fn a_restored_fmu_state_reproduces_the_later_steps_bit_for_bit() {
 
     // Serialized, deserialized, restored into a new instance.
     let mut size = 0usize;
-    assert_eq!(unsafe { b.fmi2SerializedFMUstateSize(instance.component, state, &mut size) }, OK);
+    assert_eq!(
+        unsafe { b.fmi2SerializedFMUstateSize(instance.component, state, &mut size) },
+        OK
+    );
     let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(unsafe { b.fmi2SerializeFMUstate(instance.component, state, bytes.as_mut_ptr(), size) }, OK);
+    assert_eq!(
+        unsafe { b.fmi2SerializeFMUstate(instance.component, state, bytes.as_mut_ptr(), size) },
+        OK
+    );
     let other = Instance::new("fmu-state-deserialized");
     let mut restored: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(other.component, bytes.as_ptr(), size, &mut restored) }, OK);
+    assert_eq!(
+        unsafe { b.fmi2DeSerializeFMUstate(other.component, bytes.as_ptr(), size, &mut restored) },
+        OK
+    );
     assert_eq!(unsafe { b.fmi2SetFMUstate(other.component, restored) }, OK);
     let third = continue_trace(&other);
     assert_eq!(bits(&first), bits(&third));
 
     // A buffer too small and bytes that are not a state are refused.
     let small = Instance::new("fmu-state-small-buffer");
-    assert_eq!(unsafe { b.fmi2SerializeFMUstate(small.component, state, bytes.as_mut_ptr(), size - 1) }, ERROR);
+    assert_eq!(
+        unsafe { b.fmi2SerializeFMUstate(small.component, state, bytes.as_mut_ptr(), size - 1) },
+        ERROR
+    );
     assert!(small.logged(&["fmi2SerializeFMUstate", "bytes"]));
     let garbage = Instance::new("fmu-state-garbage");
     let mut nothing: fmi2FMUstate = std::ptr::null_mut();
     let junk = vec![7 as fmi2Byte; size];
-    assert_eq!(unsafe { b.fmi2DeSerializeFMUstate(garbage.component, junk.as_ptr(), size, &mut nothing) }, ERROR);
+    assert_eq!(
+        unsafe { b.fmi2DeSerializeFMUstate(garbage.component, junk.as_ptr(), size, &mut nothing) },
+        ERROR
+    );
     assert!(nothing.is_null());
     assert!(garbage.logged(&["not a serialized state"]));
 
@@ -336,10 +430,19 @@ fn debug_logging_accepts_declared_categories_only() {
     let known = CString::new("logCalls").unwrap();
     let unknown = CString::new("logEverything").unwrap();
     unsafe {
-        assert_eq!(binding_ref().fmi2SetDebugLogging(instance.component, 1, 1, &known.as_ptr()), OK);
+        assert_eq!(
+            binding_ref().fmi2SetDebugLogging(instance.component, 1, 1, &known.as_ptr()),
+            OK
+        );
         assert_eq!(instance.setup(0.0, None), OK);
-        assert!(instance.logged(&["fmi2SetupExperiment"]), "calls are logged with logCalls on");
-        assert_eq!(binding_ref().fmi2SetDebugLogging(instance.component, 1, 1, &unknown.as_ptr()), ERROR);
+        assert!(
+            instance.logged(&["fmi2SetupExperiment"]),
+            "calls are logged with logCalls on"
+        );
+        assert_eq!(
+            binding_ref().fmi2SetDebugLogging(instance.component, 1, 1, &unknown.as_ptr()),
+            ERROR
+        );
     }
     assert!(instance.logged(&["unknown log category", "logEverything"]));
 }
@@ -354,9 +457,30 @@ fn status_inquiries() {
     let mut terminated = 1;
     let mut status = ERROR;
     unsafe {
-        assert_eq!(b.fmi2GetRealStatus(instance.component, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK);
-        assert_eq!(b.fmi2GetBooleanStatus(instance.component, fmi2StatusKind_fmi2Terminated, &mut terminated), OK);
-        assert_eq!(b.fmi2GetStatus(instance.component, fmi2StatusKind_fmi2DoStepStatus, &mut status), OK);
+        assert_eq!(
+            b.fmi2GetRealStatus(
+                instance.component,
+                fmi2StatusKind_fmi2LastSuccessfulTime,
+                &mut time
+            ),
+            OK
+        );
+        assert_eq!(
+            b.fmi2GetBooleanStatus(
+                instance.component,
+                fmi2StatusKind_fmi2Terminated,
+                &mut terminated
+            ),
+            OK
+        );
+        assert_eq!(
+            b.fmi2GetStatus(
+                instance.component,
+                fmi2StatusKind_fmi2DoStepStatus,
+                &mut status
+            ),
+            OK
+        );
         assert_eq!(b.fmi2CancelStep(instance.component), ERROR);
     }
     assert_eq!(time, 0.25);

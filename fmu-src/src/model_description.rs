@@ -11,9 +11,15 @@ use crate::{GUID, MODEL_IDENTIFIER, MODEL_NAME};
 
 /// The log categories the FMU declares and uses.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
-    ("logStatusError", "Errors: refused calls and values, failed steps"),
+    (
+        "logStatusError",
+        "Errors: refused calls and values, failed steps",
+    ),
     ("logStatusWarning", "Warnings"),
-    ("logCalls", "Every call of an fmi2 function (when debug logging is on)"),
+    (
+        "logCalls",
+        "Every call of an fmi2 function (when debug logging is on)",
+    ),
 ];
 
 /// Each unit used by the variables, with its SI base-unit exponents (kg, m, s, rad).
@@ -87,6 +93,20 @@ fn write_document(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .create_element("DefaultExperiment")
                 .with_attributes([("startTime", "0"), ("stopTime", "10"), ("stepSize", "0.002")])
                 .write_empty()?;
+            // Marks the output an ISO 2631-1 rating tool should rate (the harness reads it).
+            writer.create_element("VendorAnnotations").write_inner_content(|writer| {
+                writer
+                    .create_element("Tool")
+                    .with_attribute(("name", "iso2631"))
+                    .write_inner_content(|writer| {
+                        writer
+                            .create_element("Rating")
+                            .with_attributes([("variable", "seat_acceleration"), ("axis", "z")])
+                            .write_empty()?;
+                        Ok(())
+                    })?;
+                Ok(())
+            })?;
             write_variables(writer)?;
             write_structure(writer)
         })?;
@@ -94,92 +114,116 @@ fn write_document(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
 }
 
 fn write_units(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    writer.create_element("UnitDefinitions").write_inner_content(|writer| {
-        let mut units: Vec<_> = UNITS.to_vec();
-        units.push(NEWTON);
-        for (name, exponents) in units {
-            writer.create_element("Unit").with_attribute(("name", name)).write_inner_content(|writer| {
-                let mut base = writer.create_element("BaseUnit");
-                for (symbol, exponent) in ["kg", "m", "s", "rad"].iter().zip(exponents) {
-                    if exponent != 0 {
-                        base = base.with_attribute((*symbol, exponent.to_string().as_str()));
-                    }
-                }
-                base.write_empty()?;
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
+    writer
+        .create_element("UnitDefinitions")
+        .write_inner_content(|writer| {
+            let mut units: Vec<_> = UNITS.to_vec();
+            units.push(NEWTON);
+            for (name, exponents) in units {
+                writer
+                    .create_element("Unit")
+                    .with_attribute(("name", name))
+                    .write_inner_content(|writer| {
+                        let mut base = writer.create_element("BaseUnit");
+                        for (symbol, exponent) in ["kg", "m", "s", "rad"].iter().zip(exponents) {
+                            if exponent != 0 {
+                                base =
+                                    base.with_attribute((*symbol, exponent.to_string().as_str()));
+                            }
+                        }
+                        base.write_empty()?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
     Ok(())
 }
 
 fn write_type_definitions(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    writer.create_element("TypeDefinitions").write_inner_content(|writer| {
-        for (name, description, items) in ENUMERATIONS {
-            writer
-                .create_element("SimpleType")
-                .with_attributes([("name", name), ("description", description)])
-                .write_inner_content(|writer| {
-                    writer.create_element("Enumeration").write_inner_content(|writer| {
-                        for (item, value, description) in items.iter() {
-                            let value = value.to_string();
-                            writer
-                                .create_element("Item")
-                                .with_attributes([("name", *item), ("value", value.as_str()), ("description", *description)])
-                                .write_empty()?;
-                        }
+    writer
+        .create_element("TypeDefinitions")
+        .write_inner_content(|writer| {
+            for (name, description, items) in ENUMERATIONS {
+                writer
+                    .create_element("SimpleType")
+                    .with_attributes([("name", name), ("description", description)])
+                    .write_inner_content(|writer| {
+                        writer
+                            .create_element("Enumeration")
+                            .write_inner_content(|writer| {
+                                for (item, value, description) in items.iter() {
+                                    let value = value.to_string();
+                                    writer
+                                        .create_element("Item")
+                                        .with_attributes([
+                                            ("name", *item),
+                                            ("value", value.as_str()),
+                                            ("description", *description),
+                                        ])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
                         Ok(())
                     })?;
-                    Ok(())
-                })?;
-        }
-        Ok(())
-    })?;
+            }
+            Ok(())
+        })?;
     Ok(())
 }
 
 fn write_variables(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    writer.create_element("ModelVariables").write_inner_content(|writer| {
-        for (value_reference, variable) in VARIABLES.iter().enumerate() {
-            let value_reference = value_reference.to_string();
-            let mut element = writer.create_element("ScalarVariable").with_attributes([
-                ("name", variable.name),
-                ("valueReference", value_reference.as_str()),
-                ("description", variable.description),
-                ("causality", variable.causality.as_str()),
-                ("variability", variable.variability.as_str()),
-            ]);
-            match variable.causality {
-                Causality::Parameter => element = element.with_attribute(("initial", "exact")),
-                Causality::CalculatedParameter => element = element.with_attribute(("initial", "calculated")),
-                _ => {}
+    writer
+        .create_element("ModelVariables")
+        .write_inner_content(|writer| {
+            for (value_reference, variable) in VARIABLES.iter().enumerate() {
+                let value_reference = value_reference.to_string();
+                let mut element = writer.create_element("ScalarVariable").with_attributes([
+                    ("name", variable.name),
+                    ("valueReference", value_reference.as_str()),
+                    ("description", variable.description),
+                    ("causality", variable.causality.as_str()),
+                    ("variability", variable.variability.as_str()),
+                ]);
+                match variable.causality {
+                    Causality::Parameter => element = element.with_attribute(("initial", "exact")),
+                    Causality::CalculatedParameter => {
+                        element = element.with_attribute(("initial", "calculated"))
+                    }
+                    _ => {}
+                }
+                element.write_inner_content(|writer| {
+                    let type_name = match variable.variable_type {
+                        VariableType::Real => "Real",
+                        VariableType::Integer => "Integer",
+                        VariableType::Enumeration(_) => "Enumeration",
+                    };
+                    let mut type_element = writer.create_element(type_name);
+                    if let VariableType::Enumeration(declared) = variable.variable_type {
+                        type_element = type_element.with_attribute(("declaredType", declared));
+                    }
+                    if let Some(unit) = variable.unit {
+                        type_element = type_element.with_attribute(("unit", unit));
+                    }
+                    if let Some(start) = variable.start() {
+                        type_element = type_element.with_attribute((
+                            "start",
+                            format_number(start, variable.variable_type).as_str(),
+                        ));
+                    }
+                    if let Some(min) = variable.min() {
+                        type_element = type_element.with_attribute((
+                            "min",
+                            format_number(min, variable.variable_type).as_str(),
+                        ));
+                    }
+                    type_element.write_empty()?;
+                    Ok(())
+                })?;
             }
-            element.write_inner_content(|writer| {
-                let type_name = match variable.variable_type {
-                    VariableType::Real => "Real",
-                    VariableType::Integer => "Integer",
-                    VariableType::Enumeration(_) => "Enumeration",
-                };
-                let mut type_element = writer.create_element(type_name);
-                if let VariableType::Enumeration(declared) = variable.variable_type {
-                    type_element = type_element.with_attribute(("declaredType", declared));
-                }
-                if let Some(unit) = variable.unit {
-                    type_element = type_element.with_attribute(("unit", unit));
-                }
-                if let Some(start) = variable.start() {
-                    type_element = type_element.with_attribute(("start", format_number(start, variable.variable_type).as_str()));
-                }
-                if let Some(min) = variable.min() {
-                    type_element = type_element.with_attribute(("min", format_number(min, variable.variable_type).as_str()));
-                }
-                type_element.write_empty()?;
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
+            Ok(())
+        })?;
     Ok(())
 }
 
@@ -195,17 +239,27 @@ fn write_structure(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
     };
     let outputs = indices(&[Causality::Output]);
     let initial_unknowns = indices(&[Causality::Output, Causality::CalculatedParameter]);
-    writer.create_element("ModelStructure").write_inner_content(|writer| {
-        for (section, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial_unknowns)] {
-            writer.create_element(section).write_inner_content(|writer| {
-                for index in list {
-                    writer.create_element("Unknown").with_attribute(("index", index.as_str())).write_empty()?;
-                }
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
+    writer
+        .create_element("ModelStructure")
+        .write_inner_content(|writer| {
+            for (section, list) in [
+                ("Outputs", &outputs),
+                ("InitialUnknowns", &initial_unknowns),
+            ] {
+                writer
+                    .create_element(section)
+                    .write_inner_content(|writer| {
+                        for index in list {
+                            writer
+                                .create_element("Unknown")
+                                .with_attribute(("index", index.as_str()))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
     Ok(())
 }
 
@@ -216,4 +270,3 @@ fn format_number(value: f64, variable_type: VariableType) -> String {
         VariableType::Real => format!("{value}"),
     }
 }
-

@@ -70,8 +70,16 @@ pub const ENUMERATIONS: [(&str, &str, &[EnumerationItem]); 2] = [
         "Model",
         "Which equations of motion run",
         &[
-            ("paper", 1, "The published model, eqs (4)-(11): frame on the seat, seat on the ground"),
-            ("half_car", 2, "Frame on front and rear tyres over an ISO 8608 road, seat suspended on the frame"),
+            (
+                "paper",
+                1,
+                "The published model, eqs (4)-(11): frame on the seat, seat on the ground",
+            ),
+            (
+                "half_car",
+                2,
+                "Frame on front and rear tyres over an ISO 8608 road, seat suspended on the frame",
+            ),
         ],
     ),
     (
@@ -183,7 +191,8 @@ impl Variable {
     pub fn min(&self) -> Option<f64> {
         match self.quantity {
             Quantity::Parameter(parameter) => match parameter.domain() {
-                crate::model::parameters::Domain::Any | crate::model::parameters::Domain::Integer { .. } => None,
+                crate::model::parameters::Domain::Any
+                | crate::model::parameters::Domain::Integer { .. } => None,
                 _ => Some(0.0),
             },
             _ => None,
@@ -203,13 +212,22 @@ const fn parameter(
         quantity: Quantity::Parameter(id),
         variable_type: VariableType::Real,
         causality: Causality::Parameter,
-        variability: if tunable { Variability::Tunable } else { Variability::Fixed },
+        variability: if tunable {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        },
         unit: Some(unit),
         description,
     }
 }
 
-const fn output(id: OutputId, name: &'static str, unit: &'static str, description: &'static str) -> Variable {
+const fn output(
+    id: OutputId,
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
     Variable {
         name,
         quantity: Quantity::Output(id),
@@ -221,7 +239,12 @@ const fn output(id: OutputId, name: &'static str, unit: &'static str, descriptio
     }
 }
 
-const fn enumeration(id: ParameterId, name: &'static str, type_name: &'static str, description: &'static str) -> Variable {
+const fn enumeration(
+    id: ParameterId,
+    name: &'static str,
+    type_name: &'static str,
+    description: &'static str,
+) -> Variable {
     Variable {
         name,
         quantity: Quantity::Parameter(id),
@@ -233,7 +256,11 @@ const fn enumeration(id: ParameterId, name: &'static str, type_name: &'static st
     }
 }
 
-const fn static_deflection(id: StaticId, name: &'static str, description: &'static str) -> Variable {
+const fn static_deflection(
+    id: StaticId,
+    name: &'static str,
+    description: &'static str,
+) -> Variable {
     Variable {
         name,
         quantity: Quantity::Static(id),
@@ -256,21 +283,111 @@ pub static VARIABLES: [Variable; 42] = [
         unit: Some("s"),
         description: "Simulation time",
     },
-    parameter(ParameterId::FrameMass, "m1", "kg", false, "Mass of the harvester body"),
-    parameter(ParameterId::FramePitchInertia, "I1", "kg.m2", false, "Pitch moment of inertia of the harvester body"),
-    parameter(ParameterId::FrameStiffness, "k1", "N/m", false, "Stiffness of the harvester frame suspension"),
-    parameter(ParameterId::FrameDamping, "c1", "N.s/m", false, "Damping coefficient of the harvester frame"),
-    parameter(ParameterId::FrontWheelDistance, "l1", "m", false, "Distance from the body centre to the front wheel"),
-    parameter(ParameterId::RearWheelDistance, "l2", "m", false, "Distance from the body centre to the rear wheel"),
-    parameter(ParameterId::SeatMass, "m2", "kg", false, "Mass of the operator seat including the operator"),
-    parameter(ParameterId::SeatStiffness, "k2", "N/m", true, "Stiffness of the seat suspension"),
-    parameter(ParameterId::SeatDamping, "c2", "N.s/m", true, "Damping coefficient of the seat suspension"),
-    parameter(ParameterId::TravelSpeed, "V", "m/s", true, "Harvester travelling speed"),
-    parameter(ParameterId::SinusoidAmplitude, "As", "N", true, "Amplitude of the periodic excitation force"),
-    parameter(ParameterId::RandomAmplitude, "Ar", "N", true, "Amplitude of the random excitation force"),
-    parameter(ParameterId::TerrainWavelength, "lambda", "m", false, "Terrain wavelength: omega = 2 pi V / lambda"),
-    parameter(ParameterId::WheelDelay, "tau", "s", false, "Delay between front and rear wheel: phase = omega tau"),
-    parameter(ParameterId::SolverStep, "dt", "s", false, "Fixed internal RK4 step"),
+    parameter(
+        ParameterId::FrameMass,
+        "m1",
+        "kg",
+        false,
+        "Mass of the harvester body",
+    ),
+    parameter(
+        ParameterId::FramePitchInertia,
+        "I1",
+        "kg.m2",
+        false,
+        "Pitch moment of inertia of the harvester body",
+    ),
+    parameter(
+        ParameterId::FrameStiffness,
+        "k1",
+        "N/m",
+        false,
+        "Stiffness of the harvester frame suspension",
+    ),
+    parameter(
+        ParameterId::FrameDamping,
+        "c1",
+        "N.s/m",
+        false,
+        "Damping coefficient of the harvester frame",
+    ),
+    parameter(
+        ParameterId::FrontWheelDistance,
+        "l1",
+        "m",
+        false,
+        "Distance from the body centre to the front wheel",
+    ),
+    parameter(
+        ParameterId::RearWheelDistance,
+        "l2",
+        "m",
+        false,
+        "Distance from the body centre to the rear wheel",
+    ),
+    parameter(
+        ParameterId::SeatMass,
+        "m2",
+        "kg",
+        false,
+        "Mass of the operator seat including the operator",
+    ),
+    parameter(
+        ParameterId::SeatStiffness,
+        "k2",
+        "N/m",
+        true,
+        "Stiffness of the seat suspension",
+    ),
+    parameter(
+        ParameterId::SeatDamping,
+        "c2",
+        "N.s/m",
+        true,
+        "Damping coefficient of the seat suspension",
+    ),
+    parameter(
+        ParameterId::TravelSpeed,
+        "V",
+        "m/s",
+        true,
+        "Harvester travelling speed",
+    ),
+    parameter(
+        ParameterId::SinusoidAmplitude,
+        "As",
+        "N",
+        true,
+        "Amplitude of the periodic excitation force",
+    ),
+    parameter(
+        ParameterId::RandomAmplitude,
+        "Ar",
+        "N",
+        true,
+        "Amplitude of the random excitation force",
+    ),
+    parameter(
+        ParameterId::TerrainWavelength,
+        "lambda",
+        "m",
+        false,
+        "Terrain wavelength: omega = 2 pi V / lambda",
+    ),
+    parameter(
+        ParameterId::WheelDelay,
+        "tau",
+        "s",
+        false,
+        "Delay between front and rear wheel: phase = omega tau",
+    ),
+    parameter(
+        ParameterId::SolverStep,
+        "dt",
+        "s",
+        false,
+        "Fixed internal RK4 step",
+    ),
     Variable {
         name: "seed",
         quantity: Quantity::Parameter(ParameterId::Seed),
@@ -280,31 +397,159 @@ pub static VARIABLES: [Variable; 42] = [
         unit: None,
         description: "Seed of the random terrain force (ChaCha20)",
     },
-    output(OutputId::SeatAcceleration, "seat_acceleration", "m/s2", "Vertical seat acceleration z2'' from the equations of motion"),
-    output(OutputId::SeatDisplacement, "seat_displacement", "m", "Vertical seat displacement z2"),
-    output(OutputId::SeatVelocity, "seat_velocity", "m/s", "Vertical seat velocity z2'"),
-    output(OutputId::FrameDisplacement, "frame_displacement", "m", "Vertical frame displacement z1"),
-    output(OutputId::FrameVelocity, "frame_velocity", "m/s", "Vertical frame velocity z1'"),
-    output(OutputId::FrameAcceleration, "frame_acceleration", "m/s2", "Vertical frame acceleration z1''"),
-    output(OutputId::PitchAngle, "pitch_angle", "rad", "Frame pitch angle theta1"),
-    output(OutputId::PitchRate, "pitch_rate", "rad/s", "Frame pitch rate theta1'"),
-    output(OutputId::PitchAcceleration, "pitch_acceleration", "rad/s2", "Frame pitch acceleration theta1''"),
-    output(OutputId::FrontWheelForce, "front_wheel_force", "N", "Front wheel excitation force Fr1"),
-    output(OutputId::RearWheelForce, "rear_wheel_force", "N", "Rear wheel excitation force Fr2"),
-    enumeration(ParameterId::Model, "model", "Model", "Equations of motion: paper (published, default) or half_car"),
-    enumeration(ParameterId::RoadClass, "road_class", "RoadClass", "ISO 8608 road class of the half_car's road"),
-    parameter(ParameterId::FrontTyreStiffness, "kt1", "N/m", false, "Front tyre vertical stiffness (half_car)"),
-    parameter(ParameterId::RearTyreStiffness, "kt2", "N/m", false, "Rear tyre vertical stiffness (half_car)"),
-    parameter(ParameterId::FrontTyreDamping, "ct1", "N.s/m", false, "Front tyre damping (half_car)"),
-    parameter(ParameterId::RearTyreDamping, "ct2", "N.s/m", false, "Rear tyre damping (half_car)"),
-    parameter(ParameterId::SeatPosition, "ls", "m", false, "Seat mounting position ahead of the frame centre of mass (half_car)"),
-    parameter(ParameterId::Gravity, "g", "m/s2", false, "Gravitational acceleration for the static equilibrium (half_car)"),
-    output(OutputId::SeatTravel, "seat_travel", "m", "Seat displacement relative to its mounting on the frame"),
-    output(OutputId::FrontRoadHeight, "front_road_height", "m", "Road height under the front wheel (half_car)"),
-    output(OutputId::RearRoadHeight, "rear_road_height", "m", "Road height under the rear wheel (half_car)"),
-    static_deflection(StaticId::FrontTyre, "front_tyre_static_deflection", "Static compression of the front tyre under gravity (half_car)"),
-    static_deflection(StaticId::RearTyre, "rear_tyre_static_deflection", "Static compression of the rear tyre under gravity (half_car)"),
-    static_deflection(StaticId::Seat, "seat_static_deflection", "Static compression of the seat suspension under gravity (half_car)"),
+    output(
+        OutputId::SeatAcceleration,
+        "seat_acceleration",
+        "m/s2",
+        "Vertical seat acceleration z2'' from the equations of motion",
+    ),
+    output(
+        OutputId::SeatDisplacement,
+        "seat_displacement",
+        "m",
+        "Vertical seat displacement z2",
+    ),
+    output(
+        OutputId::SeatVelocity,
+        "seat_velocity",
+        "m/s",
+        "Vertical seat velocity z2'",
+    ),
+    output(
+        OutputId::FrameDisplacement,
+        "frame_displacement",
+        "m",
+        "Vertical frame displacement z1",
+    ),
+    output(
+        OutputId::FrameVelocity,
+        "frame_velocity",
+        "m/s",
+        "Vertical frame velocity z1'",
+    ),
+    output(
+        OutputId::FrameAcceleration,
+        "frame_acceleration",
+        "m/s2",
+        "Vertical frame acceleration z1''",
+    ),
+    output(
+        OutputId::PitchAngle,
+        "pitch_angle",
+        "rad",
+        "Frame pitch angle theta1",
+    ),
+    output(
+        OutputId::PitchRate,
+        "pitch_rate",
+        "rad/s",
+        "Frame pitch rate theta1'",
+    ),
+    output(
+        OutputId::PitchAcceleration,
+        "pitch_acceleration",
+        "rad/s2",
+        "Frame pitch acceleration theta1''",
+    ),
+    output(
+        OutputId::FrontWheelForce,
+        "front_wheel_force",
+        "N",
+        "Front wheel excitation force Fr1",
+    ),
+    output(
+        OutputId::RearWheelForce,
+        "rear_wheel_force",
+        "N",
+        "Rear wheel excitation force Fr2",
+    ),
+    enumeration(
+        ParameterId::Model,
+        "model",
+        "Model",
+        "Equations of motion: paper (published, default) or half_car",
+    ),
+    enumeration(
+        ParameterId::RoadClass,
+        "road_class",
+        "RoadClass",
+        "ISO 8608 road class of the half_car's road",
+    ),
+    parameter(
+        ParameterId::FrontTyreStiffness,
+        "kt1",
+        "N/m",
+        false,
+        "Front tyre vertical stiffness (half_car)",
+    ),
+    parameter(
+        ParameterId::RearTyreStiffness,
+        "kt2",
+        "N/m",
+        false,
+        "Rear tyre vertical stiffness (half_car)",
+    ),
+    parameter(
+        ParameterId::FrontTyreDamping,
+        "ct1",
+        "N.s/m",
+        false,
+        "Front tyre damping (half_car)",
+    ),
+    parameter(
+        ParameterId::RearTyreDamping,
+        "ct2",
+        "N.s/m",
+        false,
+        "Rear tyre damping (half_car)",
+    ),
+    parameter(
+        ParameterId::SeatPosition,
+        "ls",
+        "m",
+        false,
+        "Seat mounting position ahead of the frame centre of mass (half_car)",
+    ),
+    parameter(
+        ParameterId::Gravity,
+        "g",
+        "m/s2",
+        false,
+        "Gravitational acceleration for the static equilibrium (half_car)",
+    ),
+    output(
+        OutputId::SeatTravel,
+        "seat_travel",
+        "m",
+        "Seat displacement relative to its mounting on the frame",
+    ),
+    output(
+        OutputId::FrontRoadHeight,
+        "front_road_height",
+        "m",
+        "Road height under the front wheel (half_car)",
+    ),
+    output(
+        OutputId::RearRoadHeight,
+        "rear_road_height",
+        "m",
+        "Road height under the rear wheel (half_car)",
+    ),
+    static_deflection(
+        StaticId::FrontTyre,
+        "front_tyre_static_deflection",
+        "Static compression of the front tyre under gravity (half_car)",
+    ),
+    static_deflection(
+        StaticId::RearTyre,
+        "rear_tyre_static_deflection",
+        "Static compression of the rear tyre under gravity (half_car)",
+    ),
+    static_deflection(
+        StaticId::Seat,
+        "seat_static_deflection",
+        "Static compression of the seat suspension under gravity (half_car)",
+    ),
 ];
 
 /// The variable with this value reference.
@@ -328,7 +573,9 @@ pub fn markdown_table() -> String {
          |---|---|---|---|---|---|---|---|\n",
     );
     for (value_reference, variable) in VARIABLES.iter().enumerate() {
-        let start = variable.start().map_or(String::new(), |start| format!("{start}"));
+        let start = variable
+            .start()
+            .map_or(String::new(), |start| format!("{start}"));
         let type_name = match variable.variable_type {
             VariableType::Enumeration(name) => format!("Enumeration {name}"),
             other => format!("{other:?}"),
@@ -355,7 +602,10 @@ mod tests {
             assert_eq!(by_name(variable.name).unwrap().0, index as u32);
             if let Quantity::Parameter(parameter) = variable.quantity {
                 assert_eq!(parameter.name(), variable.name);
-                assert_eq!(parameter.is_tunable(), variable.variability == Variability::Tunable);
+                assert_eq!(
+                    parameter.is_tunable(),
+                    variable.variability == Variability::Tunable
+                );
             }
         }
         let parameters = VARIABLES

@@ -22,7 +22,12 @@ fn run_to(parameters: Parameters, stop_time: f64) -> Simulation {
 
 fn state_vector(simulation: &Simulation) -> Vec<f64> {
     let state = simulation.state();
-    state.displacement.iter().chain(state.velocity.iter()).copied().collect()
+    state
+        .displacement
+        .iter()
+        .chain(state.velocity.iter())
+        .copied()
+        .collect()
 }
 
 #[test]
@@ -31,14 +36,31 @@ fn rk4_converges_with_fourth_order() {
     let steps = [0.01, 0.005, 0.0025];
     let finals: Vec<Vec<f64>> = steps
         .iter()
-        .map(|&step| state_vector(&run_to(Parameters { solver_step: step, ..sinusoid_only() }, 2.0)))
+        .map(|&step| {
+            state_vector(&run_to(
+                Parameters {
+                    solver_step: step,
+                    ..sinusoid_only()
+                },
+                2.0,
+            ))
+        })
         .collect();
-    let difference = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
+    let difference = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
     let coarse = difference(&finals[0], &finals[1]);
     let fine = difference(&finals[1], &finals[2]);
     let ratio = coarse / fine;
     eprintln!("RK4 convergence ratio {ratio:.3}");
-    assert!((14.0..18.0).contains(&ratio), "convergence ratio {ratio} (coarse {coarse}, fine {fine})");
+    assert!(
+        (14.0..18.0).contains(&ratio),
+        "convergence ratio {ratio} (coarse {coarse}, fine {fine})"
+    );
 }
 
 /// Least-squares amplitude of a sinusoid of angular frequency `omega` (plus offset).
@@ -94,7 +116,10 @@ fn steady_state_seat_acceleration_matches_the_frequency_response() {
     let measured = fitted_amplitude(&times, &accelerations, omega);
     let relative = (measured - expected_amplitude).abs() / expected_amplitude;
     eprintln!("steady-state seat acceleration amplitude {measured} m/s2, analytic {expected_amplitude}, relative {relative:e}");
-    assert!(relative < 1e-6, "amplitude {measured} vs analytic {expected_amplitude}: relative {relative:e}");
+    assert!(
+        relative < 1e-6,
+        "amplitude {measured} vs analytic {expected_amplitude}: relative {relative:e}"
+    );
 }
 
 #[test]
@@ -102,13 +127,17 @@ fn pitch_of_the_sinusoid_matches_its_closed_form() {
     let parameters = sinusoid_only();
     let omega = parameters.angular_frequency();
     let phase = omega * parameters.wheel_delay;
-    let (l1, l2) = (parameters.front_wheel_distance, parameters.rear_wheel_distance);
+    let (l1, l2) = (
+        parameters.front_wheel_distance,
+        parameters.rear_wheel_distance,
+    );
     let scale = parameters.sinusoid_amplitude / parameters.frame_pitch_inertia;
     // θ'' = (l1 As sin ωt − l2 As sin(ωt + φ)) / I1 from rest, integrated twice.
     let closed_form = |t: f64| {
         scale
             * (l1 * (t / omega - (omega * t).sin() / (omega * omega))
-                - l2 * (t * phase.cos() / omega - ((omega * t + phase).sin() - phase.sin()) / (omega * omega)))
+                - l2 * (t * phase.cos() / omega
+                    - ((omega * t + phase).sin() - phase.sin()) / (omega * omega)))
     };
     let mut simulation = Simulation::new(parameters, 0.0).unwrap();
     let mut worst: f64 = 0.0;
@@ -120,7 +149,10 @@ fn pitch_of_the_sinusoid_matches_its_closed_form() {
     }
     let scale_of_pitch = closed_form(10.0).abs();
     eprintln!("worst pitch error {worst:e} rad; pitch at 10 s {scale_of_pitch} rad");
-    assert!(worst < 1e-9 * scale_of_pitch.max(1.0), "worst pitch error {worst:e} rad");
+    assert!(
+        worst < 1e-9 * scale_of_pitch.max(1.0),
+        "worst pitch error {worst:e} rad"
+    );
 }
 
 #[test]
@@ -150,7 +182,10 @@ fn pitch_of_the_random_force_is_its_exact_double_sum() {
     let simulation = run_to(parameters, end);
     let pitch = simulation.outputs().pitch_angle;
     eprintln!("random-force pitch {pitch} rad vs exact sum {expected}");
-    assert!((pitch - expected).abs() < 1e-10 * expected.abs(), "pitch {pitch} vs {expected}");
+    assert!(
+        (pitch - expected).abs() < 1e-10 * expected.abs(),
+        "pitch {pitch} vs {expected}"
+    );
 }
 
 fn seat_trace(parameters: Parameters) -> Vec<u64> {
@@ -167,7 +202,10 @@ fn seat_trace(parameters: Parameters) -> Vec<u64> {
 fn the_same_seed_gives_the_same_bits_and_another_seed_other_ones() {
     let first = seat_trace(Parameters::default());
     assert_eq!(first, seat_trace(Parameters::default()));
-    let other = seat_trace(Parameters { seed: 2, ..Parameters::default() });
+    let other = seat_trace(Parameters {
+        seed: 2,
+        ..Parameters::default()
+    });
     assert_ne!(first, other);
 }
 
@@ -220,7 +258,10 @@ fn off_grid_outputs_lie_between_the_neighbouring_grid_points() {
     let mut off_grid = Simulation::new(Parameters::default(), 0.0).unwrap();
     off_grid.advance_to(1.001).unwrap();
     let middle = off_grid.outputs().seat_displacement;
-    assert!((middle - before) * (after - middle) > 0.0, "{before} {middle} {after}");
+    assert!(
+        (middle - before) * (after - middle) > 0.0,
+        "{before} {middle} {after}"
+    );
 }
 
 #[test]
@@ -254,7 +295,8 @@ fn a_blowing_up_system_is_reported_not_continued() {
 #[test]
 fn the_committed_model_description_is_the_generated_one() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription.xml");
-    let committed = std::fs::read_to_string(&path).expect("modelDescription.xml at the workspace root");
+    let committed =
+        std::fs::read_to_string(&path).expect("modelDescription.xml at the workspace root");
     assert!(
         committed == seat_harvester::model_description::generate(),
         "modelDescription.xml is out of date: run `cargo xtask model-description`"

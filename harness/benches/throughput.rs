@@ -32,13 +32,20 @@ fn fastest(repetitions: usize, mut run: impl FnMut()) -> Duration {
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
     let fmu_path = root.join("dist").join("SeatHarvester.fmu");
-    assert!(fmu_path.is_file(), "{} is missing: run `cargo xtask pack` first", fmu_path.display());
+    assert!(
+        fmu_path.is_file(),
+        "{} is missing: run `cargo xtask pack` first",
+        fmu_path.display()
+    );
     let fmu = open(&fmu_path).unwrap();
     let experiment = Experiment::new(0.0, 10.0, 0.002).unwrap();
 
     let in_process = fastest(20, || {
-        let mut simulation =
-            seat_harvester::model::Simulation::new(seat_harvester::model::Parameters::default(), 0.0).unwrap();
+        let mut simulation = seat_harvester::model::Simulation::new(
+            seat_harvester::model::Parameters::default(),
+            0.0,
+        )
+        .unwrap();
         let mut trace = Vec::with_capacity(5001);
         trace.push(simulation.outputs().seat_acceleration);
         for n in 1..=5000u64 {
@@ -64,7 +71,10 @@ fn main() {
         .and_then(|value| value["simulation_s"].as_f64());
 
     println!("One 10 s simulation (5000 steps), fastest of several:");
-    println!("  model in-process        {:9.3} ms", in_process.as_secs_f64() * 1e3);
+    println!(
+        "  model in-process        {:9.3} ms",
+        in_process.as_secs_f64() * 1e3
+    );
     println!(
         "  harness master (FMU)    {:9.3} ms   {:.2}x the in-process loop (target at most 1.3)",
         master.as_secs_f64() * 1e3,
@@ -76,7 +86,10 @@ fn main() {
             seconds * 1e3,
             seconds / master.as_secs_f64()
         ),
-        None => println!("  fmpy.simulate_fmu       not measured ({} not found or failed)", python.display()),
+        None => println!(
+            "  fmpy.simulate_fmu       not measured ({} not found or failed)",
+            python.display()
+        ),
     }
 
     let variables: Vec<_> = ["m2=40:80", "k2=2000:20000", "c2=500:20000", "V=0.5:2.5"]
@@ -122,7 +135,10 @@ fn main() {
             result.evaluations as f64 / elapsed.as_secs_f64()
         );
     }
-    assert_eq!(results[0].2.best_values, results[1].2.best_values, "thread count changed the result");
+    assert_eq!(
+        results[0].2.best_values, results[1].2.best_values,
+        "thread count changed the result"
+    );
     let speedup = results[0].1.as_secs_f64() / results[1].1.as_secs_f64();
     println!("  speed-up on 2 threads: {speedup:.2}x (target at least 1.8)");
     if let Some(seconds) = fmpy_seconds {

@@ -11,7 +11,11 @@ use harness::modes::PaperModel;
 use harness::signal::{find_peaks, welch_psd, PeakOptions};
 use seat_harvester::model::road::{class_bounds, class_value, RoadProfile, ROAD_SPACING};
 
-fn half_car_run(settings: &[&str], stop: f64, recorded: &[&str]) -> (harness::fmu::Trace, PaperModel) {
+fn half_car_run(
+    settings: &[&str],
+    stop: f64,
+    recorded: &[&str],
+) -> (harness::fmu::Trace, PaperModel) {
     let fmu = open(common::packed_fmu()).unwrap();
     let mut assignments = vec![Assignment::parse(&fmu.info, "model=half_car").unwrap()];
     let mut values = BTreeMap::from([("model".to_string(), 2.0)]);
@@ -23,11 +27,14 @@ fn half_car_run(settings: &[&str], stop: f64, recorded: &[&str]) -> (harness::fm
         }
         assignments.push(assignment);
     }
-    let model = PaperModel::from_values(&fmu.info, &values).expect("the FMU has the paper's variables");
+    let model =
+        PaperModel::from_values(&fmu.info, &values).expect("the FMU has the paper's variables");
     assert!(model.half_car.is_some());
     let recorded: Vec<String> = recorded.iter().map(|name| name.to_string()).collect();
     let mut session = Session::new(&fmu, &recorded).unwrap();
-    let trace = session.run(&assignments, &Experiment::new(0.0, stop, 0.002).unwrap()).unwrap();
+    let trace = session
+        .run(&assignments, &Experiment::new(0.0, stop, 0.002).unwrap())
+        .unwrap();
     (trace, model)
 }
 
@@ -36,18 +43,33 @@ fn static_deflections_match_an_independent_solve_of_k_q_equals_the_weight() {
     let (trace, model) = half_car_run(
         &["ls=0.3", "l1=0.9", "l2=0.6"],
         0.01,
-        &["front_tyre_static_deflection", "rear_tyre_static_deflection", "seat_static_deflection"],
+        &[
+            "front_tyre_static_deflection",
+            "rear_tyre_static_deflection",
+            "seat_static_deflection",
+        ],
     );
     let terms = model.half_car.unwrap();
     let q = model.static_displacement().unwrap();
     let frame_at = |x: f64| q[0] + x * q[1];
-    let expected = [-frame_at(terms.l1), -frame_at(-terms.l2), -(q[2] - frame_at(terms.ls))];
-    for (name, expected) in ["front_tyre_static_deflection", "rear_tyre_static_deflection", "seat_static_deflection"]
-        .iter()
-        .zip(expected)
+    let expected = [
+        -frame_at(terms.l1),
+        -frame_at(-terms.l2),
+        -(q[2] - frame_at(terms.ls)),
+    ];
+    for (name, expected) in [
+        "front_tyre_static_deflection",
+        "rear_tyre_static_deflection",
+        "seat_static_deflection",
+    ]
+    .iter()
+    .zip(expected)
     {
         let value = trace.column(name).unwrap()[0];
-        assert!((value - expected).abs() <= 1e-12 * expected.abs(), "{name}: {value} vs {expected}");
+        assert!(
+            (value - expected).abs() <= 1e-12 * expected.abs(),
+            "{name}: {value} vs {expected}"
+        );
     }
     // Equilibrium by hand: the tyres carry the whole weight, the seat spring the seat's.
     let carried = terms.kt1 * expected[0] + terms.kt2 * expected[1];
@@ -73,7 +95,11 @@ fn the_eigen_analysis_matches_closed_forms_of_the_decoupled_half_car() {
     let pitch = (terms.kt1 * terms.l1 * terms.l1 + terms.kt2 * terms.l2 * terms.l2) / model.i1;
     // Two-mass bounce–seat: m1 m2 ω⁴ − (m1 k2 + m2 (kt + k2)) ω² + kt k2 = 0, kt = kt1 + kt2.
     let kt = terms.kt1 + terms.kt2;
-    let (a, b, c) = (model.m1 * model.m2, -(model.m1 * model.k2 + model.m2 * (kt + model.k2)), kt * model.k2);
+    let (a, b, c) = (
+        model.m1 * model.m2,
+        -(model.m1 * model.k2 + model.m2 * (kt + model.k2)),
+        kt * model.k2,
+    );
     let root = (b * b - 4.0 * a * c).sqrt();
     let mut expected: Vec<f64> = [(-b - root) / (2.0 * a), (-b + root) / (2.0 * a), pitch]
         .iter()
@@ -83,7 +109,10 @@ fn the_eigen_analysis_matches_closed_forms_of_the_decoupled_half_car() {
     let modes = model.modes();
     assert_eq!(modes.len(), 3, "{modes:?}");
     for (mode, expected) in modes.iter().zip(&expected) {
-        assert!((mode.damped_frequency_hz - expected).abs() < 1e-9 * expected, "{mode:?} vs {expected}");
+        assert!(
+            (mode.damped_frequency_hz - expected).abs() < 1e-9 * expected,
+            "{mode:?} vs {expected}"
+        );
     }
 }
 
@@ -91,7 +120,11 @@ fn the_eigen_analysis_matches_closed_forms_of_the_decoupled_half_car() {
 fn the_simulated_resonances_are_the_eigen_analysis_frequencies() {
     // Undamped but for a little tyre damping, the seat's response to a broadband road peaks
     // at the natural frequencies: the FMU's dynamics against the independent eigen-analysis.
-    let (trace, model) = half_car_run(&["ct1=50", "ct2=50", "c2=20", "road_class=A"], 200.0, &["seat_acceleration"]);
+    let (trace, model) = half_car_run(
+        &["ct1=50", "ct2=50", "c2=20", "road_class=A"],
+        200.0,
+        &["seat_acceleration"],
+    );
     let psd = welch_psd(trace.column("seat_acceleration").unwrap(), 500.0, 8192).unwrap();
     let peaks = find_peaks(
         &psd.frequencies,
@@ -108,14 +141,21 @@ fn the_simulated_resonances_are_the_eigen_analysis_frequencies() {
             .iter()
             .map(|peak| (peak.frequency_hz - mode.damped_frequency_hz).abs())
             .fold(f64::INFINITY, f64::min);
-        assert!(nearest < 2.0 * psd.resolution_hz, "mode {mode:?}: nearest peak {nearest} Hz away in {peaks:?}");
+        assert!(
+            nearest < 2.0 * psd.resolution_hz,
+            "mode {mode:?}: nearest peak {nearest} Hz away in {peaks:?}"
+        );
     }
 }
 
 #[test]
 fn the_half_car_pitch_stays_bounded() {
     let (trace, _) = half_car_run(&["road_class=D"], 120.0, &["pitch_angle", "seat_travel"]);
-    let peak_pitch = trace.column("pitch_angle").unwrap().iter().fold(0.0_f64, |peak, value| peak.max(value.abs()));
+    let peak_pitch = trace
+        .column("pitch_angle")
+        .unwrap()
+        .iter()
+        .fold(0.0_f64, |peak, value| peak.max(value.abs()));
     assert!(peak_pitch < 0.1, "pitch reached {peak_pitch} rad");
     // And it is not simply zero: the road does pitch the frame.
     assert!(peak_pitch > 1e-4);
@@ -136,26 +176,45 @@ fn the_generated_road_lies_in_its_iso_8608_class() {
             .collect();
         let mean = estimates.iter().sum::<f64>() / estimates.len() as f64;
         let (lower, upper) = class_bounds(road_class);
-        assert!(lower < mean && mean < upper, "class {road_class}: Gd(n0) {mean:e}, band {lower:e}–{upper:e}");
-        assert!((mean / class_value(road_class) - 1.0).abs() < 0.15, "class {road_class}: {mean:e}");
+        assert!(
+            lower < mean && mean < upper,
+            "class {road_class}: Gd(n0) {mean:e}, band {lower:e}–{upper:e}"
+        );
+        assert!(
+            (mean / class_value(road_class) - 1.0).abs() < 0.15,
+            "class {road_class}: {mean:e}"
+        );
         // The slope: the PSD falls by 20 dB per decade (n^-2) between 0.1 and 1 cycles/m.
         let at = |n: f64| {
             let index = psd.frequencies.iter().position(|f| *f >= n).unwrap();
-            psd.density[index.saturating_sub(5)..index + 5].iter().sum::<f64>() / 10.0
+            psd.density[index.saturating_sub(5)..index + 5]
+                .iter()
+                .sum::<f64>()
+                / 10.0
         };
         let decade = at(0.1) / at(1.0);
-        assert!((50.0..200.0).contains(&decade), "class {road_class}: decade ratio {decade}");
+        assert!(
+            (50.0..200.0).contains(&decade),
+            "class {road_class}: decade ratio {decade}"
+        );
     }
 }
 
 #[test]
 fn the_rear_wheel_meets_the_front_wheels_road_a_wheelbase_later() {
-    let (trace, model) = half_car_run(&["V=2", "road_class=C"], 4.0, &["front_road_height", "rear_road_height"]);
+    let (trace, model) = half_car_run(
+        &["V=2", "road_class=C"],
+        4.0,
+        &["front_road_height", "rear_road_height"],
+    );
     let terms = model.half_car.unwrap();
     let delay_steps = ((terms.l1 + terms.l2) / 2.0 / 0.002).round() as usize;
     let front = trace.column("front_road_height").unwrap();
     let rear = trace.column("rear_road_height").unwrap();
     for index in (0..front.len() - delay_steps).step_by(97) {
-        assert!((rear[index + delay_steps] - front[index]).abs() < 1e-9, "index {index}");
+        assert!(
+            (rear[index + delay_steps] - front[index]).abs() < 1e-9,
+            "index {index}"
+        );
     }
 }

@@ -48,10 +48,16 @@ fn an_archive_without_a_binary_for_this_platform_is_reported() {
     let description = model_description();
     common::write_zip(
         &path,
-        &[("modelDescription.xml", &description), ("binaries/win64/SeatHarvester.dll", b"MZ")],
+        &[
+            ("modelDescription.xml", &description),
+            ("binaries/win64/SeatHarvester.dll", b"MZ"),
+        ],
     );
     let message = error_text(open(&path));
-    assert!(message.contains("no binary for this platform") && message.contains("linux64"), "{message}");
+    assert!(
+        message.contains("no binary for this platform") && message.contains("linux64"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -67,9 +73,15 @@ fn entries_escaping_the_folder_are_refused_and_nothing_is_written() {
     .enumerate()
     {
         let path = folder.path().join(format!("model-{index}.fmu"));
-        common::write_zip(&path, &[("modelDescription.xml", &description), (entry, b"escaped")]);
+        common::write_zip(
+            &path,
+            &[("modelDescription.xml", &description), (entry, b"escaped")],
+        );
         let message = error_text(open(&path));
-        assert!(message.contains(entry) && message.contains(reason), "{message}");
+        assert!(
+            message.contains(entry) && message.contains(reason),
+            "{message}"
+        );
     }
     assert!(!folder.path().parent().unwrap().join("escaped.txt").exists());
     assert!(!std::path::Path::new("/tmp/escaped-absolute.txt").exists());
@@ -79,9 +91,18 @@ fn entries_escaping_the_folder_are_refused_and_nothing_is_written() {
 fn broken_xml_is_reported() {
     let folder = temporary();
     let path = folder.path().join("model.fmu");
-    common::write_zip(&path, &[("modelDescription.xml", b"<fmiModelDescription fmiVersion=\"2.0\" modelName=")]);
+    common::write_zip(
+        &path,
+        &[(
+            "modelDescription.xml",
+            b"<fmiModelDescription fmiVersion=\"2.0\" modelName=",
+        )],
+    );
     let message = error_text(open(&path));
-    assert!(message.contains("not a valid FMI 2.0 model description"), "{message}");
+    assert!(
+        message.contains("not a valid FMI 2.0 model description"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -93,7 +114,10 @@ fn another_fmi_version_is_reported() {
         &[("modelDescription.xml", b"<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"x\"/>")],
     );
     let message = error_text(open(&path));
-    assert!(message.contains("FMI 3.0") && message.contains("FMI 2.0"), "{message}");
+    assert!(
+        message.contains("FMI 3.0") && message.contains("FMI 2.0"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -106,15 +130,31 @@ fn a_folder_without_a_model_description_is_reported() {
 #[test]
 fn unknown_variables_and_out_of_range_values_are_refused() {
     let fmu = open(common::packed_fmu()).unwrap();
-    let unknown = Assignment::parse(&fmu.info, "K2=5000").unwrap_err().to_string();
-    assert!(unknown.contains("unknown variable \"K2\"") && unknown.contains("did you mean k2"), "{unknown}");
-    let below = Assignment::parse(&fmu.info, "m2=-5").unwrap_err().to_string();
-    assert!(below.contains("m2") && below.contains("below its minimum 0"), "{below}");
-    let not_a_number = Assignment::parse(&fmu.info, "k2=soft").unwrap_err().to_string();
+    let unknown = Assignment::parse(&fmu.info, "K2=5000")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        unknown.contains("unknown variable \"K2\"") && unknown.contains("did you mean k2"),
+        "{unknown}"
+    );
+    let below = Assignment::parse(&fmu.info, "m2=-5")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        below.contains("m2") && below.contains("below its minimum 0"),
+        "{below}"
+    );
+    let not_a_number = Assignment::parse(&fmu.info, "k2=soft")
+        .unwrap_err()
+        .to_string();
     assert!(not_a_number.contains("not a real number"), "{not_a_number}");
-    let output = Assignment::parse(&fmu.info, "seat_acceleration=1").unwrap_err().to_string();
+    let output = Assignment::parse(&fmu.info, "seat_acceleration=1")
+        .unwrap_err()
+        .to_string();
     assert!(output.contains("only parameters and inputs"), "{output}");
-    let integer = Assignment::parse(&fmu.info, "seed=1.5").unwrap_err().to_string();
+    let integer = Assignment::parse(&fmu.info, "seed=1.5")
+        .unwrap_err()
+        .to_string();
     assert!(integer.contains("32-bit integer"), "{integer}");
     let malformed = Assignment::parse(&fmu.info, "k2").unwrap_err().to_string();
     assert!(malformed.contains("NAME=VALUE"), "{malformed}");
@@ -126,8 +166,13 @@ fn a_value_the_fmu_refuses_is_reported_with_its_message() {
     let fmu = open(common::packed_fmu()).unwrap();
     let assignment = Assignment::parse(&fmu.info, "m2=0").unwrap();
     let experiment = harness::fmu::Experiment::new(0.0, 1.0, 0.002).unwrap();
-    let message = harness::fmu::simulate(&fmu, &[assignment], &experiment, &[]).unwrap_err().to_string();
-    assert!(message.contains("m2") && message.contains("greater than zero"), "{message}");
+    let message = harness::fmu::simulate(&fmu, &[assignment], &experiment, &[])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("m2") && message.contains("greater than zero"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -138,16 +183,31 @@ fn the_command_line_reports_errors_without_panicking() {
     let fmu = common::packed_fmu().to_str().unwrap().to_string();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["info", not_zip.to_str().unwrap()], "not a zip archive"),
-        (vec!["simulate", &fmu, "--set", "k9=1"], "unknown variable \"k9\""),
-        (vec!["simulate", &fmu, "--set", "c2=-3"], "below its minimum"),
+        (
+            vec!["simulate", &fmu, "--set", "k9=1"],
+            "unknown variable \"k9\"",
+        ),
+        (
+            vec!["simulate", &fmu, "--set", "c2=-3"],
+            "below its minimum",
+        ),
         (vec!["simulate", &fmu, "--stop", "-1"], "stop time"),
-        (vec!["simulate", &fmu, "--output", "nothing"], "unknown variable \"nothing\""),
-        (vec!["assess", "/nonexistent.csv", "--columns", "a"], "/nonexistent.csv"),
+        (
+            vec!["simulate", &fmu, "--output", "nothing"],
+            "unknown variable \"nothing\"",
+        ),
+        (
+            vec!["assess", "/nonexistent.csv", "--columns", "a"],
+            "/nonexistent.csv",
+        ),
     ];
     for (arguments, expected) in cases {
         let (success, _, stderr) = common::harness(&arguments);
         assert!(!success, "{arguments:?} should fail");
-        assert!(stderr.starts_with("error:") && stderr.contains(expected), "{arguments:?}: {stderr}");
+        assert!(
+            stderr.starts_with("error:") && stderr.contains(expected),
+            "{arguments:?}: {stderr}"
+        );
         assert!(!stderr.contains("panicked"), "{arguments:?}: {stderr}");
     }
 }

@@ -10,15 +10,69 @@ use harness::study::{paper_cases, run_study};
 /// (case, unweighted RMS, a_w, peak seat displacement, pitch at 10 s) from a run of this
 /// code, kept to catch unintended changes in the model, the master or the weighting.
 const STORED: [(&str, f64, f64, f64, f64); 9] = [
-    ("Table II baseline", 3.6854600344325585, 1.7871642747444318, 0.19722000581343296, 1.2521374979311932),
-    ("k2 = 3000 N/m", 4.2342080455850954, 2.052118028574432, 0.2882919689176798, 1.2521374979311932),
-    ("k2 = 5000 N/m", 4.0647621862128815, 1.9712255575983944, 0.25506055110889514, 1.2521374979311932),
-    ("k2 = 7000 N/m", 3.90716013545029, 1.8922612968170343, 0.22848976329773782, 1.2521374979311932),
-    ("c2 = 100 N.s/m", 3.85470608627095, 1.8675123480536957, 0.20769225272076672, 1.2521374979311932),
-    ("c2 = 400 N.s/m", 3.6854600344325585, 1.7871642747444318, 0.19722000581343296, 1.2521374979311932),
-    ("c2 = 600 N.s/m", 3.5850609181912545, 1.7387895127514328, 0.19067222117914417, 1.2521374979311932),
-    ("no suspension (c2 = 0, k2 = 1e6)", 0.1468485513062788, 0.07198900222704852, 0.004855100520272836, 1.2521374979311932),
-    ("paper's optimum", 0.2728754741073606, 0.17023944615531392, 0.010034424984539405, 1.9384160817857057),
+    (
+        "Table II baseline",
+        3.6854600344325585,
+        1.7871642747444318,
+        0.19722000581343296,
+        1.2521374979311932,
+    ),
+    (
+        "k2 = 3000 N/m",
+        4.2342080455850954,
+        2.052118028574432,
+        0.2882919689176798,
+        1.2521374979311932,
+    ),
+    (
+        "k2 = 5000 N/m",
+        4.0647621862128815,
+        1.9712255575983944,
+        0.25506055110889514,
+        1.2521374979311932,
+    ),
+    (
+        "k2 = 7000 N/m",
+        3.90716013545029,
+        1.8922612968170343,
+        0.22848976329773782,
+        1.2521374979311932,
+    ),
+    (
+        "c2 = 100 N.s/m",
+        3.85470608627095,
+        1.8675123480536957,
+        0.20769225272076672,
+        1.2521374979311932,
+    ),
+    (
+        "c2 = 400 N.s/m",
+        3.6854600344325585,
+        1.7871642747444318,
+        0.19722000581343296,
+        1.2521374979311932,
+    ),
+    (
+        "c2 = 600 N.s/m",
+        3.5850609181912545,
+        1.7387895127514328,
+        0.19067222117914417,
+        1.2521374979311932,
+    ),
+    (
+        "no suspension (c2 = 0, k2 = 1e6)",
+        0.1468485513062788,
+        0.07198900222704852,
+        0.004855100520272836,
+        1.2521374979311932,
+    ),
+    (
+        "paper's optimum",
+        0.2728754741073606,
+        0.17023944615531392,
+        0.010034424984539405,
+        1.9384160817857057,
+    ),
 ];
 
 fn close(actual: f64, expected: f64) -> bool {
@@ -33,10 +87,26 @@ fn the_study_table_matches_the_stored_values() {
     assert_eq!(results.len(), STORED.len());
     for (result, (name, rms, a_w, peak, pitch)) in results.iter().zip(STORED) {
         assert_eq!(result.case.name, name);
-        assert!(close(result.rms, rms), "{name}: rms {} vs {rms}", result.rms);
-        assert!(close(result.a_w, a_w), "{name}: a_w {} vs {a_w}", result.a_w);
-        assert!(close(result.peak_seat_displacement, peak), "{name}: peak {}", result.peak_seat_displacement);
-        assert!(close(result.final_pitch, pitch), "{name}: pitch {}", result.final_pitch);
+        assert!(
+            close(result.rms, rms),
+            "{name}: rms {} vs {rms}",
+            result.rms
+        );
+        assert!(
+            close(result.a_w, a_w),
+            "{name}: a_w {} vs {a_w}",
+            result.a_w
+        );
+        assert!(
+            close(result.peak_seat_displacement, peak),
+            "{name}: peak {}",
+            result.peak_seat_displacement
+        );
+        assert!(
+            close(result.final_pitch, pitch),
+            "{name}: pitch {}",
+            result.final_pitch
+        );
         assert_eq!(result.traces.times.len(), 5001);
     }
     // The paper's reported optimum reproduces its published 0.2726 m/s² within 0.5 %.
@@ -67,7 +137,10 @@ fn the_ga_over_the_fmu_gives_the_same_bits_on_one_and_two_threads() {
         ]);
         assert!(success, "{stderr}");
         let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
-        (report["result"]["best_values"].clone(), report["result"]["history"].clone())
+        (
+            report["result"]["best_values"].clone(),
+            report["result"]["history"].clone(),
+        )
     };
     let one = run("1");
     let two = run("2");
@@ -79,7 +152,8 @@ fn the_ga_over_the_fmu_gives_the_same_bits_on_one_and_two_threads() {
 
 #[test]
 fn every_dominant_peak_of_the_baseline_is_explained() {
-    let (success, stdout, stderr) = common::harness(&["spectrum", common::packed_fmu().to_str().unwrap(), "--json"]);
+    let (success, stdout, stderr) =
+        common::harness(&["spectrum", common::packed_fmu().to_str().unwrap(), "--json"]);
     assert!(success, "{stderr}");
     let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     assert_eq!(report["unexplained_peaks"], 0, "{stdout}");
@@ -108,7 +182,10 @@ fn bad_optimisation_options_are_refused_with_a_clear_error() {
         arguments.extend_from_slice(options);
         let (success, _, stderr) = common::harness(&arguments);
         assert!(!success, "{options:?} should fail");
-        assert!(stderr.contains(expected) && !stderr.contains("panicked"), "{options:?}: {stderr}");
+        assert!(
+            stderr.contains(expected) && !stderr.contains("panicked"),
+            "{options:?}: {stderr}"
+        );
     }
 }
 
@@ -123,7 +200,12 @@ fn assess_rates_a_triaxial_record_per_axis() {
     for k in 0..(60 * 500) {
         let t = k as f64 / fs;
         let sine = |f: f64, amplitude: f64| amplitude * (2.0 * std::f64::consts::PI * f * t).sin();
-        text.push_str(&format!("{t},{},{},{}\n", sine(fx, 0.3), sine(fy, 0.2), sine(fz, 0.8)));
+        text.push_str(&format!(
+            "{t},{},{},{}\n",
+            sine(fx, 0.3),
+            sine(fy, 0.2),
+            sine(fz, 0.8)
+        ));
     }
     std::fs::write(&path, text).unwrap();
     let (success, stdout, stderr) = common::harness(&[
@@ -137,15 +219,31 @@ fn assess_rates_a_triaxial_record_per_axis() {
     ]);
     assert!(success, "{stderr}");
     let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
-    for (axis, weighting, frequency, amplitude) in [("x", Weighting::Wd, fx, 0.3), ("y", Weighting::Wd, fy, 0.2), ("z", Weighting::Wk, fz, 0.8)] {
+    for (axis, weighting, frequency, amplitude) in [
+        ("x", Weighting::Wd, fx, 0.3),
+        ("y", Weighting::Wd, fy, 0.2),
+        ("z", Weighting::Wk, fz, 0.8),
+    ] {
         let expected = analog_response(weighting, frequency).norm() * amplitude / 2f64.sqrt();
         let a_w = report["axes"][axis]["a_w"].as_f64().unwrap();
-        assert!((a_w / expected - 1.0).abs() < 0.02, "axis {axis}: a_w {a_w} vs {expected}");
+        assert!(
+            (a_w / expected - 1.0).abs() < 0.02,
+            "axis {axis}: a_w {a_w} vs {expected}"
+        );
         assert!(report["axes"][axis]["vdv"].as_f64().unwrap() > 0.0);
     }
     let a8 = report["a8"].as_f64().unwrap();
     assert!(a8 > 0.0 && report["a8_verdict"].is_string());
 
-    let (success, _, stderr) = common::harness(&["assess", path.to_str().unwrap(), "--time-column", "t", "--columns", "ax,aw", "--axes", "x,z"]);
+    let (success, _, stderr) = common::harness(&[
+        "assess",
+        path.to_str().unwrap(),
+        "--time-column",
+        "t",
+        "--columns",
+        "ax,aw",
+        "--axes",
+        "x,z",
+    ]);
     assert!(!success && stderr.contains("no column \"aw\""), "{stderr}");
 }

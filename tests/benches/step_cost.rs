@@ -45,8 +45,14 @@ fn through_c_api(instance: &Instance) {
     for n in 0..STEPS {
         let mut value = 0.0;
         unsafe {
-            assert_eq!(binding.fmi2DoStep(instance.component, n as f64 * STEP, STEP, 1), fmi2Status_fmi2OK);
-            assert_eq!(binding.fmi2GetReal(instance.component, &reference, 1, &mut value), fmi2Status_fmi2OK);
+            assert_eq!(
+                binding.fmi2DoStep(instance.component, n as f64 * STEP, STEP, 1),
+                fmi2Status_fmi2OK
+            );
+            assert_eq!(
+                binding.fmi2GetReal(instance.component, &reference, 1, &mut value),
+                fmi2Status_fmi2OK
+            );
         }
         sum += value;
     }
@@ -58,7 +64,18 @@ fn main() {
     let baseline = fastest(in_process);
     let c_api = fastest(|| through_c_api(&instance));
     let per_step = |duration: Duration| duration.as_nanos() as f64 / STEPS as f64;
-    println!("in-process model loop: {:8.1} ns/step ({:.3} ms per 10 s run)", per_step(baseline), baseline.as_secs_f64() * 1e3);
-    println!("through the C API:     {:8.1} ns/step ({:.3} ms per 10 s run)", per_step(c_api), c_api.as_secs_f64() * 1e3);
-    println!("ratio C API / in-process: {:.3} (target at most 1.3)", c_api.as_secs_f64() / baseline.as_secs_f64());
+    println!(
+        "in-process model loop: {:8.1} ns/step ({:.3} ms per 10 s run)",
+        per_step(baseline),
+        baseline.as_secs_f64() * 1e3
+    );
+    println!(
+        "through the C API:     {:8.1} ns/step ({:.3} ms per 10 s run)",
+        per_step(c_api),
+        c_api.as_secs_f64() * 1e3
+    );
+    println!(
+        "ratio C API / in-process: {:.3} (target at most 1.3)",
+        c_api.as_secs_f64() / baseline.as_secs_f64()
+    );
 }

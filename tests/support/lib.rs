@@ -25,11 +25,19 @@ pub fn library_path() -> &'static Path {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
         let status = Command::new(cargo)
             .current_dir(&root)
-            .args(["build", "--release", "--quiet", "-p", "seat-harvester-fmu", "--lib"])
+            .args([
+                "build",
+                "--release",
+                "--quiet",
+                "-p",
+                "seat-harvester-fmu",
+                "--lib",
+            ])
             .status()
             .expect("running cargo build for the FMU library");
         assert!(status.success(), "building the FMU library failed");
-        let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+        let target =
+            std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
         target.join("release").join(format!(
             "{}seat_harvester{}",
             std::env::consts::DLL_PREFIX,
@@ -122,7 +130,8 @@ pub struct Instance {
 impl Instance {
     /// A co-simulation instance with the right GUID, or the test fails.
     pub fn new(name: &str) -> Instance {
-        Self::try_new(name, fmi2Type_fmi2CoSimulation, seat_harvester::GUID).expect("fmi2Instantiate returned NULL")
+        Self::try_new(name, fmi2Type_fmi2CoSimulation, seat_harvester::GUID)
+            .expect("fmi2Instantiate returned NULL")
     }
 
     pub fn try_new(name: &str, fmu_type: fmi2Type, guid: &str) -> Option<Instance> {
@@ -157,7 +166,14 @@ impl Instance {
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
         unsafe {
-            binding().fmi2SetupExperiment(self.component, 0, 0.0, start, i32::from(stop.is_some()), stop.unwrap_or(0.0))
+            binding().fmi2SetupExperiment(
+                self.component,
+                0,
+                0.0,
+                start,
+                i32::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
         }
     }
 
@@ -178,11 +194,29 @@ impl Instance {
 
     pub fn set_real(&self, names: &[&str], values: &[f64]) -> fmi2Status {
         let references: Vec<_> = names.iter().map(|name| Self::reference(name)).collect();
-        unsafe { binding().fmi2SetReal(self.component, references.as_ptr(), references.len(), values.as_ptr()) }
+        unsafe {
+            binding().fmi2SetReal(
+                self.component,
+                references.as_ptr(),
+                references.len(),
+                values.as_ptr(),
+            )
+        }
     }
 
-    pub fn set_real_by_reference(&self, references: &[fmi2ValueReference], values: &[f64]) -> fmi2Status {
-        unsafe { binding().fmi2SetReal(self.component, references.as_ptr(), references.len(), values.as_ptr()) }
+    pub fn set_real_by_reference(
+        &self,
+        references: &[fmi2ValueReference],
+        values: &[f64],
+    ) -> fmi2Status {
+        unsafe {
+            binding().fmi2SetReal(
+                self.component,
+                references.as_ptr(),
+                references.len(),
+                values.as_ptr(),
+            )
+        }
     }
 
     pub fn get_real(&self, name: &str) -> Result<f64, fmi2Status> {
@@ -222,12 +256,17 @@ impl Instance {
 
     /// The messages logged for this instance.
     pub fn messages(&self) -> Vec<String> {
-        messages_for(&self.name).into_iter().map(|message| message.text).collect()
+        messages_for(&self.name)
+            .into_iter()
+            .map(|message| message.text)
+            .collect()
     }
 
     /// Whether some logged message contains every one of `parts`.
     pub fn logged(&self, parts: &[&str]) -> bool {
-        self.messages().iter().any(|text| parts.iter().all(|part| text.contains(part)))
+        self.messages()
+            .iter()
+            .any(|text| parts.iter().all(|part| text.contains(part)))
     }
 }
 
@@ -243,5 +282,7 @@ impl Drop for Instance {
 /// `pointer` must point to a NUL-terminated string (the FMU returns static ones).
 pub unsafe fn text(pointer: *const std::ffi::c_char) -> String {
     // SAFETY: as the caller promises.
-    unsafe { CStr::from_ptr(pointer) }.to_string_lossy().into_owned()
+    unsafe { CStr::from_ptr(pointer) }
+        .to_string_lossy()
+        .into_owned()
 }

@@ -2,7 +2,8 @@
 //!
 //! - `model-description`: writes the top-level `modelDescription.xml` from the variable table;
 //! - `variable-table`: prints the variable table as Markdown, for the README;
-//! - `pack`: builds the FMU library in release mode and packs `dist/<modelIdentifier>.fmu`.
+//! - `pack`: builds the FMU library in release mode and packs `dist/<modelIdentifier>.fmu`
+//!   with a freshly generated model description (the committed file is not rewritten).
 
 use std::fs::File;
 use std::io::Write;
@@ -19,7 +20,6 @@ fn main() -> Result<()> {
     match task.as_str() {
         "model-description" => write_model_description(&root),
         "pack" => {
-            write_model_description(&root)?;
             let fmu = pack(&root)?;
             println!("{}", fmu.strip_prefix(&root).unwrap_or(&fmu).display());
             Ok(())
@@ -41,7 +41,8 @@ fn workspace_root() -> PathBuf {
 
 fn write_model_description(root: &Path) -> Result<()> {
     let path = root.join("modelDescription.xml");
-    std::fs::write(&path, model_description::generate()).with_context(|| format!("writing {}", path.display()))
+    std::fs::write(&path, model_description::generate())
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 /// The platform folder of FMI 2.0 for this machine.
@@ -65,20 +66,26 @@ fn pack(root: &Path) -> Result<PathBuf> {
     if !status.success() {
         bail!("cargo build of the FMU library failed");
     }
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    let target_dir =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
     let library_name = format!(
         "{}seat_harvester{}",
         std::env::consts::DLL_PREFIX,
         std::env::consts::DLL_SUFFIX
     );
     let library = target_dir.join("release").join(&library_name);
-    let binary = std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?;
-    let description = std::fs::read(root.join("modelDescription.xml")).context("reading modelDescription.xml")?;
+    let binary =
+        std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?;
+    // The description is generated, not read from the committed file: the packed FMU always
+    // matches the code, and a stale committed file is left for its test to find.
+    let description = model_description::generate().into_bytes();
 
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist)?;
     let fmu_path = dist.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    let mut archive = zip::ZipWriter::new(File::create(&fmu_path).with_context(|| format!("creating {}", fmu_path.display()))?);
+    let mut archive = zip::ZipWriter::new(
+        File::create(&fmu_path).with_context(|| format!("creating {}", fmu_path.display()))?,
+    );
     // A fixed timestamp keeps the archive the same for the same inputs.
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)

@@ -38,7 +38,10 @@ unsafe fn guarded(
         let instance = unsafe { &mut *instance_pointer };
         instance.log_call(function);
         if instance.state.bit() & allowed_states == 0 {
-            let message = format!("{function} must not be called in state {}", instance.state.name());
+            let message = format!(
+                "{function} must not be called in state {}",
+                instance.state.name()
+            );
             instance.log_error(&message);
             return ERROR;
         }
@@ -58,7 +61,9 @@ unsafe fn guarded(
                 // SAFETY: as above.
                 let instance = unsafe { &mut *instance_pointer };
                 instance.state = MachineState::Error;
-                instance.log_error(&format!("{function}: internal error (panic); the instance is in the Error state"));
+                instance.log_error(&format!(
+                    "{function}: internal error (panic); the instance is in the Error state"
+                ));
             }));
             ERROR
         }
@@ -71,18 +76,26 @@ unsafe fn slice<'a, T>(pointer: *const T, count: usize, what: &str) -> Result<&'
         return Ok(&[]);
     }
     if pointer.is_null() {
-        return Err(CallError(format!("{what} is NULL but {count} values were announced")));
+        return Err(CallError(format!(
+            "{what} is NULL but {count} values were announced"
+        )));
     }
     // SAFETY: the importer promises `count` readable values at `pointer`.
     Ok(unsafe { std::slice::from_raw_parts(pointer, count) })
 }
 
-unsafe fn slice_mut<'a, T>(pointer: *mut T, count: usize, what: &str) -> Result<&'a mut [T], CallError> {
+unsafe fn slice_mut<'a, T>(
+    pointer: *mut T,
+    count: usize,
+    what: &str,
+) -> Result<&'a mut [T], CallError> {
     if count == 0 {
         return Ok(&mut []);
     }
     if pointer.is_null() {
-        return Err(CallError(format!("{what} is NULL but {count} values were announced")));
+        return Err(CallError(format!(
+            "{what} is NULL but {count} values were announced"
+        )));
     }
     // SAFETY: the importer promises `count` writable values at `pointer`.
     Ok(unsafe { std::slice::from_raw_parts_mut(pointer, count) })
@@ -120,9 +133,16 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 return Err(CallError("a category name is NULL".into()));
             }
             // SAFETY: the importer passes NUL-terminated strings.
-            names.push(unsafe { CStr::from_ptr(pointer) }.to_string_lossy().into_owned());
+            names.push(
+                unsafe { CStr::from_ptr(pointer) }
+                    .to_string_lossy()
+                    .into_owned(),
+            );
         }
-        instance.logger.set_debug_logging(loggingOn != 0, &names).map_err(CallError)
+        instance
+            .logger
+            .set_debug_logging(loggingOn != 0, &names)
+            .map_err(CallError)
     })
 }
 
@@ -205,22 +225,35 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetupExperiment", allowed::INSTANTIATED, |instance| {
-        instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
-    })
+    guarded(
+        c,
+        "fmi2SetupExperiment",
+        allowed::INSTANTIATED,
+        |instance| instance.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime)),
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2EnterInitializationMode", allowed::INSTANTIATED, |instance| {
-        instance.enter_initialization_mode();
-        Ok(())
-    })
+    guarded(
+        c,
+        "fmi2EnterInitializationMode",
+        allowed::INSTANTIATED,
+        |instance| {
+            instance.enter_initialization_mode();
+            Ok(())
+        },
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2ExitInitializationMode", allowed::INITIALIZATION, Instance::exit_initialization_mode)
+    guarded(
+        c,
+        "fmi2ExitInitializationMode",
+        allowed::INITIALIZATION,
+        Instance::exit_initialization_mode,
+    )
 }
 
 #[no_mangle]
@@ -276,7 +309,10 @@ pub unsafe extern "C" fn fmi2GetInteger(
 }
 
 /// This FMU has no Boolean or String variables: any reference is unknown.
-fn no_variables_of_type(references: &[fmi2ValueReference], type_name: &str) -> Result<(), CallError> {
+fn no_variables_of_type(
+    references: &[fmi2ValueReference],
+    type_name: &str,
+) -> Result<(), CallError> {
     match references.first() {
         None => Ok(()),
         Some(reference) => Err(CallError(format!(
@@ -292,7 +328,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     _value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetBoolean", allowed::GET, |_| no_variables_of_type(slice(vr, nvr, "vr")?, "Boolean"))
+    guarded(c, "fmi2GetBoolean", allowed::GET, |_| {
+        no_variables_of_type(slice(vr, nvr, "vr")?, "Boolean")
+    })
 }
 
 #[no_mangle]
@@ -302,7 +340,9 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetString", allowed::GET, |_| no_variables_of_type(slice(vr, nvr, "vr")?, "String"))
+    guarded(c, "fmi2GetString", allowed::GET, |_| {
+        no_variables_of_type(slice(vr, nvr, "vr")?, "String")
+    })
 }
 
 #[no_mangle]
@@ -328,7 +368,10 @@ pub unsafe extern "C" fn fmi2SetInteger(
 ) -> fmi2Status {
     guarded(c, "fmi2SetInteger", allowed::SET, |instance| {
         let references = slice(vr, nvr, "vr")?;
-        let values: Vec<f64> = slice(value, nvr, "value")?.iter().map(|&value| f64::from(value)).collect();
+        let values: Vec<f64> = slice(value, nvr, "value")?
+            .iter()
+            .map(|&value| f64::from(value))
+            .collect();
         instance.set(references, VariableType::Integer, &values)
     })
 }
@@ -340,7 +383,9 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     _value: *const fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetBoolean", allowed::SET, |_| no_variables_of_type(slice(vr, nvr, "vr")?, "Boolean"))
+    guarded(c, "fmi2SetBoolean", allowed::SET, |_| {
+        no_variables_of_type(slice(vr, nvr, "vr")?, "Boolean")
+    })
 }
 
 #[no_mangle]
@@ -350,14 +395,19 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetString", allowed::SET, |_| no_variables_of_type(slice(vr, nvr, "vr")?, "String"))
+    guarded(c, "fmi2SetString", allowed::SET, |_| {
+        no_variables_of_type(slice(vr, nvr, "vr")?, "String")
+    })
 }
 
 // ---------------------------------------------------------------------------------------
 // Getting and setting the FMU state
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded(c, "fmi2GetFMUstate", allowed::ANY, |instance| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
@@ -390,7 +440,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
@@ -415,7 +468,11 @@ unsafe fn saved_state<'a>(FMUstate: fmi2FMUstate) -> Result<&'a SavedState, Call
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     guarded(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
         let bytes = saved_state(FMUstate)?.to_bytes();
         if size.is_null() {
@@ -500,7 +557,9 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _value: *const fmi2Real,
 ) -> fmi2Status {
     guarded(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
-        unsupported("fmi2SetRealInputDerivatives (the FMU has no inputs; canInterpolateInputs is false)")
+        unsupported(
+            "fmi2SetRealInputDerivatives (the FMU has no inputs; canInterpolateInputs is false)",
+        )
     })
 }
 
@@ -546,39 +605,72 @@ unsafe fn write_status<T>(slot: *mut T, value: T) -> Result<(), CallError> {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     guarded(c, "fmi2GetStatus", allowed::STATUS, |_| match s {
         fmi2StatusKind_fmi2DoStepStatus => write_status(value, OK),
-        _ => Err(CallError(format!("status kind {s} is not available from fmi2GetStatus"))),
+        _ => Err(CallError(format!(
+            "status kind {s} is not available from fmi2GetStatus"
+        ))),
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    guarded(c, "fmi2GetRealStatus", allowed::STATUS, |instance| match s {
-        fmi2StatusKind_fmi2LastSuccessfulTime => write_status(value, instance.time()),
-        _ => Err(CallError(format!("status kind {s} is not available from fmi2GetRealStatus"))),
-    })
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(
+        c,
+        "fmi2GetRealStatus",
+        allowed::STATUS,
+        |instance| match s {
+            fmi2StatusKind_fmi2LastSuccessfulTime => write_status(value, instance.time()),
+            _ => Err(CallError(format!(
+                "status kind {s} is not available from fmi2GetRealStatus"
+            ))),
+        },
+    )
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
     guarded(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
-        Err(CallError(format!("status kind {s} is not available from fmi2GetIntegerStatus")))
+        Err(CallError(format!(
+            "status kind {s} is not available from fmi2GetIntegerStatus"
+        )))
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     guarded(c, "fmi2GetBooleanStatus", allowed::STATUS, |_| match s {
         // The FMU never ends a simulation by itself.
         fmi2StatusKind_fmi2Terminated => write_status(value, 0),
-        _ => Err(CallError(format!("status kind {s} is not available from fmi2GetBooleanStatus"))),
+        _ => Err(CallError(format!(
+            "status kind {s} is not available from fmi2GetBooleanStatus"
+        ))),
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guarded(c, "fmi2GetStringStatus", allowed::STATUS, |_| {
         Err(CallError(format!(
             "status kind {s} is not available: fmi2DoStep never returns fmi2Pending"
@@ -593,15 +685,40 @@ const _: [(); 34] = [(); EXPORTED_FUNCTIONS.len()];
 
 /// The names of the exported functions, for the tests.
 pub const EXPORTED_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
-    "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean",
-    "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ];
 
 const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);

@@ -120,18 +120,29 @@ impl SavedState {
     pub fn from_bytes(bytes: &[u8]) -> Result<SavedState, CallError> {
         const HEADER: usize = 8 + 1 + 8 + 1 + 8 + 1;
         if bytes.len() < HEADER || &bytes[..8] != SAVED_STATE_TAG {
-            return Err(CallError("the bytes are not a serialized state of this FMU".into()));
+            return Err(CallError(
+                "the bytes are not a serialized state of this FMU".into(),
+            ));
         }
-        let real = |offset: usize| f64::from_le_bytes(bytes[offset..offset + 8].try_into().expect("8 bytes"));
-        let machine_state = MachineState::from_index(bytes[8])
-            .ok_or_else(|| CallError(format!("unknown machine state {} in the serialized state", bytes[8])))?;
+        let real = |offset: usize| {
+            f64::from_le_bytes(bytes[offset..offset + 8].try_into().expect("8 bytes"))
+        };
+        let machine_state = MachineState::from_index(bytes[8]).ok_or_else(|| {
+            CallError(format!(
+                "unknown machine state {} in the serialized state",
+                bytes[8]
+            ))
+        })?;
         let start_time = real(9);
         let stop_time = (bytes[17] != 0).then(|| real(18));
         let running = bytes[26] != 0;
         let simulation = Simulation::from_bytes(&bytes[HEADER..])?;
         Ok(SavedState {
             machine_state,
-            experiment: Experiment { start_time, stop_time },
+            experiment: Experiment {
+                start_time,
+                stop_time,
+            },
             parameters: *simulation.parameters(),
             simulation: running.then_some(simulation),
         })
@@ -172,7 +183,11 @@ impl Instance {
         self.simulation = None;
     }
 
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<(), CallError> {
+    pub fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), CallError> {
         if !start_time.is_finite() {
             return Err(CallError(format!("startTime {start_time} is not finite")));
         }
@@ -183,7 +198,10 @@ impl Instance {
                 )));
             }
         }
-        self.experiment = Experiment { start_time, stop_time };
+        self.experiment = Experiment {
+            start_time,
+            stop_time,
+        };
         Ok(())
     }
 
@@ -192,7 +210,11 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
-        let simulation = Simulation::with_road(self.parameters, self.experiment.start_time, self.road.clone())?;
+        let simulation = Simulation::with_road(
+            self.parameters,
+            self.experiment.start_time,
+            self.road.clone(),
+        )?;
         self.road = simulation.road_profile().or(self.road.take());
         self.simulation = Some(simulation);
         self.state = MachineState::StepComplete;
@@ -205,7 +227,10 @@ impl Instance {
 
     /// The variable of `value_reference`, checked against the type the call uses.
     #[inline]
-    fn variable(value_reference: u32, expected: VariableType) -> Result<&'static variables::Variable, CallError> {
+    fn variable(
+        value_reference: u32,
+        expected: VariableType,
+    ) -> Result<&'static variables::Variable, CallError> {
         let variable = variables::by_value_reference(value_reference)
             .ok_or_else(|| CallError(format!("unknown value reference {value_reference}")))?;
         if !variable.variable_type.is_accessed_as(expected) {
@@ -219,10 +244,19 @@ impl Instance {
 
     /// `fmi2GetReal` / `fmi2GetInteger` (as f64). On an error the values are undefined, as
     /// FMI 2.0 has it.
-    pub fn get(&self, value_references: &[u32], expected: VariableType, values: &mut [f64]) -> Result<(), CallError> {
+    pub fn get(
+        &self,
+        value_references: &[u32],
+        expected: VariableType,
+        values: &mut [f64],
+    ) -> Result<(), CallError> {
         let Some(simulation) = &self.simulation else {
             // Before initialisation ends: outputs of the system at rest, as set up so far.
-            let at_rest = Simulation::with_road(self.parameters, self.experiment.start_time, self.road.clone())?;
+            let at_rest = Simulation::with_road(
+                self.parameters,
+                self.experiment.start_time,
+                self.road.clone(),
+            )?;
             return self.read(&at_rest, value_references, expected, values);
         };
         self.read(simulation, value_references, expected, values)
@@ -257,7 +291,12 @@ impl Instance {
 
     /// `fmi2SetReal` / `fmi2SetInteger`: every value is checked first; on any error
     /// nothing is applied.
-    pub fn set(&mut self, value_references: &[u32], expected: VariableType, values: &[f64]) -> Result<(), CallError> {
+    pub fn set(
+        &mut self,
+        value_references: &[u32],
+        expected: VariableType,
+        values: &[f64],
+    ) -> Result<(), CallError> {
         let stepping = matches!(self.state, MachineState::StepComplete);
         let mut parameters = self.parameters;
         for (&value_reference, &value) in value_references.iter().zip(values) {
@@ -299,7 +338,9 @@ impl Instance {
             )));
         }
         if step_size <= 0.0 {
-            return Err(CallError(format!("communicationStepSize {step_size} must be greater than zero")));
+            return Err(CallError(format!(
+                "communicationStepSize {step_size} must be greater than zero"
+            )));
         }
         let current = simulation.time();
         if (communication_point - current).abs() > simulation.time_tolerance(current) {
@@ -366,7 +407,12 @@ mod tests {
     use std::ffi::CString;
 
     fn instance() -> Instance {
-        Instance::new(Logger::new(None, std::ptr::null_mut(), CString::new("test").unwrap(), false))
+        Instance::new(Logger::new(
+            None,
+            std::ptr::null_mut(),
+            CString::new("test").unwrap(),
+            false,
+        ))
     }
 
     fn reference(name: &str) -> u32 {
@@ -377,7 +423,9 @@ mod tests {
     fn a_refused_value_applies_nothing() {
         let mut instance = instance();
         let references = [reference("k2"), reference("m2")];
-        let error = instance.set(&references, VariableType::Real, &[5000.0, -1.0]).unwrap_err();
+        let error = instance
+            .set(&references, VariableType::Real, &[5000.0, -1.0])
+            .unwrap_err();
         assert!(error.0.contains("m2"), "{}", error.0);
         assert_eq!(instance.parameter(ParameterId::SeatStiffness), 10_000.0);
     }
@@ -387,9 +435,13 @@ mod tests {
         let mut instance = instance();
         instance.enter_initialization_mode();
         instance.exit_initialization_mode().unwrap();
-        let error = instance.set(&[reference("m2")], VariableType::Real, &[50.0]).unwrap_err();
+        let error = instance
+            .set(&[reference("m2")], VariableType::Real, &[50.0])
+            .unwrap_err();
         assert!(error.0.contains("fixed"), "{}", error.0);
-        instance.set(&[reference("c2")], VariableType::Real, &[600.0]).unwrap();
+        instance
+            .set(&[reference("c2")], VariableType::Real, &[600.0])
+            .unwrap();
         assert_eq!(instance.parameter(ParameterId::SeatDamping), 600.0);
     }
 
@@ -403,11 +455,23 @@ mod tests {
         let saved = SavedState::from_bytes(&instance.save().to_bytes()).unwrap();
         instance.do_step(0.5, 0.5).unwrap();
         let mut expected = [0.0];
-        instance.get(&[reference("seat_acceleration")], VariableType::Real, &mut expected).unwrap();
+        instance
+            .get(
+                &[reference("seat_acceleration")],
+                VariableType::Real,
+                &mut expected,
+            )
+            .unwrap();
         instance.restore(&saved);
         instance.do_step(0.5, 0.5).unwrap();
         let mut restored = [0.0];
-        instance.get(&[reference("seat_acceleration")], VariableType::Real, &mut restored).unwrap();
+        instance
+            .get(
+                &[reference("seat_acceleration")],
+                VariableType::Real,
+                &mut restored,
+            )
+            .unwrap();
         assert_eq!(expected[0].to_bits(), restored[0].to_bits());
     }
 }

@@ -71,7 +71,11 @@ impl Logger {
 
     /// `fmi2SetDebugLogging`: with no categories, all of them follow `logging_on`;
     /// otherwise only the named ones do. Unknown names are refused, and nothing changes.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[String],
+    ) -> Result<(), String> {
         let mut enabled = self.enabled;
         if categories.is_empty() {
             enabled = [logging_on; LOG_CATEGORIES.len()];
@@ -81,8 +85,14 @@ impl Logger {
                     .iter()
                     .position(|(category, _)| category == name)
                     .ok_or_else(|| {
-                        let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(category, _)| *category).collect();
-                        format!("unknown log category \"{name}\" (known: {})", known.join(", "))
+                        let known: Vec<&str> = LOG_CATEGORIES
+                            .iter()
+                            .map(|(category, _)| *category)
+                            .collect();
+                        format!(
+                            "unknown log category \"{name}\" (known: {})",
+                            known.join(", ")
+                        )
                     })?;
                 enabled[index] = logging_on;
             }

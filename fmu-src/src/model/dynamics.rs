@@ -33,7 +33,10 @@ impl State {
     }
 
     pub fn is_finite(&self) -> bool {
-        self.displacement.iter().chain(self.velocity.iter()).all(|value| value.is_finite())
+        self.displacement
+            .iter()
+            .chain(self.velocity.iter())
+            .all(|value| value.is_finite())
     }
 }
 
@@ -71,7 +74,12 @@ impl LinearSystem {
                 paper_matrix(parameters.frame_stiffness, parameters.seat_stiffness),
             ),
             ModelKind::HalfCar => (
-                half_car_matrix(parameters, parameters.front_tyre_damping, parameters.rear_tyre_damping, parameters.seat_damping),
+                half_car_matrix(
+                    parameters,
+                    parameters.front_tyre_damping,
+                    parameters.rear_tyre_damping,
+                    parameters.seat_damping,
+                ),
                 half_car_matrix(
                     parameters,
                     parameters.front_tyre_stiffness,
@@ -97,7 +105,11 @@ impl LinearSystem {
     /// displacements from the unloaded springs. `None` for a singular K (the paper's model,
     /// whose pitch has no stiffness and which carries no weight).
     pub fn static_displacement(&self, gravity: f64) -> Option<Vector3<f64>> {
-        let weight = Vector3::new(-self.mass[(0, 0)] * gravity, 0.0, -self.mass[(2, 2)] * gravity);
+        let weight = Vector3::new(
+            -self.mass[(0, 0)] * gravity,
+            0.0,
+            -self.mass[(2, 2)] * gravity,
+        );
         self.stiffness.lu().solve(&weight)
     }
 
@@ -130,9 +142,15 @@ impl LinearSystem {
 /// C or K of eqs (7)–(8) from the frame's and the seat's coefficient.
 fn paper_matrix(frame: f64, seat: f64) -> Matrix3<f64> {
     Matrix3::new(
-        frame, 0.0, -frame, //
-        0.0, 0.0, 0.0, //
-        -frame, 0.0, frame + seat,
+        frame,
+        0.0,
+        -frame, //
+        0.0,
+        0.0,
+        0.0, //
+        -frame,
+        0.0,
+        frame + seat,
     )
 }
 

@@ -109,7 +109,8 @@ impl TerrainExcitation {
     /// Takes over the tunable parameters (V, As, Ar) without touching the random sequences.
     pub fn retune(&mut self, parameters: &Parameters) {
         self.angular_frequency = parameters.angular_frequency();
-        (self.phase_sine, self.phase_cosine) = (self.angular_frequency * parameters.wheel_delay).sin_cos();
+        (self.phase_sine, self.phase_cosine) =
+            (self.angular_frequency * parameters.wheel_delay).sin_cos();
         self.sinusoid_amplitude = parameters.sinusoid_amplitude;
         self.random_amplitude = parameters.random_amplitude;
         self.last_phase = None;
@@ -155,7 +156,11 @@ impl TerrainExcitation {
 
     /// The forces for the phase (sin ωt, cos ωt) and the random terms; the rear wheel's
     /// sin(ωt + φ) by the angle-addition formula.
-    fn forces_at_phase(&self, (sine, cosine): (f64, f64), (front_random, rear_random): (f64, f64)) -> WheelForces {
+    fn forces_at_phase(
+        &self,
+        (sine, cosine): (f64, f64),
+        (front_random, rear_random): (f64, f64),
+    ) -> WheelForces {
         let rear_sine = sine * self.phase_cosine + cosine * self.phase_sine;
         WheelForces {
             front: self.sinusoid_amplitude * sine + front_random,
@@ -174,7 +179,13 @@ impl TerrainExcitation {
     /// `step`, in interval `interval`: at the start and the end from the sinusoid there, at
     /// the middle by rotating the start's phase by ω·step/2 (one `sin_cos` per step, as the
     /// end of one step is the start of the next).
-    pub fn stage_forces(&mut self, start: f64, end: f64, step: f64, interval: u64) -> [WheelForces; 3] {
+    pub fn stage_forces(
+        &mut self,
+        start: f64,
+        end: f64,
+        step: f64,
+        interval: u64,
+    ) -> [WheelForces; 3] {
         let (start_sine, start_cosine) = self.phase_at(start);
         let (rotation_sine, rotation_cosine) = self.rotation(0.5 * step);
         let middle = (
@@ -210,7 +221,10 @@ impl RoadExcitation {
             speed: parameters.travel_speed,
             start_time,
             wheelbase: parameters.wheelbase(),
-            stiffness: [parameters.front_tyre_stiffness, parameters.rear_tyre_stiffness],
+            stiffness: [
+                parameters.front_tyre_stiffness,
+                parameters.rear_tyre_stiffness,
+            ],
             damping: [parameters.front_tyre_damping, parameters.rear_tyre_damping],
         }
     }
@@ -218,7 +232,10 @@ impl RoadExcitation {
     /// Road heights under the front and the rear wheel, m.
     pub fn heights(&self, time: f64) -> [f64; 2] {
         let front = self.speed * (time - self.start_time);
-        [self.profile.evaluate(front).0, self.profile.evaluate(front - self.wheelbase).0]
+        [
+            self.profile.evaluate(front).0,
+            self.profile.evaluate(front - self.wheelbase).0,
+        ]
     }
 
     pub fn forces(&self, time: f64) -> WheelForces {
@@ -255,7 +272,12 @@ impl Excitation {
             ModelKind::HalfCar => {
                 let profile = road
                     .filter(|profile| profile.matches(parameters.seed, parameters.road_class))
-                    .unwrap_or_else(|| Arc::new(RoadProfile::generate(parameters.seed, parameters.road_class)));
+                    .unwrap_or_else(|| {
+                        Arc::new(RoadProfile::generate(
+                            parameters.seed,
+                            parameters.road_class,
+                        ))
+                    });
                 Excitation::Road(RoadExcitation::new(parameters, start_time, profile))
             }
         }
@@ -292,10 +314,20 @@ impl Excitation {
     }
 
     #[inline]
-    pub fn stage_forces(&mut self, start: f64, end: f64, step: f64, interval: u64) -> [WheelForces; 3] {
+    pub fn stage_forces(
+        &mut self,
+        start: f64,
+        end: f64,
+        step: f64,
+        interval: u64,
+    ) -> [WheelForces; 3] {
         match self {
             Excitation::Terrain(terrain) => terrain.stage_forces(start, end, step, interval),
-            Excitation::Road(road) => [road.forces(start), road.forces(start + 0.5 * step), road.forces(end)],
+            Excitation::Road(road) => [
+                road.forces(start),
+                road.forces(start + 0.5 * step),
+                road.forces(end),
+            ],
         }
     }
 }
@@ -333,7 +365,9 @@ mod tests {
     fn the_sequence_depends_on_the_seed() {
         let mut first = RandomSequence::new(1);
         let mut second = RandomSequence::new(2);
-        let differing = (0..100).filter(|&k| first.value(k) != second.value(k)).count();
+        let differing = (0..100)
+            .filter(|&k| first.value(k) != second.value(k))
+            .count();
         assert_eq!(differing, 100);
     }
 

@@ -339,7 +339,11 @@ impl Parameters {
                 return Ok(());
             }
             ParameterId::Model => {
-                self.model = if value == 1.0 { ModelKind::Paper } else { ModelKind::HalfCar };
+                self.model = if value == 1.0 {
+                    ModelKind::Paper
+                } else {
+                    ModelKind::HalfCar
+                };
                 return Ok(());
             }
             ParameterId::RoadClass => {

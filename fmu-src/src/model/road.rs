@@ -65,7 +65,9 @@ impl RoadProfile {
         {
             // One phase per line, drawn in order whether or not the line is used, so the
             // phases do not depend on the frequency range.
-            let phase = 2.0 * std::f64::consts::PI * ((generator.next_u64() >> 11) as f64 / (1u64 << 53) as f64);
+            let phase = 2.0
+                * std::f64::consts::PI
+                * ((generator.next_u64() >> 11) as f64 / (1u64 << 53) as f64);
             let frequency = line as f64 * line_spacing;
             if frequency < SPATIAL_FREQUENCY_RANGE.0 || frequency > SPATIAL_FREQUENCY_RANGE.1 {
                 continue;
@@ -107,10 +109,18 @@ impl RoadProfile {
         let next = (index + 1) % ROAD_POINTS;
         let t = position - index as f64;
         let (h0, h1) = (self.heights[index], self.heights[next]);
-        let (m0, m1) = (self.slopes[index] * ROAD_SPACING, self.slopes[next] * ROAD_SPACING);
+        let (m0, m1) = (
+            self.slopes[index] * ROAD_SPACING,
+            self.slopes[next] * ROAD_SPACING,
+        );
         let (t2, t3) = (t * t, t * t * t);
-        let height = (2.0 * t3 - 3.0 * t2 + 1.0) * h0 + (t3 - 2.0 * t2 + t) * m0 + (-2.0 * t3 + 3.0 * t2) * h1 + (t3 - t2) * m1;
-        let slope = ((6.0 * t2 - 6.0 * t) * h0 + (3.0 * t2 - 4.0 * t + 1.0) * m0 + (-6.0 * t2 + 6.0 * t) * h1
+        let height = (2.0 * t3 - 3.0 * t2 + 1.0) * h0
+            + (t3 - 2.0 * t2 + t) * m0
+            + (-2.0 * t3 + 3.0 * t2) * h1
+            + (t3 - t2) * m1;
+        let slope = ((6.0 * t2 - 6.0 * t) * h0
+            + (3.0 * t2 - 4.0 * t + 1.0) * m0
+            + (-6.0 * t2 + 6.0 * t) * h1
             + (3.0 * t2 - 2.0 * t) * m1)
             / ROAD_SPACING;
         (height, slope)
@@ -125,10 +135,18 @@ mod tests {
     fn the_profile_is_reproducible_and_depends_on_seed_and_class() {
         let first = RoadProfile::generate(1, 3);
         assert_eq!(first, RoadProfile::generate(1, 3));
-        assert_ne!(first.grid_heights(), RoadProfile::generate(2, 3).grid_heights());
+        assert_ne!(
+            first.grid_heights(),
+            RoadProfile::generate(2, 3).grid_heights()
+        );
         // Class D is class C scaled by 2 in height (4 in PSD), with the same phases.
         let class_d = RoadProfile::generate(1, 4);
-        for (c, d) in first.grid_heights().iter().zip(class_d.grid_heights()).take(100) {
+        for (c, d) in first
+            .grid_heights()
+            .iter()
+            .zip(class_d.grid_heights())
+            .take(100)
+        {
             assert!((d - 2.0 * c).abs() < 1e-12);
         }
     }
@@ -143,8 +161,12 @@ mod tests {
         }
         let (x, h) = (12.3456, 1e-6);
         let numeric = (profile.evaluate(x + h).0 - profile.evaluate(x - h).0) / (2.0 * h);
-        assert!((numeric - profile.evaluate(x).1).abs() < 1e-6 * profile.evaluate(x).1.abs().max(1e-3));
+        assert!(
+            (numeric - profile.evaluate(x).1).abs() < 1e-6 * profile.evaluate(x).1.abs().max(1e-3)
+        );
         // Periodic: one road length further is the same road.
-        assert!((profile.evaluate(-3.0).0 - profile.evaluate(profile.length() - 3.0).0).abs() < 1e-12);
+        assert!(
+            (profile.evaluate(-3.0).0 - profile.evaluate(profile.length() - 3.0).0).abs() < 1e-12
+        );
     }
 }

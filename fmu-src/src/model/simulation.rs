@@ -123,10 +123,16 @@ impl Simulation {
 
     /// As [`Simulation::new`], reusing a road profile generated before when it is the one
     /// of these parameters (generating one takes milliseconds; a GA runs thousands of times).
-    pub fn with_road(parameters: Parameters, start_time: f64, road: Option<Arc<RoadProfile>>) -> Result<Self, SimulationError> {
+    pub fn with_road(
+        parameters: Parameters,
+        start_time: f64,
+        road: Option<Arc<RoadProfile>>,
+    ) -> Result<Self, SimulationError> {
         parameters.validate()?;
         if !start_time.is_finite() {
-            return Err(SimulationError::NonFiniteTime { requested: start_time });
+            return Err(SimulationError::NonFiniteTime {
+                requested: start_time,
+            });
         }
         let system = LinearSystem::new(&parameters);
         let static_deflections = static_deflections(&parameters, &system);
@@ -186,11 +192,15 @@ impl Simulation {
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), SimulationError> {
         parameters.validate()?;
         for parameter in ParameterId::ALL {
-            let changed = parameters.get(parameter).to_bits() != self.parameters.get(parameter).to_bits();
+            let changed =
+                parameters.get(parameter).to_bits() != self.parameters.get(parameter).to_bits();
             if changed && !parameter.is_tunable() {
                 return Err(SimulationError::FixedParameterChanged { parameter });
             }
-            if changed && parameter == ParameterId::TravelSpeed && parameters.model == ModelKind::HalfCar {
+            if changed
+                && parameter == ParameterId::TravelSpeed
+                && parameters.model == ModelKind::HalfCar
+            {
                 return Err(SimulationError::SpeedFixedForHalfCar);
             }
         }
@@ -205,7 +215,8 @@ impl Simulation {
     /// The tolerance within which two instants are the same: importers send communication
     /// points that differ from ours by a few ULPs.
     pub fn time_tolerance(&self, time: f64) -> f64 {
-        1e-9 * self.parameters.solver_step + 8.0 * f64::EPSILON * time.abs().max(self.start_time.abs())
+        1e-9 * self.parameters.solver_step
+            + 8.0 * f64::EPSILON * time.abs().max(self.start_time.abs())
     }
 
     fn grid_time(&self, step_count: u64) -> f64 {
@@ -238,13 +249,23 @@ impl Simulation {
             self.grid_state
         } else {
             let grid_time = self.grid_time(self.step_count);
-            self.rk4_step(self.grid_state, grid_time, target, target - grid_time, self.step_count)
+            self.rk4_step(
+                self.grid_state,
+                grid_time,
+                target,
+                target - grid_time,
+                self.step_count,
+            )
         };
         if !self.state.is_finite() {
             return Err(SimulationError::NonFiniteState { time: target });
         }
         self.time = target;
-        let output_time = if on_grid { self.grid_time(self.step_count) } else { target };
+        let output_time = if on_grid {
+            self.grid_time(self.step_count)
+        } else {
+            target
+        };
         self.update_outputs_at(output_time, self.step_count);
         Ok(())
     }
@@ -276,18 +297,26 @@ impl Simulation {
     /// The classical RK4 step of length `step` from `start` to `end`, with the forcing at the
     /// stage instants; the random force is that of interval `interval`.
     fn rk4_step(&mut self, state: State, start: f64, end: f64, step: f64, interval: u64) -> State {
-        let [start_forces, middle_forces, end_forces] = self.excitation.stage_forces(start, end, step, interval);
+        let [start_forces, middle_forces, end_forces] =
+            self.excitation.stage_forces(start, end, step, interval);
         let half = 0.5 * step;
         let rate1 = self.system.rate(&state, start_forces);
-        let rate2 = self.system.rate(&state.advanced(&rate1, half), middle_forces);
-        let rate3 = self.system.rate(&state.advanced(&rate2, half), middle_forces);
+        let rate2 = self
+            .system
+            .rate(&state.advanced(&rate1, half), middle_forces);
+        let rate3 = self
+            .system
+            .rate(&state.advanced(&rate2, half), middle_forces);
         let rate4 = self.system.rate(&state.advanced(&rate3, step), end_forces);
         let sixth = step / 6.0;
         State {
             displacement: state.displacement
-                + (rate1.velocity + (rate2.velocity + rate3.velocity) * 2.0 + rate4.velocity) * sixth,
+                + (rate1.velocity + (rate2.velocity + rate3.velocity) * 2.0 + rate4.velocity)
+                    * sixth,
             velocity: state.velocity
-                + (rate1.acceleration + (rate2.acceleration + rate3.acceleration) * 2.0 + rate4.acceleration)
+                + (rate1.acceleration
+                    + (rate2.acceleration + rate3.acceleration) * 2.0
+                    + rate4.acceleration)
                     * sixth,
         }
     }
@@ -316,7 +345,11 @@ impl Simulation {
     /// Outputs at the current instant, wherever it lies.
     fn update_outputs(&mut self) {
         let (step, on_grid) = self.grid_position(self.time, self.time_tolerance(self.time));
-        let time = if on_grid { self.grid_time(step) } else { self.time };
+        let time = if on_grid {
+            self.grid_time(step)
+        } else {
+            self.time
+        };
         self.update_outputs_at(time, step);
     }
 
@@ -329,7 +362,10 @@ impl Simulation {
         let velocity = self.state.velocity;
         let mounting = match self.parameters.model {
             ModelKind::Paper => displacement[FRAME_DISPLACEMENT],
-            ModelKind::HalfCar => displacement[FRAME_DISPLACEMENT] + self.parameters.seat_position * displacement[PITCH_ANGLE],
+            ModelKind::HalfCar => {
+                displacement[FRAME_DISPLACEMENT]
+                    + self.parameters.seat_position * displacement[PITCH_ANGLE]
+            }
         };
         let [front_road_height, rear_road_height] = self.excitation.road_heights(time);
         self.outputs = Outputs {

@@ -29,8 +29,12 @@ impl std::fmt::Display for SnapshotError {
                 formatter,
                 "a serialized state of this FMU has {expected} bytes, not {found}"
             ),
-            SnapshotError::WrongTag => formatter.write_str("the bytes are not a serialized state of this FMU"),
-            SnapshotError::Invalid(reason) => write!(formatter, "the serialized state is invalid: {reason}"),
+            SnapshotError::WrongTag => {
+                formatter.write_str("the bytes are not a serialized state of this FMU")
+            }
+            SnapshotError::Invalid(reason) => {
+                write!(formatter, "the serialized state is invalid: {reason}")
+            }
         }
     }
 }
@@ -114,8 +118,11 @@ pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
     let grid_state = reader.state();
     let time = reader.real();
     let state = reader.state();
-    if !(start_time.is_finite() && time.is_finite() && grid_state.is_finite() && state.is_finite()) {
-        return Err(SnapshotError::Invalid("non-finite time or state".to_string()));
+    if !(start_time.is_finite() && time.is_finite() && grid_state.is_finite() && state.is_finite())
+    {
+        return Err(SnapshotError::Invalid(
+            "non-finite time or state".to_string(),
+        ));
     }
     Ok(SnapshotParts {
         parameters,
@@ -136,6 +143,7 @@ impl Simulation {
     /// A run restored from [`Simulation::to_bytes`].
     pub fn from_bytes(bytes: &[u8]) -> Result<Simulation, SnapshotError> {
         let parts = decode(bytes)?;
-        Simulation::from_snapshot_parts(parts).map_err(|error| SnapshotError::Invalid(error.to_string()))
+        Simulation::from_snapshot_parts(parts)
+            .map_err(|error| SnapshotError::Invalid(error.to_string()))
     }
 }

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Result};
 use clap::Args;
-use harness::assessment::{assess, AxisRecord};
-use harness::iso2631::{Axis, Weighting};
+use harness_core::assessment::{assess, AxisRecord};
+use harness_core::iso2631::{Axis, Weighting};
 
 #[derive(Debug, Args)]
 #[command(
@@ -43,7 +43,9 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
     let axes = match (arguments.axes.len(), arguments.columns.len()) {
         (0, 1) => vec![Axis::Z],
         (0, 3) => vec![Axis::X, Axis::Y, Axis::Z],
-        (0, count) => bail!("{count} columns: say which axis each is with --axes (for example --axes x,z)"),
+        (0, count) => {
+            bail!("{count} columns: say which axis each is with --axes (for example --axes x,z)")
+        }
         (given, count) if given != count => bail!("{count} columns but {given} axes in --axes"),
         _ => arguments.axes.clone(),
     };
@@ -59,7 +61,8 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             arguments.weightings.len()
         );
     }
-    let record = harness::record::read_csv(&arguments.csv, &arguments.time_column, &arguments.columns)?;
+    let record =
+        harness_core::record::read_csv(&arguments.csv, &arguments.time_column, &arguments.columns)?;
     let records: Vec<AxisRecord> = axes
         .iter()
         .enumerate()
@@ -71,7 +74,12 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
         })
         .collect();
     let options = arguments.evaluation.options();
-    let assessment = assess(&records, record.sample_rate_hz, arguments.evaluation.hours, &options)?;
+    let assessment = assess(
+        &records,
+        record.sample_rate_hz,
+        arguments.evaluation.hours,
+        &options,
+    )?;
     if arguments.json {
         return super::print_json(&assessment);
     }

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
-use harness::fmu::ModelInfo;
+use harness_core::fmu::ModelInfo;
 
 #[derive(Debug, Args)]
 #[command(
@@ -21,7 +21,7 @@ pub struct InfoArguments {
 
 pub fn run(arguments: InfoArguments) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness::fmu::open(&path)?;
+    let fmu = harness_core::fmu::open(&path)?;
     if arguments.json {
         return super::print_json(&fmu.info);
     }
@@ -46,24 +46,52 @@ fn describe(info: &ModelInfo) -> String {
     line("Default stop time", or_dash(info.default_stop_time));
     line("Default step size", or_dash(info.default_step_size));
     if let Some(capabilities) = &info.co_simulation {
-        line("Co-Simulation model identifier", capabilities.model_identifier.clone());
+        line(
+            "Co-Simulation model identifier",
+            capabilities.model_identifier.clone(),
+        );
         line(
             "canHandleVariableCommunicationStepSize",
-            capabilities.can_handle_variable_communication_step_size.to_string(),
+            capabilities
+                .can_handle_variable_communication_step_size
+                .to_string(),
         );
-        line("canGetAndSetFMUstate", capabilities.can_get_and_set_fmu_state.to_string());
-        line("canSerializeFMUstate", capabilities.can_serialize_fmu_state.to_string());
-        line("canInterpolateInputs", capabilities.can_interpolate_inputs.to_string());
+        line(
+            "canGetAndSetFMUstate",
+            capabilities.can_get_and_set_fmu_state.to_string(),
+        );
+        line(
+            "canSerializeFMUstate",
+            capabilities.can_serialize_fmu_state.to_string(),
+        );
+        line(
+            "canInterpolateInputs",
+            capabilities.can_interpolate_inputs.to_string(),
+        );
         line(
             "canBeInstantiatedOnlyOncePerProcess",
-            capabilities.can_be_instantiated_only_once_per_process.to_string(),
+            capabilities
+                .can_be_instantiated_only_once_per_process
+                .to_string(),
         );
-        line("providesDirectionalDerivative", capabilities.provides_directional_derivative.to_string());
+        line(
+            "providesDirectionalDerivative",
+            capabilities.provides_directional_derivative.to_string(),
+        );
     }
     let mut text = format!("Model info\n\n{text}\nVariables\n\n");
     text.push_str(&format!(
         "  {:<20} {:<12} {:<11} {:<11} {:<8} {:>20} {:>8} {:>8} {:<7} {}\n",
-        "name", "type", "causality", "variability", "vr", "start", "min", "max", "unit", "description"
+        "name",
+        "type",
+        "causality",
+        "variability",
+        "vr",
+        "start",
+        "min",
+        "max",
+        "unit",
+        "description"
     ));
     for variable in &info.variables {
         text.push_str(&format!(

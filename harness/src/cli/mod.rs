@@ -4,9 +4,9 @@ mod assess;
 mod info;
 mod optimize;
 mod reproduce;
+mod simulate;
 mod spectrum;
 mod study;
-mod simulate;
 
 use clap::{Parser, Subcommand};
 
@@ -16,7 +16,8 @@ use clap::{Parser, Subcommand};
     version,
     about = "FMI 2.0 master with ISO 2631-1 whole-body vibration evaluation and seat optimisation",
     long_about = "Simulates FMI 2.0 Co-Simulation FMUs (by default the seat-harvester FMU in dist/), \
-                  rates seat acceleration by ISO 2631-1:1997, and optimises seat suspensions."
+                  rates acceleration by ISO 2631-1:1997, optimises designs, and reproduces the \
+                  onion-harvester paper."
 )]
 pub struct Arguments {
     #[command(subcommand)]
@@ -46,12 +47,28 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
     }
 }
 
+/// The seat-harvester FMU that the commands use when no FMU is given: `dist/` of the working
+/// folder, or of the workspace the `harness` executable sits in (`target/<profile>/`).
+const DEFAULT_FMU: &str = "SeatHarvester.fmu";
+
 /// The FMU to use: the one given, or this project's `dist/SeatHarvester.fmu`.
 pub fn fmu_path(given: Option<std::path::PathBuf>) -> anyhow::Result<std::path::PathBuf> {
-    match given {
-        Some(path) => Ok(path),
-        None => Ok(harness::fmu::default_fmu_path()?),
+    if let Some(path) = given {
+        return Ok(path);
     }
+    let relative = std::path::Path::new("dist").join(DEFAULT_FMU);
+    let beside_executable = std::env::current_exe()
+        .ok()
+        .and_then(|executable| Some(executable.parent()?.parent()?.parent()?.join(&relative)));
+    std::iter::once(relative.clone())
+        .chain(beside_executable)
+        .find(|candidate| candidate.is_file())
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "no FMU given and {} was not found: build it with `cargo xtask pack` or pass the path of an .fmu",
+                relative.display()
+            )
+        })
 }
 
 /// Prints a value as pretty JSON.
@@ -59,7 +76,6 @@ pub fn print_json(value: &impl serde::Serialize) -> anyhow::Result<()> {
     println!("{}", serde_json::to_string_pretty(value)?);
     Ok(())
 }
-
 
 /// The ISO 2631-1 options shared by `simulate` and `assess`.
 #[derive(Debug, clap::Args)]
@@ -73,10 +89,10 @@ pub struct EvaluationArguments {
 }
 
 impl EvaluationArguments {
-    pub fn options(&self) -> harness::iso2631::EvaluationOptions {
-        harness::iso2631::EvaluationOptions {
+    pub fn options(&self) -> harness_core::iso2631::EvaluationOptions {
+        harness_core::iso2631::EvaluationOptions {
             settling_s: self.settle,
-            ..harness::iso2631::EvaluationOptions::default()
+            ..harness_core::iso2631::EvaluationOptions::default()
         }
     }
 }

@@ -1,19 +1,25 @@
-//! `harness simulate`: run an FMU, write its outputs as CSV and rate one output by ISO 2631-1.
+//! `harness simulate`: run any FMU and write its outputs as CSV; rate one output by ISO 2631-1
+//! when asked (`--output`) or when the FMU marks one for rating. A record that cannot be
+//! rated is a warning, not a failed simulation.
 
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness::assessment::{assess, AxisRecord};
-use harness::fmu::{Assignment, Experiment};
-use harness::iso2631::{Axis, Weighting};
+use harness_core::assessment::{assess, AxisRecord};
+use harness_core::fmu::{Assignment, Experiment};
+use harness_core::iso2631::{Axis, Weighting};
 use serde::Serialize;
 
 #[derive(Debug, Args)]
 #[command(
-    about = "Simulate an FMU, write its outputs as CSV, and print the ISO 2631-1 summary of one output",
+    about = "Simulate an FMU, write its outputs as CSV, and rate an acceleration output by ISO 2631-1",
     after_help = "Examples:\n  harness simulate --set k2=5000 --stop 10 --step 0.002 --out run.csv\n  \
-                  harness simulate other.fmu --set k=2 --output a_seat --axis z --json"
+                  harness simulate VanDerPol.fmu --stop 20 --step 0.01 --out run.csv\n  \
+                  harness simulate other.fmu --set k=2 --output a_seat --axis z --json\n\n\
+                  Without --output, the output the FMU marks for rating (a vendor annotation \
+                  <Tool name=\"iso2631\"><Rating variable=\"...\" axis=\"z\"/></Tool>, as the \
+                  seat-harvester FMU has) is rated; an FMU without one is only simulated."
 )]
 pub struct SimulateArguments {
     /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
@@ -36,12 +42,13 @@ pub struct SimulateArguments {
     /// Variables to record, comma-separated (default: all outputs).
     #[arg(long, value_delimiter = ',', value_name = "NAMES")]
     record: Vec<String>,
-    /// The acceleration output to rate by ISO 2631-1.
-    #[arg(long, default_value = "seat_acceleration")]
-    output: String,
-    /// The axis that output stands for (x, y or z): sets the default weighting.
-    #[arg(long, default_value = "z")]
-    axis: Axis,
+    /// The acceleration output to rate by ISO 2631-1 (default: the one the FMU marks, if any).
+    #[arg(long)]
+    output: Option<String>,
+    /// The axis that output stands for (x, y or z): sets the default weighting (default: the
+    /// FMU's mark, else z).
+    #[arg(long)]
+    axis: Option<Axis>,
     /// A frequency weighting other than the standard's for the axis (wk, wd, wf, wc, we, wj, wb).
     #[arg(long)]
     weighting: Option<Weighting>,
@@ -60,50 +67,90 @@ struct SimulationReport<'a> {
     step: f64,
     set: Vec<&'a str>,
     csv: Option<String>,
+    samples: usize,
     terminated_at: Option<f64>,
-    output: &'a str,
-    assessment: harness::assessment::Assessment,
+    /// The rated output, when one was rated.
+    output: Option<&'a str>,
+    assessment: Option<harness_core::assessment::Assessment>,
+    /// Why no rating was made, when an output was to be rated but could not be.
+    warning: Option<String>,
+}
+
+/// The output to rate and its axis: the one asked for, else the FMU's mark.
+fn rated_output(
+    arguments: &SimulateArguments,
+    info: &harness_core::fmu::ModelInfo,
+) -> Result<Option<(String, Axis)>> {
+    let marked = info.rated_output.as_ref();
+    let Some(name) = arguments
+        .output
+        .clone()
+        .or_else(|| marked.map(|marked| marked.variable.clone()))
+    else {
+        return Ok(None);
+    };
+    let axis = match (arguments.axis, marked) {
+        (Some(axis), _) => axis,
+        (None, Some(marked)) if marked.variable == name => {
+            marked.axis.parse().with_context(|| {
+                format!(
+                    "the FMU's rating annotation names the axis \"{}\"",
+                    marked.axis
+                )
+            })?
+        }
+        _ => Axis::Z,
+    };
+    harness_core::fmu::find_variable(info, &name)
+        .with_context(|| "choose the variable to rate with --output")?;
+    Ok(Some((name, axis)))
 }
 
 pub fn run(arguments: SimulateArguments) -> Result<()> {
-    let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness::fmu::open(&path)?;
+    let path = super::fmu_path(arguments.fmu.clone())?;
+    let fmu = harness_core::fmu::open(&path)?;
     let assignments: Vec<Assignment> = arguments
         .set
         .iter()
         .map(|text| Assignment::parse(&fmu.info, text))
         .collect::<Result<_, _>>()?;
-    let stop = arguments.stop.or(fmu.info.default_stop_time).unwrap_or(10.0);
-    let step = arguments.step.or(fmu.info.default_step_size).unwrap_or(0.002);
+    let stop = arguments
+        .stop
+        .or(fmu.info.default_stop_time)
+        .unwrap_or(10.0);
+    let step = arguments
+        .step
+        .or(fmu.info.default_step_size)
+        .unwrap_or(0.002);
     let experiment = Experiment::new(arguments.start, stop, step)?;
-    harness::fmu::find_variable(&fmu.info, &arguments.output)
-        .with_context(|| "choose the variable to rate with --output")?;
+    let rated = rated_output(&arguments, &fmu.info)?;
     let mut recorded = arguments.record.clone();
-    if !recorded.is_empty() && !recorded.contains(&arguments.output) {
-        recorded.push(arguments.output.clone());
+    if let Some((name, _)) = &rated {
+        if !recorded.is_empty() && !recorded.contains(name) {
+            recorded.push(name.clone());
+        }
     }
-    let trace = harness::fmu::simulate(&fmu, &assignments, &experiment, &recorded)?;
+    let trace = harness_core::fmu::simulate(&fmu, &assignments, &experiment, &recorded)?;
     if let Some(out) = &arguments.out {
-        let file = std::fs::File::create(out).with_context(|| format!("creating {}", out.display()))?;
-        harness::fmu::csv_output::write_trace(&trace, std::io::BufWriter::new(file))
+        let mut bytes = Vec::new();
+        harness_core::fmu::csv_output::write_trace(&trace, &mut bytes)
+            .with_context(|| format!("writing {}", out.display()))?;
+        harness_core::output::write_atomically(out, &bytes)
             .with_context(|| format!("writing {}", out.display()))?;
     }
-    let samples = trace
-        .column(&arguments.output)
-        .with_context(|| format!("{} was not recorded", arguments.output))?;
-    if trace.times.len() < 2 {
-        bail!("the run recorded fewer than two samples");
-    }
-    let sample_rate_hz = 1.0 / step;
-    let options = arguments.evaluation.options();
-    let record = AxisRecord {
-        axis: arguments.axis,
-        source: arguments.output.clone(),
-        samples,
-        weighting: arguments.weighting,
+    let (assessment, warning) = match &rated {
+        None => (None, None),
+        Some((name, axis)) => match rate(&trace, name, *axis, step, &arguments) {
+            Ok(assessment) => (Some(assessment), None),
+            Err(error) => (
+                None,
+                Some(format!("{name} was not rated by ISO 2631-1: {error:#}")),
+            ),
+        },
     };
-    let assessment = assess(&[record], sample_rate_hz, arguments.evaluation.hours, &options)
-        .with_context(|| format!("evaluating {} by ISO 2631-1", arguments.output))?;
+    if let Some(warning) = &warning {
+        eprintln!("warning: {warning}");
+    }
     if arguments.json {
         return super::print_json(&SimulationReport {
             fmu: path.display().to_string(),
@@ -112,9 +159,11 @@ pub fn run(arguments: SimulateArguments) -> Result<()> {
             step,
             set: arguments.set.iter().map(String::as_str).collect(),
             csv: arguments.out.as_ref().map(|out| out.display().to_string()),
+            samples: trace.times.len(),
             terminated_at: trace.terminated_at,
-            output: &arguments.output,
+            output: rated.as_ref().map(|(name, _)| name.as_str()),
             assessment,
+            warning,
         });
     }
     println!(
@@ -124,14 +173,53 @@ pub fn run(arguments: SimulateArguments) -> Result<()> {
         trace.times.last().copied().unwrap_or(stop),
         step,
         trace.times.len(),
-        if arguments.set.is_empty() { String::new() } else { format!(", {}", arguments.set.join(", ")) }
+        if arguments.set.is_empty() {
+            String::new()
+        } else {
+            format!(", {}", arguments.set.join(", "))
+        }
     );
     if let Some(time) = trace.terminated_at {
         println!("The FMU ended the simulation at t = {time} s.");
     }
     if let Some(out) = &arguments.out {
-        println!("Wrote {} ({} columns)", out.display(), trace.names.len() + 1);
+        println!(
+            "Wrote {} ({} columns)",
+            out.display(),
+            trace.names.len() + 1
+        );
     }
-    print!("{}", assessment.to_text());
+    if let Some(assessment) = assessment {
+        print!("{}", assessment.to_text());
+    }
     Ok(())
+}
+
+/// The ISO 2631-1 assessment of one recorded output.
+fn rate(
+    trace: &harness_core::fmu::Trace,
+    name: &str,
+    axis: Axis,
+    step: f64,
+    arguments: &SimulateArguments,
+) -> Result<harness_core::assessment::Assessment> {
+    let samples = trace
+        .column(name)
+        .with_context(|| format!("{name} was not recorded"))?;
+    if trace.times.len() < 2 {
+        bail!("the run recorded fewer than two samples");
+    }
+    let record = AxisRecord {
+        axis,
+        source: name.to_string(),
+        samples,
+        weighting: arguments.weighting,
+    };
+    let options = arguments.evaluation.options();
+    Ok(assess(
+        &[record],
+        1.0 / step,
+        arguments.evaluation.hours,
+        &options,
+    )?)
 }

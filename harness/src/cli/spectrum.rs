@@ -1,14 +1,13 @@
 //! `harness spectrum`: the frequency analysis of section IV.B on a simulated or measured
 //! acceleration record.
 
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness::fmu::{Assignment, Experiment, Value};
-use harness::modes::PaperModel;
-use harness::spectral::{analyse, SpectralOptions, SpectralReport};
+use harness_core::fmu::{Assignment, Experiment};
+use harness_core::spectral::{analyse, PeakExplanations, SpectralOptions, SpectralReport};
+use harness_paper::model::PaperModel;
 
 #[derive(Debug, Args)]
 #[command(
@@ -34,9 +33,9 @@ pub struct SpectrumArguments {
     /// Set a parameter of the FMU: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
-    /// The FMU output to analyse.
-    #[arg(long, default_value = "seat_acceleration")]
-    output: String,
+    /// The FMU output to analyse (default: the one the FMU marks for rating).
+    #[arg(long)]
+    output: Option<String>,
     /// Simulated time, s.
     #[arg(long, default_value_t = 10.0)]
     stop: f64,
@@ -60,17 +59,12 @@ pub struct SpectrumArguments {
     json: bool,
 }
 
-/// The paper's model behind an FMU with `--set` values, if it has the paper's variables.
-pub fn paper_model(fmu: &harness::fmu::Fmu, assignments: &[Assignment]) -> Option<PaperModel> {
-    let values: BTreeMap<String, f64> = assignments
-        .iter()
-        .filter_map(|assignment| match assignment.value {
-            Value::Real(value) => Some((assignment.name.clone(), value)),
-            Value::Integer(value) => Some((assignment.name.clone(), f64::from(value))),
-            _ => None,
-        })
-        .collect();
-    PaperModel::from_values(&fmu.info, &values)
+/// What explains the peaks: the paper's model behind the FMU, if it has the paper's
+/// variables; nothing otherwise.
+fn explanations(fmu: &harness_core::fmu::Fmu, assignments: &[Assignment]) -> PeakExplanations {
+    PaperModel::from_assignments(&fmu.info, assignments)
+        .map(|model| model.peak_explanations())
+        .unwrap_or_default()
 }
 
 pub fn run(arguments: SpectrumArguments) -> Result<()> {
@@ -81,40 +75,78 @@ pub fn run(arguments: SpectrumArguments) -> Result<()> {
         ..SpectralOptions::default()
     };
     let (samples, sample_rate_hz, model, title) = if let Some(csv) = &arguments.csv {
-        let column = arguments.column.clone().context("give the acceleration column with --column")?;
-        let record = harness::record::read_csv(csv, &arguments.time_column, std::slice::from_ref(&column))?;
+        let column = arguments
+            .column
+            .clone()
+            .context("give the acceleration column with --column")?;
+        let record = harness_core::record::read_csv(
+            csv,
+            &arguments.time_column,
+            std::slice::from_ref(&column),
+        )?;
         let model = match &arguments.fmu {
             Some(path) => {
-                let fmu = harness::fmu::open(path)?;
-                let assignments: Vec<Assignment> =
-                    arguments.set.iter().map(|text| Assignment::parse(&fmu.info, text)).collect::<Result<_, _>>()?;
-                paper_model(&fmu, &assignments)
+                let fmu = harness_core::fmu::open(path)?;
+                let assignments: Vec<Assignment> = arguments
+                    .set
+                    .iter()
+                    .map(|text| Assignment::parse(&fmu.info, text))
+                    .collect::<Result<_, _>>()?;
+                explanations(&fmu, &assignments)
             }
-            None => None,
+            None => PeakExplanations::default(),
         };
         let samples = record.values.into_iter().next().unwrap_or_default();
-        (samples, record.sample_rate_hz, model, format!("{} column {column}", csv.display()))
+        (
+            samples,
+            record.sample_rate_hz,
+            model,
+            format!("{} column {column}", csv.display()),
+        )
     } else {
         if arguments.column.is_some() {
             bail!("--column goes with --csv; for an FMU choose the variable with --output");
         }
         let path = super::fmu_path(arguments.fmu.clone())?;
-        let fmu = harness::fmu::open(&path)?;
-        let assignments: Vec<Assignment> =
-            arguments.set.iter().map(|text| Assignment::parse(&fmu.info, text)).collect::<Result<_, _>>()?;
+        let fmu = harness_core::fmu::open(&path)?;
+        let assignments: Vec<Assignment> = arguments
+            .set
+            .iter()
+            .map(|text| Assignment::parse(&fmu.info, text))
+            .collect::<Result<_, _>>()?;
+        let output = match (&arguments.output, &fmu.info.rated_output) {
+            (Some(output), _) => output.clone(),
+            (None, Some(marked)) => marked.variable.clone(),
+            (None, None) => bail!("the FMU marks no output for rating: choose one with --output"),
+        };
+        harness_core::fmu::find_variable(&fmu.info, &output)
+            .context("choose the variable to analyse with --output")?;
         let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;
-        let trace = harness::fmu::simulate(&fmu, &assignments, &experiment, std::slice::from_ref(&arguments.output))?;
-        let samples = trace.column(&arguments.output).unwrap_or_default().to_vec();
-        (samples, 1.0 / arguments.step, paper_model(&fmu, &assignments), arguments.output.clone())
+        let trace = harness_core::fmu::simulate(
+            &fmu,
+            &assignments,
+            &experiment,
+            std::slice::from_ref(&output),
+        )?;
+        let samples = trace.column(&output).unwrap_or_default().to_vec();
+        (
+            samples,
+            1.0 / arguments.step,
+            explanations(&fmu, &assignments),
+            output,
+        )
     };
-    let report = analyse(&samples, sample_rate_hz, &options, model.as_ref())?;
+    let report = analyse(&samples, sample_rate_hz, &options, &model)?;
     write(&report, &title, arguments.out.as_deref())?;
     if arguments.json {
         return super::print_json(&report);
     }
     print!("{}", report.to_text());
     if let Some(out) = &arguments.out {
-        println!("Wrote {0}/spectrum.png/.svg and {0}/spectrum.json", out.display());
+        println!(
+            "Wrote {0}/spectrum.png/.svg and {0}/spectrum.json",
+            out.display()
+        );
     }
     Ok(())
 }
@@ -123,8 +155,11 @@ pub fn run(arguments: SpectrumArguments) -> Result<()> {
 pub fn write(report: &SpectralReport, title: &str, out: Option<&std::path::Path>) -> Result<()> {
     if let Some(out) = out {
         std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-        std::fs::write(out.join("spectrum.json"), serde_json::to_string_pretty(report)?)?;
-        harness::plot::save(&report.figure(title), &out.join("spectrum"))?;
+        std::fs::write(
+            out.join("spectrum.json"),
+            serde_json::to_string_pretty(report)?,
+        )?;
+        harness_core::plot::save(&report.figure(title), &out.join("spectrum"))?;
     }
     Ok(())
 }

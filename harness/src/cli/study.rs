@@ -1,11 +1,11 @@
 //! `harness study`: the paper's section III cases, as a table and as its figures 3 and 4.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
-use harness::fmu::Experiment;
-use harness::study::{markdown_table, optimum_figure, paper_cases, run_study, seat_displacement_figure, CaseResult};
+use harness_core::fmu::Experiment;
+use harness_paper::study::{markdown_table, run_and_write_study};
 
 #[derive(Debug, Args)]
 #[command(
@@ -33,46 +33,24 @@ pub struct StudyArguments {
     json: bool,
 }
 
-/// Runs the study, with `common` settings before each case's own, and writes its table and
-/// figures into `out`.
-pub fn study(fmu: &harness::fmu::Fmu, common: &[(String, f64)], experiment: &Experiment, out: &Path) -> Result<Vec<CaseResult>> {
-    let cases: Vec<_> = paper_cases()
-        .into_iter()
-        .map(|mut case| {
-            let mut settings = common.to_vec();
-            settings.append(&mut case.settings);
-            case.settings = settings;
-            case
-        })
-        .collect();
-    let results = run_study(fmu, &cases, experiment)?;
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    std::fs::write(out.join("study.md"), markdown_table(&results))?;
-    std::fs::write(out.join("study.json"), serde_json::to_string_pretty(&results)?)?;
-    harness::plot::save(&seat_displacement_figure(&results), &out.join("seat_displacement"))?;
-    let optimum: Vec<&CaseResult> = results.iter().filter(|result| result.case.name == "paper's optimum").collect();
-    harness::plot::save(&optimum_figure(&optimum), &out.join("optimum"))?;
-    Ok(results)
-}
-
 pub fn run(arguments: StudyArguments) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness::fmu::open(&path)?;
+    let fmu = harness_core::fmu::open(&path)?;
     let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;
     let common = arguments
         .set
         .iter()
         .map(|text| {
-            let assignment = harness::fmu::Assignment::parse(&fmu.info, text)?;
+            let assignment = harness_core::fmu::Assignment::parse(&fmu.info, text)?;
             let value = match assignment.value {
-                harness::fmu::Value::Real(value) => value,
-                harness::fmu::Value::Integer(value) => f64::from(value),
+                harness_core::fmu::Value::Real(value) => value,
+                harness_core::fmu::Value::Integer(value) => f64::from(value),
                 _ => anyhow::bail!("--set {text}: the study sets numeric parameters only"),
             };
             Ok((assignment.name, value))
         })
         .collect::<Result<Vec<_>>>()?;
-    let results = study(&fmu, &common, &experiment, &arguments.out)?;
+    let results = run_and_write_study(&fmu, &common, &experiment, &arguments.out)?;
     if arguments.json {
         return super::print_json(&results);
     }

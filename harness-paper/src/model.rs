@@ -1,14 +1,15 @@
-//! The vibration modes of the seat–harvester FMU's models, computed here from M, C and K
-//! independently of the FMU's code (the paper's eqs 6–8, or the half-car's matrices written
-//! out below): the eigenvalues of the first-order system matrix
-//! A = [[0, I], [−M⁻¹K, −M⁻¹C]] give each mode's damped natural frequency and damping ratio.
+//! The seat–harvester FMU's models as matrices, written out here independently of the FMU's
+//! code (the paper's eqs 6–8, or the half-car's): their modes (by the generic modal
+//! analysis), the terrain forcing frequency and the half-car's static equilibrium, which
+//! explain the spectra and check the FMU.
 
 use std::collections::BTreeMap;
 
-use nalgebra::{Matrix3, Matrix6};
+use harness_core::fmu::{Assignment, ModelInfo, Value};
+use harness_core::modal::Mode;
+use harness_core::spectral::{Forcing, PeakExplanations};
+use nalgebra::{DMatrix, Matrix3};
 use serde::Serialize;
-
-use crate::fmu::ModelInfo;
 
 /// The parameters of the paper's model that shape its modes and its forcing.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -38,17 +39,6 @@ pub struct HalfCarTerms {
     pub l2: f64,
     pub ls: f64,
     pub g: f64,
-}
-
-/// One mode of the linear system.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Mode {
-    /// Damped natural frequency |Im λ| / 2π, Hz (0 for a non-oscillating mode).
-    pub damped_frequency_hz: f64,
-    /// Undamped natural frequency |λ| / 2π, Hz.
-    pub natural_frequency_hz: f64,
-    /// Damping ratio −Re λ / |λ| (1 or more: not oscillating; NaN for a rigid-body mode).
-    pub damping_ratio: f64,
 }
 
 impl PaperModel {
@@ -109,10 +99,34 @@ impl PaperModel {
                     seat,
                 )
             };
-            return (mass, matrix(terms.ct1, terms.ct2, self.c2), matrix(terms.kt1, terms.kt2, self.k2));
+            return (
+                mass,
+                matrix(terms.ct1, terms.ct2, self.c2),
+                matrix(terms.kt1, terms.kt2, self.k2),
+            );
         }
-        let damping = Matrix3::new(self.c1, 0.0, -self.c1, 0.0, 0.0, 0.0, -self.c1, 0.0, self.c1 + self.c2);
-        let stiffness = Matrix3::new(self.k1, 0.0, -self.k1, 0.0, 0.0, 0.0, -self.k1, 0.0, self.k1 + self.k2);
+        let damping = Matrix3::new(
+            self.c1,
+            0.0,
+            -self.c1,
+            0.0,
+            0.0,
+            0.0,
+            -self.c1,
+            0.0,
+            self.c1 + self.c2,
+        );
+        let stiffness = Matrix3::new(
+            self.k1,
+            0.0,
+            -self.k1,
+            0.0,
+            0.0,
+            0.0,
+            -self.k1,
+            0.0,
+            self.k1 + self.k2,
+        );
         (mass, damping, stiffness)
     }
 
@@ -125,37 +139,52 @@ impl PaperModel {
     pub fn static_displacement(&self) -> Option<nalgebra::Vector3<f64>> {
         let terms = self.half_car?;
         let (_, _, stiffness) = self.matrices();
-        stiffness.lu().solve(&nalgebra::Vector3::new(-self.m1 * terms.g, 0.0, -self.m2 * terms.g))
+        stiffness.lu().solve(&nalgebra::Vector3::new(
+            -self.m1 * terms.g,
+            0.0,
+            -self.m2 * terms.g,
+        ))
     }
 
     /// The modes, one per complex-conjugate pair or real eigenvalue, by frequency; the pitch
-    /// degree of freedom, with neither stiffness nor damping, is a rigid-body mode (a double
-    /// zero eigenvalue) and is left out.
+    /// degree of freedom of the paper's model, with neither stiffness nor damping, is a
+    /// rigid-body mode (a double zero eigenvalue) and is left out.
     pub fn modes(&self) -> Vec<Mode> {
         let (mass, damping, stiffness) = self.matrices();
-        let Some(inverse_mass) = mass.try_inverse() else {
-            return Vec::new();
-        };
-        let mut system = Matrix6::<f64>::zeros();
-        system.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
-        system.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-inverse_mass * stiffness));
-        system.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-inverse_mass * damping));
-        let eigenvalues = system.complex_eigenvalues();
-        let scale = eigenvalues.iter().map(|value| value.norm()).fold(0.0, f64::max).max(1.0);
-        let mut modes: Vec<Mode> = eigenvalues
+        let dynamic = |matrix: Matrix3<f64>| DMatrix::from_iterator(3, 3, matrix.iter().copied());
+        harness_core::modal::modes(&dynamic(mass), &dynamic(damping), &dynamic(stiffness))
+    }
+
+    /// What explains the peaks of a seat-acceleration spectrum of this model: the terrain
+    /// forcing frequency (the paper's model) or a broadband road (the half-car), and the
+    /// modes.
+    pub fn peak_explanations(&self) -> PeakExplanations {
+        PeakExplanations {
+            forcing: self
+                .forcing_frequency_hz()
+                .map(|frequency_hz| Forcing {
+                    label: "terrain forcing frequency V/λ".into(),
+                    frequency_hz,
+                })
+                .into_iter()
+                .collect(),
+            modes: self.modes(),
+            broadband: self.half_car.is_some(),
+        }
+    }
+
+    /// The model behind an FMU with these assignments (`--set` values), if the FMU has the
+    /// paper's variables.
+    pub fn from_assignments(info: &ModelInfo, assignments: &[Assignment]) -> Option<PaperModel> {
+        let values: BTreeMap<String, f64> = assignments
             .iter()
-            .filter(|value| value.norm() > 1e-9 * scale && value.im >= 0.0)
-            .map(|value| {
-                let magnitude = value.norm();
-                Mode {
-                    damped_frequency_hz: value.im.abs() / (2.0 * std::f64::consts::PI),
-                    natural_frequency_hz: magnitude / (2.0 * std::f64::consts::PI),
-                    damping_ratio: -value.re / magnitude,
-                }
+            .filter_map(|assignment| match assignment.value {
+                Value::Real(value) => Some((assignment.name.clone(), value)),
+                Value::Integer(value) => Some((assignment.name.clone(), f64::from(value))),
+                _ => None,
             })
             .collect();
-        modes.sort_by(|a, b| a.natural_frequency_hz.total_cmp(&b.natural_frequency_hz));
-        modes
+        PaperModel::from_values(info, &values)
     }
 }
 
@@ -182,18 +211,32 @@ mod tests {
     fn undamped_modes_match_the_two_mass_closed_form() {
         // Without damping the heave–seat pair has ω² roots of
         // m1 m2 ω⁴ − (m1 (k1 + k2) + m2 k1) ω² + k1 k2 = 0.
-        let model = PaperModel { c1: 0.0, c2: 0.0, ..table_two() };
-        let (a, b, c) = (model.m1 * model.m2, -(model.m1 * (model.k1 + model.k2) + model.m2 * model.k1), model.k1 * model.k2);
+        let model = PaperModel {
+            c1: 0.0,
+            c2: 0.0,
+            ..table_two()
+        };
+        let (a, b, c) = (
+            model.m1 * model.m2,
+            -(model.m1 * (model.k1 + model.k2) + model.m2 * model.k1),
+            model.k1 * model.k2,
+        );
         let discriminant = (b * b - 4.0 * a * c).sqrt();
-        let mut expected: Vec<f64> = [(-b - discriminant) / (2.0 * a), (-b + discriminant) / (2.0 * a)]
-            .iter()
-            .map(|omega_squared| omega_squared.sqrt() / (2.0 * std::f64::consts::PI))
-            .collect();
+        let mut expected: Vec<f64> = [
+            (-b - discriminant) / (2.0 * a),
+            (-b + discriminant) / (2.0 * a),
+        ]
+        .iter()
+        .map(|omega_squared| omega_squared.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
         expected.sort_by(f64::total_cmp);
         let modes = model.modes();
         assert_eq!(modes.len(), 2, "{modes:?}");
         for (mode, expected) in modes.iter().zip(expected) {
-            assert!((mode.damped_frequency_hz - expected).abs() < 1e-9 * expected, "{mode:?} vs {expected}");
+            assert!(
+                (mode.damped_frequency_hz - expected).abs() < 1e-9 * expected,
+                "{mode:?} vs {expected}"
+            );
             assert!(mode.damping_ratio.abs() < 1e-9);
         }
     }
@@ -202,7 +245,11 @@ mod tests {
     fn a_single_damped_oscillator_has_the_textbook_frequency_and_ratio() {
         // A stiff frame spring decouples nothing, so test the seat alone: k1 = c1 = 0 makes
         // the seat a mass on k2, c2 to ground; the frame becomes a free (rigid) body.
-        let model = PaperModel { k1: 0.0, c1: 0.0, ..table_two() };
+        let model = PaperModel {
+            k1: 0.0,
+            c1: 0.0,
+            ..table_two()
+        };
         let omega = (model.k2 / model.m2).sqrt();
         let ratio = model.c2 / (2.0 * (model.k2 * model.m2).sqrt());
         let modes = model.modes();

@@ -1,5 +1,6 @@
-//! The seat-design objective: simulate an FMU with a candidate's parameters and measure the
-//! vibration of an acceleration output, optionally under peak constraints on other outputs.
+//! An FMU output as an optimisation objective: simulate the FMU with a candidate's
+//! parameters and measure the vibration of one acceleration output, optionally under peak
+//! constraints on other outputs.
 
 use serde::Serialize;
 
@@ -8,20 +9,33 @@ use crate::iso2631::{Iso2631Error, Weighting, WeightingFilter};
 use crate::optimize::{Evaluation, Variable};
 
 /// What is minimised.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ObjectiveKind {
-    /// Unweighted r.m.s. acceleration over every recorded sample, as the paper rates the seat.
+    /// Unweighted r.m.s. acceleration over every recorded sample.
     Raw,
     /// ISO 2631-1 Wk-weighted r.m.s. acceleration a_w (the vertical seat axis).
     Wk,
 }
 
-/// A limit on the peak absolute value of a recorded output (e.g. seat travel).
+/// A limit on the peak absolute value of a recorded output (a suspension's travel, say).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PeakConstraint {
     pub output: String,
     pub limit: f64,
+}
+
+impl std::str::FromStr for ObjectiveKind {
+    type Err = String;
+
+    /// `raw` or `wk`.
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        match text.to_ascii_lowercase().as_str() {
+            "raw" => Ok(ObjectiveKind::Raw),
+            "wk" => Ok(ObjectiveKind::Wk),
+            _ => Err(format!("\"{text}\" is not an objective: raw or wk")),
+        }
+    }
 }
 
 impl std::str::FromStr for PeakConstraint {
@@ -38,7 +52,9 @@ impl std::str::FromStr for PeakConstraint {
             .parse()
             .map_err(|_| format!("\"{}\" in \"{text}\" is not a number", limit.trim()))?;
         if !(limit.is_finite() && limit >= 0.0) {
-            return Err(format!("the limit in \"{text}\" must be a finite value of zero or more"));
+            return Err(format!(
+                "the limit in \"{text}\" must be a finite value of zero or more"
+            ));
         }
         Ok(PeakConstraint {
             output: name.trim().to_string(),
@@ -88,9 +104,15 @@ pub fn check_design_variables(fmu: &Fmu, variables: &[Variable]) -> Result<(), O
         } else if !info.is_settable() {
             Some(format!("it is an {} and cannot be set", info.causality))
         } else if info.min.is_some_and(|min| variable.lower() < min) {
-            Some(format!("the range starts below the declared minimum {}", info.min.unwrap_or_default()))
+            Some(format!(
+                "the range starts below the declared minimum {}",
+                info.min.unwrap_or_default()
+            ))
         } else if info.max.is_some_and(|max| variable.upper() > max) {
-            Some(format!("the range ends above the declared maximum {}", info.max.unwrap_or_default()))
+            Some(format!(
+                "the range ends above the declared maximum {}",
+                info.max.unwrap_or_default()
+            ))
         } else {
             None
         };
@@ -114,7 +136,11 @@ pub struct DesignEvaluator<'a> {
 }
 
 impl<'a> DesignEvaluator<'a> {
-    pub fn new(fmu: &'a Fmu, spec: &'a ObjectiveSpec, variables: &[Variable]) -> Result<Self, ObjectiveError> {
+    pub fn new(
+        fmu: &'a Fmu,
+        spec: &'a ObjectiveSpec,
+        variables: &[Variable],
+    ) -> Result<Self, ObjectiveError> {
         let mut recorded = vec![spec.output.clone()];
         for constraint in &spec.constraints {
             if !recorded.contains(&constraint.output) {
@@ -131,7 +157,10 @@ impl<'a> DesignEvaluator<'a> {
             .collect::<Result<_, FmuError>>()?;
         let filter = match spec.kind {
             ObjectiveKind::Raw => None,
-            ObjectiveKind::Wk => Some(WeightingFilter::new(Weighting::Wk, 1.0 / spec.experiment.step_size)?),
+            ObjectiveKind::Wk => Some(WeightingFilter::new(
+                Weighting::Wk,
+                1.0 / spec.experiment.step_size,
+            )?),
         };
         Ok(DesignEvaluator {
             session,
@@ -156,23 +185,24 @@ impl<'a> DesignEvaluator<'a> {
         let trace = self.session.run(&self.assignments, &self.spec.experiment)?;
         let samples = trace.column(&self.spec.output).unwrap_or_default();
         let objective = match &self.filter {
-            None => root_mean_square(samples),
-            Some(filter) => root_mean_square(&filter.apply(samples)),
+            None => crate::signal::root_mean_square(samples),
+            Some(filter) => crate::signal::root_mean_square(&filter.apply(samples)),
         };
         let violation = self
             .spec
             .constraints
             .iter()
             .map(|constraint| {
-                let peak = trace
-                    .column(&constraint.output)
-                    .unwrap_or_default()
-                    .iter()
-                    .fold(0.0_f64, |peak, value| peak.max(value.abs()));
+                let peak = crate::signal::peak_magnitude(
+                    trace.column(&constraint.output).unwrap_or_default(),
+                );
                 (peak - constraint.limit).max(0.0)
             })
             .sum();
-        Ok(DesignMeasures { objective, violation })
+        Ok(DesignMeasures {
+            objective,
+            violation,
+        })
     }
 
     /// [`DesignEvaluator::measure`] as the GA's evaluation.
@@ -180,12 +210,4 @@ impl<'a> DesignEvaluator<'a> {
         let measures = self.measure(values)?;
         Ok(Evaluation::new(measures.objective, measures.violation))
     }
-}
-
-/// The r.m.s. of a record (0 for an empty one).
-pub fn root_mean_square(samples: &[f64]) -> f64 {
-    if samples.is_empty() {
-        return 0.0;
-    }
-    (samples.iter().map(|value| value * value).sum::<f64>() / samples.len() as f64).sqrt()
 }

@@ -49,7 +49,9 @@ impl Assignment {
     pub fn real(info: &ModelInfo, name: &str, value: f64) -> Result<Assignment, FmuError> {
         let variable = find_variable(info, name)?;
         let text = match variable.value_type {
-            ValueType::Integer | ValueType::Enumeration if value.fract() == 0.0 && value.abs() < 2.1e9 => {
+            ValueType::Integer | ValueType::Enumeration
+                if value.fract() == 0.0 && value.abs() < 2.1e9 =>
+            {
                 format!("{}", value as i64)
             }
             _ => format!("{value:?}"),
@@ -85,22 +87,35 @@ impl Assignment {
                 Value::Integer(number)
             }
             ValueType::Enumeration => {
-                let by_name = variable.items.iter().find(|(name, _)| name == value).map(|(_, number)| *number);
+                let by_name = variable
+                    .items
+                    .iter()
+                    .find(|(name, _)| name == value)
+                    .map(|(_, number)| *number);
                 let number = match by_name {
                     Some(number) => number,
                     None => value.parse().map_err(|_| {
                         bad(format!("\"{value}\" is not one of {}", item_list(variable)))
                     })?,
                 };
-                if !variable.items.is_empty() && !variable.items.iter().any(|(_, item)| *item == number) {
-                    return Err(bad(format!("{number} is not one of {}", item_list(variable))));
+                if !variable.items.is_empty()
+                    && !variable.items.iter().any(|(_, item)| *item == number)
+                {
+                    return Err(bad(format!(
+                        "{number} is not one of {}",
+                        item_list(variable)
+                    )));
                 }
                 Value::Integer(number)
             }
             ValueType::Boolean => match value {
                 "true" | "1" => Value::Boolean(true),
                 "false" | "0" => Value::Boolean(false),
-                _ => return Err(bad(format!("\"{value}\" is not a Boolean (true, false, 1 or 0)"))),
+                _ => {
+                    return Err(bad(format!(
+                        "\"{value}\" is not a Boolean (true, false, 1 or 0)"
+                    )))
+                }
             },
             ValueType::String => Value::String(value.to_string()),
         };
@@ -145,9 +160,16 @@ pub fn find_variable<'a>(info: &'a ModelInfo, name: &str) -> Result<&'a Variable
         FmuError::UnknownVariable {
             name: name.to_string(),
             hint: if similar.is_empty() {
-                format!(" in {}: `harness info` lists the variables", info.model_name)
+                format!(
+                    " in {}: `harness info` lists the variables",
+                    info.model_name
+                )
             } else {
-                format!(" in {} (did you mean {}?)", info.model_name, similar.join(", "))
+                format!(
+                    " in {} (did you mean {}?)",
+                    info.model_name,
+                    similar.join(", ")
+                )
             },
         }
     })
@@ -164,7 +186,9 @@ pub struct Experiment {
 impl Experiment {
     pub fn new(start_time: f64, stop_time: f64, step_size: f64) -> Result<Experiment, FmuError> {
         if !(start_time.is_finite() && stop_time.is_finite() && step_size.is_finite()) {
-            return Err(FmuError::Settings("start, stop and step must be finite".into()));
+            return Err(FmuError::Settings(
+                "start, stop and step must be finite".into(),
+            ));
         }
         if stop_time <= start_time {
             return Err(FmuError::Settings(format!(
@@ -172,10 +196,14 @@ impl Experiment {
             )));
         }
         if step_size <= 0.0 {
-            return Err(FmuError::Settings(format!("the step {step_size} s must be greater than zero")));
+            return Err(FmuError::Settings(format!(
+                "the step {step_size} s must be greater than zero"
+            )));
         }
         if (stop_time - start_time) / step_size > 1e9 {
-            return Err(FmuError::Settings("more than 1e9 communication steps".into()));
+            return Err(FmuError::Settings(
+                "more than 1e9 communication steps".into(),
+            ));
         }
         Ok(Experiment {
             start_time,
@@ -274,10 +302,13 @@ impl<'a> Session<'a> {
             fmu.info.model_name,
             INSTANCE_COUNTER.fetch_add(1, Ordering::Relaxed)
         );
-        let instance = fmu.import.instantiate_cs(&name, false, false).map_err(|error| {
-            let reason = messages::take_last_error(&name).unwrap_or_else(|| error.to_string());
-            FmuError::call("fmi2Instantiate", None, reason)
-        })?;
+        let instance = fmu
+            .import
+            .instantiate_cs(&name, false, false)
+            .map_err(|error| {
+                let reason = messages::take_last_error(&name).unwrap_or_else(|| error.to_string());
+                FmuError::call("fmi2Instantiate", None, reason)
+            })?;
         let real_positions: Vec<usize> = chosen
             .iter()
             .enumerate()
@@ -288,10 +319,16 @@ impl<'a> Session<'a> {
             fmu,
             instance,
             name,
-            real_references: real_positions.iter().map(|&position| chosen[position].value_reference).collect(),
+            real_references: real_positions
+                .iter()
+                .map(|&position| chosen[position].value_reference)
+                .collect(),
             real_buffer: vec![0.0; real_positions.len()],
             real_positions,
-            names: chosen.iter().map(|variable| variable.name.clone()).collect(),
+            names: chosen
+                .iter()
+                .map(|variable| variable.name.clone())
+                .collect(),
             recorded: chosen
                 .iter()
                 .map(|variable| Recorded {
@@ -308,7 +345,8 @@ impl<'a> Session<'a> {
     }
 
     fn failure(&self, call: &'static str, time: Option<f64>, error: Fmi2Error) -> FmuError {
-        let reason = messages::take_last_error(&self.name).unwrap_or_else(|| format!("status {error}"));
+        let reason =
+            messages::take_last_error(&self.name).unwrap_or_else(|| format!("status {error}"));
         FmuError::call(call, time, reason)
     }
 
@@ -319,20 +357,26 @@ impl<'a> Session<'a> {
             Value::Integer(value) => self.instance.set_integer(&references, &[*value]),
             Value::Boolean(value) => self.instance.set_boolean(&references, &[i32::from(*value)]),
             Value::String(value) => {
-                let text = std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
-                    name: assignment.name.clone(),
-                    reason: "the text contains a NUL character".into(),
-                })?;
-                self.instance.set_string(&references, &[text]).map(|_| fmi::fmi2::Fmi2Res::OK)
+                let text =
+                    std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
+                        name: assignment.name.clone(),
+                        reason: "the text contains a NUL character".into(),
+                    })?;
+                self.instance
+                    .set_string(&references, &[text])
+                    .map(|_| fmi::fmi2::Fmi2Res::OK)
             }
         };
-        result.map(|_| ()).map_err(|error| self.failure("fmi2Set", time, error))
+        result
+            .map(|_| ())
+            .map_err(|error| self.failure("fmi2Set", time, error))
     }
 
     /// Reads every recorded variable: all reals in one `fmi2GetReal`, others one by one.
     fn sample(&mut self, values: &mut [f64]) -> Result<(), Fmi2Error> {
         if !self.real_references.is_empty() {
-            self.instance.get_real(&self.real_references, &mut self.real_buffer)?;
+            self.instance
+                .get_real(&self.real_references, &mut self.real_buffer)?;
             for (&position, &value) in self.real_positions.iter().zip(&self.real_buffer) {
                 values[position] = value;
             }
@@ -361,9 +405,14 @@ impl<'a> Session<'a> {
 
     /// One run: reset (from the second run on), set the values, initialise, step to the
     /// stop time recording at every communication point, terminate.
-    pub fn run(&mut self, assignments: &[Assignment], experiment: &Experiment) -> Result<Trace, FmuError> {
+    pub fn run(
+        &mut self,
+        assignments: &[Assignment],
+        experiment: &Experiment,
+    ) -> Result<Trace, FmuError> {
         if self.used {
-            Common::reset(&mut self.instance).map_err(|error| self.failure("fmi2Reset", None, error))?;
+            Common::reset(&mut self.instance)
+                .map_err(|error| self.failure("fmi2Reset", None, error))?;
         }
         self.used = true;
         for assignment in assignments {
@@ -382,16 +431,17 @@ impl<'a> Session<'a> {
         let mut columns = vec![Vec::with_capacity(capacity); self.recorded.len()];
         let mut times = Vec::with_capacity(capacity);
         let mut values = vec![0.0; self.recorded.len()];
-        let mut record = |session: &mut Self, time: f64, times: &mut Vec<f64>, columns: &mut Vec<Vec<f64>>| {
-            session
-                .sample(&mut values)
-                .map_err(|error| session.failure("fmi2Get", Some(time), error))?;
-            times.push(time);
-            for (column, value) in columns.iter_mut().zip(&values) {
-                column.push(*value);
-            }
-            Ok::<(), FmuError>(())
-        };
+        let mut record =
+            |session: &mut Self, time: f64, times: &mut Vec<f64>, columns: &mut Vec<Vec<f64>>| {
+                session
+                    .sample(&mut values)
+                    .map_err(|error| session.failure("fmi2Get", Some(time), error))?;
+                times.push(time);
+                for (column, value) in columns.iter_mut().zip(&values) {
+                    column.push(*value);
+                }
+                Ok::<(), FmuError>(())
+            };
         record(self, start, &mut times, &mut columns)?;
         let mut terminated_at = None;
         let mut time = start;
@@ -419,7 +469,8 @@ impl<'a> Session<'a> {
             }
         }
         if terminated_at.is_none() {
-            Common::terminate(&mut self.instance).map_err(|error| self.failure("fmi2Terminate", Some(time), error))?;
+            Common::terminate(&mut self.instance)
+                .map_err(|error| self.failure("fmi2Terminate", Some(time), error))?;
         }
         Ok(Trace {
             names: self.names.clone(),
@@ -431,7 +482,12 @@ impl<'a> Session<'a> {
 }
 
 /// Opens a session and runs once.
-pub fn simulate(fmu: &Fmu, assignments: &[Assignment], experiment: &Experiment, outputs: &[String]) -> Result<Trace, FmuError> {
+pub fn simulate(
+    fmu: &Fmu,
+    assignments: &[Assignment],
+    experiment: &Experiment,
+    outputs: &[String],
+) -> Result<Trace, FmuError> {
     Session::new(fmu, outputs)?.run(assignments, experiment)
 }
 

@@ -29,7 +29,9 @@ pub struct Fmu {
 /// Opens `path` (a `.fmu` file or an unpacked FMU folder) and checks that it can run here.
 pub fn open(path: &Path) -> Result<Fmu, FmuError> {
     if !path.exists() {
-        return Err(FmuError::NotFound { path: path.to_path_buf() });
+        return Err(FmuError::NotFound {
+            path: path.to_path_buf(),
+        });
     }
     let io_error = |error: std::io::Error| FmuError::Io {
         path: path.to_path_buf(),
@@ -38,17 +40,23 @@ pub fn open(path: &Path) -> Result<Fmu, FmuError> {
     let (xml, import) = if path.is_dir() {
         let description_path = path.join(MODEL_DESCRIPTION);
         if !description_path.is_file() {
-            return Err(FmuError::NoModelDescription { path: path.to_path_buf() });
+            return Err(FmuError::NoModelDescription {
+                path: path.to_path_buf(),
+            });
         }
         let xml = std::fs::read_to_string(&description_path).map_err(io_error)?;
         let schema = parse(path, &xml)?;
         drop(schema);
-        let folder = tempfile::Builder::new().prefix("harness-fmu").tempdir().map_err(io_error)?;
+        let folder = tempfile::Builder::new()
+            .prefix("harness-fmu")
+            .tempdir()
+            .map_err(io_error)?;
         copy_folder(path, folder.path()).map_err(io_error)?;
-        let import = Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
-            path: path.to_path_buf(),
-            reason: error.to_string(),
-        })?;
+        let import =
+            Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
+                path: path.to_path_buf(),
+                reason: error.to_string(),
+            })?;
         (xml, import)
     } else {
         let xml = read_checked_archive(path)?;
@@ -60,14 +68,18 @@ pub fn open(path: &Path) -> Result<Fmu, FmuError> {
         })?;
         (xml, import)
     };
-    let info = ModelInfo::new(import.model_description(), &xml).map_err(|reason| FmuError::BadModelDescription {
-        path: path.to_path_buf(),
-        reason,
+    let info = ModelInfo::new(import.model_description(), &xml).map_err(|reason| {
+        FmuError::BadModelDescription {
+            path: path.to_path_buf(),
+            reason,
+        }
     })?;
     let capabilities = info
         .co_simulation
         .as_ref()
-        .ok_or_else(|| FmuError::NoCoSimulation { path: path.to_path_buf() })?;
+        .ok_or_else(|| FmuError::NoCoSimulation {
+            path: path.to_path_buf(),
+        })?;
     let library = import
         .shared_lib_path(&capabilities.model_identifier)
         .map_err(|error| FmuError::NoBinary {
@@ -114,10 +126,12 @@ fn read_checked_archive(path: &Path) -> Result<String, FmuError> {
         reason: error.to_string(),
     })?;
     for index in 0..archive.len() {
-        let entry = archive.by_index_raw(index).map_err(|error| FmuError::NotAZip {
-            path: path.to_path_buf(),
-            reason: error.to_string(),
-        })?;
+        let entry = archive
+            .by_index_raw(index)
+            .map_err(|error| FmuError::NotAZip {
+                path: path.to_path_buf(),
+                reason: error.to_string(),
+            })?;
         let name = entry.name().to_string();
         let unsafe_entry = |reason| FmuError::UnsafeEntry {
             path: path.to_path_buf(),
@@ -125,10 +139,16 @@ fn read_checked_archive(path: &Path) -> Result<String, FmuError> {
             reason,
         };
         let entry_path = Path::new(&name);
-        if name.starts_with('/') || name.starts_with('\\') || entry_path.has_root() || name.contains(':') {
+        if name.starts_with('/')
+            || name.starts_with('\\')
+            || entry_path.has_root()
+            || name.contains(':')
+        {
             return Err(unsafe_entry("an absolute path"));
         }
-        if entry_path.components().any(|component| component == Component::ParentDir)
+        if entry_path
+            .components()
+            .any(|component| component == Component::ParentDir)
             || name.split(['/', '\\']).any(|part| part == "..")
         {
             return Err(unsafe_entry("a \"..\" component"));
@@ -137,14 +157,19 @@ fn read_checked_archive(path: &Path) -> Result<String, FmuError> {
             return Err(unsafe_entry("a symbolic link"));
         }
     }
-    let mut description = archive
-        .by_name(MODEL_DESCRIPTION)
-        .map_err(|_| FmuError::NoModelDescription { path: path.to_path_buf() })?;
+    let mut description =
+        archive
+            .by_name(MODEL_DESCRIPTION)
+            .map_err(|_| FmuError::NoModelDescription {
+                path: path.to_path_buf(),
+            })?;
     let mut xml = String::new();
-    description.read_to_string(&mut xml).map_err(|error| FmuError::BadModelDescription {
-        path: path.to_path_buf(),
-        reason: format!("cannot read it as UTF-8 text: {error}"),
-    })?;
+    description
+        .read_to_string(&mut xml)
+        .map_err(|error| FmuError::BadModelDescription {
+            path: path.to_path_buf(),
+            reason: format!("cannot read it as UTF-8 text: {error}"),
+        })?;
     Ok(xml)
 }
 
@@ -162,20 +187,4 @@ fn copy_folder(source: &Path, destination: &Path) -> std::io::Result<()> {
         }
     }
     Ok(())
-}
-
-/// The FMU of this project, `dist/SeatHarvester.fmu`, looked for in the working folder and
-/// then in the workspace the harness was built from.
-pub fn default_fmu_path() -> Result<PathBuf, FmuError> {
-    let relative = Path::new("dist").join("SeatHarvester.fmu");
-    let built_with = Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(&relative);
-    [relative.clone(), built_with]
-        .into_iter()
-        .find(|candidate| candidate.is_file())
-        .ok_or_else(|| {
-            FmuError::Settings(format!(
-                "no FMU given and {} was not found: build it with `cargo xtask pack` or pass the path of an .fmu",
-                relative.display()
-            ))
-        })
 }

@@ -11,7 +11,11 @@ pub enum FmuError {
     #[error("{path}: the archive has no modelDescription.xml at its root")]
     NoModelDescription { path: PathBuf },
     #[error("{path}: archive entry \"{entry}\" would be written outside the unpacking folder ({reason}); refusing to unpack")]
-    UnsafeEntry { path: PathBuf, entry: String, reason: &'static str },
+    UnsafeEntry {
+        path: PathBuf,
+        entry: String,
+        reason: &'static str,
+    },
     #[error("{path}: modelDescription.xml is not a valid FMI 2.0 model description: {reason}")]
     BadModelDescription { path: PathBuf, reason: String },
     #[error("{path}: the model description is FMI {version}; this master imports FMI 2.0")]
@@ -27,7 +31,11 @@ pub enum FmuError {
     #[error("variable \"{name}\": {reason}")]
     BadValue { name: String, reason: String },
     #[error("{call} failed{at}: {reason}")]
-    Call { call: &'static str, at: String, reason: String },
+    Call {
+        call: &'static str,
+        at: String,
+        reason: String,
+    },
     #[error("invalid simulation settings: {0}")]
     Settings(String),
 }

@@ -25,7 +25,7 @@ pub const VDV_RATIO_THRESHOLD: f64 = 1.75;
 /// [`Iso2631Error::EmptyRecord`], [`Iso2631Error::NonFiniteSample`].
 pub fn rms(samples: &[f64]) -> Result<f64, Iso2631Error> {
     check_record(samples)?;
-    Ok(mean_square(samples).sqrt())
+    Ok(crate::signal::root_mean_square(samples))
 }
 
 /// The number of samples in one integration window of `integration_time_s` at
@@ -112,7 +112,7 @@ pub fn vdv(weighted: &[f64], sample_rate_hz: f64) -> Result<f64, Iso2631Error> {
 /// [`Iso2631Error::EmptyRecord`], [`Iso2631Error::NonFiniteSample`].
 pub fn peak(samples: &[f64]) -> Result<f64, Iso2631Error> {
     check_record(samples)?;
-    Ok(samples.iter().fold(0.0, |m, a| m.max(a.abs())))
+    Ok(crate::signal::peak_magnitude(samples))
 }
 
 /// Crest factor, `max |a_w(t)| / a_w` (ISO 2631-1 6.2.1); `None` for an all-zero record,
@@ -135,10 +135,6 @@ pub fn mtvv_ratio(mtvv: f64, a_w: f64) -> Option<f64> {
 /// `a_w = 0` or the duration is not positive.
 pub fn vdv_ratio(vdv: f64, a_w: f64, duration_s: f64) -> Option<f64> {
     (a_w > 0.0 && duration_s > 0.0).then(|| vdv / (a_w * duration_s.powf(0.25)))
-}
-
-fn mean_square(samples: &[f64]) -> f64 {
-    samples.iter().map(|a| a * a).sum::<f64>() / samples.len() as f64
 }
 
 fn check_record(samples: &[f64]) -> Result<(), Iso2631Error> {

@@ -1,5 +1,4 @@
-//! Signal analysis of acceleration records sampled at a fixed rate (section IV.B of the
-//! paper): Butterworth low-pass filtering (causal and zero-phase), the FFT amplitude
+//! Signal analysis of records sampled at a fixed rate: Butterworth low-pass filtering (causal and zero-phase), the FFT amplitude
 //! spectrum, Welch's power spectral density, dominant peaks and the share of energy in a
 //! frequency band.
 //!
@@ -8,7 +7,7 @@
 //! input instead of panicking.
 //!
 //! ```
-//! use harness::signal::{band_energy_share, welch_psd, Butterworth};
+//! use harness_core::signal::{band_energy_share, welch_psd, Butterworth};
 //!
 //! let fs = 100.0;
 //! let record: Vec<f64> = (0..2000)
@@ -18,7 +17,7 @@
 //! let psd = welch_psd(&smooth, fs, 512)?;
 //! let share = band_energy_share(&psd.frequencies, &psd.density, 1.0, 4.0)?;
 //! assert!(share > 0.95);
-//! # Ok::<(), harness::signal::SignalError>(())
+//! # Ok::<(), harness_core::signal::SignalError>(())
 //! ```
 
 mod band_energy;
@@ -27,6 +26,7 @@ mod error;
 mod peaks;
 mod sos;
 mod spectrum;
+mod statistics;
 mod welch;
 mod window;
 mod zero_phase;
@@ -37,5 +37,6 @@ pub use error::SignalError;
 pub use peaks::{find_peaks, Peak, PeakOptions};
 pub use sos::SecondOrderSection;
 pub use spectrum::{amplitude_spectrum, AmplitudeSpectrum};
+pub use statistics::{peak_magnitude, root_mean_square};
 pub use welch::{welch_psd, PowerSpectralDensity};
 pub use window::Window;

@@ -11,22 +11,60 @@ pub enum RecordError {
     #[error("{path}: the file has no header line")]
     NoHeader { path: String },
     #[error("{path}: no column \"{column}\" (the header has: {available})")]
-    MissingColumn { path: String, column: String, available: String },
+    MissingColumn {
+        path: String,
+        column: String,
+        available: String,
+    },
     #[error("{path}, line {line}, column \"{column}\": \"{text}\" is not a number")]
-    NotANumber { path: String, line: u64, column: String, text: String },
-    #[error("{path}, line {line}, column \"{column}\": the value is {value}; records must be finite")]
-    NonFinite { path: String, line: u64, column: String, value: f64 },
+    NotANumber {
+        path: String,
+        line: u64,
+        column: String,
+        text: String,
+    },
+    #[error(
+        "{path}, line {line}, column \"{column}\": the value is {value}; records must be finite"
+    )]
+    NonFinite {
+        path: String,
+        line: u64,
+        column: String,
+        value: f64,
+    },
     #[error("{path}, line {line}: the row has {found} fields, the header {expected}")]
-    RaggedRow { path: String, line: u64, found: usize, expected: usize },
-    #[error("{path}, line {line}: time {time} s does not increase (previous {previous} s){duplicate}")]
-    TimeNotIncreasing { path: String, line: u64, time: f64, previous: f64, duplicate: &'static str },
+    RaggedRow {
+        path: String,
+        line: u64,
+        found: usize,
+        expected: usize,
+    },
+    #[error(
+        "{path}, line {line}: time {time} s does not increase (previous {previous} s){duplicate}"
+    )]
+    TimeNotIncreasing {
+        path: String,
+        line: u64,
+        time: f64,
+        previous: f64,
+        duplicate: &'static str,
+    },
     #[error(
         "{path}, line {line}: the time step {step} s differs from the record's {expected} s by more than 1 %: \
          the record must be sampled at a fixed rate (resample it first)"
     )]
-    UnevenTime { path: String, line: u64, step: f64, expected: f64 },
+    UnevenTime {
+        path: String,
+        line: u64,
+        step: f64,
+        expected: f64,
+    },
     #[error("{path}: {samples} samples are too few; at least {minimum} are needed")]
-    TooShort { path: String, samples: usize, minimum: usize },
+    TooShort {
+        path: String,
+        samples: usize,
+        minimum: usize,
+    },
     #[error("{0}")]
     Columns(String),
 }
@@ -63,12 +101,22 @@ pub fn read_csv(path: &Path, time_column: &str, columns: &[String]) -> Result<Re
 }
 
 /// [`read_csv`] on any reader; `path` is only used in messages.
-pub fn parse_csv(reader: impl std::io::Read, path: &str, time_column: &str, columns: &[String]) -> Result<Record, RecordError> {
+pub fn parse_csv(
+    reader: impl std::io::Read,
+    path: &str,
+    time_column: &str,
+    columns: &[String],
+) -> Result<Record, RecordError> {
     if columns.is_empty() {
-        return Err(RecordError::Columns("give at least one acceleration column".into()));
+        return Err(RecordError::Columns(
+            "give at least one acceleration column".into(),
+        ));
     }
     if columns.len() > 3 {
-        return Err(RecordError::Columns(format!("at most three axes, not {}", columns.len())));
+        return Err(RecordError::Columns(format!(
+            "at most three axes, not {}",
+            columns.len()
+        )));
     }
     let mut csv_reader = csv::ReaderBuilder::new()
         .has_headers(true)
@@ -81,18 +129,29 @@ pub fn parse_csv(reader: impl std::io::Read, path: &str, time_column: &str, colu
     };
     let headers = csv_reader.headers().map_err(io)?.clone();
     if headers.is_empty() {
-        return Err(RecordError::NoHeader { path: path.to_string() });
-    }
-    let names: Vec<String> = headers.iter().map(|name| name.trim_matches('"').to_string()).collect();
-    let index_of = |column: &str| {
-        names.iter().position(|name| name == column).ok_or_else(|| RecordError::MissingColumn {
+        return Err(RecordError::NoHeader {
             path: path.to_string(),
-            column: column.to_string(),
-            available: names.join(", "),
-        })
+        });
+    }
+    let names: Vec<String> = headers
+        .iter()
+        .map(|name| name.trim_matches('"').to_string())
+        .collect();
+    let index_of = |column: &str| {
+        names
+            .iter()
+            .position(|name| name == column)
+            .ok_or_else(|| RecordError::MissingColumn {
+                path: path.to_string(),
+                column: column.to_string(),
+                available: names.join(", "),
+            })
     };
     let time_index = index_of(time_column)?;
-    let value_indices: Vec<usize> = columns.iter().map(|column| index_of(column)).collect::<Result<_, _>>()?;
+    let value_indices: Vec<usize> = columns
+        .iter()
+        .map(|column| index_of(column))
+        .collect::<Result<_, _>>()?;
 
     let mut times = Vec::new();
     let mut values = vec![Vec::new(); columns.len()];
@@ -135,7 +194,11 @@ pub fn parse_csv(reader: impl std::io::Read, path: &str, time_column: &str, colu
                     line,
                     time,
                     previous,
-                    duplicate: if step == 0.0 { " (a duplicate time stamp)" } else { "" },
+                    duplicate: if step == 0.0 {
+                        " (a duplicate time stamp)"
+                    } else {
+                        ""
+                    },
                 });
             }
             match expected_step {
@@ -152,7 +215,8 @@ pub fn parse_csv(reader: impl std::io::Read, path: &str, time_column: &str, colu
             }
         }
         times.push(time);
-        for ((column_values, &index), column) in values.iter_mut().zip(&value_indices).zip(columns) {
+        for ((column_values, &index), column) in values.iter_mut().zip(&value_indices).zip(columns)
+        {
             column_values.push(number(index, column)?);
         }
     }
@@ -187,7 +251,9 @@ mod tests {
     }
 
     fn regular(count: usize) -> String {
-        let rows: Vec<String> = (0..count).map(|k| format!("{},{},{}", k as f64 * 0.002, k, -(k as f64))).collect();
+        let rows: Vec<String> = (0..count)
+            .map(|k| format!("{},{},{}", k as f64 * 0.002, k, -(k as f64)))
+            .collect();
         csv_text(&rows.iter().map(String::as_str).collect::<Vec<_>>())
     }
 
@@ -207,17 +273,26 @@ mod tests {
     #[test]
     fn errors_say_what_and_where() {
         let missing = parse(&regular(100), &["ay"]).unwrap_err().to_string();
-        assert!(missing.contains("no column \"ay\"") && missing.contains("t, ax, az"), "{missing}");
+        assert!(
+            missing.contains("no column \"ay\"") && missing.contains("t, ax, az"),
+            "{missing}"
+        );
 
         let mut text = regular(20);
         text.push_str("0.04,nan,1\n");
         let error = parse(&text, &["ax"]).unwrap_err().to_string();
-        assert!(error.contains("line 22") && error.contains("NaN"), "{error}");
+        assert!(
+            error.contains("line 22") && error.contains("NaN"),
+            "{error}"
+        );
 
         let mut text = regular(20);
         text.push_str("0.038,1,1\n");
         let error = parse(&text, &["ax"]).unwrap_err().to_string();
-        assert!(error.contains("duplicate time stamp") && error.contains("line 22"), "{error}");
+        assert!(
+            error.contains("duplicate time stamp") && error.contains("line 22"),
+            "{error}"
+        );
 
         let mut text = regular(20);
         text.push_str("0.05,1,1\n");
@@ -234,6 +309,9 @@ mod tests {
 
         let mut text = regular(20);
         text.push_str("0.04,1\n");
-        assert!(matches!(parse(&text, &["ax"]).unwrap_err(), RecordError::RaggedRow { .. }));
+        assert!(matches!(
+            parse(&text, &["ax"]).unwrap_err(),
+            RecordError::RaggedRow { .. }
+        ));
     }
 }

@@ -8,7 +8,7 @@ pub mod error;
 pub mod master;
 pub mod messages;
 
-pub use archive::{default_fmu_path, open, Fmu};
+pub use archive::{open, Fmu};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
 pub use master::{find_variable, simulate, Assignment, Experiment, Session, Trace, Value};

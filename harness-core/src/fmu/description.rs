@@ -57,7 +57,10 @@ impl VariableInfo {
     }
 
     pub fn is_fixed(&self) -> bool {
-        matches!(self.variability_kind, Variability::Fixed | Variability::Constant)
+        matches!(
+            self.variability_kind,
+            Variability::Fixed | Variability::Constant
+        )
     }
 
     pub fn is_tunable(&self) -> bool {
@@ -90,6 +93,19 @@ pub struct ModelInfo {
     pub default_step_size: Option<f64>,
     pub co_simulation: Option<Capabilities>,
     pub variables: Vec<VariableInfo>,
+    /// The output the FMU's author marks for an ISO 2631-1 rating, if any (see
+    /// [`rating_annotation`]).
+    pub rated_output: Option<RatedOutput>,
+}
+
+/// The tool name of the vendor annotation that marks an output for an ISO 2631-1 rating.
+pub const RATING_TOOL: &str = "iso2631";
+
+/// An output marked for rating: which variable, and the axis it stands for (x, y or z).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct RatedOutput {
+    pub variable: String,
+    pub axis: String,
 }
 
 impl ModelInfo {
@@ -111,17 +127,25 @@ impl ModelInfo {
             .zip(attributes)
             .map(|(variable, attributes)| {
                 let (value_type, schema_start) = match &variable.elem {
-                    ScalarVariableElement::Real(real) => (ValueType::Real, real.start.map(|start| start.to_string())),
-                    ScalarVariableElement::Integer(integer) => {
-                        (ValueType::Integer, integer.start.map(|start| start.to_string()))
+                    ScalarVariableElement::Real(real) => {
+                        (ValueType::Real, real.start.map(|start| start.to_string()))
                     }
-                    ScalarVariableElement::Boolean(boolean) => {
-                        (ValueType::Boolean, boolean.start.map(|start| start.to_string()))
-                    }
+                    ScalarVariableElement::Integer(integer) => (
+                        ValueType::Integer,
+                        integer.start.map(|start| start.to_string()),
+                    ),
+                    ScalarVariableElement::Boolean(boolean) => (
+                        ValueType::Boolean,
+                        boolean.start.map(|start| start.to_string()),
+                    ),
                     ScalarVariableElement::String => (ValueType::String, None),
                     ScalarVariableElement::Enumeration => (ValueType::Enumeration, None),
                 };
-                let number = |key: &str| attributes.get(key).and_then(|text| text.parse::<f64>().ok());
+                let number = |key: &str| {
+                    attributes
+                        .get(key)
+                        .and_then(|text| text.parse::<f64>().ok())
+                };
                 let declared_type = attributes.get("declaredType").cloned();
                 let items = if value_type == ValueType::Enumeration {
                     declared_type
@@ -152,7 +176,9 @@ impl ModelInfo {
             })
             .collect();
         let experiment = schema.default_experiment.as_ref();
+        let rated_output = rating_annotation(xml)?;
         Ok(ModelInfo {
+            rated_output,
             fmi_version: schema.fmi_version.clone(),
             model_name: schema.model_name.clone(),
             guid: schema.guid.clone(),
@@ -161,19 +187,26 @@ impl ModelInfo {
             default_start_time: experiment.and_then(|experiment| experiment.start_time),
             default_stop_time: experiment.and_then(|experiment| experiment.stop_time),
             default_step_size: experiment.and_then(|experiment| experiment.step_size),
-            co_simulation: schema.co_simulation.as_ref().map(|co_simulation| Capabilities {
-                model_identifier: co_simulation.model_identifier.clone(),
-                can_handle_variable_communication_step_size: co_simulation
-                    .can_handle_variable_communication_step_size
-                    .unwrap_or(false),
-                can_get_and_set_fmu_state: co_simulation.can_get_and_set_fmu_state.unwrap_or(false),
-                can_serialize_fmu_state: co_simulation.can_serialize_fmu_state.unwrap_or(false),
-                can_interpolate_inputs: co_simulation.can_interpolate_inputs.unwrap_or(false),
-                can_be_instantiated_only_once_per_process: co_simulation
-                    .can_be_instantiated_only_once_per_process
-                    .unwrap_or(false),
-                provides_directional_derivative: co_simulation.provides_directional_derivative.unwrap_or(false),
-            }),
+            co_simulation: schema
+                .co_simulation
+                .as_ref()
+                .map(|co_simulation| Capabilities {
+                    model_identifier: co_simulation.model_identifier.clone(),
+                    can_handle_variable_communication_step_size: co_simulation
+                        .can_handle_variable_communication_step_size
+                        .unwrap_or(false),
+                    can_get_and_set_fmu_state: co_simulation
+                        .can_get_and_set_fmu_state
+                        .unwrap_or(false),
+                    can_serialize_fmu_state: co_simulation.can_serialize_fmu_state.unwrap_or(false),
+                    can_interpolate_inputs: co_simulation.can_interpolate_inputs.unwrap_or(false),
+                    can_be_instantiated_only_once_per_process: co_simulation
+                        .can_be_instantiated_only_once_per_process
+                        .unwrap_or(false),
+                    provides_directional_derivative: co_simulation
+                        .provides_directional_derivative
+                        .unwrap_or(false),
+                }),
             variables,
         })
     }
@@ -184,7 +217,10 @@ impl ModelInfo {
 
     /// The outputs, in model-description order.
     pub fn outputs(&self) -> Vec<&VariableInfo> {
-        self.variables.iter().filter(|variable| variable.is_output()).collect()
+        self.variables
+            .iter()
+            .filter(|variable| variable.is_output())
+            .collect()
     }
 
     /// The names closest to `name`, for "did you mean" hints.
@@ -195,7 +231,9 @@ impl ModelInfo {
             .map(|variable| variable.name.as_str())
             .filter(|candidate| {
                 let candidate_lower = candidate.to_lowercase();
-                candidate_lower.contains(&lower) || lower.contains(&candidate_lower) || candidate_lower == lower
+                candidate_lower.contains(&lower)
+                    || lower.contains(&candidate_lower)
+                    || candidate_lower == lower
             })
             .take(5)
             .collect()
@@ -211,7 +249,12 @@ pub fn type_attributes(xml: &str) -> Result<Vec<HashMap<String, String>>, String
     let mut all = Vec::new();
     loop {
         match reader.read_event() {
-            Err(error) => return Err(format!("XML error at byte {}: {error}", reader.error_position())),
+            Err(error) => {
+                return Err(format!(
+                    "XML error at byte {}: {error}",
+                    reader.error_position()
+                ))
+            }
             Ok(Event::Eof) => break,
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
                 let name = element.name();
@@ -220,11 +263,15 @@ pub fn type_attributes(xml: &str) -> Result<Vec<HashMap<String, String>>, String
                     found_type = false;
                 } else if inside_variable
                     && !found_type
-                    && matches!(name.as_ref(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration")
+                    && matches!(
+                        name.as_ref(),
+                        "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
+                    )
                 {
                     let mut attributes = HashMap::new();
                     for attribute in element.attributes() {
-                        let attribute = attribute.map_err(|error| format!("XML attribute error: {error}"))?;
+                        let attribute =
+                            attribute.map_err(|error| format!("XML attribute error: {error}"))?;
                         let key = attribute.key.as_ref().to_string();
                         let value = attribute
                             .normalized_value(quick_xml::XmlVersion::Implicit1_0)
@@ -255,7 +302,12 @@ pub fn enumeration_items(xml: &str) -> Result<HashMap<String, Vec<(String, i32)>
     let mut current: Option<(String, Vec<(String, i32)>)> = None;
     loop {
         match reader.read_event() {
-            Err(error) => return Err(format!("XML error at byte {}: {error}", reader.error_position())),
+            Err(error) => {
+                return Err(format!(
+                    "XML error at byte {}: {error}",
+                    reader.error_position()
+                ))
+            }
             Ok(Event::Eof) => break,
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
                 let attribute = |key: &str| {
@@ -268,7 +320,9 @@ pub fn enumeration_items(xml: &str) -> Result<HashMap<String, Vec<(String, i32)>
                 match element.name().as_ref() {
                     "SimpleType" => current = attribute("name").map(|name| (name, Vec::new())),
                     "Item" => {
-                        if let (Some((_, items)), Some(name), Some(value)) = (current.as_mut(), attribute("name"), attribute("value")) {
+                        if let (Some((_, items)), Some(name), Some(value)) =
+                            (current.as_mut(), attribute("name"), attribute("value"))
+                        {
                             let value = value
                                 .trim()
                                 .parse()
@@ -292,13 +346,73 @@ pub fn enumeration_items(xml: &str) -> Result<HashMap<String, Vec<(String, i32)>
     Ok(types)
 }
 
+/// The output an FMU marks for an ISO 2631-1 rating, from its vendor annotation
+///
+/// ```xml
+/// <VendorAnnotations>
+///   <Tool name="iso2631"><Rating variable="NAME" axis="z"/></Tool>
+/// </VendorAnnotations>
+/// ```
+///
+/// `None` when the description has no such annotation.
+pub fn rating_annotation(xml: &str) -> Result<Option<RatedOutput>, String> {
+    let mut reader = Reader::from_str(xml);
+    let mut in_vendor_annotations = false;
+    let mut in_rating_tool = false;
+    loop {
+        match reader.read_event() {
+            Err(error) => {
+                return Err(format!(
+                    "XML error at byte {}: {error}",
+                    reader.error_position()
+                ))
+            }
+            Ok(Event::Eof) => return Ok(None),
+            Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
+                let attribute = |key: &str| {
+                    element
+                        .attributes()
+                        .flatten()
+                        .find(|attribute| attribute.key.as_ref() == key)
+                        .map(|attribute| attribute.value.to_string())
+                };
+                match element.name().as_ref() {
+                    "VendorAnnotations" => in_vendor_annotations = true,
+                    "Tool" if in_vendor_annotations => {
+                        in_rating_tool = attribute("name").as_deref() == Some(RATING_TOOL)
+                    }
+                    "Rating" if in_rating_tool => {
+                        let variable = attribute("variable").ok_or(
+                            "the iso2631 Rating annotation has no variable attribute".to_string(),
+                        )?;
+                        let axis = attribute("axis").unwrap_or_else(|| "z".to_string());
+                        return Ok(Some(RatedOutput { variable, axis }));
+                    }
+                    _ => {}
+                }
+            }
+            Ok(Event::End(element)) => match element.name().as_ref() {
+                "VendorAnnotations" => in_vendor_annotations = false,
+                "Tool" => in_rating_tool = false,
+                _ => {}
+            },
+            Ok(_) => {}
+        }
+    }
+}
+
 /// The `fmiVersion` attribute of the root element, read without the schema so that an FMI
 /// 3.0 or 1.0 description gets a clear message.
 pub fn fmi_version(xml: &str) -> Result<String, String> {
     let mut reader = Reader::from_str(xml);
     loop {
         match reader.read_event() {
-            Err(error) => return Err(format!("XML error at byte {}: {error}", reader.error_position())),
+            Err(error) => {
+                return Err(format!(
+                    "XML error at byte {}: {error}",
+                    reader.error_position()
+                ))
+            }
             Ok(Event::Eof) => return Err("no root element".to_string()),
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
                 if element.name().as_ref() != "fmiModelDescription" {

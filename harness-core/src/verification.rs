@@ -21,16 +21,6 @@ pub struct SearchResult {
     pub at_bounds: Vec<String>,
 }
 
-/// `a` is better than `b` by Deb's feasibility rules.
-fn better(a: &Evaluation, b: &Evaluation) -> bool {
-    match (a.violation > 0.0, b.violation > 0.0) {
-        (false, true) => true,
-        (true, false) => false,
-        (true, true) => a.violation < b.violation,
-        (false, false) => a.objective < b.objective,
-    }
-}
-
 /// Compass search from `start` with initial step `initial_fraction` of each range, down to
 /// `final_fraction`, at most `max_evaluations` evaluations.
 pub fn compass_search<E>(
@@ -54,13 +44,14 @@ pub fn compass_search<E>(
                     break;
                 }
                 let mut candidate = best.clone();
-                candidate[index] = variable.clamp(best[index] + direction * fraction * variable.width());
+                candidate[index] =
+                    variable.clamp(best[index] + direction * fraction * variable.width());
                 if candidate[index] == best[index] {
                     continue;
                 }
                 let evaluation = evaluate(&candidate)?;
                 evaluations += 1;
-                if better(&evaluation, &best_evaluation) {
+                if evaluation.ranks_before(&best_evaluation) {
                     best = candidate;
                     best_evaluation = evaluation;
                     improved = true;
@@ -99,10 +90,21 @@ mod tests {
 
     #[test]
     fn finds_the_minimum_of_a_bowl_and_a_corner_optimum() {
-        let variables = vec![Variable::new("x", -2.0, 2.0).unwrap(), Variable::new("y", -2.0, 2.0).unwrap()];
-        let bowl = |v: &[f64]| Ok::<_, ()>(Evaluation::feasible((v[0] - 0.3).powi(2) + (v[1] + 1.1).powi(2)));
+        let variables = vec![
+            Variable::new("x", -2.0, 2.0).unwrap(),
+            Variable::new("y", -2.0, 2.0).unwrap(),
+        ];
+        let bowl = |v: &[f64]| {
+            Ok::<_, ()>(Evaluation::feasible(
+                (v[0] - 0.3).powi(2) + (v[1] + 1.1).powi(2),
+            ))
+        };
         let result = compass_search(&variables, &[1.5, 1.5], 0.1, 1e-7, 10_000, bowl).unwrap();
-        assert!((result.best[0] - 0.3).abs() < 1e-5 && (result.best[1] + 1.1).abs() < 1e-5, "{:?}", result.best);
+        assert!(
+            (result.best[0] - 0.3).abs() < 1e-5 && (result.best[1] + 1.1).abs() < 1e-5,
+            "{:?}",
+            result.best
+        );
         assert!(result.at_bounds.is_empty());
 
         let slope = |v: &[f64]| Ok::<_, ()>(Evaluation::feasible(v[0] - v[1]));

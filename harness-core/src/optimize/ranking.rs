@@ -26,6 +26,13 @@ pub(crate) fn compare(a: &Evaluation, b: &Evaluation) -> Ordering {
     }
 }
 
+impl Evaluation {
+    /// Whether this evaluation ranks before (is better than) `other` by Deb's rules.
+    pub fn ranks_before(&self, other: &Evaluation) -> bool {
+        compare(&sanitized(*self), &sanitized(*other)) == Ordering::Less
+    }
+}
+
 /// Whether `new` is better than `old` by more than `tolerance` (in the objective if both are
 /// feasible, in the violation if both are infeasible); becoming feasible always counts.
 pub(crate) fn improves_by_more_than(new: &Evaluation, old: &Evaluation, tolerance: f64) -> bool {

@@ -1,15 +1,18 @@
-//! The frequency-domain analysis of the paper's section IV.B on an acceleration record: a
-//! fourth-order Butterworth low-pass, the FFT amplitude spectrum, the Welch PSD, the
-//! dominant peaks, and the share of the Wk-weighted energy in the 1–4 Hz band and in the
-//! 4–8 Hz band of Wk's peak. On the paper's model each peak is explained by the terrain
-//! forcing frequency V/λ or by a damped natural frequency of the system.
+//! The frequency-domain analysis of an acceleration record: a fourth-order Butterworth
+//! low-pass, the FFT amplitude spectrum, the Welch PSD, the dominant peaks, and the share of
+//! the frequency-weighted energy (Wk unless told otherwise) in the 1–4 Hz band and in the
+//! 4–8 Hz band of Wk's peak. When the caller knows the system behind the record, it passes
+//! its forcing frequencies and modes as [`PeakExplanations`], and each peak is attributed to
+//! one of them.
 
 use serde::Serialize;
 
 use crate::iso2631::{Iso2631Error, Weighting, WeightingFilter};
-use crate::modes::{Mode, PaperModel};
+use crate::modal::Mode;
 use crate::plot::{Chart, Figure, Series};
-use crate::signal::{amplitude_spectrum, find_peaks, welch_psd, Butterworth, PeakOptions, SignalError, Window};
+use crate::signal::{
+    amplitude_spectrum, find_peaks, welch_psd, Butterworth, PeakOptions, SignalError, Window,
+};
 
 /// Settings of the analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -22,6 +25,8 @@ pub struct SpectralOptions {
     pub peaks: usize,
     /// Peaks of at least this fraction of the highest one.
     pub relative_threshold: f64,
+    /// The frequency weighting of the band-energy shares.
+    pub weighting: Weighting,
 }
 
 impl Default for SpectralOptions {
@@ -31,8 +36,29 @@ impl Default for SpectralOptions {
             segment_length: 1024,
             peaks: 6,
             relative_threshold: 0.05,
+            weighting: Weighting::Wk,
         }
     }
+}
+
+/// A known forcing frequency of the system behind the record.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Forcing {
+    /// What it is, e.g. "terrain forcing frequency V/λ".
+    pub label: String,
+    pub frequency_hz: f64,
+}
+
+/// What the caller knows of the system behind the record, to explain its peaks.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct PeakExplanations {
+    /// Periodic forcing frequencies (lines in the spectrum).
+    pub forcing: Vec<Forcing>,
+    /// The system's modes (resonances).
+    pub modes: Vec<Mode>,
+    /// A broadband excitation: look for resonances in the averaged Welch PSD rather than
+    /// for lines in the single FFT.
+    pub broadband: bool,
 }
 
 /// A dominant peak of the amplitude spectrum.
@@ -42,7 +68,7 @@ pub struct ExplainedPeak {
     /// Amplitude of the (Hann-windowed) spectrum, in the record's unit; for a broadband
     /// excitation, the Welch PSD there (unit²/Hz).
     pub amplitude: f64,
-    /// What the peak is, when the model explains it.
+    /// What the peak is, when the explanations account for it.
     pub explanation: Option<String>,
 }
 
@@ -53,15 +79,15 @@ pub struct SpectralReport {
     pub sample_rate_hz: f64,
     pub frequency_resolution_hz: f64,
     pub peaks: Vec<ExplainedPeak>,
-    /// Share of the Wk-weighted signal's PSD integral between 1 and 4 Hz.
+    /// Share of the weighted signal's PSD integral between 1 and 4 Hz.
     pub weighted_share_1_to_4_hz: f64,
-    /// Share of the Wk-weighted signal's PSD integral between 4 and 8 Hz.
+    /// Share of the weighted signal's PSD integral between 4 and 8 Hz.
     pub weighted_share_4_to_8_hz: f64,
-    /// The terrain forcing frequency V/λ of the model, Hz.
-    pub forcing_frequency_hz: Option<f64>,
-    /// The model's modes (eigen-analysis of M, C, K).
+    /// The forcing frequencies given.
+    pub forcing: Vec<Forcing>,
+    /// The modes given.
     pub modes: Vec<Mode>,
-    /// Peaks the model does not explain (0 when every peak is explained).
+    /// Peaks that nothing given explains.
     pub unexplained_peaks: usize,
     #[serde(skip)]
     pub data: SpectralData,
@@ -91,16 +117,25 @@ fn matches(peak_hz: f64, candidate_hz: f64, resolution_hz: f64) -> bool {
     (peak_hz - candidate_hz).abs() <= (3.0 * resolution_hz).max(0.05 * candidate_hz)
 }
 
-fn explain(peak_hz: f64, resolution_hz: f64, model: &PaperModel, modes: &[Mode]) -> Option<String> {
-    if let Some(forcing) = model.forcing_frequency_hz() {
-        if matches(peak_hz, forcing, resolution_hz) {
-            return Some(format!("terrain forcing V/λ = {forcing:.3} Hz"));
-        }
+fn explain(peak_hz: f64, resolution_hz: f64, explanations: &PeakExplanations) -> Option<String> {
+    if let Some(forcing) = explanations
+        .forcing
+        .iter()
+        .find(|forcing| matches(peak_hz, forcing.frequency_hz, resolution_hz))
+    {
+        return Some(format!(
+            "{} = {:.3} Hz",
+            forcing.label, forcing.frequency_hz
+        ));
     }
-    modes
+    explanations
+        .modes
         .iter()
         .enumerate()
-        .filter(|(_, mode)| mode.damped_frequency_hz > 0.0 && matches(peak_hz, mode.damped_frequency_hz, resolution_hz))
+        .filter(|(_, mode)| {
+            mode.damped_frequency_hz > 0.0
+                && matches(peak_hz, mode.damped_frequency_hz, resolution_hz)
+        })
         .min_by(|a, b| {
             (a.1.damped_frequency_hz - peak_hz)
                 .abs()
@@ -116,55 +151,63 @@ fn explain(peak_hz: f64, resolution_hz: f64, model: &PaperModel, modes: &[Mode])
         })
 }
 
-/// Analyses `samples` taken at `sample_rate_hz`; `model`, when given, explains the peaks.
+/// Analyses `samples` taken at `sample_rate_hz`; `explanations` (empty when nothing is
+/// known of the system) attribute the peaks.
 pub fn analyse(
     samples: &[f64],
     sample_rate_hz: f64,
     options: &SpectralOptions,
-    model: Option<&PaperModel>,
+    explanations: &PeakExplanations,
 ) -> Result<SpectralReport, SpectralError> {
     let low_pass = Butterworth::low_pass(4, options.cutoff_hz, sample_rate_hz)?;
     let filtered = low_pass.filtfilt(samples)?;
     let spectrum = amplitude_spectrum(&filtered, sample_rate_hz, Window::Hann)?;
     let psd = welch_psd(&filtered, sample_rate_hz, options.segment_length)?;
-    let weighted = WeightingFilter::new(Weighting::Wk, sample_rate_hz)?.apply(samples);
+    let weighted = WeightingFilter::new(options.weighting, sample_rate_hz)?.apply(samples);
     let weighted_psd = welch_psd(&weighted, sample_rate_hz, options.segment_length)?;
     let peak_options = PeakOptions {
         relative_threshold: options.relative_threshold,
         min_separation_hz: 3.0 * spectrum.resolution_hz,
         max_peaks: Some(options.peaks),
     };
-    // A sinusoidal forcing shows as a line: find it in the fine FFT spectrum. A broadband
-    // road (the half-car) makes the single FFT a noisy periodogram: find the resonances in
-    // the averaged Welch PSD instead.
-    let broadband = model.is_some_and(|model| model.forcing_frequency_hz().is_none());
-    let (found, resolution_hz) = if broadband {
+    // A periodic forcing shows as a line: find it in the fine FFT spectrum. A broadband
+    // excitation makes the single FFT a noisy periodogram: find the resonances in the
+    // averaged Welch PSD instead.
+    let (found, resolution_hz) = if explanations.broadband {
         let peak_options = PeakOptions {
             min_separation_hz: 2.0 * psd.resolution_hz,
             ..peak_options
         };
-        (find_peaks(&psd.frequencies, &psd.density, &peak_options)?, psd.resolution_hz)
+        (
+            find_peaks(&psd.frequencies, &psd.density, &peak_options)?,
+            psd.resolution_hz,
+        )
     } else {
-        (find_peaks(&spectrum.frequencies, &spectrum.amplitudes, &peak_options)?, spectrum.resolution_hz)
+        (
+            find_peaks(&spectrum.frequencies, &spectrum.amplitudes, &peak_options)?,
+            spectrum.resolution_hz,
+        )
     };
-    let modes = model.map(PaperModel::modes).unwrap_or_default();
     let peaks: Vec<ExplainedPeak> = found
         .iter()
         .map(|peak| ExplainedPeak {
             frequency_hz: peak.frequency_hz,
             amplitude: peak.magnitude,
-            explanation: model.and_then(|model| explain(peak.frequency_hz, resolution_hz, model, &modes)),
+            explanation: explain(peak.frequency_hz, resolution_hz, explanations),
         })
         .collect();
     Ok(SpectralReport {
         options: *options,
         sample_rate_hz,
         frequency_resolution_hz: spectrum.resolution_hz,
-        unexplained_peaks: peaks.iter().filter(|peak| peak.explanation.is_none()).count(),
+        unexplained_peaks: peaks
+            .iter()
+            .filter(|peak| peak.explanation.is_none())
+            .count(),
         weighted_share_1_to_4_hz: weighted_psd.band_share(1.0, 4.0)?,
         weighted_share_4_to_8_hz: weighted_psd.band_share(4.0, 8.0)?,
-        forcing_frequency_hz: model.and_then(PaperModel::forcing_frequency_hz),
-        modes,
+        forcing: explanations.forcing.clone(),
+        modes: explanations.modes.clone(),
         peaks,
         data: SpectralData {
             frequencies: spectrum.frequencies,
@@ -182,8 +225,11 @@ impl SpectralReport {
             "Spectrum: fourth-order Butterworth low-pass at {} Hz (zero phase), FFT resolution {:.4} Hz, Welch segments of {} samples\n",
             self.options.cutoff_hz, self.frequency_resolution_hz, self.options.segment_length
         );
-        if let Some(forcing) = self.forcing_frequency_hz {
-            text.push_str(&format!("  terrain forcing frequency V/λ: {forcing:.3} Hz\n"));
+        for forcing in &self.forcing {
+            text.push_str(&format!(
+                "  {}: {:.3} Hz\n",
+                forcing.label, forcing.frequency_hz
+            ));
         }
         for (index, mode) in self.modes.iter().enumerate() {
             text.push_str(&format!(
@@ -200,11 +246,12 @@ impl SpectralReport {
                 "    {:8.3} Hz  amplitude {:.4e}  {}\n",
                 peak.frequency_hz,
                 peak.amplitude,
-                peak.explanation.as_deref().unwrap_or("(not explained by the model)")
+                peak.explanation.as_deref().unwrap_or("(not explained)")
             ));
         }
         text.push_str(&format!(
-            "  share of the Wk-weighted energy: {:.1} % in 1–4 Hz, {:.1} % in 4–8 Hz\n",
+            "  share of the {}-weighted energy: {:.1} % in 1–4 Hz, {:.1} % in 4–8 Hz\n",
+            self.options.weighting,
             100.0 * self.weighted_share_1_to_4_hz,
             100.0 * self.weighted_share_4_to_8_hz
         ));
@@ -215,7 +262,11 @@ impl SpectralReport {
     pub fn figure(&self, title: &str) -> Figure {
         let limit = (2.0 * self.options.cutoff_hz).min(self.sample_rate_hz / 2.0);
         let clip = |x: &[f64], y: &[f64]| -> (Vec<f64>, Vec<f64>) {
-            x.iter().zip(y).filter(|(x, _)| **x <= limit).map(|(x, y)| (*x, *y)).unzip()
+            x.iter()
+                .zip(y)
+                .filter(|(x, _)| **x <= limit)
+                .map(|(x, y)| (*x, *y))
+                .unzip()
         };
         let (frequencies, amplitudes) = clip(&self.data.frequencies, &self.data.amplitudes);
         let (psd_frequencies, psd) = clip(&self.data.psd_frequencies, &self.data.psd);
@@ -223,11 +274,18 @@ impl SpectralReport {
         Figure {
             charts: vec![
                 Chart {
-                    title: format!("{title}: FFT amplitude spectrum (Butterworth low-pass {} Hz)", self.options.cutoff_hz),
+                    title: format!(
+                        "{title}: FFT amplitude spectrum (Butterworth low-pass {} Hz)",
+                        self.options.cutoff_hz
+                    ),
                     x_label: "frequency (Hz)".into(),
                     y_label: "amplitude".into(),
                     series: vec![Series::new("amplitude", frequencies, amplitudes)],
-                    markers: self.peaks.iter().map(|peak| (peak.frequency_hz, format!("{:.2} Hz", peak.frequency_hz))).collect(),
+                    markers: self
+                        .peaks
+                        .iter()
+                        .map(|peak| (peak.frequency_hz, format!("{:.2} Hz", peak.frequency_hz)))
+                        .collect(),
                     ..Chart::default()
                 },
                 Chart {
@@ -236,10 +294,18 @@ impl SpectralReport {
                     y_label: "PSD (unit²/Hz)".into(),
                     series: vec![
                         Series::new("low-passed", psd_frequencies.clone(), psd),
-                        Series::new("Wk-weighted", psd_frequencies, weighted_psd),
+                        Series::new(
+                            format!("{}-weighted", self.options.weighting),
+                            psd_frequencies,
+                            weighted_psd,
+                        ),
                     ],
                     log_y: true,
-                    markers: vec![(1.0, "1 Hz".into()), (4.0, "4 Hz".into()), (8.0, "8 Hz".into())],
+                    markers: vec![
+                        (1.0, "1 Hz".into()),
+                        (4.0, "4 Hz".into()),
+                        (8.0, "8 Hz".into()),
+                    ],
                 },
             ],
             width: 1100,

@@ -8,9 +8,9 @@ use std::fmt::Write;
 use serde::Serialize;
 
 use crate::iso2631::{
-    caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv, evaluate_axis_with, exposure_vdv,
-    vector_sum, Axis, AxisSummary, CautionZoneEquation, CautionZoneVerdict, EuVerdict, EvaluationOptions,
-    Iso2631Error, Weighting,
+    caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
+    evaluate_axis_with, exposure_vdv, vector_sum, Axis, AxisSummary, CautionZoneEquation,
+    CautionZoneVerdict, EuVerdict, EvaluationOptions, Iso2631Error, Weighting,
 };
 
 /// One axis to assess.
@@ -52,14 +52,21 @@ pub struct Assessment {
 }
 
 /// Evaluates every axis and what follows from them.
-pub fn assess(records: &[AxisRecord], sample_rate_hz: f64, exposure_hours: f64, options: &EvaluationOptions) -> Result<Assessment, Iso2631Error> {
+pub fn assess(
+    records: &[AxisRecord],
+    sample_rate_hz: f64,
+    exposure_hours: f64,
+    options: &EvaluationOptions,
+) -> Result<Assessment, Iso2631Error> {
     let mut axes = BTreeMap::new();
     let mut sources = BTreeMap::new();
     let mut a_w = [0.0; 3];
     let mut vdv = [0.0; 3];
     let mut duration_s = 0.0;
     for record in records {
-        let weighting = record.weighting.unwrap_or_else(|| record.axis.seated_weighting());
+        let weighting = record
+            .weighting
+            .unwrap_or_else(|| record.axis.seated_weighting());
         let summary = evaluate_axis_with(record.samples, sample_rate_hz, weighting, options)?;
         a_w[record.axis.index()] = summary.a_w;
         vdv[record.axis.index()] = summary.vdv;
@@ -110,26 +117,62 @@ impl Assessment {
                 "  axis {axis} ({}, {}, {:.1} s at {:.6} Hz)",
                 self.sources[axis], summary.weighting, summary.duration_s, summary.sample_rate_hz
             );
-            let _ = writeln!(text, "    unweighted r.m.s.         {:10.4} m/s2", summary.rms);
-            let _ = writeln!(text, "    weighted r.m.s. a_w       {:10.4} m/s2", summary.a_w);
-            let _ = writeln!(text, "    MTVV (1 s)                {:10.4} m/s2", summary.mtvv);
-            let _ = writeln!(text, "    VDV                       {:10.4} m/s1.75", summary.vdv);
-            let _ = writeln!(text, "    crest factor              {:>10}", optional(summary.crest_factor));
+            let _ = writeln!(
+                text,
+                "    unweighted r.m.s.         {:10.4} m/s2",
+                summary.rms
+            );
+            let _ = writeln!(
+                text,
+                "    weighted r.m.s. a_w       {:10.4} m/s2",
+                summary.a_w
+            );
+            let _ = writeln!(
+                text,
+                "    MTVV (1 s)                {:10.4} m/s2",
+                summary.mtvv
+            );
+            let _ = writeln!(
+                text,
+                "    VDV                       {:10.4} m/s1.75",
+                summary.vdv
+            );
+            let _ = writeln!(
+                text,
+                "    crest factor              {:>10}",
+                optional(summary.crest_factor)
+            );
             let _ = writeln!(
                 text,
                 "    MTVV/a_w                  {:>10}{}",
                 optional(summary.mtvv_ratio),
-                if summary.mtvv_ratio_exceeded { "  > 1.5: use the additional methods" } else { "" }
+                if summary.mtvv_ratio_exceeded {
+                    "  > 1.5: use the additional methods"
+                } else {
+                    ""
+                }
             );
             let _ = writeln!(
                 text,
                 "    VDV/(a_w T^1/4)           {:>10}{}",
                 optional(summary.vdv_ratio),
-                if summary.vdv_ratio_exceeded { "  > 1.75: use the additional methods" } else { "" }
+                if summary.vdv_ratio_exceeded {
+                    "  > 1.75: use the additional methods"
+                } else {
+                    ""
+                }
             );
         }
-        let _ = writeln!(text, "  vibration total value a_v (health 1.4, 1.4, 1)   {:.4} m/s2", self.a_v_health);
-        let _ = writeln!(text, "  vibration total value a_v (comfort 1, 1, 1)      {:.4} m/s2: {}", self.a_v_comfort, self.comfort);
+        let _ = writeln!(
+            text,
+            "  vibration total value a_v (health 1.4, 1.4, 1)   {:.4} m/s2",
+            self.a_v_health
+        );
+        let _ = writeln!(
+            text,
+            "  vibration total value a_v (comfort 1, 1, 1)      {:.4} m/s2: {}",
+            self.a_v_comfort, self.comfort
+        );
         let _ = writeln!(
             text,
             "  daily exposure for {} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: action 0.5, limit 1.15)",

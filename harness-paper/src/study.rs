@@ -3,10 +3,12 @@
 
 use serde::Serialize;
 
-use crate::fmu::{Assignment, Experiment, Fmu, FmuError, Session};
-use crate::iso2631::{comfort_label, evaluate_axis, Iso2631Error, Weighting};
-use crate::objective::root_mean_square;
-use crate::plot::{Chart, Figure, PlotError, Series};
+use harness_core::fmu::{Assignment, Experiment, Fmu, FmuError, Session};
+use harness_core::iso2631::{comfort_label, evaluate_axis, Iso2631Error, Weighting};
+use harness_core::plot::{Chart, Figure, PlotError, Series};
+use harness_core::signal::{peak_magnitude, root_mean_square};
+
+use crate::published;
 
 /// k2 standing for "k2 → ∞" in the no-suspension case: 100 times Table II's 10 000 N/m.
 /// The seat–ground mode it makes (about 18 Hz for m2 = 80 kg) is still resolved by RK4 at
@@ -14,37 +16,71 @@ use crate::plot::{Chart, Figure, PlotError, Series};
 /// stiffer k2 holds the seat to the ground: its motion vanishes as k2 grows.
 pub const NO_SUSPENSION_STIFFNESS: f64 = 1.0e6;
 
-/// The paper's reported optimum (Fig. 5).
-pub const PAPER_OPTIMUM: [(&str, f64); 4] = [("m2", 40.05), ("k2", 18726.12), ("c2", 19940.50), ("V", 2.48)];
+/// Which case a result is: the report finds cases by key, never by their display name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CaseKey {
+    Baseline,
+    SoftSeat,
+    MediumSeat,
+    StiffSeat,
+    LightDamping,
+    TableDamping,
+    HeavyDamping,
+    NoSuspension,
+    PaperOptimum,
+    OurOptimum,
+    HalfCarBaseline,
+    HalfCarOptimum,
+}
 
-/// One case of the study: a name and the parameters it changes from Table II.
+/// One case of the study: its key, a name for people and the parameters it changes from
+/// Table II.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StudyCase {
+    pub key: CaseKey,
     pub name: String,
     pub settings: Vec<(String, f64)>,
 }
 
 impl StudyCase {
-    pub fn new(name: &str, settings: &[(&str, f64)]) -> StudyCase {
+    pub fn new(key: CaseKey, name: &str, settings: &[(&str, f64)]) -> StudyCase {
         StudyCase {
+            key,
             name: name.to_string(),
-            settings: settings.iter().map(|(name, value)| (name.to_string(), *value)).collect(),
+            settings: settings
+                .iter()
+                .map(|(name, value)| (name.to_string(), *value))
+                .collect(),
         }
     }
+}
+
+/// The result of `key` among `results`.
+pub fn find_case(results: &[CaseResult], key: CaseKey) -> Option<&CaseResult> {
+    results.iter().find(|result| result.case.key == key)
 }
 
 /// The cases of section III.B, in the paper's order, then the optimum.
 pub fn paper_cases() -> Vec<StudyCase> {
     vec![
-        StudyCase::new("Table II baseline", &[]),
-        StudyCase::new("k2 = 3000 N/m", &[("k2", 3000.0)]),
-        StudyCase::new("k2 = 5000 N/m", &[("k2", 5000.0)]),
-        StudyCase::new("k2 = 7000 N/m", &[("k2", 7000.0)]),
-        StudyCase::new("c2 = 100 N.s/m", &[("c2", 100.0)]),
-        StudyCase::new("c2 = 400 N.s/m", &[("c2", 400.0)]),
-        StudyCase::new("c2 = 600 N.s/m", &[("c2", 600.0)]),
-        StudyCase::new("no suspension (c2 = 0, k2 = 1e6)", &[("c2", 0.0), ("k2", NO_SUSPENSION_STIFFNESS)]),
-        StudyCase::new("paper's optimum", &PAPER_OPTIMUM),
+        StudyCase::new(CaseKey::Baseline, "Table II baseline", &[]),
+        StudyCase::new(CaseKey::SoftSeat, "k2 = 3000 N/m", &[("k2", 3000.0)]),
+        StudyCase::new(CaseKey::MediumSeat, "k2 = 5000 N/m", &[("k2", 5000.0)]),
+        StudyCase::new(CaseKey::StiffSeat, "k2 = 7000 N/m", &[("k2", 7000.0)]),
+        StudyCase::new(CaseKey::LightDamping, "c2 = 100 N.s/m", &[("c2", 100.0)]),
+        StudyCase::new(CaseKey::TableDamping, "c2 = 400 N.s/m", &[("c2", 400.0)]),
+        StudyCase::new(CaseKey::HeavyDamping, "c2 = 600 N.s/m", &[("c2", 600.0)]),
+        StudyCase::new(
+            CaseKey::NoSuspension,
+            "no suspension (c2 = 0, k2 = 1e6)",
+            &[("c2", 0.0), ("k2", NO_SUSPENSION_STIFFNESS)],
+        ),
+        StudyCase::new(
+            CaseKey::PaperOptimum,
+            "paper's optimum",
+            &published::OPTIMUM,
+        ),
     ]
 }
 
@@ -86,16 +122,23 @@ pub enum StudyError {
     Iso2631 { case: String, source: Iso2631Error },
     #[error(transparent)]
     Plot(#[from] PlotError),
+    #[error("writing {path}: {reason}")]
+    Write { path: String, reason: String },
 }
 
-const RECORDED: [&str; 4] = ["seat_acceleration", "seat_displacement", "frame_displacement", "pitch_angle"];
-
-fn peak(values: &[f64]) -> f64 {
-    values.iter().fold(0.0, |peak: f64, value| peak.max(value.abs()))
-}
+const RECORDED: [&str; 4] = [
+    "seat_acceleration",
+    "seat_displacement",
+    "frame_displacement",
+    "pitch_angle",
+];
 
 /// Runs every case on one FMU instance (reset between cases).
-pub fn run_study(fmu: &Fmu, cases: &[StudyCase], experiment: &Experiment) -> Result<Vec<CaseResult>, StudyError> {
+pub fn run_study(
+    fmu: &Fmu,
+    cases: &[StudyCase],
+    experiment: &Experiment,
+) -> Result<Vec<CaseResult>, StudyError> {
     let recorded: Vec<String> = RECORDED.iter().map(|name| name.to_string()).collect();
     let mut session = Session::new(fmu, &recorded).map_err(|source| StudyError::Fmu {
         case: "(instantiation)".into(),
@@ -128,14 +171,15 @@ pub fn run_study(fmu: &Fmu, cases: &[StudyCase], experiment: &Experiment) -> Res
                 pitch_angle: column("pitch_angle"),
                 seat_acceleration: column("seat_acceleration"),
             };
-            let summary = evaluate_axis(&traces.seat_acceleration, sample_rate_hz, Weighting::Wk).map_err(iso_error)?;
+            let summary = evaluate_axis(&traces.seat_acceleration, sample_rate_hz, Weighting::Wk)
+                .map_err(iso_error)?;
             Ok(CaseResult {
                 case: case.clone(),
                 rms: root_mean_square(&traces.seat_acceleration),
                 a_w: summary.a_w,
                 vdv: summary.vdv,
-                peak_seat_displacement: peak(&traces.seat_displacement),
-                peak_frame_displacement: peak(&traces.frame_displacement),
+                peak_seat_displacement: peak_magnitude(&traces.seat_displacement),
+                peak_frame_displacement: peak_magnitude(&traces.frame_displacement),
                 final_pitch: traces.pitch_angle.last().copied().unwrap_or_default(),
                 comfort: comfort_label(summary.a_w).map_err(iso_error)?,
                 traces,
@@ -170,8 +214,14 @@ pub fn markdown_table(results: &[CaseResult]) -> String {
 pub fn seat_displacement_figure(results: &[CaseResult]) -> Figure {
     let series = results
         .iter()
-        .filter(|result| result.case.name != "paper's optimum")
-        .map(|result| Series::new(result.case.name.clone(), result.traces.times.clone(), result.traces.seat_displacement.clone()))
+        .filter(|result| result.case.key != CaseKey::PaperOptimum)
+        .map(|result| {
+            Series::new(
+                result.case.name.clone(),
+                result.traces.times.clone(),
+                result.traces.seat_displacement.clone(),
+            )
+        })
         .collect();
     Figure {
         charts: vec![Chart {
@@ -194,17 +244,73 @@ pub fn optimum_figure(results: &[&CaseResult]) -> Figure {
         y_label: y_label.into(),
         series: results
             .iter()
-            .map(|result| Series::new(result.case.name.clone(), result.traces.times.clone(), pick(&result.traces).clone()))
+            .map(|result| {
+                Series::new(
+                    result.case.name.clone(),
+                    result.traces.times.clone(),
+                    pick(&result.traces).clone(),
+                )
+            })
             .collect(),
         ..Chart::default()
     };
     Figure {
         charts: vec![
-            panel("Frame displacement z1 after optimisation (Fig. 4)", "z1 (m)", |traces| &traces.frame_displacement),
+            panel(
+                "Frame displacement z1 after optimisation (Fig. 4)",
+                "z1 (m)",
+                |traces| &traces.frame_displacement,
+            ),
             panel("Frame pitch θ1", "θ1 (rad)", |traces| &traces.pitch_angle),
-            panel("Seat displacement z2", "z2 (m)", |traces| &traces.seat_displacement),
+            panel("Seat displacement z2", "z2 (m)", |traces| {
+                &traces.seat_displacement
+            }),
         ],
         width: 1100,
         height: 1100,
     }
+}
+
+/// Runs the study, with `common` settings before each case's own, and writes its table
+/// (`study.md`, `study.json`) and figures (Fig. 3 and 4) into `out`.
+pub fn run_and_write_study(
+    fmu: &Fmu,
+    common: &[(String, f64)],
+    experiment: &Experiment,
+    out: &std::path::Path,
+) -> Result<Vec<CaseResult>, StudyError> {
+    let cases: Vec<_> = paper_cases()
+        .into_iter()
+        .map(|mut case| {
+            let mut settings = common.to_vec();
+            settings.append(&mut case.settings);
+            case.settings = settings;
+            case
+        })
+        .collect();
+    let results = run_study(fmu, &cases, experiment)?;
+    let write_error = |name: &str, reason: String| StudyError::Write {
+        path: out.join(name).display().to_string(),
+        reason,
+    };
+    std::fs::create_dir_all(out).map_err(|error| write_error("", error.to_string()))?;
+    harness_core::output::write_atomically(
+        &out.join("study.md"),
+        markdown_table(&results).as_bytes(),
+    )
+    .map_err(|error| write_error("study.md", error.to_string()))?;
+    let json = serde_json::to_string_pretty(&results)
+        .map_err(|error| write_error("study.json", error.to_string()))?;
+    harness_core::output::write_atomically(&out.join("study.json"), json.as_bytes())
+        .map_err(|error| write_error("study.json", error.to_string()))?;
+    harness_core::plot::save(
+        &seat_displacement_figure(&results),
+        &out.join("seat_displacement"),
+    )?;
+    let optimum: Vec<&CaseResult> = results
+        .iter()
+        .filter(|result| result.case.key == CaseKey::PaperOptimum)
+        .collect();
+    harness_core::plot::save(&optimum_figure(&optimum), &out.join("optimum"))?;
+    Ok(results)
 }

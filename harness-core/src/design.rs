@@ -1,0 +1,344 @@
+//! A design optimisation on an FMU: the genetic algorithm over some of its parameters,
+//! evaluated in parallel with one FMU instance per worker, then checked by an independent
+//! compass search; and the files that record it.
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
+use crate::objective::{
+    check_design_variables, DesignEvaluator, ObjectiveError, ObjectiveKind, ObjectiveSpec,
+    PeakConstraint,
+};
+use crate::optimize::{
+    parse_variable, with_threaded_evaluator, GaOptions, GenerationRecord, GeneticAlgorithm,
+    OptimizationResult, StallCriterion, Variable,
+};
+use crate::plot::PlotError;
+use crate::verification::{compass_search, SearchResult};
+
+/// What an optimisation is asked to do.
+#[derive(Debug, Clone)]
+pub struct OptimizeSettings {
+    /// The design variables and their ranges, NAME=LOW:HIGH each.
+    pub variables: Vec<String>,
+    pub population: usize,
+    pub generations: usize,
+    /// Seed of the GA's random numbers.
+    pub seed: u64,
+    /// Stop after this many generations without improvement.
+    pub stall: Option<usize>,
+    pub objective: ObjectiveKind,
+    /// The acceleration output to minimise.
+    pub output: String,
+    /// Limits on outputs' peak absolute values.
+    pub constraints: Vec<PeakConstraint>,
+    /// Other parameters set in every run, NAME=VALUE each.
+    pub set: Vec<String>,
+    /// Simulated time per evaluation, s.
+    pub stop: f64,
+    /// Communication step, s.
+    pub step: f64,
+    /// Worker threads (0: one per core).
+    pub threads: usize,
+    /// Skip the compass-search check.
+    pub no_check: bool,
+}
+
+/// Why an optimisation could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum DesignError {
+    #[error(transparent)]
+    Fmu(#[from] FmuError),
+    #[error(transparent)]
+    Objective(#[from] ObjectiveError),
+    #[error("{0}")]
+    Settings(String),
+    #[error("the optimisation failed: {0}")]
+    Run(String),
+    #[error("writing {path}: {reason}")]
+    Write { path: String, reason: String },
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+}
+
+/// The GA's answer and its check.
+#[derive(Debug, Serialize)]
+pub struct OptimizeReport {
+    pub fmu: String,
+    pub objective: ObjectiveSpec,
+    pub threads: usize,
+    pub wall_time_s: f64,
+    pub evaluations_per_second: f64,
+    pub result: OptimizationResult,
+    pub check: Option<SearchResult>,
+    /// Whether the compass search found no design better than the GA's by more than 0.01 %.
+    pub confirmed: Option<bool>,
+}
+
+impl OptimizeSettings {
+    pub fn variables(&self) -> Result<Vec<Variable>, DesignError> {
+        if self.variables.is_empty() {
+            return Err(DesignError::Settings(
+                "no design variable: give at least one NAME=LOW:HIGH".into(),
+            ));
+        }
+        self.variables
+            .iter()
+            .map(|text| {
+                parse_variable(text).map_err(|error| DesignError::Settings(error.to_string()))
+            })
+            .collect()
+    }
+
+    pub fn options(&self) -> GaOptions {
+        GaOptions {
+            population_size: self.population,
+            generations: self.generations,
+            seed: self.seed,
+            stall: self.stall.map(|generations| StallCriterion {
+                generations,
+                tolerance: 0.0,
+            }),
+            ..GaOptions::default()
+        }
+    }
+
+    pub fn spec(&self, fmu: &Fmu) -> Result<ObjectiveSpec, DesignError> {
+        let fixed = self
+            .set
+            .iter()
+            .map(|text| Assignment::parse(&fmu.info, text))
+            .collect::<Result<_, _>>()?;
+        find_variable(&fmu.info, &self.output)
+            .map_err(|error| DesignError::Settings(format!("the output to minimise: {error}")))?;
+        for constraint in &self.constraints {
+            find_variable(&fmu.info, &constraint.output)
+                .map_err(|error| DesignError::Settings(format!("a constraint: {error}")))?;
+        }
+        Ok(ObjectiveSpec {
+            output: self.output.clone(),
+            kind: self.objective,
+            experiment: Experiment::new(0.0, self.stop, self.step)?,
+            fixed,
+            constraints: self.constraints.clone(),
+        })
+    }
+}
+
+/// Runs the GA (and its check) as configured; `progress` is called after each generation.
+pub fn optimize(
+    fmu: &Fmu,
+    settings: &OptimizeSettings,
+    mut progress: impl FnMut(&GenerationRecord),
+) -> Result<OptimizeReport, DesignError> {
+    let variables = settings.variables()?;
+    check_design_variables(fmu, &variables)?;
+    let spec = settings.spec(fmu)?;
+    let genetic_algorithm = GeneticAlgorithm::new(variables.clone(), settings.options())
+        .map_err(|error| DesignError::Settings(error.to_string()))?;
+    let threads = if settings.threads == 0 {
+        std::thread::available_parallelism().map_or(1, usize::from)
+    } else {
+        settings.threads
+    };
+    let started = std::time::Instant::now();
+    let result = with_threaded_evaluator(
+        threads,
+        |_worker| DesignEvaluator::new(fmu, &spec, &variables),
+        |evaluator, values| evaluator.evaluate(values),
+        |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
+    )
+    .map_err(|error| DesignError::Run(error.to_string()))?
+    .map_err(|error| DesignError::Run(error.to_string()))?;
+    let wall_time_s = started.elapsed().as_secs_f64();
+    let check = if settings.no_check {
+        None
+    } else {
+        let mut evaluator = DesignEvaluator::new(fmu, &spec, &variables)?;
+        Some(compass_search(
+            &variables,
+            &result.best_values,
+            0.05,
+            1e-4,
+            2000,
+            |values| evaluator.evaluate(values),
+        )?)
+    };
+    let confirmed = check.as_ref().map(|check| {
+        check.best_violation >= result.best_violation
+            && check.best_objective >= result.best_objective * (1.0 - 1e-4)
+    });
+    Ok(OptimizeReport {
+        fmu: fmu.path.display().to_string(),
+        objective: spec,
+        threads,
+        wall_time_s,
+        evaluations_per_second: result.evaluations as f64 / wall_time_s,
+        result,
+        check,
+        confirmed,
+    })
+}
+
+pub fn describe(report: &OptimizeReport) -> String {
+    let result = &report.result;
+    let mut text = format!(
+        "Genetic algorithm: population {}, {} generations run ({:?}), {} evaluations on {} threads in {:.2} s ({:.0} evaluations/s)\n",
+        result.options.population_size,
+        result.generations,
+        result.stop_reason,
+        result.evaluations,
+        report.threads,
+        report.wall_time_s,
+        report.evaluations_per_second
+    );
+    text.push_str(&format!(
+        "Objective: {} r.m.s. of {} over {} s\n",
+        match report.objective.kind {
+            ObjectiveKind::Raw => "unweighted",
+            ObjectiveKind::Wk => "Wk-weighted",
+        },
+        report.objective.output,
+        report.objective.experiment.stop_time
+    ));
+    for (variable, value) in result.variables.iter().zip(&result.best_values) {
+        text.push_str(&format!(
+            "  {:<8} = {:>14.6}   (range {} to {})\n",
+            variable.name(),
+            value,
+            variable.lower(),
+            variable.upper()
+        ));
+    }
+    text.push_str(&format!("  objective = {:.6} m/s2", result.best_objective));
+    if !report.objective.constraints.is_empty() {
+        text.push_str(&format!(
+            ", constraint violation {:.3e} ({})",
+            result.best_violation,
+            if result.feasible {
+                "feasible"
+            } else {
+                "infeasible"
+            }
+        ));
+    }
+    text.push('\n');
+    if let Some(check) = &report.check {
+        text.push_str(&format!(
+            "Check by compass search from the GA's best ({} evaluations): objective {:.6} m/s2{}; {}\n",
+            check.evaluations,
+            check.best_objective,
+            if check.at_bounds.is_empty() {
+                String::new()
+            } else {
+                format!(", at the bounds of {}", check.at_bounds.join(", "))
+            },
+            if report.confirmed == Some(true) {
+                "the GA's answer is confirmed (no better design within 0.01 %)".to_string()
+            } else {
+                "the compass search found a better design: the GA had not converged".to_string()
+            }
+        ));
+    }
+    text
+}
+
+/// result.json, history.csv and convergence.{png,svg}, each written atomically.
+pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignError> {
+    let write_error = |path: &Path, reason: String| DesignError::Write {
+        path: path.display().to_string(),
+        reason,
+    };
+    std::fs::create_dir_all(out).map_err(|error| write_error(out, error.to_string()))?;
+    let json = serde_json::to_string_pretty(report)
+        .map_err(|error| write_error(&out.join("result.json"), error.to_string()))?;
+    crate::output::write_atomically(&out.join("result.json"), json.as_bytes())
+        .map_err(|error| write_error(&out.join("result.json"), error.to_string()))?;
+    let history = history_csv(report)
+        .map_err(|error| write_error(&out.join("history.csv"), error.to_string()))?;
+    crate::output::write_atomically(&out.join("history.csv"), &history)
+        .map_err(|error| write_error(&out.join("history.csv"), error.to_string()))?;
+    let generations: Vec<f64> = report
+        .result
+        .history
+        .iter()
+        .map(|record| record.generation as f64)
+        .collect();
+    let best: Vec<f64> = report
+        .result
+        .history
+        .iter()
+        .map(|record| record.best_objective)
+        .collect();
+    let mean: Vec<f64> = report
+        .result
+        .history
+        .iter()
+        .map(|record| record.mean_objective)
+        .collect();
+    let figure = crate::plot::Figure {
+        charts: vec![crate::plot::Chart {
+            title: "GA convergence".into(),
+            x_label: "generation".into(),
+            y_label: "objective (m/s2)".into(),
+            series: vec![
+                crate::plot::Series::new("best", generations.clone(), best),
+                crate::plot::Series::new(
+                    "population mean",
+                    generations,
+                    mean.iter()
+                        .map(|value| if value.is_finite() { *value } else { f64::NAN })
+                        .collect(),
+                ),
+            ],
+            log_y: true,
+            markers: Vec::new(),
+        }],
+        width: 900,
+        height: 500,
+    };
+    crate::plot::save(&figure, &out.join("convergence"))?;
+    Ok(())
+}
+
+/// The per-generation history as CSV (numbers in their shortest round-trip form).
+fn history_csv(report: &OptimizeReport) -> Result<Vec<u8>, csv::Error> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let mut header: Vec<String> = [
+        "generation",
+        "evaluations",
+        "best_objective",
+        "best_violation",
+        "mean_objective",
+        "worst_objective",
+        "feasible",
+    ]
+    .map(str::to_string)
+    .to_vec();
+    header.extend(
+        report
+            .result
+            .variables
+            .iter()
+            .map(|variable| format!("best_{}", variable.name())),
+    );
+    writer.write_record(&header)?;
+    for record in &report.result.history {
+        let mut row = vec![
+            record.generation.to_string(),
+            record.evaluations.to_string(),
+            format!("{:?}", record.best_objective),
+            format!("{:?}", record.best_violation),
+            format!("{:?}", record.mean_objective),
+            format!("{:?}", record.worst_objective),
+            record.feasible.to_string(),
+        ];
+        row.extend(record.best_values.iter().map(|value| format!("{value:?}")));
+        writer.write_record(&row)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|error| error.into_error().into())
+}

@@ -1,0 +1,28 @@
+//! A generic toolkit for whole-body vibration work on FMI 2.0 Co-Simulation FMUs and on
+//! measured records. It knows no particular model: every model-specific fact (which output
+//! to rate, the modes and forcing frequencies that explain a spectrum's peaks) enters through
+//! its API as plain data.
+//!
+//! - [`fmu`]: importing an FMU (with the archive checks) and the master that steps it;
+//! - [`record`]: acceleration records from CSV files;
+//! - [`iso2631`]: the ISO 2631-1 frequency weightings and evaluation quantities;
+//! - [`assessment`]: a one- to three-axis ISO 2631-1 assessment with its verdicts;
+//! - [`signal`]: filters, spectra, Welch PSDs and peaks; [`spectral`] puts them together;
+//! - [`modal`]: the modes of a linear second-order system M q'' + C q' + K q = f;
+//! - [`optimize`]: the genetic algorithm; [`verification`]: the compass search that checks
+//!   it; [`objective`]: an FMU output as the objective; [`design`]: the three together;
+//! - [`plot`]: figures as PNG and SVG; [`output`]: result files written atomically.
+
+pub mod assessment;
+pub mod design;
+pub mod fmu;
+pub mod iso2631;
+pub mod modal;
+pub mod objective;
+pub mod optimize;
+pub mod output;
+pub mod plot;
+pub mod record;
+pub mod signal;
+pub mod spectral;
+pub mod verification;
