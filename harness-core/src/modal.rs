@@ -67,9 +67,9 @@ mod tests {
 
     #[test]
     fn a_damped_oscillator_has_the_textbook_frequency_and_ratio() {
-        let (mass, damping, stiffness) = (3.0, 4.0, 1200.0);
-        let omega: f64 = (stiffness / mass as f64).sqrt();
-        let ratio = damping / (2.0 * (stiffness * mass as f64).sqrt());
+        let (mass, damping, stiffness): (f64, f64, f64) = (3.0, 4.0, 1200.0);
+        let omega: f64 = (stiffness / mass).sqrt();
+        let ratio = damping / (2.0 * (stiffness * mass).sqrt());
         let one = |value: f64| DMatrix::from_element(1, 1, value);
         let found = modes(&one(mass), &one(damping), &one(stiffness));
         assert_eq!(found.len(), 1, "{found:?}");

@@ -1,7 +1,7 @@
 //! Property: every individual the algorithm ever asks to evaluate lies within the bounds,
 //! for random bounds, seeds and operator settings.
 
-use harness::optimize::{Evaluation, Evaluator, GaOptions, GeneticAlgorithm, Variable};
+use harness_core::optimize::{Evaluation, Evaluator, GaOptions, GeneticAlgorithm, Variable};
 use proptest::prelude::*;
 use std::convert::Infallible;
 

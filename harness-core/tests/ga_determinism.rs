@@ -1,7 +1,7 @@
 //! A run is a pure function of the search space, the options and the objective: the same
 //! for 1 or N evaluation threads and for the same seed, different for another seed.
 
-use harness::optimize::{
+use harness_core::optimize::{
     with_threaded_evaluator, Evaluation, GaOptions, GeneticAlgorithm, OptimizationResult,
     SerialEvaluator, Variable,
 };

@@ -1,7 +1,7 @@
 //! The genetic algorithm finds known optima: a shifted sphere in 4-D and the global
 //! minimum of Rastrigin's function in 2-D, for several seeds.
 
-use harness::optimize::{
+use harness_core::optimize::{
     Evaluation, GaOptions, GeneticAlgorithm, OptimizationResult, SerialEvaluator, Variable,
 };
 use std::convert::Infallible;

@@ -1,6 +1,6 @@
 //! The stall criterion, constraint handling, and every validation and run error.
 
-use harness::optimize::{
+use harness_core::optimize::{
     parse_variable, ConfigError, Evaluation, Evaluator, GaOptions, GeneticAlgorithm, RunError,
     SerialEvaluator, StallCriterion, StopReason, Variable,
 };

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use approx::assert_relative_eq;
-use harness::fmu::{
+use harness_core::fmu::{
     open, simulate, Assignment, Experiment, Fmu, FmuError, Session, Trace, Value, ValueType,
 };
 

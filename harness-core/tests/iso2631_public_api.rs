@@ -6,7 +6,7 @@
 use std::f64::consts::{PI, SQRT_2};
 use std::path::PathBuf;
 
-use harness::iso2631::{
+use harness_core::iso2631::{
     analog_response, assess_daily_exposure, caution_zone, comfort_label, evaluate_axis,
     evaluate_seated, Axis, CautionZoneEquation, CautionZoneVerdict, EuVerdict, Iso2631Error,
     Weighting, WeightingFilter,

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use harness::plot::{save, validate, Chart, Figure, PlotError, Series};
+use harness_core::plot::{save, validate, Chart, Figure, PlotError, Series};
 
 fn out_dir() -> (PathBuf, Option<tempfile::TempDir>) {
     match std::env::var_os("HARNESS_PLOT_OUT") {

@@ -1,7 +1,7 @@
-//! Known-answer tests of `harness::signal`: Butterworth responses, FFT amplitudes, Welch
+//! Known-answer tests of `harness_core::signal`: Butterworth responses, FFT amplitudes, Welch
 //! PSD (Parseval, sine power), peak finding and zero-phase filtering.
 
-use harness::signal::{
+use harness_core::signal::{
     amplitude_spectrum, band_energy_share, find_peaks, welch_psd, Butterworth, PeakOptions,
     SignalError, Window,
 };

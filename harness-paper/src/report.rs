@@ -218,6 +218,11 @@ fn fixed(value: f64, digits: usize) -> String {
     format!("{value:.digits$}")
 }
 
+/// `value` in its shortest form, as Rust's `{}` writes it (2 for 2.0).
+fn plain(value: f64) -> String {
+    format!("{value}")
+}
+
 /// `value` in exponent form with `digits` decimals.
 fn exponent(value: f64, digits: usize) -> String {
     format!("{value:.digits$e}")
@@ -235,6 +240,7 @@ fn environment() -> Result<Environment<'static>, minijinja::Error> {
     environment.set_lstrip_blocks(true);
     environment.add_filter("fixed", fixed);
     environment.add_filter("exponent", exponent);
+    environment.add_filter("plain", plain);
     environment.add_function("percent", percent);
     environment.add_template("report.md", MARKDOWN_TEMPLATE)?;
     environment.add_template("report.html", HTML_TEMPLATE)?;

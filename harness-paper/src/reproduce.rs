@@ -175,7 +175,7 @@ fn start_value(fmu: &Fmu, name: &str) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-fn require<'a>(results: &'a [CaseResult], key: CaseKey) -> Result<&'a CaseResult, ReproduceError> {
+fn require(results: &[CaseResult], key: CaseKey) -> Result<&CaseResult, ReproduceError> {
     find_case(results, key)
         .ok_or_else(|| ReproduceError::Settings(format!("the study has no {key:?} case")))
 }

@@ -13,9 +13,11 @@ use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use harness::fmu::{open, Experiment, Session};
-use harness::objective::{DesignEvaluator, ObjectiveKind, ObjectiveSpec};
-use harness::optimize::{parse_variable, with_threaded_evaluator, GaOptions, GeneticAlgorithm};
+use harness_core::fmu::{open, Experiment, Session};
+use harness_core::objective::{DesignEvaluator, ObjectiveKind, ObjectiveSpec};
+use harness_core::optimize::{
+    parse_variable, with_threaded_evaluator, GaOptions, GeneticAlgorithm,
+};
 
 fn fastest(repetitions: usize, mut run: impl FnMut()) -> Duration {
     run();

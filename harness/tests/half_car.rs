@@ -6,16 +6,16 @@ mod common;
 
 use std::collections::BTreeMap;
 
-use harness::fmu::{open, Assignment, Experiment, Session};
-use harness::modes::PaperModel;
-use harness::signal::{find_peaks, welch_psd, PeakOptions};
+use harness_core::fmu::{open, Assignment, Experiment, Session};
+use harness_core::signal::{find_peaks, welch_psd, PeakOptions};
+use harness_paper::model::PaperModel;
 use seat_harvester::model::road::{class_bounds, class_value, RoadProfile, ROAD_SPACING};
 
 fn half_car_run(
     settings: &[&str],
     stop: f64,
     recorded: &[&str],
-) -> (harness::fmu::Trace, PaperModel) {
+) -> (harness_core::fmu::Trace, PaperModel) {
     let fmu = open(common::packed_fmu()).unwrap();
     let mut assignments = vec![Assignment::parse(&fmu.info, "model=half_car").unwrap()];
     let mut values = BTreeMap::from([("model".to_string(), 2.0)]);

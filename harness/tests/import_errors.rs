@@ -3,7 +3,7 @@
 
 mod common;
 
-use harness::fmu::{open, Assignment, FmuError};
+use harness_core::fmu::{open, Assignment, FmuError};
 
 fn temporary() -> tempfile::TempDir {
     tempfile::tempdir().unwrap()
@@ -13,7 +13,7 @@ fn model_description() -> Vec<u8> {
     std::fs::read(common::workspace_root().join("modelDescription.xml")).unwrap()
 }
 
-fn error_text(result: Result<harness::fmu::Fmu, FmuError>) -> String {
+fn error_text(result: Result<harness_core::fmu::Fmu, FmuError>) -> String {
     result.expect_err("opening should fail").to_string()
 }
 
@@ -165,8 +165,8 @@ fn a_value_the_fmu_refuses_is_reported_with_its_message() {
     // m2 = 0 passes the declared min = 0 but the FMU requires m2 > 0.
     let fmu = open(common::packed_fmu()).unwrap();
     let assignment = Assignment::parse(&fmu.info, "m2=0").unwrap();
-    let experiment = harness::fmu::Experiment::new(0.0, 1.0, 0.002).unwrap();
-    let message = harness::fmu::simulate(&fmu, &[assignment], &experiment, &[])
+    let experiment = harness_core::fmu::Experiment::new(0.0, 1.0, 0.002).unwrap();
+    let message = harness_core::fmu::simulate(&fmu, &[assignment], &experiment, &[])
         .unwrap_err()
         .to_string();
     assert!(

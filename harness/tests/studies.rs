@@ -4,8 +4,8 @@
 
 mod common;
 
-use harness::fmu::{open, Experiment};
-use harness::study::{paper_cases, run_study};
+use harness_core::fmu::{open, Experiment};
+use harness_paper::study::{paper_cases, run_study};
 
 /// (case, unweighted RMS, a_w, peak seat displacement, pitch at 10 s) from a run of this
 /// code, kept to catch unintended changes in the model, the master or the weighting.
@@ -191,7 +191,7 @@ fn bad_optimisation_options_are_refused_with_a_clear_error() {
 
 #[test]
 fn assess_rates_a_triaxial_record_per_axis() {
-    use harness::iso2631::{analog_response, Weighting};
+    use harness_core::iso2631::{analog_response, Weighting};
     let folder = tempfile::tempdir().unwrap();
     let path = folder.path().join("seat.csv");
     let fs = 500.0;

@@ -103,7 +103,7 @@ impl Biquad {
 /// A frequency weighting realised as a causal IIR filter for one sample rate.
 ///
 /// ```
-/// use harness::iso2631::{analog_response, Weighting, WeightingFilter};
+/// use harness_core::iso2631::{analog_response, Weighting, WeightingFilter};
 ///
 /// let fs = 500.0;
 /// let filter = WeightingFilter::new(Weighting::Wk, fs)?;
@@ -114,7 +114,7 @@ impl Biquad {
 /// assert!((digital / analog - 1.0).abs() < 1e-3);
 /// let weighted = filter.apply(&[0.0, 1.0, 0.0, -1.0]);
 /// assert_eq!(weighted.len(), 4);
-/// # Ok::<(), harness::iso2631::Iso2631Error>(())
+/// # Ok::<(), harness_core::iso2631::Iso2631Error>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct WeightingFilter {
@@ -195,14 +195,14 @@ impl WeightingFilter {
 /// The running state of a [`WeightingFilter`], for sample-by-sample (streaming) use.
 ///
 /// ```
-/// use harness::iso2631::{Weighting, WeightingFilter};
+/// use harness_core::iso2631::{Weighting, WeightingFilter};
 ///
 /// let filter = WeightingFilter::new(Weighting::Wd, 500.0)?;
 /// let mut stream = filter.stream();
 /// let block: Vec<f64> = (0..100).map(|k| (0.1 * k as f64).sin()).collect();
 /// let streamed: Vec<f64> = block.iter().map(|&x| stream.process(x)).collect();
 /// assert_eq!(streamed, filter.apply(&block));
-/// # Ok::<(), harness::iso2631::Iso2631Error>(())
+/// # Ok::<(), harness_core::iso2631::Iso2631Error>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct WeightingStream {

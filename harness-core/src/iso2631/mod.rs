@@ -42,7 +42,7 @@
 //! # Example
 //!
 //! ```
-//! use harness::iso2631::{
+//! use harness_core::iso2631::{
 //!     assess_daily_exposure, caution_zone, comfort_label, evaluate_seated,
 //!     CautionZoneEquation, EuVerdict,
 //! };
@@ -59,7 +59,7 @@
 //! assert_eq!(day.a8_verdict, EuVerdict::AboveActionValue);
 //! let zone = caution_zone(summary.dominant_a_w, 8.0, CautionZoneEquation::B1)?;
 //! println!("A(8) = {:.2} m/s², {zone}, comfort: {}", day.a8, comfort_label(summary.a_v_comfort)?);
-//! # Ok::<(), harness::iso2631::Iso2631Error>(())
+//! # Ok::<(), harness_core::iso2631::Iso2631Error>(())
 //! ```
 //!
 //! # References

@@ -92,7 +92,7 @@ impl AxisSummary {
 /// Evaluates one axis with weighting `w` and the default [`EvaluationOptions`].
 ///
 /// ```
-/// use harness::iso2631::{analog_response, evaluate_axis, Weighting};
+/// use harness_core::iso2631::{analog_response, evaluate_axis, Weighting};
 ///
 /// let fs = 500.0;
 /// let f = 5.0;
@@ -103,7 +103,7 @@ impl AxisSummary {
 /// let expected = analog_response(Weighting::Wk, f).norm() / 2f64.sqrt();
 /// assert!((summary.a_w / expected - 1.0).abs() < 0.01);
 /// assert!(!summary.additional_methods_needed());
-/// # Ok::<(), harness::iso2631::Iso2631Error>(())
+/// # Ok::<(), harness_core::iso2631::Iso2631Error>(())
 /// ```
 ///
 /// # Errors

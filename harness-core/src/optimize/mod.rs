@@ -14,7 +14,7 @@
 //! handled by Deb's feasibility rules.
 //!
 //! ```
-//! use harness::optimize::{parse_variable, Evaluation, GaOptions, GeneticAlgorithm, SerialEvaluator};
+//! use harness_core::optimize::{parse_variable, Evaluation, GaOptions, GeneticAlgorithm, SerialEvaluator};
 //!
 //! let variables = vec![parse_variable("x=-5:5")?, parse_variable("y=-5:5")?];
 //! let options = GaOptions { population_size: 30, generations: 60, seed: 7, ..GaOptions::default() };

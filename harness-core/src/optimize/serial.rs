@@ -8,7 +8,7 @@ use super::evaluation::{Evaluation, Evaluator};
 /// thread.
 ///
 /// ```
-/// use harness::optimize::{Evaluation, SerialEvaluator};
+/// use harness_core::optimize::{Evaluation, SerialEvaluator};
 /// let mut evaluator = SerialEvaluator::new(|x: &[f64]| {
 ///     Ok::<_, std::convert::Infallible>(Evaluation::feasible(x.iter().map(|v| v * v).sum()))
 /// });

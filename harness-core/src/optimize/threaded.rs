@@ -59,7 +59,7 @@ pub enum ThreadedError<E> {
 /// evaluated by `evaluate(&mut state, individual)`. The state type need not be `Send`.
 ///
 /// ```
-/// use harness::optimize::{with_threaded_evaluator, Evaluation, GaOptions, GeneticAlgorithm, Variable};
+/// use harness_core::optimize::{with_threaded_evaluator, Evaluation, GaOptions, GeneticAlgorithm, Variable};
 /// let variables = vec![Variable::new("x", -1.0, 1.0)?];
 /// let options = GaOptions { generations: 5, ..GaOptions::default() };
 /// let ga = GeneticAlgorithm::new(variables, options)?;

@@ -62,7 +62,7 @@ impl Variable {
     }
 }
 
-/// Reads the command-line form `NAME=LO:HI`, e.g. `m2=40:80` or `c = 1e2 : 5e3`
+/// Reads the command-line form `NAME=LO:HI`, e.g. `mass=40:80` or `c = 1e2 : 5e3`
 /// (whitespace around the parts is ignored).
 ///
 /// Errors name the text as given.
@@ -106,8 +106,8 @@ mod tests {
 
     #[test]
     fn parses_the_command_line_form() {
-        let v = parse_variable("m2=40:80").unwrap();
-        assert_eq!((v.name(), v.lower(), v.upper()), ("m2", 40.0, 80.0));
+        let v = parse_variable("mass=40:80").unwrap();
+        assert_eq!((v.name(), v.lower(), v.upper()), ("mass", 40.0, 80.0));
         let v: Variable = " c_seat = -1.5e3 : 2e3 ".parse().unwrap();
         assert_eq!(
             (v.name(), v.lower(), v.upper()),
@@ -118,13 +118,13 @@ mod tests {
     #[test]
     fn parse_errors_name_the_text() {
         for (text, fragment) in [
-            ("m2", "no `=`"),
-            ("m2=40", "no `:`"),
+            ("mass", "no `=`"),
+            ("mass=40", "no `:`"),
             ("=40:80", "name is empty"),
-            ("m2=forty:80", "lower bound `forty`"),
-            ("m2=40:", "upper bound ``"),
-            ("m2=80:40", "must be below"),
-            ("m2=40:inf", "must be finite"),
+            ("mass=forty:80", "lower bound `forty`"),
+            ("mass=40:", "upper bound ``"),
+            ("mass=80:40", "must be below"),
+            ("mass=40:inf", "must be finite"),
         ] {
             let error = parse_variable(text).unwrap_err();
             let message = error.to_string();

@@ -1,0 +1,112 @@
+//! `harness simulate` works on any FMU: it simulates and writes the CSV, rates an output
+//! only when asked or when the FMU marks one, and a record that cannot be rated is a warning,
+//! not a failure. The other FMU is `tests/fmus/oscillator/`, built here with gcc.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Builds the Oscillator test FMU into `folder` and returns the .fmu's path.
+fn oscillator(folder: &Path) -> PathBuf {
+    let source = common::workspace_root().join("tests/fmus/oscillator");
+    let library = folder.join("binaries/linux64/Oscillator.so");
+    std::fs::create_dir_all(library.parent().unwrap()).unwrap();
+    let status = Command::new("gcc")
+        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
+        .arg(&library)
+        .arg(source.join("oscillator.c"))
+        .arg("-lm")
+        .status()
+        .expect("running gcc");
+    assert!(status.success());
+    let fmu = folder.join("Oscillator.fmu");
+    let description = std::fs::read(source.join("modelDescription.xml")).unwrap();
+    let binary = std::fs::read(&library).unwrap();
+    common::write_zip(
+        &fmu,
+        &[
+            ("modelDescription.xml", &description),
+            ("binaries/linux64/Oscillator.so", &binary),
+        ],
+    );
+    fmu
+}
+
+#[test]
+fn another_fmu_is_simulated_without_a_rating() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = oscillator(folder.path());
+    let out = folder.path().join("run.csv");
+    let (ok, stdout, stderr) = common::harness(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--stop",
+        "2",
+        "--step",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(!stdout.contains("ISO 2631-1"), "{stdout}");
+    assert!(stderr.is_empty(), "{stderr}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("\"time\",\"position\",\"velocity\",\"acceleration\",\"steps\"")
+    );
+    assert_eq!(lines.count(), 201);
+}
+
+#[test]
+fn a_record_that_cannot_be_rated_is_a_warning() {
+    // 100 Hz is below the 200 Hz that Wk's 100 Hz band limit needs.
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = oscillator(folder.path());
+    let out = folder.path().join("run.csv");
+    let (ok, _, stderr) = common::harness(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--output",
+        "acceleration",
+        "--step",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(
+        stderr.contains("warning: acceleration was not rated"),
+        "{stderr}"
+    );
+    assert!(out.is_file());
+
+    // At 1 kHz it is rated.
+    let (ok, stdout, stderr) = common::harness(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--output",
+        "acceleration",
+        "--step",
+        "0.001",
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("weighted r.m.s. a_w"), "{stdout}");
+
+    // An unknown output is still an error.
+    let (ok, _, stderr) = common::harness(&["simulate", fmu.to_str().unwrap(), "--output", "nope"]);
+    assert!(!ok);
+    assert!(stderr.contains("unknown variable \"nope\""), "{stderr}");
+}
+
+#[test]
+fn the_seat_fmu_marks_its_seat_acceleration_for_rating() {
+    let fmu = common::packed_fmu().to_str().unwrap().to_string();
+    let (ok, stdout, stderr) = common::harness(&["simulate", &fmu, "--stop", "2", "--json"]);
+    assert!(ok, "{stderr}");
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(report["output"], "seat_acceleration");
+    assert!(report["assessment"]["axes"]["z"]["a_w"].as_f64().unwrap() > 0.0);
+}
