@@ -8,7 +8,7 @@
 use std::collections::HashMap;
 
 use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
-use quick_xml::events::Event;
+use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 use serde::Serialize;
 
@@ -249,12 +249,7 @@ pub fn type_attributes(xml: &str) -> Result<Vec<HashMap<String, String>>, String
     let mut all = Vec::new();
     loop {
         match reader.read_event() {
-            Err(error) => {
-                return Err(format!(
-                    "XML error at byte {}: {error}",
-                    reader.error_position()
-                ))
-            }
+            Err(error) => return Err(xml_error(&reader, &error)),
             Ok(Event::Eof) => break,
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
                 let name = element.name();
@@ -302,21 +297,10 @@ pub fn enumeration_items(xml: &str) -> Result<HashMap<String, Vec<(String, i32)>
     let mut current: Option<(String, Vec<(String, i32)>)> = None;
     loop {
         match reader.read_event() {
-            Err(error) => {
-                return Err(format!(
-                    "XML error at byte {}: {error}",
-                    reader.error_position()
-                ))
-            }
+            Err(error) => return Err(xml_error(&reader, &error)),
             Ok(Event::Eof) => break,
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
-                let attribute = |key: &str| {
-                    element
-                        .attributes()
-                        .flatten()
-                        .find(|attribute| attribute.key.as_ref() == key)
-                        .map(|attribute| attribute.value.to_string())
-                };
+                let attribute = |key: &str| attribute(&element, key);
                 match element.name().as_ref() {
                     "SimpleType" => current = attribute("name").map(|name| (name, Vec::new())),
                     "Item" => {
@@ -361,21 +345,10 @@ pub fn rating_annotation(xml: &str) -> Result<Option<RatedOutput>, String> {
     let mut in_rating_tool = false;
     loop {
         match reader.read_event() {
-            Err(error) => {
-                return Err(format!(
-                    "XML error at byte {}: {error}",
-                    reader.error_position()
-                ))
-            }
+            Err(error) => return Err(xml_error(&reader, &error)),
             Ok(Event::Eof) => return Ok(None),
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
-                let attribute = |key: &str| {
-                    element
-                        .attributes()
-                        .flatten()
-                        .find(|attribute| attribute.key.as_ref() == key)
-                        .map(|attribute| attribute.value.to_string())
-                };
+                let attribute = |key: &str| attribute(&element, key);
                 match element.name().as_ref() {
                     "VendorAnnotations" => in_vendor_annotations = true,
                     "Tool" if in_vendor_annotations => {
@@ -401,18 +374,27 @@ pub fn rating_annotation(xml: &str) -> Result<Option<RatedOutput>, String> {
     }
 }
 
+/// The value of an element's attribute `key`, if it has one.
+fn attribute(element: &BytesStart, key: &str) -> Option<String> {
+    element
+        .attributes()
+        .flatten()
+        .find(|attribute| attribute.key.as_ref() == key)
+        .map(|attribute| attribute.value.to_string())
+}
+
+/// A reader's error with where it happened.
+fn xml_error(reader: &Reader<&[u8]>, error: &quick_xml::Error) -> String {
+    format!("XML error at byte {}: {error}", reader.error_position())
+}
+
 /// The `fmiVersion` attribute of the root element, read without the schema so that an FMI
 /// 3.0 or 1.0 description gets a clear message.
 pub fn fmi_version(xml: &str) -> Result<String, String> {
     let mut reader = Reader::from_str(xml);
     loop {
         match reader.read_event() {
-            Err(error) => {
-                return Err(format!(
-                    "XML error at byte {}: {error}",
-                    reader.error_position()
-                ))
-            }
+            Err(error) => return Err(xml_error(&reader, &error)),
             Ok(Event::Eof) => return Err("no root element".to_string()),
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
                 if element.name().as_ref() != "fmiModelDescription" {
@@ -421,12 +403,8 @@ pub fn fmi_version(xml: &str) -> Result<String, String> {
                         element.name().as_ref()
                     ));
                 }
-                for attribute in element.attributes().flatten() {
-                    if attribute.key.as_ref() == "fmiVersion" {
-                        return Ok(attribute.value.to_string());
-                    }
-                }
-                return Err("the root element has no fmiVersion attribute".to_string());
+                return attribute(&element, "fmiVersion")
+                    .ok_or_else(|| "the root element has no fmiVersion attribute".to_string());
             }
             Ok(_) => {}
         }
