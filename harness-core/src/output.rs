@@ -6,12 +6,25 @@ use std::path::Path;
 
 /// Writes `bytes` to `path` atomically (a crash leaves the old file or none, never a part).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    write_atomically_with(path, |writer| writer.write_all(bytes))
+}
+
+/// Streams what `write` produces to `path` atomically, through a buffer, without holding
+/// the whole file in memory.
+pub fn write_atomically_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let folder = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
     };
     let mut file = tempfile::NamedTempFile::new_in(folder)?;
-    file.write_all(bytes)?;
+    {
+        let mut buffered = std::io::BufWriter::new(file.as_file_mut());
+        write(&mut buffered)?;
+        buffered.flush()?;
+    }
     // A temporary file is private to its owner; a result file is not: keep the target's
     // permissions, or give a new file the usual rw-r--r--.
     #[cfg(unix)]

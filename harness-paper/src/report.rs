@@ -153,7 +153,6 @@ impl GaRun {
 pub struct GaSection {
     pub population: usize,
     pub generations: usize,
-    pub first_seed: u64,
     pub runs: Vec<GaRun>,
     pub best: GaRun,
     /// Whether the best design beats the paper's point by more than 0.01 %.
@@ -169,8 +168,6 @@ pub struct SpectrumEntry {
     pub title: String,
     pub text: String,
     pub image: String,
-    pub unexplained_peaks: usize,
-    pub weighted_share_1_to_4_hz: f64,
     pub report: SpectralReport,
 }
 
@@ -238,6 +235,8 @@ fn environment() -> Result<Environment<'static>, minijinja::Error> {
     environment.set_keep_trailing_newline(true);
     environment.set_trim_blocks(true);
     environment.set_lstrip_blocks(true);
+    // A misspelt field is an error, not an empty string in the report.
+    environment.set_undefined_behavior(minijinja::UndefinedBehavior::Strict);
     environment.add_filter("fixed", fixed);
     environment.add_filter("exponent", exponent);
     environment.add_filter("plain", plain);
@@ -255,17 +254,15 @@ impl Report {
             .get_template("report.md")?
             .render(Value::from_serialize(self))?)
     }
+}
 
-    /// The report as one self-contained HTML page: the Markdown rendered, each figure read
-    /// from `figures` and embedded as a data URI.
-    pub fn to_html(&self, figures: &Path) -> Result<String, ReportError> {
-        let markdown = self.to_markdown()?;
-        let body = markdown_to_html(&markdown, figures)?;
-        let environment = environment()?;
-        Ok(environment
-            .get_template("report.html")?
-            .render(minijinja::context! { body => body, fmu => &self.fmu })?)
-    }
+/// The report as one self-contained HTML page, from its Markdown ([`Report::to_markdown`]):
+/// each figure read from `figures` and embedded as a data URI.
+pub fn html_page(markdown: &str, figures: &Path) -> Result<String, ReportError> {
+    let body = markdown_to_html(markdown, figures)?;
+    Ok(environment()?
+        .get_template("report.html")?
+        .render(minijinja::context! { body => body })?)
 }
 
 /// Markdown to HTML with tables; images become data URIs of the files under `figures`.

@@ -154,8 +154,6 @@ fn spectrum(
         title: title.to_string(),
         text: report.to_text(),
         image: format!("{name}.png"),
-        unexplained_peaks: report.unexplained_peaks,
-        weighted_share_1_to_4_hz: report.weighted_share_1_to_4_hz,
         report,
     })
 }
@@ -342,7 +340,6 @@ pub fn reproduce(
         ga: GaSection {
             population: best.result.options.population_size,
             generations: best.result.options.generations,
-            first_seed: runs.first().map_or(1, |run| run.seed),
             runs,
             beats_paper: best.result.best_objective < paper.rms * (1.0 - 1e-4),
             best: best_run,

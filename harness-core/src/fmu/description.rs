@@ -211,6 +211,14 @@ impl ModelInfo {
         })
     }
 
+    /// The output to rate: `given`, else the one the FMU marks for rating (if any).
+    pub fn output_to_rate<'a>(&'a self, given: Option<&'a str>) -> Option<&'a str> {
+        given.or(self
+            .rated_output
+            .as_ref()
+            .map(|marked| marked.variable.as_str()))
+    }
+
     pub fn variable(&self, name: &str) -> Option<&VariableInfo> {
         self.variables.iter().find(|variable| variable.name == name)
     }

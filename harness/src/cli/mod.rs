@@ -71,6 +71,24 @@ pub fn fmu_path(given: Option<std::path::PathBuf>) -> anyhow::Result<std::path::
         })
 }
 
+/// The output a command works on: `given`, else the one the FMU marks for rating; it must
+/// be a variable of the FMU. `purpose` completes "give the output to … with --output".
+pub fn chosen_output(
+    given: Option<&str>,
+    info: &harness_core::fmu::ModelInfo,
+    purpose: &str,
+) -> anyhow::Result<String> {
+    use anyhow::Context;
+    let name = info.output_to_rate(given).ok_or_else(|| {
+        anyhow::anyhow!(
+            "the FMU marks no output for rating: give the output to {purpose} with --output"
+        )
+    })?;
+    harness_core::fmu::find_variable(info, name)
+        .with_context(|| format!("give the output to {purpose} with --output"))?;
+    Ok(name.to_string())
+}
+
 /// Prints a value as pretty JSON.
 pub fn print_json(value: &impl serde::Serialize) -> anyhow::Result<()> {
     println!("{}", serde_json::to_string_pretty(value)?);

@@ -92,13 +92,7 @@ impl DesignArguments {
         } else {
             self.variables.clone()
         };
-        let output = match (&self.output, &fmu.info.rated_output) {
-            (Some(output), _) => output.clone(),
-            (None, Some(marked)) => marked.variable.clone(),
-            (None, None) => anyhow::bail!(
-                "the FMU marks no output for rating: give the output to minimise with --output"
-            ),
-        };
+        let output = super::chosen_output(self.output.as_deref(), &fmu.info, "minimise")?;
         Ok(OptimizeSettings {
             variables,
             population: self.population,

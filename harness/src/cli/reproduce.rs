@@ -81,8 +81,12 @@ pub fn run(arguments: ReproduceArguments) -> Result<()> {
         harness_core::output::write_atomically(&out.join(name), bytes)
             .with_context(|| format!("writing {}", out.join(name).display()))
     };
-    write("report.md", report.to_markdown()?.as_bytes())?;
-    write("report.html", report.to_html(out)?.as_bytes())?;
+    let markdown = report.to_markdown()?;
+    write("report.md", markdown.as_bytes())?;
+    write(
+        "report.html",
+        harness_paper::report::html_page(&markdown, out)?.as_bytes(),
+    )?;
     let optimum = serde_json::json!({ "paper": report.comparison.paper, "ours": report.ga.ours });
     write(
         "optimum.json",

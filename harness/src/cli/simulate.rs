@@ -81,14 +81,11 @@ fn rated_output(
     arguments: &SimulateArguments,
     info: &harness_core::fmu::ModelInfo,
 ) -> Result<Option<(String, Axis)>> {
-    let marked = info.rated_output.as_ref();
-    let Some(name) = arguments
-        .output
-        .clone()
-        .or_else(|| marked.map(|marked| marked.variable.clone()))
-    else {
+    let Some(name) = info.output_to_rate(arguments.output.as_deref()) else {
         return Ok(None);
     };
+    let name = super::chosen_output(Some(name), info, "rate")?;
+    let marked = info.rated_output.as_ref();
     let axis = match (arguments.axis, marked) {
         (Some(axis), _) => axis,
         (None, Some(marked)) if marked.variable == name => {
@@ -101,8 +98,6 @@ fn rated_output(
         }
         _ => Axis::Z,
     };
-    harness_core::fmu::find_variable(info, &name)
-        .with_context(|| "choose the variable to rate with --output")?;
     Ok(Some((name, axis)))
 }
 
@@ -132,11 +127,10 @@ pub fn run(arguments: SimulateArguments) -> Result<()> {
     }
     let trace = harness_core::fmu::simulate(&fmu, &assignments, &experiment, &recorded)?;
     if let Some(out) = &arguments.out {
-        let mut bytes = Vec::new();
-        harness_core::fmu::csv_output::write_trace(&trace, &mut bytes)
-            .with_context(|| format!("writing {}", out.display()))?;
-        harness_core::output::write_atomically(out, &bytes)
-            .with_context(|| format!("writing {}", out.display()))?;
+        harness_core::output::write_atomically_with(out, |writer| {
+            harness_core::fmu::csv_output::write_trace(&trace, writer)
+        })
+        .with_context(|| format!("writing {}", out.display()))?;
     }
     let (assessment, warning) = match &rated {
         None => (None, None),

@@ -114,13 +114,7 @@ pub fn run(arguments: SpectrumArguments) -> Result<()> {
             .iter()
             .map(|text| Assignment::parse(&fmu.info, text))
             .collect::<Result<_, _>>()?;
-        let output = match (&arguments.output, &fmu.info.rated_output) {
-            (Some(output), _) => output.clone(),
-            (None, Some(marked)) => marked.variable.clone(),
-            (None, None) => bail!("the FMU marks no output for rating: choose one with --output"),
-        };
-        harness_core::fmu::find_variable(&fmu.info, &output)
-            .context("choose the variable to analyse with --output")?;
+        let output = super::chosen_output(arguments.output.as_deref(), &fmu.info, "analyse")?;
         let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;
         let trace = harness_core::fmu::simulate(
             &fmu,
