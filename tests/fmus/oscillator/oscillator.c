@@ -14,30 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Integer;
-typedef int fmi2Boolean;
-typedef char fmi2Char;
-typedef const fmi2Char *fmi2String;
-typedef char fmi2Byte;
-typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
-typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
-typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String,
-                                   fmi2String, ...);
-typedef struct {
-    fmi2CallbackLogger logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-    fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
+#include "../fmi2_types.h"
 
-#define EXPORT __attribute__((visibility("default")))
 #define GUID "{0b7e4c52-3f1a-4d6e-9a8b-5c2d1e0f3a47}"
 
 enum { VR_TIME, VR_MASS, VR_STIFFNESS, VR_DAMPING, VR_POSITION0, VR_MAX_STEP, VR_POSITION,
@@ -89,15 +67,15 @@ static void start(Instance *instance) {
     instance->initialised = 0;
 }
 
-EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
-EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
+FMI2_EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
+FMI2_EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
 
-EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const fmi2String categories[]) {
+FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const fmi2String categories[]) {
     (void)c; (void)on; (void)n; (void)categories;
     return fmi2OK;
 }
 
-EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String location,
+FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String location,
                                      const fmi2CallbackFunctions *functions, fmi2Boolean visible,
                                      fmi2Boolean logging) {
     (void)location; (void)visible; (void)logging;
@@ -110,18 +88,18 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
     return instance;
 }
 
-EXPORT void fmi2FreeInstance(fmi2Component c) { free(c); }
+FMI2_EXPORT void fmi2FreeInstance(fmi2Component c) { free(c); }
 
-EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolerance_defined, fmi2Real tolerance,
+FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolerance_defined, fmi2Real tolerance,
                                       fmi2Real start_time, fmi2Boolean stop_defined, fmi2Real stop_time) {
     (void)tolerance_defined; (void)tolerance; (void)stop_defined; (void)stop_time;
     ((Instance *)c)->time = start_time;
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
+FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
 
-EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
+FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     Instance *instance = c;
     const double *p = instance->parameters;
     if (!(p[VR_MASS] > 0.0) || !(p[VR_MAX_STEP] > 0.0) || p[VR_STIFFNESS] < 0.0 || p[VR_DAMPING] < 0.0) {
@@ -134,11 +112,11 @@ EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
+FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
 
-EXPORT fmi2Status fmi2Reset(fmi2Component c) { start(c); return fmi2OK; }
+FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c) { start(c); return fmi2OK; }
 
-EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real value[]) {
+FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real value[]) {
     Instance *instance = c;
     for (size_t i = 0; i < n; i++) {
         double position = instance->initialised ? instance->position : instance->parameters[VR_POSITION0];
@@ -156,7 +134,7 @@ EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], si
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer value[]) {
+FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer value[]) {
     Instance *instance = c;
     for (size_t i = 0; i < n; i++) {
         if (vr[i] != VR_STEPS) {
@@ -168,21 +146,21 @@ EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[],
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean value[]) {
+FMI2_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean value[]) {
     (void)vr; (void)value;
     if (n == 0) return fmi2OK;
     log_error(c, "fmi2GetBoolean: no Boolean variables");
     return fmi2Error;
 }
 
-EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String value[]) {
+FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String value[]) {
     (void)vr; (void)value;
     if (n == 0) return fmi2OK;
     log_error(c, "fmi2GetString: no String variables");
     return fmi2Error;
 }
 
-EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real value[]) {
+FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real value[]) {
     Instance *instance = c;
     for (size_t i = 0; i < n; i++) {
         if (vr[i] < VR_MASS || vr[i] > VR_MAX_STEP) {
@@ -198,21 +176,21 @@ EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], si
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer value[]) {
+FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer value[]) {
     (void)vr; (void)value;
     if (n == 0) return fmi2OK;
     log_error(c, "fmi2SetInteger: no settable Integer variables");
     return fmi2Error;
 }
 
-EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean value[]) {
+FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean value[]) {
     (void)vr; (void)value;
     if (n == 0) return fmi2OK;
     log_error(c, "fmi2SetBoolean: no Boolean variables");
     return fmi2Error;
 }
 
-EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String value[]) {
+FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String value[]) {
     (void)vr; (void)value;
     if (n == 0) return fmi2OK;
     log_error(c, "fmi2SetString: no String variables");
@@ -224,26 +202,26 @@ static fmi2Status unsupported(fmi2Component c, const char *call) {
     return fmi2Error;
 }
 
-EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state) { (void)state; return unsupported(c, "fmi2GetFMUstate"); }
-EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) { (void)state; return unsupported(c, "fmi2SetFMUstate"); }
-EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state) { (void)state; return unsupported(c, "fmi2FreeFMUstate"); }
-EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t *size) { (void)state; (void)size; return unsupported(c, "fmi2SerializedFMUstateSize"); }
-EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) { (void)state; (void)bytes; (void)size; return unsupported(c, "fmi2SerializeFMUstate"); }
-EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate *state) { (void)bytes; (void)size; (void)state; return unsupported(c, "fmi2DeSerializeFMUstate"); }
-EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu, const fmi2ValueReference z[], size_t nz, const fmi2Real dv[], fmi2Real dz[]) {
+FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state) { (void)state; return unsupported(c, "fmi2GetFMUstate"); }
+FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) { (void)state; return unsupported(c, "fmi2SetFMUstate"); }
+FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state) { (void)state; return unsupported(c, "fmi2FreeFMUstate"); }
+FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t *size) { (void)state; (void)size; return unsupported(c, "fmi2SerializedFMUstateSize"); }
+FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) { (void)state; (void)bytes; (void)size; return unsupported(c, "fmi2SerializeFMUstate"); }
+FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate *state) { (void)bytes; (void)size; (void)state; return unsupported(c, "fmi2DeSerializeFMUstate"); }
+FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu, const fmi2ValueReference z[], size_t nz, const fmi2Real dv[], fmi2Real dz[]) {
     (void)u; (void)nu; (void)z; (void)nz; (void)dv; (void)dz;
     return unsupported(c, "fmi2GetDirectionalDerivative");
 }
-EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer order[], const fmi2Real value[]) {
+FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer order[], const fmi2Real value[]) {
     (void)vr; (void)n; (void)order; (void)value;
     return unsupported(c, "fmi2SetRealInputDerivatives");
 }
-EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer order[], fmi2Real value[]) {
+FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer order[], fmi2Real value[]) {
     (void)vr; (void)n; (void)order; (void)value;
     return unsupported(c, "fmi2GetRealOutputDerivatives");
 }
 
-EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real step, fmi2Boolean no_prior) {
+FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real step, fmi2Boolean no_prior) {
     Instance *instance = c;
     (void)no_prior;
     if (!instance->initialised || !(step > 0.0)) {
@@ -257,14 +235,14 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real step, f
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
+FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
 
 static fmi2Status no_status(fmi2Component c, const char *call) {
     (void)c; (void)call;
     return fmi2Discard;
 }
-EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value) { (void)s; (void)value; return no_status(c, "fmi2GetStatus"); }
-EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) { (void)s; (void)value; return no_status(c, "fmi2GetRealStatus"); }
-EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value) { (void)s; (void)value; return no_status(c, "fmi2GetIntegerStatus"); }
-EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) { (void)s; (void)value; return no_status(c, "fmi2GetBooleanStatus"); }
-EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value) { (void)s; (void)value; return no_status(c, "fmi2GetStringStatus"); }
+FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value) { (void)s; (void)value; return no_status(c, "fmi2GetStatus"); }
+FMI2_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) { (void)s; (void)value; return no_status(c, "fmi2GetRealStatus"); }
+FMI2_EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value) { (void)s; (void)value; return no_status(c, "fmi2GetIntegerStatus"); }
+FMI2_EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) { (void)s; (void)value; return no_status(c, "fmi2GetBooleanStatus"); }
+FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value) { (void)s; (void)value; return no_status(c, "fmi2GetStringStatus"); }
