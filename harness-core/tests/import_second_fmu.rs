@@ -1,8 +1,9 @@
 //! The importer against a second, independent FMU, so that it is not tuned to our one model.
 //!
 //! The FMU is the Dahlquist test equation x' = -k x, x(0) = x0, written in C in
-//! `tests/fmus/dahlquist/` (with the FMI 2.0 types of `tests/fmus/fmi2_types.h`) and built here at test time with gcc into a temporary folder,
-//! both unpacked and packed as `Dahlquist.fmu`. It advances x exactly over each step,
+//! `tests/fmus/dahlquist/` (with the FMI 2.0 types of `tests/fmus/fmi2_types.h`) and built
+//! here at test time with gcc into a temporary folder, both unpacked and packed as
+//! `Dahlquist.fmu`. It advances x exactly over each step,
 //! x(t + h) = x(t) exp(-k h), so the tests have exact answers. It also has a Boolean
 //! parameter (`negate`), an Integer parameter (`euler_substeps`: explicit Euler instead of the
 //! exact step) and an Integer output (`step_count`), and it ends the simulation itself at
