@@ -32,7 +32,7 @@ fn fastest(repetitions: usize, mut run: impl FnMut()) -> Duration {
 }
 
 fn main() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+    let root = Path::new(env!("WORKSPACE_ROOT"));
     let fmu_path = root.join("dist").join("SeatHarvester.fmu");
     assert!(
         fmu_path.is_file(),

@@ -8,12 +8,9 @@ use std::sync::{Mutex, OnceLock};
 
 pub use fmi_sys::fmi2::*;
 
-/// The workspace root.
+/// The workspace root (`WORKSPACE_ROOT`, set in `.cargo/config.toml`).
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("tests/ lies one level below the workspace root")
-        .to_path_buf()
+    PathBuf::from(env!("WORKSPACE_ROOT"))
 }
 
 /// The FMU's shared library, built in release mode once per test run (cargo makes this a

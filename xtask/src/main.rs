@@ -32,11 +32,9 @@ fn main() -> Result<()> {
     }
 }
 
+/// The workspace root (`WORKSPACE_ROOT`, set in `.cargo/config.toml`).
 fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives one level below the workspace root")
-        .to_path_buf()
+    PathBuf::from(env!("WORKSPACE_ROOT"))
 }
 
 fn write_model_description(root: &Path) -> Result<()> {

@@ -3,6 +3,7 @@
 use thiserror::Error;
 
 use super::weighting::Weighting;
+use crate::signal::InvalidSampleRate;
 
 /// Why an ISO 2631-1 evaluation function refused its input.
 ///
@@ -101,12 +102,9 @@ pub enum Iso2631Error {
     },
 }
 
-/// Checks that a sample rate is finite and positive.
-pub(crate) fn check_sample_rate(sample_rate_hz: f64) -> Result<(), Iso2631Error> {
-    if sample_rate_hz.is_finite() && sample_rate_hz > 0.0 {
-        Ok(())
-    } else {
-        Err(Iso2631Error::InvalidSampleRate(sample_rate_hz))
+impl From<InvalidSampleRate> for Iso2631Error {
+    fn from(InvalidSampleRate(rate): InvalidSampleRate) -> Self {
+        Iso2631Error::InvalidSampleRate(rate)
     }
 }
 

@@ -58,8 +58,10 @@ use std::f64::consts::PI;
 
 use num_complex::Complex64;
 
-use super::error::{check_sample_rate, Iso2631Error};
+use super::error::Iso2631Error;
 use super::weighting::{analog_sections, weighting_parameters, AnalogSection, Weighting};
+use crate::signal::sos::step_cascade;
+use crate::signal::{check_sample_rate, SecondOrderSection};
 
 /// Location of the extra numerator zero of the integrating transition section, `z = -1/7`
 /// (Al-Alaoui's integrator).
@@ -78,26 +80,6 @@ const GAIN_REFERENCE_MAX_FRACTION_OF_FS: f64 = 0.25;
 /// band-limiting low-pass corner f2 (200 Hz for Wb, Wc, Wd, We, Wj and Wk; 1.26 Hz for Wf).
 pub fn minimum_sample_rate_hz(w: Weighting) -> f64 {
     2.0 * weighting_parameters(w).f2
-}
-
-/// One second-order digital section
-/// `(b[0] + b[1]·z⁻¹ + b[2]·z⁻²) / (a[0] + a[1]·z⁻¹ + a[2]·z⁻²)` with `a[0] = 1`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Biquad {
-    /// Numerator coefficients.
-    pub b: [f64; 3],
-    /// Denominator coefficients, `a[0] = 1`.
-    pub a: [f64; 3],
-}
-
-impl Biquad {
-    /// The frequency response at `f_hz` for sample rate `sample_rate_hz`.
-    pub fn response(&self, f_hz: f64, sample_rate_hz: f64) -> Complex64 {
-        let z_inv = Complex64::from_polar(1.0, -2.0 * PI * f_hz / sample_rate_hz);
-        let num = (z_inv * self.b[2] + self.b[1]) * z_inv + self.b[0];
-        let den = (z_inv * self.a[2] + self.a[1]) * z_inv + self.a[0];
-        num / den
-    }
 }
 
 /// A frequency weighting realised as a causal IIR filter for one sample rate.
@@ -120,7 +102,7 @@ impl Biquad {
 pub struct WeightingFilter {
     weighting: Weighting,
     sample_rate_hz: f64,
-    sections: Vec<Biquad>,
+    sections: Vec<SecondOrderSection>,
 }
 
 impl WeightingFilter {
@@ -162,7 +144,7 @@ impl WeightingFilter {
     }
 
     /// The cascaded sections, in the order high-pass, low-pass, transition, step.
-    pub fn sections(&self) -> &[Biquad] {
+    pub fn sections(&self) -> &[SecondOrderSection] {
         &self.sections
     }
 
@@ -170,7 +152,7 @@ impl WeightingFilter {
     pub fn response(&self, f_hz: f64) -> Complex64 {
         self.sections
             .iter()
-            .map(|s| s.response(f_hz, self.sample_rate_hz))
+            .map(|s| s.response_at(f_hz, self.sample_rate_hz))
             .product()
     }
 
@@ -206,22 +188,14 @@ impl WeightingFilter {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct WeightingStream {
-    sections: Vec<Biquad>,
+    sections: Vec<SecondOrderSection>,
     state: Vec<[f64; 2]>,
 }
 
 impl WeightingStream {
     /// Feeds one sample and returns the weighted sample (transposed direct form II).
     pub fn process(&mut self, x: f64) -> f64 {
-        self.sections
-            .iter()
-            .zip(self.state.iter_mut())
-            .fold(x, |input, (s, z)| {
-                let y = s.b[0] * input + z[0];
-                z[0] = s.b[1] * input - s.a[1] * y + z[1];
-                z[1] = s.b[2] * input - s.a[2] * y;
-                y
-            })
+        step_cascade(&self.sections, &mut self.state, x)
     }
 
     /// Returns the filter to rest.
@@ -231,7 +205,7 @@ impl WeightingStream {
 }
 
 /// Designs the biquad for one analog section (see the module documentation).
-fn design_section(section: &AnalogSection, fs: f64) -> Biquad {
+fn design_section(section: &AnalogSection, fs: f64) -> SecondOrderSection {
     let a = mapped_quadratic(&section.denominator, fs);
     let num = &section.numerator;
     if num[1] == 0.0 && num[2] == 0.0 {
@@ -251,9 +225,10 @@ fn design_section(section: &AnalogSection, fs: f64) -> Biquad {
         let reference_hz = section
             .pole_frequency_hz()
             .min(GAIN_REFERENCE_MAX_FRACTION_OF_FS * fs);
-        let unit = Biquad { b, a };
-        let gain = section.response(reference_hz).norm() / unit.response(reference_hz, fs).norm();
-        Biquad {
+        let unit = SecondOrderSection { b, a };
+        let gain =
+            section.response(reference_hz).norm() / unit.response_at(reference_hz, fs).norm();
+        SecondOrderSection {
             b: b.map(|c| c * gain),
             a,
         }
@@ -279,7 +254,7 @@ fn mapped_quadratic(c: &[f64; 3], fs: f64) -> [f64; 3] {
 /// `(B0·φ0 + B1·φ1 + B2·φ2) / (A0·φ0 + A1·φ1 + A2·φ2)` with `B0 = (b0 + b1 + b2)²`,
 /// `B1 = (b0 - b1 + b2)²`, `B2 = -4·b0·b2` (likewise for `A`), so the three targets fix
 /// `B0`, `B1`, `B2` linearly.
-fn magnitude_matched(section: &AnalogSection, a: [f64; 3], fs: f64) -> Biquad {
+fn magnitude_matched(section: &AnalogSection, a: [f64; 3], fs: f64) -> SecondOrderSection {
     let big_a0 = (a[0] + a[1] + a[2]).powi(2);
     let big_a1 = (a[0] - a[1] + a[2]).powi(2);
     let big_a2 = -4.0 * a[0] * a[2];
@@ -306,7 +281,7 @@ fn magnitude_matched(section: &AnalogSection, a: [f64; 3], fs: f64) -> Biquad {
     let b0 = 0.5 * (half_sum + (half_sum * half_sum + big_b2).max(0.0).sqrt());
     let b1 = 0.5 * (sum_root - difference_root);
     let b2 = half_sum - b0;
-    Biquad { b: [b0, b1, b2], a }
+    SecondOrderSection { b: [b0, b1, b2], a }
 }
 
 #[cfg(test)]

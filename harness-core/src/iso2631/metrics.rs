@@ -5,7 +5,8 @@
 //!
 //! Integrals become sums over the samples (rectangle rule, `dt = 1/fs`).
 
-use super::error::{check_finite, check_sample_rate, Iso2631Error};
+use super::error::{check_finite, Iso2631Error};
+use crate::signal::check_sample_rate;
 
 /// The integration time of the running r.m.s. recommended by ISO 2631-1 6.3.1 ("slow"), s.
 pub const DEFAULT_INTEGRATION_TIME_S: f64 = 1.0;

@@ -94,7 +94,7 @@ pub use exposure::{
     exposure_vdv, DailyExposure, EuVerdict, EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV,
     EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV, MAX_DAILY_EXPOSURE_H, REFERENCE_DURATION_H,
 };
-pub use filter::{minimum_sample_rate_hz, Biquad, WeightingFilter, WeightingStream};
+pub use filter::{minimum_sample_rate_hz, WeightingFilter, WeightingStream};
 pub use health::{
     caution_zone, CautionZone, CautionZoneEquation, CautionZoneVerdict, CAUTION_ZONE_B1_AT_8_H,
     CAUTION_ZONE_MAX_HOURS, CAUTION_ZONE_MIN_HOURS, CAUTION_ZONE_VDV,

@@ -68,16 +68,31 @@ pub enum SignalError {
     #[error("frequencies must be finite and strictly increasing")]
     UnorderedFrequencies,
 
+    /// The real-input FFT refused its buffers (a length mismatch; not expected).
+    #[error("FFT failed: {0}")]
+    Transform(String),
+
     /// The spectrum has no positive, finite total energy to share out.
     #[error("spectrum has no positive finite total energy (total = {0})")]
     NoEnergy(f64),
 }
 
-/// Checks that a sample rate is finite and positive.
-pub(crate) fn check_sample_rate(sample_rate_hz: f64) -> Result<(), SignalError> {
+/// A sample rate that is not a finite positive number; each module's error type takes it in
+/// as its own `InvalidSampleRate` variant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct InvalidSampleRate(pub f64);
+
+impl From<InvalidSampleRate> for SignalError {
+    fn from(InvalidSampleRate(rate): InvalidSampleRate) -> Self {
+        SignalError::InvalidSampleRate(rate)
+    }
+}
+
+/// Checks that a sample rate is finite and positive (the one check for every module).
+pub(crate) fn check_sample_rate(sample_rate_hz: f64) -> Result<(), InvalidSampleRate> {
     if sample_rate_hz.is_finite() && sample_rate_hz > 0.0 {
         Ok(())
     } else {
-        Err(SignalError::InvalidSampleRate(sample_rate_hz))
+        Err(InvalidSampleRate(sample_rate_hz))
     }
 }

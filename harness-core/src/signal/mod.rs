@@ -1,5 +1,5 @@
-//! Signal analysis of records sampled at a fixed rate: Butterworth low-pass filtering (causal and zero-phase), the FFT amplitude
-//! spectrum, Welch's power spectral density, dominant peaks and the share of energy in a
+//! Signal analysis of records sampled at a fixed rate: second-order sections, Butterworth
+//! low-pass filtering (causal and zero-phase), the FFT amplitude spectrum, Welch's power spectral density, dominant peaks and the share of energy in a
 //! frequency band.
 //!
 //! Conventions: frequencies are in Hz, sample rates in samples per second, spectra are
@@ -24,7 +24,7 @@ mod band_energy;
 mod butterworth;
 mod error;
 mod peaks;
-mod sos;
+pub(crate) mod sos;
 mod spectrum;
 mod statistics;
 mod welch;
@@ -34,6 +34,7 @@ mod zero_phase;
 pub use band_energy::band_energy_share;
 pub use butterworth::Butterworth;
 pub use error::SignalError;
+pub(crate) use error::{check_sample_rate, InvalidSampleRate};
 pub use peaks::{find_peaks, Peak, PeakOptions};
 pub use sos::SecondOrderSection;
 pub use spectrum::{amplitude_spectrum, AmplitudeSpectrum};

@@ -30,11 +30,15 @@ impl SecondOrderSection {
 
     /// The complex response at the normalised angular frequency `omega` (radians per sample).
     pub fn response(&self, omega: f64) -> Complex64 {
-        let z1 = Complex64::from_polar(1.0, -omega);
-        let z2 = z1 * z1;
-        let numerator = self.b[0] + z1 * self.b[1] + z2 * self.b[2];
-        let denominator = self.a[0] + z1 * self.a[1] + z2 * self.a[2];
+        let z_inverse = Complex64::from_polar(1.0, -omega);
+        let numerator = (z_inverse * self.b[2] + self.b[1]) * z_inverse + self.b[0];
+        let denominator = (z_inverse * self.a[2] + self.a[1]) * z_inverse + self.a[0];
         numerator / denominator
+    }
+
+    /// The complex response at `frequency_hz` for the sample rate `sample_rate_hz`.
+    pub fn response_at(&self, frequency_hz: f64, sample_rate_hz: f64) -> Complex64 {
+        self.response(2.0 * std::f64::consts::PI * frequency_hz / sample_rate_hz)
     }
 
     /// The filter state after a unit step has been applied for ever (scipy's `lfilter_zi`).
@@ -58,6 +62,18 @@ impl SecondOrderSection {
     }
 }
 
+/// Passes one sample through the cascade `sections`, updating the per-section `states`.
+pub(crate) fn step_cascade(
+    sections: &[SecondOrderSection],
+    states: &mut [[f64; 2]],
+    sample: f64,
+) -> f64 {
+    sections
+        .iter()
+        .zip(states.iter_mut())
+        .fold(sample, |value, (section, state)| section.step(value, state))
+}
+
 /// Filters `input` through the cascade `sections`, starting from the given per-section
 /// `states` (updated in place), in direct form II transposed.
 pub(crate) fn filter_cascade(
@@ -67,12 +83,7 @@ pub(crate) fn filter_cascade(
 ) -> Vec<f64> {
     input
         .iter()
-        .map(|&sample| {
-            sections
-                .iter()
-                .zip(states.iter_mut())
-                .fold(sample, |value, (section, state)| section.step(value, state))
-        })
+        .map(|&sample| step_cascade(sections, states, sample))
         .collect()
 }
 

@@ -15,8 +15,7 @@
 //! without the Hann window. (Off-bin sines lose up to 36 % (rectangular) or 15 % (Hann) to
 //! scalloping and leak into neighbouring bins.)
 
-use num_complex::Complex64;
-use rustfft::FftPlanner;
+use realfft::RealFftPlanner;
 use serde::Serialize;
 
 use super::error::{check_sample_rate, SignalError};
@@ -54,16 +53,15 @@ pub fn amplitude_spectrum(
     let weights = window.coefficients(n);
     let weight_sum = n as f64 * coherent_gain(&weights);
 
-    let mut buffer: Vec<Complex64> = samples
-        .iter()
-        .zip(&weights)
-        .map(|(x, w)| Complex64::new(x * w, 0.0))
-        .collect();
-    FftPlanner::new().plan_fft_forward(n).process(&mut buffer);
+    let mut input: Vec<f64> = samples.iter().zip(&weights).map(|(x, w)| x * w).collect();
+    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let mut spectrum = fft.make_output_vec();
+    fft.process(&mut input, &mut spectrum)
+        .map_err(|error| SignalError::Transform(error.to_string()))?;
 
     let bins = n / 2 + 1;
     let resolution_hz = sample_rate_hz / n as f64;
-    let amplitudes = buffer[..bins]
+    let amplitudes = spectrum
         .iter()
         .enumerate()
         .map(|(k, value)| {

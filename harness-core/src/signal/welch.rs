@@ -13,8 +13,7 @@
 //! averaged over the segments, in (unit of the record)²/Hz. Its integral `Σ P[k]·Δf`
 //! (Δf = fs / segment_len) estimates the variance of the record (Parseval).
 
-use num_complex::Complex64;
-use rustfft::FftPlanner;
+use realfft::RealFftPlanner;
 use serde::Serialize;
 
 use super::error::{check_sample_rate, SignalError};
@@ -70,20 +69,23 @@ pub fn welch_psd(
 
     let window = Window::Hann.coefficients(segment_len);
     let window_power: f64 = window.iter().map(|w| w * w).sum();
-    let fft = FftPlanner::new().plan_fft_forward(segment_len);
+    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(segment_len);
     let bins = segment_len / 2 + 1;
     let mut accumulated = vec![0.0; bins];
-    let mut buffer = vec![Complex64::new(0.0, 0.0); segment_len];
+    let mut input = fft.make_input_vec();
+    let mut spectrum = fft.make_output_vec();
+    let mut scratch = fft.make_scratch_vec();
 
     for segment in 0..segments {
         let start = segment * step;
         let data = &samples[start..start + segment_len];
         let mean = data.iter().sum::<f64>() / segment_len as f64;
-        for ((slot, x), w) in buffer.iter_mut().zip(data).zip(&window) {
-            *slot = Complex64::new((x - mean) * w, 0.0);
+        for ((slot, x), w) in input.iter_mut().zip(data).zip(&window) {
+            *slot = (x - mean) * w;
         }
-        fft.process(&mut buffer);
-        for (sum, value) in accumulated.iter_mut().zip(&buffer) {
+        fft.process_with_scratch(&mut input, &mut spectrum, &mut scratch)
+            .map_err(|error| SignalError::Transform(error.to_string()))?;
+        for (sum, value) in accumulated.iter_mut().zip(&spectrum) {
             *sum += value.norm_sqr();
         }
     }
