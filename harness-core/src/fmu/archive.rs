@@ -1,12 +1,12 @@
 //! Opening an FMI 2.0 Co-Simulation FMU: an `.fmu` file or an unpacked folder.
 //!
-//! Unpacking and the schema are the `fmi` crate's. Before it unpacks, every archive entry is
-//! checked: an absolute path, a `..` component or a symbolic link is refused, so nothing is
-//! ever written outside the temporary folder.
+//! An archive is unpacked here, within [`ArchiveLimits`] and after every entry name is checked
+//! (see [`super::unpack`]); the schema and the loading of the library are the `fmi` crate's.
+//! [`describe`] reads only the model description and unpacks nothing. The model identifier
+//! must be a plain C identifier, so the library loaded is always
+//! `binaries/<platform>/<modelIdentifier>.<suffix>` inside the unpacked folder.
 
-use std::fs::File;
-use std::io::Read;
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 use fmi::fmi2::import::Fmi2Import;
@@ -15,8 +15,7 @@ use fmi_schema::fmi2::Fmi2ModelDescription;
 
 use super::description::{fmi_version, ModelInfo};
 use super::error::FmuError;
-
-const MODEL_DESCRIPTION: &str = "modelDescription.xml";
+use super::unpack::{self, ArchiveLimits};
 
 /// An FMU ready to instantiate.
 #[derive(Debug)]
@@ -26,67 +25,47 @@ pub struct Fmu {
     pub(super) import: Fmi2Import,
 }
 
-/// Opens `path` (a `.fmu` file or an unpacked FMU folder) and checks that it can run here.
+/// Opens `path` (a `.fmu` file or an unpacked FMU folder) within the default limits and
+/// checks that it can run here.
 pub fn open(path: &Path) -> Result<Fmu, FmuError> {
-    if !path.exists() {
-        return Err(FmuError::NotFound {
-            path: path.to_path_buf(),
-        });
-    }
+    open_with(path, &ArchiveLimits::default())
+}
+
+/// Opens `path` within `limits` and checks that it can run here.
+pub fn open_with(path: &Path, limits: &ArchiveLimits) -> Result<Fmu, FmuError> {
+    let (xml, schema) = read_description(path, limits)?;
+    let info = model_info(path, &schema, &xml)?;
+    let model_identifier = co_simulation_identifier(path, &info)?;
     let io_error = |error: std::io::Error| FmuError::Io {
         path: path.to_path_buf(),
         reason: error.to_string(),
     };
-    let (xml, import) = if path.is_dir() {
-        let description_path = path.join(MODEL_DESCRIPTION);
-        if !description_path.is_file() {
-            return Err(FmuError::NoModelDescription {
-                path: path.to_path_buf(),
-            });
-        }
-        let xml = std::fs::read_to_string(&description_path).map_err(io_error)?;
-        let schema = parse(path, &xml)?;
-        drop(schema);
-        let folder = tempfile::Builder::new()
-            .prefix("harness-fmu")
-            .tempdir()
-            .map_err(io_error)?;
+    let folder = tempfile::Builder::new()
+        .prefix("harness-fmu")
+        .tempdir()
+        .map_err(io_error)?;
+    if path.is_dir() {
         copy_folder(path, folder.path()).map_err(io_error)?;
-        let import =
-            Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
-                path: path.to_path_buf(),
-                reason: error.to_string(),
-            })?;
-        (xml, import)
     } else {
-        let xml = read_checked_archive(path)?;
-        parse(path, &xml)?;
-        let file = File::open(path).map_err(io_error)?;
-        let import: Fmi2Import = fmi::import::new(file).map_err(|error| FmuError::Io {
-            path: path.to_path_buf(),
-            reason: error.to_string(),
-        })?;
-        (xml, import)
-    };
-    let info = ModelInfo::new(import.model_description(), &xml).map_err(|reason| {
-        FmuError::BadModelDescription {
-            path: path.to_path_buf(),
-            reason,
-        }
+        let mut archive = unpack::open_checked(path, limits)?;
+        unpack::unpack(path, &mut archive, folder.path(), limits)?;
+    }
+    let import = Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
+        path: path.to_path_buf(),
+        reason: error.to_string(),
     })?;
-    let capabilities = info
-        .co_simulation
-        .as_ref()
-        .ok_or_else(|| FmuError::NoCoSimulation {
-            path: path.to_path_buf(),
-        })?;
-    let library = import
-        .shared_lib_path(&capabilities.model_identifier)
-        .map_err(|error| FmuError::NoBinary {
-            path: path.to_path_buf(),
-            expected: error.to_string(),
-        })?;
-    if !import.archive_path().join(&library).is_file() {
+    let library =
+        import
+            .shared_lib_path(&model_identifier)
+            .map_err(|error| FmuError::NoBinary {
+                path: path.to_path_buf(),
+                expected: error.to_string(),
+            })?;
+    let unpacked_library = import.archive_path().join(&library);
+    let is_regular_file = std::fs::symlink_metadata(&unpacked_library)
+        .map(|metadata| metadata.file_type().is_file())
+        .unwrap_or(false);
+    if !is_regular_file {
         return Err(FmuError::NoBinary {
             path: path.to_path_buf(),
             expected: library.display().to_string(),
@@ -97,6 +76,77 @@ pub fn open(path: &Path) -> Result<Fmu, FmuError> {
         info,
         import,
     })
+}
+
+/// The model description of `path` (a `.fmu` file or an unpacked folder), read within
+/// `limits` without unpacking anything else.
+pub fn describe(path: &Path, limits: &ArchiveLimits) -> Result<ModelInfo, FmuError> {
+    let (xml, schema) = read_description(path, limits)?;
+    model_info(path, &schema, &xml)
+}
+
+/// Reads and parses the model description of an archive or folder.
+fn read_description(
+    path: &Path,
+    limits: &ArchiveLimits,
+) -> Result<(String, Fmi2ModelDescription), FmuError> {
+    if !path.exists() {
+        return Err(FmuError::NotFound {
+            path: path.to_path_buf(),
+        });
+    }
+    let xml = if path.is_dir() {
+        if !path.join(unpack::MODEL_DESCRIPTION).is_file() {
+            return Err(FmuError::NoModelDescription {
+                path: path.to_path_buf(),
+            });
+        }
+        unpack::read_description_file(path, limits)?
+    } else {
+        let mut archive = unpack::open_checked(path, limits)?;
+        unpack::read_description(path, &mut archive, limits)?
+    };
+    let schema = parse(path, &xml)?;
+    Ok((xml, schema))
+}
+
+fn model_info(
+    path: &Path,
+    schema: &Fmi2ModelDescription,
+    xml: &str,
+) -> Result<ModelInfo, FmuError> {
+    ModelInfo::new(schema, xml).map_err(|reason| FmuError::BadModelDescription {
+        path: path.to_path_buf(),
+        reason,
+    })
+}
+
+/// The Co-Simulation model identifier, which names the library: it must be a C identifier
+/// (letters, digits and `_`, not starting with a digit; FMI 2.0 section 2.2.1), so it can
+/// never be a path.
+fn co_simulation_identifier(path: &Path, info: &ModelInfo) -> Result<String, FmuError> {
+    let capabilities = info
+        .co_simulation
+        .as_ref()
+        .ok_or_else(|| FmuError::NoCoSimulation {
+            path: path.to_path_buf(),
+        })?;
+    let identifier = &capabilities.model_identifier;
+    let mut characters = identifier.chars();
+    let is_c_identifier = characters
+        .next()
+        .is_some_and(|first| first.is_ascii_alphabetic() || first == '_')
+        && characters.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !is_c_identifier {
+        return Err(FmuError::BadModelDescription {
+            path: path.to_path_buf(),
+            reason: format!(
+                "modelIdentifier {identifier:?} is not a C identifier (letters, digits and _); \
+                 it names the library and may not be a path"
+            ),
+        });
+    }
+    Ok(identifier.clone())
 }
 
 /// Parses the description as FMI 2.0, classifying what is wrong.
@@ -113,64 +163,6 @@ fn parse(path: &Path, xml: &str) -> Result<Fmi2ModelDescription, FmuError> {
         });
     }
     Fmi2ModelDescription::from_str(xml).map_err(|error| bad(error.to_string()))
-}
-
-/// Checks every entry of the archive and returns its model description.
-fn read_checked_archive(path: &Path) -> Result<String, FmuError> {
-    let file = File::open(path).map_err(|error| FmuError::Io {
-        path: path.to_path_buf(),
-        reason: error.to_string(),
-    })?;
-    let mut archive = zip::ZipArchive::new(file).map_err(|error| FmuError::NotAZip {
-        path: path.to_path_buf(),
-        reason: error.to_string(),
-    })?;
-    for index in 0..archive.len() {
-        let entry = archive
-            .by_index_raw(index)
-            .map_err(|error| FmuError::NotAZip {
-                path: path.to_path_buf(),
-                reason: error.to_string(),
-            })?;
-        let name = entry.name().to_string();
-        let unsafe_entry = |reason| FmuError::UnsafeEntry {
-            path: path.to_path_buf(),
-            entry: name.clone(),
-            reason,
-        };
-        let entry_path = Path::new(&name);
-        if name.starts_with('/')
-            || name.starts_with('\\')
-            || entry_path.has_root()
-            || name.contains(':')
-        {
-            return Err(unsafe_entry("an absolute path"));
-        }
-        if entry_path
-            .components()
-            .any(|component| component == Component::ParentDir)
-            || name.split(['/', '\\']).any(|part| part == "..")
-        {
-            return Err(unsafe_entry("a \"..\" component"));
-        }
-        if entry.is_symlink() {
-            return Err(unsafe_entry("a symbolic link"));
-        }
-    }
-    let mut description =
-        archive
-            .by_name(MODEL_DESCRIPTION)
-            .map_err(|_| FmuError::NoModelDescription {
-                path: path.to_path_buf(),
-            })?;
-    let mut xml = String::new();
-    description
-        .read_to_string(&mut xml)
-        .map_err(|error| FmuError::BadModelDescription {
-            path: path.to_path_buf(),
-            reason: format!("cannot read it as UTF-8 text: {error}"),
-        })?;
-    Ok(xml)
 }
 
 /// Copies an unpacked FMU into the temporary folder (symbolic links are not followed).

@@ -16,6 +16,8 @@ pub enum FmuError {
         entry: String,
         reason: &'static str,
     },
+    #[error("{path}: refused: {what}; raise the limit if this FMU is genuine (see --help)")]
+    LimitExceeded { path: PathBuf, what: String },
     #[error("{path}: modelDescription.xml is not a valid FMI 2.0 model description: {reason}")]
     BadModelDescription { path: PathBuf, reason: String },
     #[error("{path}: the model description is FMI {version}; this master imports FMI 2.0")]

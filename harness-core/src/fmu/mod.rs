@@ -7,8 +7,10 @@ pub mod description;
 pub mod error;
 pub mod master;
 pub mod messages;
+pub mod unpack;
 
-pub use archive::{open, Fmu};
+pub use archive::{describe, open, open_with, Fmu};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
 pub use master::{find_variable, simulate, Assignment, Experiment, Session, Trace, Value};
+pub use unpack::ArchiveLimits;

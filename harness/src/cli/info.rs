@@ -1,5 +1,6 @@
 //! `harness info FMU`: what `fmpy info` shows: the model, its capabilities and variables.
 
+use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::Result;
@@ -19,13 +20,14 @@ pub struct InfoArguments {
     json: bool,
 }
 
-pub fn run(arguments: InfoArguments) -> Result<()> {
+pub fn run(arguments: InfoArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness_core::fmu::open(&path)?;
+    // Only the model description is read: nothing is unpacked or loaded.
+    let info = harness_core::fmu::describe(&path, limits)?;
     if arguments.json {
-        return super::print_json(&fmu.info);
+        return super::print_json(&info);
     }
-    print!("{}", describe(&fmu.info));
+    print!("{}", describe(&info));
     Ok(())
 }
 

@@ -9,6 +9,8 @@ mod spectrum;
 mod study;
 
 use clap::{Parser, Subcommand};
+use harness_core::fmu::unpack::MEBIBYTE;
+use harness_core::fmu::ArchiveLimits;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -22,6 +24,37 @@ use clap::{Parser, Subcommand};
 pub struct Arguments {
     #[command(subcommand)]
     command: Command,
+    #[command(flatten)]
+    limits: LimitArguments,
+}
+
+/// Bounds on what an `.fmu` may unpack to; the defaults are far above any real FMU.
+#[derive(Debug, Clone, clap::Args)]
+#[command(next_help_heading = "Limits on FMU archives")]
+struct LimitArguments {
+    /// Most MiB an .fmu may unpack to, all files together.
+    #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_total_bytes / MEBIBYTE)]
+    max_unpacked_mib: u64,
+    /// Most MiB of an FMU's modelDescription.xml (it is read into memory).
+    #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_description_bytes / MEBIBYTE)]
+    max_description_mib: u64,
+    /// Largest ratio of unpacked to packed size of a file over 1 MiB in an .fmu.
+    #[arg(long, global = true, value_name = "RATIO", default_value_t = ArchiveLimits::default().max_compression_ratio)]
+    max_compression_ratio: u64,
+    /// Most files and folders in an .fmu.
+    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_entries)]
+    max_archive_entries: usize,
+}
+
+impl LimitArguments {
+    fn limits(&self) -> ArchiveLimits {
+        ArchiveLimits {
+            max_entries: self.max_archive_entries,
+            max_total_bytes: self.max_unpacked_mib.saturating_mul(MEBIBYTE),
+            max_description_bytes: self.max_description_mib.saturating_mul(MEBIBYTE),
+            max_compression_ratio: self.max_compression_ratio,
+        }
+    }
 }
 
 #[derive(Debug, Subcommand)]
@@ -36,14 +69,15 @@ enum Command {
 }
 
 pub fn run(arguments: Arguments) -> anyhow::Result<()> {
+    let limits = arguments.limits.limits();
     match arguments.command {
-        Command::Simulate(arguments) => simulate::run(arguments),
+        Command::Simulate(arguments) => simulate::run(arguments, &limits),
         Command::Assess(arguments) => assess::run(arguments),
-        Command::Info(arguments) => info::run(arguments),
-        Command::Optimize(arguments) => optimize::run(arguments),
-        Command::Study(arguments) => study::run(arguments),
-        Command::Spectrum(arguments) => spectrum::run(arguments),
-        Command::Reproduce(arguments) => reproduce::run(arguments),
+        Command::Info(arguments) => info::run(arguments, &limits),
+        Command::Optimize(arguments) => optimize::run(arguments, &limits),
+        Command::Study(arguments) => study::run(arguments, &limits),
+        Command::Spectrum(arguments) => spectrum::run(arguments, &limits),
+        Command::Reproduce(arguments) => reproduce::run(arguments, &limits),
     }
 }
 

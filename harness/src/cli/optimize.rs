@@ -1,6 +1,7 @@
 //! `harness optimize`: the genetic algorithm over FMU parameters, evaluated in parallel with
 //! one FMU instance per worker, then checked by an independent compass search.
 
+use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::Result;
@@ -125,9 +126,9 @@ pub fn progress_bar(generations: usize) -> indicatif::ProgressBar {
     bar
 }
 
-pub fn run(arguments: OptimizeArguments) -> Result<()> {
+pub fn run(arguments: OptimizeArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness_core::fmu::open(&path)?;
+    let fmu = harness_core::fmu::open_with(&path, limits)?;
     let settings = arguments.settings.settings(&fmu)?;
     let bar = progress_bar(settings.generations);
     let report = optimize(&fmu, &settings, |record| {

@@ -2,6 +2,7 @@
 //! report folder (Markdown and a self-contained HTML page) with every published number
 //! beside ours.
 
+use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
@@ -65,9 +66,9 @@ impl Progress for Terminal {
     }
 }
 
-pub fn run(arguments: ReproduceArguments) -> Result<()> {
+pub fn run(arguments: ReproduceArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu.clone())?;
-    let fmu = harness_core::fmu::open(&path)?;
+    let fmu = harness_core::fmu::open_with(&path, limits)?;
     let settings = ReproduceSettings {
         out: arguments.out.clone(),
         seeds: arguments.seeds.clone(),

@@ -2,6 +2,7 @@
 //! when asked (`--output`) or when the FMU marks one for rating. A record that cannot be
 //! rated is a warning, not a failed simulation.
 
+use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
@@ -101,9 +102,9 @@ fn rated_output(
     Ok(Some((name, axis)))
 }
 
-pub fn run(arguments: SimulateArguments) -> Result<()> {
+pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu.clone())?;
-    let fmu = harness_core::fmu::open(&path)?;
+    let fmu = harness_core::fmu::open_with(&path, limits)?;
     let assignments: Vec<Assignment> = arguments
         .set
         .iter()

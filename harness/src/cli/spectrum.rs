@@ -1,6 +1,7 @@
 //! `harness spectrum`: the frequency analysis of section IV.B on a simulated or measured
 //! acceleration record.
 
+use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
@@ -67,7 +68,7 @@ fn explanations(fmu: &harness_core::fmu::Fmu, assignments: &[Assignment]) -> Pea
         .unwrap_or_default()
 }
 
-pub fn run(arguments: SpectrumArguments) -> Result<()> {
+pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
     let options = SpectralOptions {
         cutoff_hz: arguments.cutoff,
         segment_length: arguments.segment,
@@ -86,7 +87,7 @@ pub fn run(arguments: SpectrumArguments) -> Result<()> {
         )?;
         let model = match &arguments.fmu {
             Some(path) => {
-                let fmu = harness_core::fmu::open(path)?;
+                let fmu = harness_core::fmu::open_with(path, limits)?;
                 let assignments: Vec<Assignment> = arguments
                     .set
                     .iter()
@@ -108,7 +109,7 @@ pub fn run(arguments: SpectrumArguments) -> Result<()> {
             bail!("--column goes with --csv; for an FMU choose the variable with --output");
         }
         let path = super::fmu_path(arguments.fmu.clone())?;
-        let fmu = harness_core::fmu::open(&path)?;
+        let fmu = harness_core::fmu::open_with(&path, limits)?;
         let assignments: Vec<Assignment> = arguments
             .set
             .iter()

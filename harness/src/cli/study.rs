@@ -1,5 +1,6 @@
 //! `harness study`: the paper's section III cases, as a table and as its figures 3 and 4.
 
+use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::Result;
@@ -33,9 +34,9 @@ pub struct StudyArguments {
     json: bool,
 }
 
-pub fn run(arguments: StudyArguments) -> Result<()> {
+pub fn run(arguments: StudyArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness_core::fmu::open(&path)?;
+    let fmu = harness_core::fmu::open_with(&path, limits)?;
     let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;
     let common = arguments
         .set
