@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{5e2a7c1d-93b4-4f0e-a8d6-2c71f0b9e3a5}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{7a6cfc8e-80b2-5533-9866-dbfb582a56b7}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">

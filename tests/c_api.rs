@@ -40,13 +40,13 @@ fn instantiate_refuses_a_wrong_guid_and_model_exchange_and_says_why() {
     assert!(Instance::try_new(
         "model-exchange",
         fmi2Type_fmi2ModelExchange,
-        seat_harvester::GUID
+        seat_harvester::guid()
     )
     .is_none());
     assert!(messages_for("model-exchange")
         .iter()
         .any(|message| message.text.contains("Co-Simulation")));
-    let guid = CString::new(seat_harvester::GUID).unwrap();
+    let guid = CString::new(seat_harvester::guid()).unwrap();
     let callbacks = callbacks();
     unsafe {
         let no_name = binding_ref().fmi2Instantiate(
@@ -76,7 +76,7 @@ fn instantiate_refuses_a_wrong_guid_and_model_exchange_and_says_why() {
 #[test]
 fn the_instance_name_is_copied() {
     let callbacks = callbacks();
-    let guid = CString::new(seat_harvester::GUID).unwrap();
+    let guid = CString::new(seat_harvester::guid()).unwrap();
     let mut name = CString::new("copied-name").unwrap().into_bytes_with_nul();
     let component = unsafe {
         binding_ref().fmi2Instantiate(

@@ -7,7 +7,7 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use crate::variables::{Causality, VariableType, ENUMERATIONS, VARIABLES};
-use crate::{GUID, MODEL_IDENTIFIER, MODEL_NAME};
+use crate::{guid, MODEL_IDENTIFIER, MODEL_NAME};
 
 /// The log categories the FMU declares and uses.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
@@ -23,7 +23,7 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
 ];
 
 /// Each unit used by the variables, with its SI base-unit exponents (kg, m, s, rad).
-const UNITS: [(&str, [i32; 4]); 11] = [
+const UNITS: &[(&str, [i32; 4])] = &[
     ("s", [0, 0, 1, 0]),
     ("m", [0, 1, 0, 0]),
     ("m/s", [0, 1, -1, 0]),
@@ -56,7 +56,7 @@ fn write_document(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .with_attributes([
             ("fmiVersion", "2.0"),
             ("modelName", MODEL_NAME),
-            ("guid", GUID),
+            ("guid", guid()),
             (
                 "description",
                 "Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, \
@@ -144,7 +144,7 @@ fn write_type_definitions(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
     writer
         .create_element("TypeDefinitions")
         .write_inner_content(|writer| {
-            for (name, description, items) in ENUMERATIONS {
+            for &(name, description, items) in ENUMERATIONS {
                 writer
                     .create_element("SimpleType")
                     .with_attributes([("name", name), ("description", description)])
@@ -268,5 +268,23 @@ fn format_number(value: f64, variable_type: VariableType) -> String {
     match variable_type {
         VariableType::Integer | VariableType::Enumeration(_) => format!("{}", value as i64),
         VariableType::Real => format!("{value}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_unit_of_a_variable_is_defined() {
+        for variable in VARIABLES.iter() {
+            if let Some(unit) = variable.unit {
+                assert!(
+                    UNITS.iter().chain([&NEWTON]).any(|(name, _)| *name == unit),
+                    "the unit {unit} of {} has no unit definition",
+                    variable.name
+                );
+            }
+        }
     }
 }

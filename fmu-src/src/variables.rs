@@ -1,5 +1,6 @@
 //! The one table of the FMU's variables. Value references are the indices of [`VARIABLES`];
-//! the model description, the get/set code and the README's table are all derived from it.
+//! the model description, its GUID, the get/set code and the README's table are all derived
+//! from it. The parameters' rows come from the parameter table of [`crate::model::parameters`].
 
 use crate::model::{Outputs, ParameterId, Parameters, StaticDeflections};
 
@@ -65,7 +66,7 @@ impl VariableType {
 pub type EnumerationItem = (&'static str, i32, &'static str);
 
 /// The enumeration types: name, description, items.
-pub const ENUMERATIONS: [(&str, &str, &[EnumerationItem]); 2] = [
+pub const ENUMERATIONS: &[(&str, &str, &[EnumerationItem])] = &[
     (
         "Model",
         "Which equations of motion run",
@@ -200,35 +201,31 @@ impl Variable {
     }
 }
 
-const fn parameter(
-    id: ParameterId,
-    name: &'static str,
-    unit: &'static str,
-    tunable: bool,
-    description: &'static str,
-) -> Variable {
+/// The row of a parameter, from its entry in the parameter table.
+const fn parameter(id: ParameterId) -> Variable {
     Variable {
-        name,
+        name: id.name(),
         quantity: Quantity::Parameter(id),
-        variable_type: VariableType::Real,
+        variable_type: id.variable_type(),
         causality: Causality::Parameter,
-        variability: if tunable {
+        variability: if id.is_tunable() {
             Variability::Tunable
         } else {
             Variability::Fixed
         },
-        unit: Some(unit),
-        description,
+        unit: id.unit(),
+        description: id.description(),
     }
 }
 
 const fn output(
+    value_reference: u32,
     id: OutputId,
     name: &'static str,
     unit: &'static str,
     description: &'static str,
-) -> Variable {
-    Variable {
+) -> (u32, Variable) {
+    let variable = Variable {
         name,
         quantity: Quantity::Output(id),
         variable_type: VariableType::Real,
@@ -236,32 +233,17 @@ const fn output(
         variability: Variability::Continuous,
         unit: Some(unit),
         description,
-    }
-}
-
-const fn enumeration(
-    id: ParameterId,
-    name: &'static str,
-    type_name: &'static str,
-    description: &'static str,
-) -> Variable {
-    Variable {
-        name,
-        quantity: Quantity::Parameter(id),
-        variable_type: VariableType::Enumeration(type_name),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        description,
-    }
+    };
+    (value_reference, variable)
 }
 
 const fn static_deflection(
+    value_reference: u32,
     id: StaticId,
     name: &'static str,
     description: &'static str,
-) -> Variable {
-    Variable {
+) -> (u32, Variable) {
+    let variable = Variable {
         name,
         quantity: Quantity::Static(id),
         variable_type: VariableType::Real,
@@ -269,288 +251,182 @@ const fn static_deflection(
         variability: Variability::Fixed,
         unit: Some("m"),
         description,
-    }
+    };
+    (value_reference, variable)
 }
 
-/// The variable table. Its index is the value reference.
-pub static VARIABLES: [Variable; 42] = [
-    Variable {
-        name: "time",
-        quantity: Quantity::Time,
-        variable_type: VariableType::Real,
-        causality: Causality::Independent,
-        variability: Variability::Continuous,
-        unit: Some("s"),
-        description: "Simulation time",
-    },
-    parameter(
-        ParameterId::FrameMass,
-        "m1",
-        "kg",
-        false,
-        "Mass of the harvester body",
-    ),
-    parameter(
-        ParameterId::FramePitchInertia,
-        "I1",
-        "kg.m2",
-        false,
-        "Pitch moment of inertia of the harvester body",
-    ),
-    parameter(
-        ParameterId::FrameStiffness,
-        "k1",
-        "N/m",
-        false,
-        "Stiffness of the harvester frame suspension",
-    ),
-    parameter(
-        ParameterId::FrameDamping,
-        "c1",
-        "N.s/m",
-        false,
-        "Damping coefficient of the harvester frame",
-    ),
-    parameter(
-        ParameterId::FrontWheelDistance,
-        "l1",
-        "m",
-        false,
-        "Distance from the body centre to the front wheel",
-    ),
-    parameter(
-        ParameterId::RearWheelDistance,
-        "l2",
-        "m",
-        false,
-        "Distance from the body centre to the rear wheel",
-    ),
-    parameter(
-        ParameterId::SeatMass,
-        "m2",
-        "kg",
-        false,
-        "Mass of the operator seat including the operator",
-    ),
-    parameter(
-        ParameterId::SeatStiffness,
-        "k2",
-        "N/m",
-        true,
-        "Stiffness of the seat suspension",
-    ),
-    parameter(
-        ParameterId::SeatDamping,
-        "c2",
-        "N.s/m",
-        true,
-        "Damping coefficient of the seat suspension",
-    ),
-    parameter(
-        ParameterId::TravelSpeed,
-        "V",
-        "m/s",
-        true,
-        "Harvester travelling speed",
-    ),
-    parameter(
-        ParameterId::SinusoidAmplitude,
-        "As",
-        "N",
-        true,
-        "Amplitude of the periodic excitation force",
-    ),
-    parameter(
-        ParameterId::RandomAmplitude,
-        "Ar",
-        "N",
-        true,
-        "Amplitude of the random excitation force",
-    ),
-    parameter(
-        ParameterId::TerrainWavelength,
-        "lambda",
-        "m",
-        false,
-        "Terrain wavelength: omega = 2 pi V / lambda",
-    ),
-    parameter(
-        ParameterId::WheelDelay,
-        "tau",
-        "s",
-        false,
-        "Delay between front and rear wheel: phase = omega tau",
-    ),
-    parameter(
-        ParameterId::SolverStep,
-        "dt",
-        "s",
-        false,
-        "Fixed internal RK4 step",
-    ),
-    Variable {
-        name: "seed",
-        quantity: Quantity::Parameter(ParameterId::Seed),
-        variable_type: VariableType::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        description: "Seed of the random terrain force (ChaCha20)",
-    },
+const TIME: Variable = Variable {
+    name: "time",
+    quantity: Quantity::Time,
+    variable_type: VariableType::Real,
+    causality: Causality::Independent,
+    variability: Variability::Continuous,
+    unit: Some("s"),
+    description: "Simulation time",
+};
+
+/// The variables that are not parameters, each with its value reference.
+const OTHER_VARIABLES: &[(u32, Variable)] = &[
+    (0, TIME),
     output(
+        17,
         OutputId::SeatAcceleration,
         "seat_acceleration",
         "m/s2",
         "Vertical seat acceleration z2'' from the equations of motion",
     ),
     output(
+        18,
         OutputId::SeatDisplacement,
         "seat_displacement",
         "m",
         "Vertical seat displacement z2",
     ),
     output(
+        19,
         OutputId::SeatVelocity,
         "seat_velocity",
         "m/s",
         "Vertical seat velocity z2'",
     ),
     output(
+        20,
         OutputId::FrameDisplacement,
         "frame_displacement",
         "m",
         "Vertical frame displacement z1",
     ),
     output(
+        21,
         OutputId::FrameVelocity,
         "frame_velocity",
         "m/s",
         "Vertical frame velocity z1'",
     ),
     output(
+        22,
         OutputId::FrameAcceleration,
         "frame_acceleration",
         "m/s2",
         "Vertical frame acceleration z1''",
     ),
     output(
+        23,
         OutputId::PitchAngle,
         "pitch_angle",
         "rad",
         "Frame pitch angle theta1",
     ),
     output(
+        24,
         OutputId::PitchRate,
         "pitch_rate",
         "rad/s",
         "Frame pitch rate theta1'",
     ),
     output(
+        25,
         OutputId::PitchAcceleration,
         "pitch_acceleration",
         "rad/s2",
         "Frame pitch acceleration theta1''",
     ),
     output(
+        26,
         OutputId::FrontWheelForce,
         "front_wheel_force",
         "N",
         "Front wheel excitation force Fr1",
     ),
     output(
+        27,
         OutputId::RearWheelForce,
         "rear_wheel_force",
         "N",
         "Rear wheel excitation force Fr2",
     ),
-    enumeration(
-        ParameterId::Model,
-        "model",
-        "Model",
-        "Equations of motion: paper (published, default) or half_car",
-    ),
-    enumeration(
-        ParameterId::RoadClass,
-        "road_class",
-        "RoadClass",
-        "ISO 8608 road class of the half_car's road",
-    ),
-    parameter(
-        ParameterId::FrontTyreStiffness,
-        "kt1",
-        "N/m",
-        false,
-        "Front tyre vertical stiffness (half_car)",
-    ),
-    parameter(
-        ParameterId::RearTyreStiffness,
-        "kt2",
-        "N/m",
-        false,
-        "Rear tyre vertical stiffness (half_car)",
-    ),
-    parameter(
-        ParameterId::FrontTyreDamping,
-        "ct1",
-        "N.s/m",
-        false,
-        "Front tyre damping (half_car)",
-    ),
-    parameter(
-        ParameterId::RearTyreDamping,
-        "ct2",
-        "N.s/m",
-        false,
-        "Rear tyre damping (half_car)",
-    ),
-    parameter(
-        ParameterId::SeatPosition,
-        "ls",
-        "m",
-        false,
-        "Seat mounting position ahead of the frame centre of mass (half_car)",
-    ),
-    parameter(
-        ParameterId::Gravity,
-        "g",
-        "m/s2",
-        false,
-        "Gravitational acceleration for the static equilibrium (half_car)",
-    ),
     output(
+        36,
         OutputId::SeatTravel,
         "seat_travel",
         "m",
         "Seat displacement relative to its mounting on the frame",
     ),
     output(
+        37,
         OutputId::FrontRoadHeight,
         "front_road_height",
         "m",
         "Road height under the front wheel (half_car)",
     ),
     output(
+        38,
         OutputId::RearRoadHeight,
         "rear_road_height",
         "m",
         "Road height under the rear wheel (half_car)",
     ),
     static_deflection(
+        39,
         StaticId::FrontTyre,
         "front_tyre_static_deflection",
         "Static compression of the front tyre under gravity (half_car)",
     ),
     static_deflection(
+        40,
         StaticId::RearTyre,
         "rear_tyre_static_deflection",
         "Static compression of the rear tyre under gravity (half_car)",
     ),
     static_deflection(
+        41,
         StaticId::Seat,
         "seat_static_deflection",
         "Static compression of the seat suspension under gravity (half_car)",
     ),
 ];
+
+/// The number of variables.
+const VARIABLE_COUNT: usize = ParameterId::COUNT + OTHER_VARIABLES.len();
+
+/// The variable table. Its index is the value reference.
+pub static VARIABLES: [Variable; VARIABLE_COUNT] = table();
+
+/// The parameters' rows and [`OTHER_VARIABLES`], each at its value reference. Evaluated at
+/// compile time: a value reference out of range or given twice does not compile.
+const fn table() -> [Variable; VARIABLE_COUNT] {
+    let mut slots: [Option<Variable>; VARIABLE_COUNT] = [None; VARIABLE_COUNT];
+    let mut index = 0;
+    while index < ParameterId::COUNT {
+        let id = ParameterId::ALL[index];
+        place(&mut slots, id.value_reference(), parameter(id));
+        index += 1;
+    }
+    let mut index = 0;
+    while index < OTHER_VARIABLES.len() {
+        let (value_reference, variable) = OTHER_VARIABLES[index];
+        place(&mut slots, value_reference, variable);
+        index += 1;
+    }
+    let mut table = [TIME; VARIABLE_COUNT];
+    let mut index = 0;
+    while index < VARIABLE_COUNT {
+        table[index] = match slots[index] {
+            Some(variable) => variable,
+            None => panic!("a value reference has no variable"),
+        };
+        index += 1;
+    }
+    table
+}
+
+const fn place(slots: &mut [Option<Variable>], value_reference: u32, variable: Variable) {
+    let slot = &mut slots[value_reference as usize];
+    if slot.is_some() {
+        panic!("two variables have the same value reference");
+    }
+    *slot = Some(variable);
+}
 
 /// The variable with this value reference.
 pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
@@ -601,6 +477,7 @@ mod tests {
         for (index, variable) in VARIABLES.iter().enumerate() {
             assert_eq!(by_name(variable.name).unwrap().0, index as u32);
             if let Quantity::Parameter(parameter) = variable.quantity {
+                assert_eq!(parameter.value_reference(), index as u32);
                 assert_eq!(parameter.name(), variable.name);
                 assert_eq!(
                     parameter.is_tunable(),

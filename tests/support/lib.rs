@@ -130,7 +130,7 @@ pub struct Instance {
 impl Instance {
     /// A co-simulation instance with the right GUID, or the test fails.
     pub fn new(name: &str) -> Instance {
-        Self::try_new(name, fmi2Type_fmi2CoSimulation, seat_harvester::GUID)
+        Self::try_new(name, fmi2Type_fmi2CoSimulation, seat_harvester::guid())
             .expect("fmi2Instantiate returned NULL")
     }
 

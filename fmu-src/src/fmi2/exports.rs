@@ -13,8 +13,8 @@ use fmi_sys::fmi2::*;
 
 use super::instance::{allowed, CallError, Instance, MachineState, SavedState};
 use super::logger::Logger;
+use crate::guid;
 use crate::variables::VariableType;
-use crate::GUID;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
@@ -178,7 +178,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             loggingOn != 0,
         );
         let refuse = |message: &str| {
-            logger.log(super::logger::Category::Error, &format!("fmi2Instantiate: {message}"));
+            logger.log(
+                super::logger::Category::Error,
+                &format!("fmi2Instantiate: {message}"),
+            );
             std::ptr::null_mut()
         };
         if name.is_none() {
@@ -191,10 +194,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return refuse("fmuGUID is NULL");
         }
         // SAFETY: a NUL-terminated string from the importer.
-        let guid = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
-        if guid != GUID {
+        let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
+        let expected = guid();
+        if given != expected {
             return refuse(&format!(
-                "GUID {guid} does not match this FMU's {GUID}: the model description and the binary differ"
+                "GUID {given} does not match this FMU's {expected}: the model description and \
+                 the binary differ"
             ));
         }
         Box::into_raw(Box::new(Instance::new(logger))) as fmi2Component

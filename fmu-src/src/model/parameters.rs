@@ -1,39 +1,13 @@
 //! The model's parameters, their defaults (Table II of the paper plus our documented
 //! interpretation choices) and their validation.
+//!
+//! Each parameter is one entry of the `parameter_table!` invocation below: the entry gives its
+//! [`ParameterId`], its [`Parameters`] field with the default, its get/set code and the data
+//! of its row in the FMU's variable table.
 
 use std::fmt;
 
-/// Every parameter of the model, in the order of the variable table.
-///
-/// The names follow the paper (`k2` is the seat stiffness, `V` the travelling speed, ...);
-/// [`ParameterId::name`] gives the FMI variable name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ParameterId {
-    FrameMass,
-    FramePitchInertia,
-    FrameStiffness,
-    FrameDamping,
-    FrontWheelDistance,
-    RearWheelDistance,
-    SeatMass,
-    SeatStiffness,
-    SeatDamping,
-    TravelSpeed,
-    SinusoidAmplitude,
-    RandomAmplitude,
-    TerrainWavelength,
-    WheelDelay,
-    SolverStep,
-    Seed,
-    Model,
-    RoadClass,
-    FrontTyreStiffness,
-    RearTyreStiffness,
-    FrontTyreDamping,
-    RearTyreDamping,
-    SeatPosition,
-    Gravity,
-}
+use crate::variables::VariableType;
 
 /// Which equations of motion run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,99 +21,289 @@ pub enum ModelKind {
 /// The ISO 8608 road classes A to H.
 pub const ROAD_CLASSES: [&str; 8] = ["A", "B", "C", "D", "E", "F", "G", "H"];
 
-impl ParameterId {
-    /// All parameters, in table order.
-    pub const ALL: [ParameterId; 24] = [
-        ParameterId::FrameMass,
-        ParameterId::FramePitchInertia,
-        ParameterId::FrameStiffness,
-        ParameterId::FrameDamping,
-        ParameterId::FrontWheelDistance,
-        ParameterId::RearWheelDistance,
-        ParameterId::SeatMass,
-        ParameterId::SeatStiffness,
-        ParameterId::SeatDamping,
-        ParameterId::TravelSpeed,
-        ParameterId::SinusoidAmplitude,
-        ParameterId::RandomAmplitude,
-        ParameterId::TerrainWavelength,
-        ParameterId::WheelDelay,
-        ParameterId::SolverStep,
-        ParameterId::Seed,
-        ParameterId::Model,
-        ParameterId::RoadClass,
-        ParameterId::FrontTyreStiffness,
-        ParameterId::RearTyreStiffness,
-        ParameterId::FrontTyreDamping,
-        ParameterId::RearTyreDamping,
-        ParameterId::SeatPosition,
-        ParameterId::Gravity,
-    ];
+/// A parameter's Rust value as the real number that [`Parameters::get`] and
+/// [`Parameters::set`] exchange.
+trait ParameterValue: Copy {
+    fn to_real(self) -> f64;
+    /// The value of `value`, which the parameter's [`Domain`] has admitted.
+    fn from_real(value: f64) -> Self;
+}
 
-    /// The FMI variable name, as the paper writes the symbol.
-    pub fn name(self) -> &'static str {
-        match self {
-            ParameterId::FrameMass => "m1",
-            ParameterId::FramePitchInertia => "I1",
-            ParameterId::FrameStiffness => "k1",
-            ParameterId::FrameDamping => "c1",
-            ParameterId::FrontWheelDistance => "l1",
-            ParameterId::RearWheelDistance => "l2",
-            ParameterId::SeatMass => "m2",
-            ParameterId::SeatStiffness => "k2",
-            ParameterId::SeatDamping => "c2",
-            ParameterId::TravelSpeed => "V",
-            ParameterId::SinusoidAmplitude => "As",
-            ParameterId::RandomAmplitude => "Ar",
-            ParameterId::TerrainWavelength => "lambda",
-            ParameterId::WheelDelay => "tau",
-            ParameterId::SolverStep => "dt",
-            ParameterId::Seed => "seed",
-            ParameterId::Model => "model",
-            ParameterId::RoadClass => "road_class",
-            ParameterId::FrontTyreStiffness => "kt1",
-            ParameterId::RearTyreStiffness => "kt2",
-            ParameterId::FrontTyreDamping => "ct1",
-            ParameterId::RearTyreDamping => "ct2",
-            ParameterId::SeatPosition => "ls",
-            ParameterId::Gravity => "g",
+impl ParameterValue for f64 {
+    fn to_real(self) -> f64 {
+        self
+    }
+
+    fn from_real(value: f64) -> Self {
+        value
+    }
+}
+
+impl ParameterValue for i32 {
+    fn to_real(self) -> f64 {
+        f64::from(self)
+    }
+
+    fn from_real(value: f64) -> Self {
+        value as i32
+    }
+}
+
+impl ParameterValue for u8 {
+    fn to_real(self) -> f64 {
+        f64::from(self)
+    }
+
+    fn from_real(value: f64) -> Self {
+        value as u8
+    }
+}
+
+impl ParameterValue for ModelKind {
+    fn to_real(self) -> f64 {
+        f64::from(self as u8)
+    }
+
+    fn from_real(value: f64) -> Self {
+        if value == 1.0 {
+            ModelKind::Paper
+        } else {
+            ModelKind::HalfCar
         }
     }
+}
 
-    /// Whether the parameter may change between communication steps (FMI variability
-    /// "tunable"): the speed, the excitation amplitudes and the seat's stiffness and damping
-    /// (a speed change, a semi-active seat damper). The masses, the geometry, the frame
-    /// suspension, the terrain's wavelength and delay, the solver step and the seed shape the
-    /// whole run and are fixed after initialisation.
-    pub fn is_tunable(self) -> bool {
-        matches!(
-            self,
-            ParameterId::SeatStiffness
-                | ParameterId::SeatDamping
-                | ParameterId::TravelSpeed
-                | ParameterId::SinusoidAmplitude
-                | ParameterId::RandomAmplitude
-        )
-    }
-
-    /// Which values are acceptable.
-    pub fn domain(self) -> Domain {
-        match self {
-            ParameterId::FrameMass
-            | ParameterId::FramePitchInertia
-            | ParameterId::SeatMass
-            | ParameterId::TerrainWavelength
-            | ParameterId::SolverStep => Domain::Positive,
-            ParameterId::Seed => Domain::Integer {
-                min: i32::MIN,
-                max: i32::MAX,
-            },
-            ParameterId::Model => Domain::Integer { min: 1, max: 2 },
-            ParameterId::RoadClass => Domain::Integer { min: 1, max: 8 },
-            ParameterId::SeatPosition => Domain::Any,
-            _ => Domain::NonNegative,
+/// Generates, from one entry per parameter, [`ParameterId`] with its table data,
+/// [`Parameters`] with its [`Default`], and [`Parameters::get`] and [`Parameters::set`].
+///
+/// An entry reads `Variant: field: Rust type = default, "FMI name", value reference,
+/// FMI type, unit (`-` for none), fixed or tunable, domain, "description";`.
+macro_rules! parameter_table {
+    (@unit -) => {
+        None
+    };
+    (@unit $unit:literal) => {
+        Some($unit)
+    };
+    (@tunable fixed) => {
+        false
+    };
+    (@tunable tunable) => {
+        true
+    };
+    (@doc $name:literal, -, $description:literal) => {
+        concat!("`", $name, "`: ", $description, ".")
+    };
+    (@doc $name:literal, $unit:literal, $description:literal) => {
+        concat!("`", $name, "`: ", $description, ", ", $unit, ".")
+    };
+    ($(
+        $variant:ident: $field:ident: $rust_type:ty = $default:expr,
+        $name:literal, $value_reference:literal, $fmi_type:ident $(($declared:literal))?,
+        $unit:tt, $variability:ident, $domain:ident $({ $($bounds:tt)* })?,
+        $description:literal;
+    )*) => {
+        /// Every parameter of the model, in the order of the parameter table.
+        ///
+        /// The names follow the paper (`k2` is the seat stiffness, `V` the travelling speed,
+        /// ...); [`ParameterId::name`] gives the FMI variable name.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum ParameterId {
+            $(
+                #[doc = parameter_table!(@doc $name, $unit, $description)]
+                $variant,
+            )*
         }
-    }
+
+        impl ParameterId {
+            /// The number of parameters.
+            pub const COUNT: usize = [$(ParameterId::$variant),*].len();
+
+            /// All parameters, in table order.
+            pub const ALL: [ParameterId; ParameterId::COUNT] = [$(ParameterId::$variant),*];
+
+            /// The FMI variable name, as the paper writes the symbol.
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $(ParameterId::$variant => $name,)*
+                }
+            }
+
+            /// The value reference: the parameter's index in the variable table.
+            pub const fn value_reference(self) -> u32 {
+                match self {
+                    $(ParameterId::$variant => $value_reference,)*
+                }
+            }
+
+            /// The FMI type the parameter is read and written as.
+            pub const fn variable_type(self) -> VariableType {
+                match self {
+                    $(ParameterId::$variant => VariableType::$fmi_type $(($declared))?,)*
+                }
+            }
+
+            /// The unit, as declared in the model description's unit definitions.
+            pub const fn unit(self) -> Option<&'static str> {
+                match self {
+                    $(ParameterId::$variant => parameter_table!(@unit $unit),)*
+                }
+            }
+
+            /// The description in the model description.
+            pub const fn description(self) -> &'static str {
+                match self {
+                    $(ParameterId::$variant => $description,)*
+                }
+            }
+
+            /// Whether the parameter may change between communication steps (FMI variability
+            /// "tunable"): the speed, the excitation amplitudes and the seat's stiffness and
+            /// damping (a speed change, a semi-active seat damper). The masses, the geometry,
+            /// the frame suspension, the terrain's wavelength and delay, the solver step and
+            /// the seed shape the whole run and are fixed after initialisation.
+            pub const fn is_tunable(self) -> bool {
+                match self {
+                    $(ParameterId::$variant => parameter_table!(@tunable $variability),)*
+                }
+            }
+
+            /// Which values are acceptable.
+            pub const fn domain(self) -> Domain {
+                match self {
+                    $(ParameterId::$variant => Domain::$domain $({ $($bounds)* })?,)*
+                }
+            }
+        }
+
+        /// The model's parameters, in SI units.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct Parameters {
+            $(
+                #[doc = parameter_table!(@doc $name, $unit, $description)]
+                pub $field: $rust_type,
+            )*
+        }
+
+        impl Default for Parameters {
+            /// Table II of the paper, with the interpretation choices documented in the
+            /// README: I1 = 500 kg·m², l1 = l2 = 0.75 m, λ = 1 m, τ = 0.1 s, seed 1.
+            fn default() -> Self {
+                Parameters {
+                    $($field: $default,)*
+                }
+            }
+        }
+
+        impl Parameters {
+            /// The value of one parameter (the seed, the model and the road class as real
+            /// numbers).
+            pub fn get(&self, parameter: ParameterId) -> f64 {
+                match parameter {
+                    $(ParameterId::$variant => ParameterValue::to_real(self.$field),)*
+                }
+            }
+
+            /// Sets one parameter after checking its value; on error nothing changes.
+            ///
+            /// The seed, the model and the road class must be whole numbers in their ranges.
+            pub fn set(
+                &mut self,
+                parameter: ParameterId,
+                value: f64,
+            ) -> Result<(), InvalidParameter> {
+                let domain = parameter.domain();
+                if !domain.admits(value) {
+                    return Err(InvalidParameter {
+                        parameter,
+                        value,
+                        reason: format!("it must be {}", domain.describe()),
+                    });
+                }
+                match parameter {
+                    $(ParameterId::$variant => self.$field = ParameterValue::from_real(value),)*
+                }
+                Ok(())
+            }
+        }
+    };
+}
+
+// In the order of `ParameterId::ALL`, which is also that of the serialized state. A new
+// parameter goes at the end and takes the next free value reference of the variable table.
+parameter_table! {
+    FrameMass: frame_mass: f64 = 625.0,
+        "m1", 1, Real, "kg", fixed, Positive,
+        "Mass of the harvester body";
+    FramePitchInertia: frame_pitch_inertia: f64 = 500.0,
+        "I1", 2, Real, "kg.m2", fixed, Positive,
+        "Pitch moment of inertia of the harvester body";
+    FrameStiffness: frame_stiffness: f64 = 20_000.0,
+        "k1", 3, Real, "N/m", fixed, NonNegative,
+        "Stiffness of the harvester frame suspension";
+    FrameDamping: frame_damping: f64 = 800.0,
+        "c1", 4, Real, "N.s/m", fixed, NonNegative,
+        "Damping coefficient of the harvester frame";
+    FrontWheelDistance: front_wheel_distance: f64 = 0.75,
+        "l1", 5, Real, "m", fixed, NonNegative,
+        "Distance from the body centre to the front wheel";
+    RearWheelDistance: rear_wheel_distance: f64 = 0.75,
+        "l2", 6, Real, "m", fixed, NonNegative,
+        "Distance from the body centre to the rear wheel";
+    SeatMass: seat_mass: f64 = 80.0,
+        "m2", 7, Real, "kg", fixed, Positive,
+        "Mass of the operator seat including the operator";
+    SeatStiffness: seat_stiffness: f64 = 10_000.0,
+        "k2", 8, Real, "N/m", tunable, NonNegative,
+        "Stiffness of the seat suspension";
+    SeatDamping: seat_damping: f64 = 400.0,
+        "c2", 9, Real, "N.s/m", tunable, NonNegative,
+        "Damping coefficient of the seat suspension";
+    TravelSpeed: travel_speed: f64 = 5.0 / 3.6,
+        "V", 10, Real, "m/s", tunable, NonNegative,
+        "Harvester travelling speed";
+    SinusoidAmplitude: sinusoid_amplitude: f64 = 2036.0,
+        "As", 11, Real, "N", tunable, NonNegative,
+        "Amplitude of the periodic excitation force";
+    RandomAmplitude: random_amplitude: f64 = 7.2,
+        "Ar", 12, Real, "N", tunable, NonNegative,
+        "Amplitude of the random excitation force";
+    TerrainWavelength: terrain_wavelength: f64 = 1.0,
+        "lambda", 13, Real, "m", fixed, Positive,
+        "Terrain wavelength: omega = 2 pi V / lambda";
+    WheelDelay: wheel_delay: f64 = 0.1,
+        "tau", 14, Real, "s", fixed, NonNegative,
+        "Delay between front and rear wheel: phase = omega tau";
+    SolverStep: solver_step: f64 = 0.002,
+        "dt", 15, Real, "s", fixed, Positive,
+        "Fixed internal RK4 step";
+    Seed: seed: i32 = 1,
+        "seed", 16, Integer, -, fixed, Integer { min: i32::MIN, max: i32::MAX },
+        "Seed of the random terrain force (ChaCha20)";
+    Model: model: ModelKind = ModelKind::Paper,
+        "model", 28, Enumeration("Model"), -, fixed, Integer { min: 1, max: 2 },
+        "Equations of motion: paper (published, default) or half_car";
+    RoadClass: road_class: u8 = 3,
+        "road_class", 29, Enumeration("RoadClass"), -, fixed, Integer { min: 1, max: 8 },
+        "ISO 8608 road class of the half_car's road";
+    FrontTyreStiffness: front_tyre_stiffness: f64 = 150_000.0,
+        "kt1", 30, Real, "N/m", fixed, NonNegative,
+        "Front tyre vertical stiffness (half_car)";
+    RearTyreStiffness: rear_tyre_stiffness: f64 = 150_000.0,
+        "kt2", 31, Real, "N/m", fixed, NonNegative,
+        "Rear tyre vertical stiffness (half_car)";
+    FrontTyreDamping: front_tyre_damping: f64 = 1_500.0,
+        "ct1", 32, Real, "N.s/m", fixed, NonNegative,
+        "Front tyre damping (half_car)";
+    RearTyreDamping: rear_tyre_damping: f64 = 1_500.0,
+        "ct2", 33, Real, "N.s/m", fixed, NonNegative,
+        "Rear tyre damping (half_car)";
+    SeatPosition: seat_position: f64 = 0.5,
+        "ls", 34, Real, "m", fixed, Any,
+        "Seat mounting position ahead of the frame centre of mass (half_car)";
+    Gravity: gravity: f64 = 9.806_65,
+        "g", 35, Real, "m/s2", fixed, NonNegative,
+        "Gravitational acceleration for the static equilibrium (half_car)";
 }
 
 impl fmt::Display for ParameterId {
@@ -204,178 +368,7 @@ impl fmt::Display for InvalidParameter {
 
 impl std::error::Error for InvalidParameter {}
 
-/// The model's parameters, in SI units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Parameters {
-    /// m1: mass of the harvester body, kg.
-    pub frame_mass: f64,
-    /// I1: pitch moment of inertia of the harvester body, kg·m².
-    pub frame_pitch_inertia: f64,
-    /// k1: stiffness of the harvester frame suspension, N/m.
-    pub frame_stiffness: f64,
-    /// c1: damping coefficient of the harvester frame, N·s/m.
-    pub frame_damping: f64,
-    /// l1: distance from the body's centre to the front wheel, m.
-    pub front_wheel_distance: f64,
-    /// l2: distance from the body's centre to the rear wheel, m.
-    pub rear_wheel_distance: f64,
-    /// m2: mass of the seat including the operator, kg.
-    pub seat_mass: f64,
-    /// k2: stiffness of the seat suspension, N/m.
-    pub seat_stiffness: f64,
-    /// c2: damping coefficient of the seat suspension, N·s/m.
-    pub seat_damping: f64,
-    /// V: travelling speed, m/s.
-    pub travel_speed: f64,
-    /// As: amplitude of the periodic excitation force, N.
-    pub sinusoid_amplitude: f64,
-    /// Ar: amplitude of the random excitation force, N.
-    pub random_amplitude: f64,
-    /// λ: terrain wavelength, m (ω = 2πV/λ).
-    pub terrain_wavelength: f64,
-    /// τ: time delay between the front and the rear wheel, s (φ = ωτ).
-    pub wheel_delay: f64,
-    /// Δt: the fixed internal RK4 step, s.
-    pub solver_step: f64,
-    /// The seed of the random terrain force (and of the ISO 8608 road).
-    pub seed: i32,
-    /// Which model runs.
-    pub model: ModelKind,
-    /// ISO 8608 road class, 1 (A) to 8 (H), for the half-car model.
-    pub road_class: u8,
-    /// Front tyre vertical stiffness, N/m (half-car).
-    pub front_tyre_stiffness: f64,
-    /// Rear tyre vertical stiffness, N/m (half-car).
-    pub rear_tyre_stiffness: f64,
-    /// Front tyre damping, N·s/m (half-car).
-    pub front_tyre_damping: f64,
-    /// Rear tyre damping, N·s/m (half-car).
-    pub rear_tyre_damping: f64,
-    /// Position of the seat's mounting forward of the frame's centre of mass, m (half-car).
-    pub seat_position: f64,
-    /// Gravitational acceleration for the static equilibrium, m/s² (half-car).
-    pub gravity: f64,
-}
-
-impl Default for Parameters {
-    /// Table II of the paper, with the interpretation choices documented in the README:
-    /// I1 = 500 kg·m², l1 = l2 = 0.75 m, λ = 1 m, τ = 0.1 s, seed 1.
-    fn default() -> Self {
-        Parameters {
-            frame_mass: 625.0,
-            frame_pitch_inertia: 500.0,
-            frame_stiffness: 20_000.0,
-            frame_damping: 800.0,
-            front_wheel_distance: 0.75,
-            rear_wheel_distance: 0.75,
-            seat_mass: 80.0,
-            seat_stiffness: 10_000.0,
-            seat_damping: 400.0,
-            travel_speed: 5.0 / 3.6,
-            sinusoid_amplitude: 2036.0,
-            random_amplitude: 7.2,
-            terrain_wavelength: 1.0,
-            wheel_delay: 0.1,
-            solver_step: 0.002,
-            seed: 1,
-            model: ModelKind::Paper,
-            road_class: 3,
-            front_tyre_stiffness: 150_000.0,
-            rear_tyre_stiffness: 150_000.0,
-            front_tyre_damping: 1_500.0,
-            rear_tyre_damping: 1_500.0,
-            seat_position: 0.5,
-            gravity: 9.806_65,
-        }
-    }
-}
-
 impl Parameters {
-    /// The value of one parameter (the seed as a real number).
-    pub fn get(&self, parameter: ParameterId) -> f64 {
-        match parameter {
-            ParameterId::FrameMass => self.frame_mass,
-            ParameterId::FramePitchInertia => self.frame_pitch_inertia,
-            ParameterId::FrameStiffness => self.frame_stiffness,
-            ParameterId::FrameDamping => self.frame_damping,
-            ParameterId::FrontWheelDistance => self.front_wheel_distance,
-            ParameterId::RearWheelDistance => self.rear_wheel_distance,
-            ParameterId::SeatMass => self.seat_mass,
-            ParameterId::SeatStiffness => self.seat_stiffness,
-            ParameterId::SeatDamping => self.seat_damping,
-            ParameterId::TravelSpeed => self.travel_speed,
-            ParameterId::SinusoidAmplitude => self.sinusoid_amplitude,
-            ParameterId::RandomAmplitude => self.random_amplitude,
-            ParameterId::TerrainWavelength => self.terrain_wavelength,
-            ParameterId::WheelDelay => self.wheel_delay,
-            ParameterId::SolverStep => self.solver_step,
-            ParameterId::Seed => f64::from(self.seed),
-            ParameterId::Model => f64::from(self.model as u8),
-            ParameterId::RoadClass => f64::from(self.road_class),
-            ParameterId::FrontTyreStiffness => self.front_tyre_stiffness,
-            ParameterId::RearTyreStiffness => self.rear_tyre_stiffness,
-            ParameterId::FrontTyreDamping => self.front_tyre_damping,
-            ParameterId::RearTyreDamping => self.rear_tyre_damping,
-            ParameterId::SeatPosition => self.seat_position,
-            ParameterId::Gravity => self.gravity,
-        }
-    }
-
-    /// Sets one parameter after checking its value; on error nothing changes.
-    ///
-    /// The seed, the model and the road class must be whole numbers in their ranges.
-    pub fn set(&mut self, parameter: ParameterId, value: f64) -> Result<(), InvalidParameter> {
-        let domain = parameter.domain();
-        if !domain.admits(value) {
-            return Err(InvalidParameter {
-                parameter,
-                value,
-                reason: format!("it must be {}", domain.describe()),
-            });
-        }
-        let slot = match parameter {
-            ParameterId::Seed => {
-                self.seed = value as i32;
-                return Ok(());
-            }
-            ParameterId::Model => {
-                self.model = if value == 1.0 {
-                    ModelKind::Paper
-                } else {
-                    ModelKind::HalfCar
-                };
-                return Ok(());
-            }
-            ParameterId::RoadClass => {
-                self.road_class = value as u8;
-                return Ok(());
-            }
-            ParameterId::FrontTyreStiffness => &mut self.front_tyre_stiffness,
-            ParameterId::RearTyreStiffness => &mut self.rear_tyre_stiffness,
-            ParameterId::FrontTyreDamping => &mut self.front_tyre_damping,
-            ParameterId::RearTyreDamping => &mut self.rear_tyre_damping,
-            ParameterId::SeatPosition => &mut self.seat_position,
-            ParameterId::Gravity => &mut self.gravity,
-            ParameterId::FrameMass => &mut self.frame_mass,
-            ParameterId::FramePitchInertia => &mut self.frame_pitch_inertia,
-            ParameterId::FrameStiffness => &mut self.frame_stiffness,
-            ParameterId::FrameDamping => &mut self.frame_damping,
-            ParameterId::FrontWheelDistance => &mut self.front_wheel_distance,
-            ParameterId::RearWheelDistance => &mut self.rear_wheel_distance,
-            ParameterId::SeatMass => &mut self.seat_mass,
-            ParameterId::SeatStiffness => &mut self.seat_stiffness,
-            ParameterId::SeatDamping => &mut self.seat_damping,
-            ParameterId::TravelSpeed => &mut self.travel_speed,
-            ParameterId::SinusoidAmplitude => &mut self.sinusoid_amplitude,
-            ParameterId::RandomAmplitude => &mut self.random_amplitude,
-            ParameterId::TerrainWavelength => &mut self.terrain_wavelength,
-            ParameterId::WheelDelay => &mut self.wheel_delay,
-            ParameterId::SolverStep => &mut self.solver_step,
-        };
-        *slot = value;
-        Ok(())
-    }
-
     /// Checks every parameter; the first invalid one is reported.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         let mut copy = *self;
