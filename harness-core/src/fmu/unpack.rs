@@ -407,7 +407,7 @@ mod tests {
 
     #[test]
     fn a_bounded_reader_passes_up_to_its_limit_and_stops_after() {
-        let data = vec![7u8; 100];
+        let data = [7u8; 100];
         let mut exact = BoundedReader::new(&data[..], 100);
         let mut out = Vec::new();
         assert_eq!(exact.read_to_end(&mut out).unwrap(), 100);
