@@ -3,6 +3,25 @@
 
 use std::path::Path;
 
+/// The largest magnitude a record may hold: the VDV sums fourth powers, which overflow
+/// beyond about 1e77; no acceleration, time or meter reading comes near this.
+pub const MAX_MAGNITUDE: f64 = 1e60;
+
+/// Longest excerpt of a field quoted in an error (a field that runs on for lines is most
+/// likely an unclosed quote, which would otherwise put the rest of the file in the message).
+const EXCERPT_CHARACTERS: usize = 40;
+
+/// `text` as it is, or its first characters and what follows, on one line.
+fn quoted_excerpt(text: &str) -> String {
+    let first_line = text.lines().next().unwrap_or("");
+    let excerpt: String = first_line.chars().take(EXCERPT_CHARACTERS).collect();
+    if excerpt.len() == text.len() {
+        format!("\"{excerpt}\"")
+    } else {
+        format!("\"{excerpt}…\"")
+    }
+}
+
 /// Why a record could not be read, with where.
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
@@ -16,7 +35,7 @@ pub enum RecordError {
         column: String,
         available: String,
     },
-    #[error("{path}, line {line}, column \"{column}\": \"{text}\" is not a number")]
+    #[error("{path}, line {line}, column \"{column}\": {text} is not a number")]
     NotANumber {
         path: String,
         line: u64,
@@ -32,12 +51,24 @@ pub enum RecordError {
         column: String,
         value: f64,
     },
-    #[error("{path}, line {line}: the row has {found} fields, the header {expected}")]
+    #[error(
+        "{path}, line {line}, column \"{column}\": the value {value:e} is too large to evaluate \
+         (magnitudes up to {MAX_MAGNITUDE:e} are read: the fourth power in the VDV must stay finite)"
+    )]
+    TooLarge {
+        path: String,
+        line: u64,
+        column: String,
+        value: f64,
+    },
+    #[error("{path}, line {line}: the row has {found} fields, the header {expected}{hint}")]
     RaggedRow {
         path: String,
         line: u64,
         found: usize,
         expected: usize,
+        /// What may have caused it (an unclosed quote), or empty.
+        hint: String,
     },
     #[error(
         "{path}, line {line}: time {time} s does not increase (previous {previous} s){duplicate}"
@@ -165,6 +196,16 @@ pub fn parse_csv(
                 line,
                 found: row.len(),
                 expected: names.len(),
+                hint: row.iter().find(|field| field.contains('\n')).map_or(
+                    String::new(),
+                    |field| {
+                        format!(
+                            " (the field {} runs over {} lines: an unclosed quote?)",
+                            quoted_excerpt(field),
+                            field.lines().count()
+                        )
+                    },
+                ),
             });
         }
         let number = |index: usize, column: &str| -> Result<f64, RecordError> {
@@ -173,10 +214,18 @@ pub fn parse_csv(
                 path: path.to_string(),
                 line,
                 column: column.to_string(),
-                text: text.to_string(),
+                text: quoted_excerpt(text),
             })?;
             if !value.is_finite() {
                 return Err(RecordError::NonFinite {
+                    path: path.to_string(),
+                    line,
+                    column: column.to_string(),
+                    value,
+                });
+            }
+            if value.abs() > MAX_MAGNITUDE {
+                return Err(RecordError::TooLarge {
                     path: path.to_string(),
                     line,
                     column: column.to_string(),
@@ -306,6 +355,26 @@ mod tests {
         text.push_str("0.04,abc,1\n");
         let error = parse(&text, &["ax"]).unwrap_err().to_string();
         assert!(error.contains("\"abc\" is not a number"), "{error}");
+
+        let mut text = regular(20);
+        text.push_str("0.04,1e308,1\n");
+        let error = parse(&text, &["ax"]).unwrap_err().to_string();
+        assert!(
+            error.contains("line 22") && error.contains("1e308 is too large"),
+            "{error}"
+        );
+
+        // An unclosed quote swallows the rest of the file into one field: the message
+        // quotes its start, on one line.
+        let mut text = regular(20);
+        text.push_str("0.04,\"1,1\n");
+        for k in 0..5000 {
+            text.push_str(&format!("{},1,1\n", 0.042 + 0.002 * k as f64));
+        }
+        let error = parse(&text, &["ax"]).unwrap_err().to_string();
+        assert!(error.contains("line 22"), "{error}");
+        assert!(error.contains("unclosed quote"), "{error}");
+        assert!(error.len() < 300 && !error.contains('\n'), "{error}");
 
         let mut text = regular(20);
         text.push_str("0.04,1\n");

@@ -200,6 +200,14 @@ fn the_command_line_reports_errors_without_panicking() {
             vec!["assess", "/nonexistent.csv", "--columns", "a"],
             "/nonexistent.csv",
         ),
+        (
+            vec!["assess", "run.csv", "--columns", "a", "--hours", "-1"],
+            "-1 h is not a daily exposure: it must lie in (0, 24] hours",
+        ),
+        (
+            vec!["simulate", &fmu, "--settle", "-2"],
+            "-2 s must be finite and not negative",
+        ),
     ];
     for (arguments, expected) in cases {
         let (success, _, stderr) = common::harness(&arguments);

@@ -132,12 +132,44 @@ pub fn print_json(value: &impl serde::Serialize) -> anyhow::Result<()> {
 /// The ISO 2631-1 options shared by `simulate` and `assess`.
 #[derive(Debug, clap::Args)]
 pub struct EvaluationArguments {
-    /// Daily exposure, hours, for A(8) and the exposure VDV.
-    #[arg(long, default_value_t = 8.0)]
+    /// Daily exposure, hours (more than 0, at most 24), for A(8) and the exposure VDV.
+    #[arg(long, default_value_t = 8.0, allow_negative_numbers = true, value_parser = daily_hours)]
     pub hours: f64,
     /// Leave the first seconds out of the evaluation (a start-up transient).
-    #[arg(long, default_value_t = 0.0, value_name = "SECONDS")]
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        value_name = "SECONDS",
+        allow_negative_numbers = true,
+        value_parser = non_negative_seconds
+    )]
     pub settle: f64,
+}
+
+/// A daily exposure in hours: finite, above 0 and at most 24.
+fn daily_hours(text: &str) -> Result<f64, String> {
+    let hours: f64 = text
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a number of hours"))?;
+    if hours.is_finite() && hours > 0.0 && hours <= 24.0 {
+        Ok(hours)
+    } else {
+        Err(format!(
+            "{text} h is not a daily exposure: it must lie in (0, 24] hours"
+        ))
+    }
+}
+
+/// A duration in seconds: finite and not negative.
+fn non_negative_seconds(text: &str) -> Result<f64, String> {
+    let seconds: f64 = text
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a number of seconds"))?;
+    if seconds.is_finite() && seconds >= 0.0 {
+        Ok(seconds)
+    } else {
+        Err(format!("{text} s must be finite and not negative"))
+    }
 }
 
 impl EvaluationArguments {
