@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
 use crate::objective::{
-    check_design_variables, DesignEvaluator, ObjectiveError, ObjectiveKind, ObjectiveSpec,
+    check_design_variables, DesignEvaluator, FailedDesign, FailureLog, ObjectiveError, ObjectiveKind, ObjectiveSpec,
     PeakConstraint,
 };
 use crate::optimize::{
@@ -67,6 +67,8 @@ pub enum DesignError {
 #[derive(Debug, Serialize)]
 pub struct OptimizeReport {
     pub fmu: String,
+    /// Designs whose simulation failed (each scored infeasible), sorted by their values.
+    pub failed_designs: Vec<FailedDesign>,
     pub objective: ObjectiveSpec,
     pub threads: usize,
     pub wall_time_s: f64,
@@ -144,9 +146,13 @@ pub fn optimize(
         settings.threads
     };
     let started = std::time::Instant::now();
+    let failure_log = FailureLog::default();
     let result = with_threaded_evaluator(
         threads,
-        |_worker| DesignEvaluator::new(fmu, &spec, &variables),
+        |_worker| {
+            DesignEvaluator::new(fmu, &spec, &variables)
+                .map(|evaluator| evaluator.tolerating_failures(&failure_log))
+        },
         |evaluator, values| evaluator.evaluate(values),
         |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
     )
@@ -156,7 +162,8 @@ pub fn optimize(
     let check = if settings.no_check {
         None
     } else {
-        let mut evaluator = DesignEvaluator::new(fmu, &spec, &variables)?;
+        let mut evaluator =
+            DesignEvaluator::new(fmu, &spec, &variables)?.tolerating_failures(&failure_log);
         Some(compass_search(
             &variables,
             &result.best_values,
@@ -170,8 +177,20 @@ pub fn optimize(
         check.best_violation >= result.best_violation
             && check.best_objective >= result.best_objective * (1.0 - 1e-4)
     });
+    let mut failed_designs = failure_log.into_inner().unwrap_or_default();
+    // Workers finish in any order: sort, so the report is the same on every run.
+    failed_designs.sort_by(|a, b| {
+        a.values
+            .iter()
+            .zip(&b.values)
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|order| order.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    failed_designs.dedup();
     Ok(OptimizeReport {
         fmu: fmu.path.display().to_string(),
+        failed_designs,
         objective: spec,
         threads,
         wall_time_s,
@@ -194,6 +213,14 @@ pub fn describe(report: &OptimizeReport) -> String {
         report.wall_time_s,
         report.evaluations_per_second
     );
+    if let Some(first) = report.failed_designs.first() {
+        text.push_str(&format!(
+            "{} designs failed to simulate and were scored infeasible; the first, {:?}: {}\n",
+            report.failed_designs.len(),
+            first.values,
+            first.reason
+        ));
+    }
     text.push_str(&format!(
         "Objective: {} r.m.s. of {} over {} s\n",
         match report.objective.kind {

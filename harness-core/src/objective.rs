@@ -126,13 +126,28 @@ pub fn check_design_variables(fmu: &Fmu, variables: &[Variable]) -> Result<(), O
     Ok(())
 }
 
+/// A design whose simulation failed: the GA scores it infeasible and goes on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FailedDesign {
+    /// The design's values, in the order of the design variables.
+    pub values: Vec<f64>,
+    /// What went wrong (the FMU's message, or the non-finite result).
+    pub reason: String,
+}
+
+/// Where the evaluators of one run collect their failed designs.
+pub type FailureLog = std::sync::Mutex<Vec<FailedDesign>>;
+
 /// One worker's evaluator: an FMU session reused for every design through `fmi2Reset`.
 pub struct DesignEvaluator<'a> {
+    fmu: &'a Fmu,
     session: Session<'a>,
+    recorded: Vec<String>,
     spec: &'a ObjectiveSpec,
     design_references: Vec<(String, u32)>,
     filter: Option<WeightingFilter>,
     assignments: Vec<Assignment>,
+    failures: Option<&'a FailureLog>,
 }
 
 impl<'a> DesignEvaluator<'a> {
@@ -163,12 +178,23 @@ impl<'a> DesignEvaluator<'a> {
             )?),
         };
         Ok(DesignEvaluator {
+            fmu,
             session,
+            recorded,
             spec,
             design_references,
             filter,
             assignments: Vec::new(),
+            failures: None,
         })
+    }
+
+    /// Makes [`DesignEvaluator::evaluate`] score a design whose simulation fails (an FMU
+    /// call returning Discard, Error or Fatal, or a non-finite objective) as infeasible and
+    /// note it in `log`, instead of stopping the run.
+    pub fn tolerating_failures(mut self, log: &'a FailureLog) -> Self {
+        self.failures = Some(log);
+        self
     }
 
     /// Simulates the design and measures it.
@@ -205,9 +231,31 @@ impl<'a> DesignEvaluator<'a> {
         })
     }
 
-    /// [`DesignEvaluator::measure`] as the GA's evaluation.
+    /// [`DesignEvaluator::measure`] as the GA's evaluation. With
+    /// [`DesignEvaluator::tolerating_failures`], a failed simulation is an infeasible
+    /// design (objective and violation +∞) rather than an error.
     pub fn evaluate(&mut self, values: &[f64]) -> Result<Evaluation, ObjectiveError> {
-        let measures = self.measure(values)?;
-        Ok(Evaluation::new(measures.objective, measures.violation))
+        let Some(log) = self.failures else {
+            let measures = self.measure(values)?;
+            return Ok(Evaluation::new(measures.objective, measures.violation));
+        };
+        let reason = match self.measure(values) {
+            Ok(measures) if measures.objective.is_finite() && !measures.violation.is_nan() => {
+                return Ok(Evaluation::new(measures.objective, measures.violation))
+            }
+            Ok(measures) => format!("the objective is {}", measures.objective),
+            Err(ObjectiveError::Fmu(error @ FmuError::Call { .. })) => error.to_string(),
+            Err(error) => return Err(error),
+        };
+        if let Ok(mut failures) = log.lock() {
+            failures.push(FailedDesign {
+                values: values.to_vec(),
+                reason,
+            });
+        }
+        if self.session.is_lost() {
+            self.session = Session::new(self.fmu, &self.recorded)?;
+        }
+        Ok(Evaluation::new(f64::INFINITY, f64::INFINITY))
     }
 }

@@ -1,6 +1,8 @@
 //! The master: instantiates a Co-Simulation FMU, sets parameters, steps it with a fixed
 //! communication step and records outputs at every communication point.
 
+use std::cell::Cell;
+use std::mem::ManuallyDrop;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -264,7 +266,11 @@ struct Recorded {
 /// One instance of an FMU, reusable for many runs (through `fmi2Reset`).
 pub struct Session<'a> {
     fmu: &'a Fmu,
-    instance: InstanceCS,
+    /// Freed on drop unless a call returned fmi2Fatal, after which the standard allows no
+    /// call at all, `fmi2FreeInstance` included (the instance is then left allocated).
+    instance: ManuallyDrop<InstanceCS>,
+    /// Whether a call returned fmi2Fatal.
+    fatal: Cell<bool>,
     name: String,
     names: Vec<String>,
     recorded: Vec<Recorded>,
@@ -317,7 +323,8 @@ impl<'a> Session<'a> {
             .collect();
         Ok(Session {
             fmu,
-            instance,
+            instance: ManuallyDrop::new(instance),
+            fatal: Cell::new(false),
             name,
             real_references: real_positions
                 .iter()
@@ -344,7 +351,16 @@ impl<'a> Session<'a> {
         &self.fmu.info
     }
 
+    /// Whether a call returned fmi2Fatal: the instance may not be called again, and a new
+    /// session is needed for another run.
+    pub fn is_lost(&self) -> bool {
+        self.fatal.get()
+    }
+
     fn failure(&self, call: &'static str, time: Option<f64>, error: Fmi2Error) -> FmuError {
+        if matches!(error, Fmi2Error::Fatal) {
+            self.fatal.set(true);
+        }
         let reason =
             messages::take_last_error(&self.name).unwrap_or_else(|| format!("status {error}"));
         FmuError::call(call, time, reason)
@@ -410,8 +426,15 @@ impl<'a> Session<'a> {
         assignments: &[Assignment],
         experiment: &Experiment,
     ) -> Result<Trace, FmuError> {
+        if self.is_lost() {
+            return Err(FmuError::call(
+                "fmi2Reset",
+                None,
+                "the instance returned fmi2Fatal earlier and may not be called again",
+            ));
+        }
         if self.used {
-            Common::reset(&mut self.instance)
+            Common::reset(&mut *self.instance)
                 .map_err(|error| self.failure("fmi2Reset", None, error))?;
         }
         self.used = true;
@@ -419,11 +442,11 @@ impl<'a> Session<'a> {
             self.apply(assignment, None)?;
         }
         let start = experiment.start_time;
-        Common::setup_experiment(&mut self.instance, None, start, Some(experiment.stop_time))
+        Common::setup_experiment(&mut *self.instance, None, start, Some(experiment.stop_time))
             .map_err(|error| self.failure("fmi2SetupExperiment", Some(start), error))?;
-        Common::enter_initialization_mode(&mut self.instance)
+        Common::enter_initialization_mode(&mut *self.instance)
             .map_err(|error| self.failure("fmi2EnterInitializationMode", Some(start), error))?;
-        Common::exit_initialization_mode(&mut self.instance)
+        Common::exit_initialization_mode(&mut *self.instance)
             .map_err(|error| self.failure("fmi2ExitInitializationMode", Some(start), error))?;
 
         let steps = experiment.steps();
@@ -469,7 +492,7 @@ impl<'a> Session<'a> {
             }
         }
         if terminated_at.is_none() {
-            Common::terminate(&mut self.instance)
+            Common::terminate(&mut *self.instance)
                 .map_err(|error| self.failure("fmi2Terminate", Some(time), error))?;
         }
         Ok(Trace {
@@ -489,6 +512,15 @@ pub fn simulate(
     outputs: &[String],
 ) -> Result<Trace, FmuError> {
     Session::new(fmu, outputs)?.run(assignments, experiment)
+}
+
+impl Drop for Session<'_> {
+    fn drop(&mut self) {
+        if !self.fatal.get() {
+            // SAFETY: the instance is dropped once, here, and never used afterwards.
+            unsafe { ManuallyDrop::drop(&mut self.instance) };
+        }
+    }
 }
 
 impl std::fmt::Debug for Session<'_> {
