@@ -282,7 +282,7 @@ pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignEr
         charts: vec![crate::plot::Chart {
             title: "GA convergence".into(),
             x_label: "generation".into(),
-            y_label: "objective (m/s2)".into(),
+            y_label: "objective (m/s²)".into(),
             series: vec![
                 crate::plot::Series::new("best", generations.clone(), best),
                 crate::plot::Series::new(
@@ -294,7 +294,7 @@ pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignEr
                 ),
             ],
             log_y: true,
-            markers: Vec::new(),
+            ..crate::plot::Chart::default()
         }],
         width: 900,
         height: 500,

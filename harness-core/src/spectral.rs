@@ -258,7 +258,8 @@ impl SpectralReport {
         text
     }
 
-    /// The amplitude spectrum with the peaks marked, and the PSDs on a log scale.
+    /// The amplitude spectrum with the peaks marked, and the PSDs on a log scale; both over a
+    /// log frequency axis (the DC bin is left out).
     pub fn figure(&self, title: &str) -> Figure {
         let limit = (2.0 * self.options.cutoff_hz).min(self.sample_rate_hz / 2.0);
         let clip = |x: &[f64], y: &[f64]| -> (Vec<f64>, Vec<f64>) {
@@ -279,8 +280,9 @@ impl SpectralReport {
                         self.options.cutoff_hz
                     ),
                     x_label: "frequency (Hz)".into(),
-                    y_label: "amplitude".into(),
+                    y_label: "amplitude (m/s²)".into(),
                     series: vec![Series::new("amplitude", frequencies, amplitudes)],
+                    log_x: true,
                     markers: self
                         .peaks
                         .iter()
@@ -291,7 +293,7 @@ impl SpectralReport {
                 Chart {
                     title: "Welch power spectral density".into(),
                     x_label: "frequency (Hz)".into(),
-                    y_label: "PSD (unit²/Hz)".into(),
+                    y_label: "PSD ((m/s²)²/Hz)".into(),
                     series: vec![
                         Series::new("low-passed", psd_frequencies.clone(), psd),
                         Series::new(
@@ -300,6 +302,7 @@ impl SpectralReport {
                             weighted_psd,
                         ),
                     ],
+                    log_x: true,
                     log_y: true,
                     markers: vec![
                         (1.0, "1 Hz".into()),

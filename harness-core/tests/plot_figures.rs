@@ -68,6 +68,7 @@ fn two_panel_figure() -> Figure {
                 x_label: "frequency f [Hz]".into(),
                 y_label: "PSD [(m/s²)²/Hz]".into(),
                 series: vec![psd()],
+                log_x: true,
                 log_y: true,
                 markers: vec![(2.5, "2.50 Hz".into()), (11.0, "11.0 Hz".into())],
             },
@@ -77,13 +78,16 @@ fn two_panel_figure() -> Figure {
     }
 }
 
+/// Decodes the PNG at `path` whole and returns its size.
 fn png_dimensions(path: &Path) -> (u32, u32) {
-    let file = std::fs::File::open(path).unwrap();
-    let decoder = png::Decoder::new(std::io::BufReader::new(file));
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    (info.width, info.height)
+    let image = image::ImageReader::open(path)
+        .unwrap()
+        .with_guessed_format()
+        .unwrap()
+        .decode()
+        .unwrap();
+    assert_eq!(image.color(), image::ColorType::Rgb8);
+    (image.width(), image.height())
 }
 
 #[test]
@@ -354,4 +358,110 @@ fn concurrent_saves_work() {
         assert!(tmp.path().join(format!("fig{k}.png")).is_file());
         assert!(tmp.path().join(format!("fig{k}.svg")).is_file());
     }
+}
+
+/// A spectrum as `spectral` draws it: the DC bin at 0 Hz, then 0.1 Hz steps.
+fn spectrum_chart(log_y: bool) -> Chart {
+    let x: Vec<f64> = (0..600).map(|i| i as f64 * 0.1).collect();
+    let y = x
+        .iter()
+        .map(|&f| 1e-3 / (1.0 + ((f - 2.5) / 0.3).powi(2)) + 1e-7)
+        .collect();
+    Chart {
+        title: "Spectrum with a DC bin".into(),
+        x_label: "frequency (Hz)".into(),
+        y_label: "PSD ((m/s²)²/Hz)".into(),
+        series: vec![Series::new("PSD", x, y)],
+        log_x: true,
+        log_y,
+        markers: vec![(0.0, "DC".into()), (2.5, "2.50 Hz".into())],
+    }
+}
+
+#[test]
+fn log_x_chart_with_a_dc_bin_renders() {
+    let (dir, _keep) = out_dir();
+    let figure = Figure {
+        charts: vec![spectrum_chart(true), spectrum_chart(false)],
+        width: 900,
+        height: 700,
+    };
+    validate(&figure).unwrap();
+    let paths = save(&figure, &dir.join("log_x")).unwrap();
+    assert_eq!(png_dimensions(&paths[0]), (900, 700));
+    let svg = std::fs::read_to_string(&paths[1]).unwrap();
+    // Decade labels on the frequency axis; the marker at 0 Hz has no place on it.
+    let texts: Vec<&str> = svg.lines().map(str::trim).collect();
+    for label in ["0.1", "1", "10", "2.50 Hz", "1e-4"] {
+        assert!(texts.contains(&label), "no text {label} in the SVG");
+    }
+    assert!(!texts.contains(&"DC"));
+
+    // Only x ≤ 0: nothing to draw on the log x axis.
+    let mut dc_only = spectrum_chart(false);
+    dc_only.series = vec![Series::new("DC", vec![0.0], vec![1.0])];
+    let figure = Figure {
+        charts: vec![dc_only],
+        width: 600,
+        height: 400,
+    };
+    assert!(matches!(
+        validate(&figure),
+        Err(PlotError::NoPositiveValues { chart: 0, .. })
+    ));
+}
+
+#[test]
+fn saving_replaces_both_files_and_leaves_no_temporary_behind() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("fig");
+    save(
+        &one_chart(vec![Series::new("a", vec![0.0, 1.0], vec![0.0, 1.0])]),
+        &path,
+    )
+    .unwrap();
+    let first = std::fs::read(tmp.path().join("fig.svg")).unwrap();
+    save(&two_panel_figure(), &path).unwrap();
+    let second = std::fs::read(tmp.path().join("fig.svg")).unwrap();
+    assert_ne!(first, second);
+    assert_eq!(png_dimensions(&tmp.path().join("fig.png")), (1000, 800));
+    let mut names: Vec<_> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .map(|entry| entry.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["fig.png", "fig.svg"]);
+}
+
+#[test]
+fn a_failed_save_keeps_the_previous_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("fig");
+    save(&two_panel_figure(), &path).unwrap();
+    let svg_before = std::fs::read(tmp.path().join("fig.svg")).unwrap();
+    // A folder where the PNG goes: its temporary file cannot replace it.
+    std::fs::remove_file(tmp.path().join("fig.png")).unwrap();
+    std::fs::create_dir(tmp.path().join("fig.png")).unwrap();
+    std::fs::write(tmp.path().join("fig.png").join("keep"), b"x").unwrap();
+
+    let other = one_chart(vec![Series::new("a", vec![0.0, 1.0], vec![0.0, 1.0])]);
+    let err = save(&other, &path).unwrap_err();
+    assert!(matches!(err, PlotError::Io { .. }), "{err:?}");
+    assert!(err.to_string().contains("fig.png"), "{err}");
+
+    assert_eq!(
+        std::fs::read(tmp.path().join("fig.svg")).unwrap(),
+        svg_before
+    );
+    assert!(tmp.path().join("fig.png").join("keep").is_file());
+    let mut names: Vec<_> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .map(|entry| entry.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["fig.png", "fig.svg"],
+        "a temporary file was left behind"
+    );
 }

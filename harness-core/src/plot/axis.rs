@@ -1,212 +1,180 @@
-//! Axis ranges, tick positions and tick labels.
+//! Axis ranges, and the tick values and labels plotters draws on them.
 //!
-//! [`Axis`] is a plotters coordinate: values are plotted linearly between `lo` and `hi`. On a log
-//! axis those values are decimal exponents (`log10(y)`), and the ticks and labels are those of the
-//! underlying quantity (1, 2, 5 times powers of ten, or every n-th decade).
+//! A linear axis is a plain `lo..hi` range with plotters' round key points (1, 2, 5 × 10ⁿ); a
+//! log axis is plotters' `LogCoord` (`(lo..hi).log_scale()`) with its key points: powers of ten,
+//! and 2…9 times them where there is room. On a log range too narrow to hold two of those, the
+//! round linear key points of the quantity are used. The labels are formatted here.
 
-use std::ops::Range;
+use plotters::coord::ranged1d::{BoldPoints, Ranged};
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::{BindKeyPoints, IntoLogRange, LogCoord};
 
-use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+/// Relative padding added to each side of a y range (of its span in decades on a log axis).
+pub const Y_PADDING: f64 = 0.05;
 
-/// One axis: a linear range `lo..hi` (in decades when `log`), with `lo < hi`.
+/// Light grid lines per labelled tick, at most (on a log axis this allows the 2…9 lines of
+/// each decade, never a line per percent of it).
+pub const LIGHT_LINES: usize = 4;
+
+/// One axis: the range `lo..hi` in data units, with `lo < hi` (and `lo > 0` when `log`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axis {
     pub lo: f64,
     pub hi: f64,
     pub log: bool,
-    /// The number of labelled ticks asked for (also used to pick the label precision).
-    pub labels: usize,
 }
 
-/// Relative padding added to each side of a y range.
-pub const Y_PADDING: f64 = 0.05;
+/// A log axis as plotters draws it: `LogCoord` with the ticks chosen by [`Axis::log_coord`].
+pub type LogAxis = plotters::coord::combinators::WithKeyPoints<LogCoord<f64>>;
 
 impl Axis {
-    /// A linear axis spanning `min..=max` exactly (a flat range is widened around its value).
-    pub fn tight(min: f64, max: f64) -> Axis {
-        let (lo, hi) = widen_flat(min, max);
-        Axis {
-            lo,
-            hi,
-            log: false,
-            labels: 8,
-        }
+    /// An axis spanning `min..=max` exactly; a flat range is widened around its value (±5 % of
+    /// it, or ±1 around zero; half a decade each side on a log axis).
+    pub fn tight(min: f64, max: f64, log: bool) -> Axis {
+        Axis::padded(min, max, log, 0.0)
     }
 
-    /// A linear axis over `min..=max` with [`Y_PADDING`] on each side.
-    pub fn padded(min: f64, max: f64) -> Axis {
-        let (lo, hi) = widen_flat(min, max);
-        let pad = (hi - lo) * if min < max { Y_PADDING } else { 0.0 };
-        Axis {
-            lo: lo - pad,
-            hi: hi + pad,
-            log: false,
-            labels: 6,
-        }
-    }
-
-    /// A log axis over the positive values `min..=max` (not exponents), padded by [`Y_PADDING`]
-    /// of the span in decades; a flat range becomes half a decade each side.
-    pub fn log_padded(min: f64, max: f64) -> Axis {
-        debug_assert!(min > 0.0 && max >= min);
-        let (a, b) = (min.log10(), max.log10());
-        let (lo, hi) = if b - a < 1e-9 {
-            (a - 0.5, b + 0.5)
+    /// An axis over `min..=max` with `padding` of the span (in decades on a log axis) added on
+    /// each side; a flat range is widened as in [`Axis::tight`].
+    pub fn padded(min: f64, max: f64, log: bool, padding: f64) -> Axis {
+        if log {
+            debug_assert!(min > 0.0 && max >= min);
+            let (a, b) = (min.log10(), max.log10());
+            let pad = if b - a < 1e-9 { 0.5 } else { (b - a) * padding };
+            Axis {
+                lo: 10f64.powf(a - pad),
+                hi: 10f64.powf(b + pad),
+                log,
+            }
+        } else if max > min {
+            let pad = (max - min) * padding;
+            Axis {
+                lo: min - pad,
+                hi: max + pad,
+                log,
+            }
         } else {
-            let pad = (b - a) * Y_PADDING;
-            (a - pad, b + pad)
-        };
-        Axis {
-            lo,
-            hi,
-            log: true,
-            labels: 6,
-        }
-    }
-
-    /// Tick positions (in axis values), at most `max` of them if possible.
-    pub fn ticks(&self, max: usize) -> Vec<f64> {
-        let max = max.max(2);
-        if self.log {
-            log_ticks(self.lo, self.hi, max)
-        } else {
-            linear_ticks(self.lo, self.hi, max).0
-        }
-    }
-
-    /// The label for the tick at axis value `v`.
-    pub fn label(&self, v: f64) -> String {
-        if self.log {
-            log_label(v)
-        } else {
-            let (_, step) = linear_ticks(self.lo, self.hi, self.labels.max(2));
-            linear_label(v, step, self.lo.abs().max(self.hi.abs()))
-        }
-    }
-
-    /// All tick labels at the configured label count (for sizing the label area).
-    pub fn labels_text(&self) -> Vec<String> {
-        self.ticks(self.labels)
-            .into_iter()
-            .map(|v| self.label(v))
-            .collect()
-    }
-}
-
-/// Widens a flat range around its value: ±5 % of it, or ±1 around zero.
-fn widen_flat(min: f64, max: f64) -> (f64, f64) {
-    if max > min {
-        (min, max)
-    } else {
-        let half = if min == 0.0 {
-            1.0
-        } else {
-            min.abs() * Y_PADDING
-        };
-        (min - half, max + half)
-    }
-}
-
-/// Multiples of the smallest step from 1, 2, 5 × 10^k giving at most `max` ticks in `lo..=hi`;
-/// returns the ticks and the step.
-fn linear_ticks(lo: f64, hi: f64, max: usize) -> (Vec<f64>, f64) {
-    let span = hi - lo;
-    if span.is_nan() || span <= 0.0 || !span.is_finite() {
-        return (vec![lo], 1.0);
-    }
-    let mut exp = (span / max as f64).log10().floor() as i32 - 1;
-    loop {
-        for m in [1.0, 2.0, 5.0] {
-            let step = m * 10f64.powi(exp);
-            let first = (lo / step - 1e-9).ceil();
-            let last = (hi / step + 1e-9).floor();
-            let count = last - first + 1.0;
-            if count <= max as f64 {
-                let ticks = (0..count.max(0.0) as usize)
-                    .map(|i| {
-                        let v = (first + i as f64) * step;
-                        // Avoid "-0" and 1e-17 noise at zero.
-                        if v.abs() < step * 1e-9 {
-                            0.0
-                        } else {
-                            v
-                        }
-                    })
-                    .collect();
-                return (ticks, step);
+            let half = if min == 0.0 {
+                1.0
+            } else {
+                min.abs() * Y_PADDING
+            };
+            Axis {
+                lo: min - half,
+                hi: max + half,
+                log,
             }
         }
-        exp += 1;
     }
-}
 
-/// Ticks on a log axis (`lo`, `hi` in decades): the densest of "1…9 per decade", "1, 2, 5 per
-/// decade" and "every k-th decade" with at least two and at most `max` ticks; on a range too
-/// narrow for any of them, round linear ticks of the quantity itself.
-fn log_ticks(lo: f64, hi: f64, max: usize) -> Vec<f64> {
-    let in_range = |v: &f64| *v >= lo - 1e-9 && *v <= hi + 1e-9;
-    let decades = || (lo.floor() as i64 - 1)..=(hi.ceil() as i64);
-    let with_mantissas = |ms: &[f64]| -> Vec<f64> {
-        decades()
-            .flat_map(|d| ms.iter().map(move |m| d as f64 + m.log10()))
-            .filter(in_range)
-            .collect()
-    };
-    let fits = |t: &Vec<f64>| t.len() >= 2 && t.len() <= max;
-    let all = with_mantissas(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
-    if fits(&all) {
-        return all;
+    /// Whether a value has a place on this axis (a log axis has none for values ≤ 0).
+    pub fn holds(&self, v: f64) -> bool {
+        !self.log || v > 0.0
     }
-    let one_two_five = with_mantissas(&[1.0, 2.0, 5.0]);
-    if fits(&one_two_five) {
-        return one_two_five;
+
+    /// The values plotters labels when asked for at most `labels` of them.
+    pub fn label_values(&self, labels: usize) -> Vec<f64> {
+        if self.log {
+            self.log_key_points(labels)
+        } else {
+            RangedCoordf64::from(self.lo..self.hi).key_points(BoldPoints(labels))
+        }
     }
-    let mut every = 1i64;
-    loop {
-        let ticks: Vec<f64> = decades()
-            .filter(|d| d.rem_euclid(every) == 0)
-            .map(|d| d as f64)
-            .filter(in_range)
+
+    /// The log coordinate with `labels` labelled ticks and a light grid line at each of the
+    /// finer key points.
+    pub fn log_coord(&self, labels: usize) -> LogAxis {
+        let light = self.log_key_points(labels * LIGHT_LINES);
+        (self.lo..self.hi)
+            .log_scale()
+            .with_key_points(self.label_values(labels))
+            .with_light_points(light)
+    }
+
+    /// `LogCoord`'s key points, or round linear ones when it has fewer than two in range.
+    /// `LogCoord` starts its key points at the first power of ten in its range, so they are
+    /// taken from the decade at or below `lo` on and kept from `lo` on, on a range widened by a
+    /// hair, as rounding can miss a decade at either end (`log10(0.1)` comes out above -1).
+    fn log_key_points(&self, max_points: usize) -> Vec<f64> {
+        let (lo, hi) = (self.lo * (1.0 - 1e-9), self.hi * (1.0 + 1e-9));
+        let decade = 10f64.powf(lo.log10().floor());
+        let log: LogCoord<f64> = (decade * (1.0 - 1e-9)..hi).log_scale().into();
+        let mut points: Vec<f64> = log
+            .key_points(max_points)
+            .into_iter()
+            .filter(|v| (lo..=hi).contains(v))
             .collect();
-        if fits(&ticks) {
-            return ticks;
+        // The finest points of one decade end with the next power of ten, which comes again.
+        points.dedup_by(|b, a| (*b - *a).abs() <= 1e-9 * a.abs());
+        if points.len() >= 2 {
+            points
+        } else {
+            RangedCoordf64::from(self.lo..self.hi).key_points(max_points)
         }
-        if ticks.len() < 2 {
-            break;
-        }
-        every = match every {
-            1 => 2,
-            2 => 5,
-            e => e * 2,
-        };
     }
-    linear_ticks(10f64.powf(lo), 10f64.powf(hi), max)
-        .0
-        .into_iter()
-        .filter(|v| *v > 0.0)
-        .map(f64::log10)
-        .filter(in_range)
-        .collect()
+
+    /// The tick label formatter for this axis with at most `labels` labels: on a linear axis as
+    /// many decimals as the tick step needs, on a log axis up to three significant digits; `2e-5`
+    /// notation for magnitudes below 10⁻³ or from 10⁵ on (for all labels of a log axis if any).
+    pub fn formatter(&self, labels: usize) -> impl Fn(&f64) -> String {
+        let axis = *self;
+        let values = self.label_values(labels);
+        let step = match values.as_slice() {
+            [a, b, ..] => (b - a).abs(),
+            _ => self.hi - self.lo,
+        };
+        let magnitude = self.lo.abs().max(self.hi.abs());
+        // One notation for every label of a log axis: 1e-3 next to 1e-4, not 0.001.
+        let scientific = values.iter().any(|v| !(0.999e-3..1e5).contains(&v.abs()));
+        move |v: &f64| {
+            if axis.log {
+                log_label(*v, scientific)
+            } else {
+                linear_label(*v, step, magnitude)
+            }
+        }
+    }
 }
 
-/// A linear tick label with as many decimals as the step needs; scientific notation for very
-/// large or very small magnitudes.
+/// A linear tick label with as many decimals as the step needs; `2.5e5` notation for very large
+/// or very small magnitudes.
 fn linear_label(v: f64, step: f64, magnitude: f64) -> String {
-    if v == 0.0 {
+    if v.abs() < step * 1e-9 {
         return "0".to_string();
     }
     let step_exp = step.log10().floor() as i32;
     if !(1e-3..1e5).contains(&magnitude) {
         let v_exp = v.abs().log10().floor() as i32;
         let digits = (v_exp - step_exp).clamp(0, 6) as usize;
-        let s = format!("{:.*e}", digits, v);
-        return tidy_scientific(&s);
+        return tidy_scientific(&format!("{:.*e}", digits, v));
     }
     let decimals = (-step_exp).max(0) as usize;
     format!("{:.*}", decimals, v)
 }
 
-/// "1.50e-5" → "1.5e-5", "2e0" → "2"; also writes the exponent with a minus sign only.
+/// A log tick label: `v` with at most three significant digits, as `2e-5` when `scientific`,
+/// plain otherwise.
+fn log_label(v: f64, scientific: bool) -> String {
+    let s = format!("{:.2e}", v);
+    if scientific {
+        return tidy_scientific(&s);
+    }
+    let exp: i32 = s
+        .split_once('e')
+        .and_then(|(_, e)| e.parse().ok())
+        .unwrap_or(0);
+    let plain = format!("{:.*}", (2 - exp).max(0) as usize, v);
+    if plain.contains('.') {
+        plain
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string()
+    } else {
+        plain
+    }
+}
+
+/// "1.50e-5" → "1.5e-5", "2.00e0" → "2".
 fn tidy_scientific(s: &str) -> String {
     match s.split_once('e') {
         Some((mantissa, exp)) => {
@@ -225,149 +193,95 @@ fn tidy_scientific(s: &str) -> String {
     }
 }
 
-/// A label for the log-axis tick at exponent `v`: plain numbers from 0.01 to 1000, otherwise
-/// `10⁻³` or `2×10⁻³` (three significant digits at most).
-fn log_label(v: f64) -> String {
-    let value = 10f64.powf(v);
-    let mut decade = value.log10().floor();
-    // Guard against 10^-3 evaluating to 0.000999….
-    if 10f64.powf(decade + 1.0) <= value * (1.0 + 1e-9) {
-        decade += 1.0;
-    }
-    let d = decade as i32;
-    if (-2..=3).contains(&d) {
-        return significant(value, 3);
-    }
-    let mantissa = value / 10f64.powi(d);
-    let power = format!("10{}", superscript(d));
-    let m = significant(mantissa, 3);
-    if m == "1" {
-        power
-    } else {
-        format!("{m}×{power}")
-    }
-}
-
-/// `v` (positive) with at most `digits` significant digits, trailing zeros dropped.
-fn significant(v: f64, digits: i32) -> String {
-    let decimals = (digits - 1 - v.log10().floor() as i32).max(0) as usize;
-    let s = format!("{:.*}", decimals, v);
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
-
-fn superscript(n: i32) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '-' => '⁻',
-            '0' => '⁰',
-            '1' => '¹',
-            '2' => '²',
-            '3' => '³',
-            '4' => '⁴',
-            '5' => '⁵',
-            '6' => '⁶',
-            '7' => '⁷',
-            '8' => '⁸',
-            '9' => '⁹',
-            other => other,
-        })
-        .collect()
-}
-
-impl Ranged for Axis {
-    type FormatOption = NoDefaultFormatting;
-    type ValueType = f64;
-
-    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
-        let t = (value - self.lo) / (self.hi - self.lo);
-        let pixels = (limit.1 - limit.0) as f64;
-        let p = limit.0 as f64 + t * pixels;
-        p.round().clamp(-1e7, 1e7) as i32
-    }
-
-    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
-        self.ticks(hint.max_num_points())
-    }
-
-    fn range(&self) -> Range<f64> {
-        self.lo..self.hi
-    }
-}
-
-impl ValueFormatter<f64> for Axis {
-    fn format_ext(&self, value: &f64) -> String {
-        self.label(*value)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn linear_ticks_are_round_and_bounded() {
-        let (t, step) = linear_ticks(0.0, 10.0, 6);
-        assert_eq!(step, 2.0);
-        assert_eq!(t, vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
-        let (t, step) = linear_ticks(-0.013, 0.021, 8);
-        assert_eq!(step, 0.005);
-        assert!(t.len() <= 8 && t.contains(&0.0));
+    fn labels(axis: &Axis, n: usize) -> Vec<String> {
+        let format = axis.formatter(n);
+        axis.label_values(n).iter().map(format).collect()
     }
 
     #[test]
     fn linear_labels_use_the_step_precision() {
-        let a = Axis::tight(0.0, 1.0);
-        let labels: Vec<_> = a.labels_text();
-        assert!(labels.contains(&"0.2".to_string()), "{labels:?}");
-        assert!(!labels.iter().any(|l| l.contains("0000")), "{labels:?}");
+        let a = Axis::tight(0.0, 1.0, false);
+        let l = labels(&a, 6);
+        assert!(l.contains(&"0.2".to_string()), "{l:?}");
+        assert!(!l.iter().any(|l| l.contains("0000")), "{l:?}");
+        assert_eq!(
+            labels(&Axis::tight(0.0, 10.0, false), 11)[..3],
+            ["0", "1", "2"]
+        );
         assert_eq!(linear_label(3e-5, 1e-5, 5e-5), "3e-5");
         assert_eq!(linear_label(250000.0, 50000.0, 3e5), "2.5e5");
         assert_eq!(linear_label(-0.5, 0.1, 1.0), "-0.5");
+        assert_eq!(linear_label(1e-17, 0.1, 1.0), "0");
     }
 
     #[test]
     fn flat_ranges_are_widened() {
-        let a = Axis::padded(5.0, 5.0);
+        let a = Axis::padded(5.0, 5.0, false, Y_PADDING);
         assert!(a.lo < 5.0 && a.hi > 5.0);
         assert!((a.hi - a.lo - 0.5).abs() < 1e-12);
-        let z = Axis::padded(0.0, 0.0);
+        let z = Axis::padded(0.0, 0.0, false, Y_PADDING);
         assert_eq!((z.lo, z.hi), (-1.0, 1.0));
-        let l = Axis::log_padded(3.0, 3.0);
-        assert!((l.hi - l.lo - 1.0).abs() < 1e-12);
+        let l = Axis::padded(3.0, 3.0, true, Y_PADDING);
+        assert!(((l.hi / l.lo).log10() - 1.0).abs() < 1e-12);
+        let p = Axis::padded(1e-4, 1.0, true, Y_PADDING);
+        assert!((p.lo.log10() + 4.2).abs() < 1e-12 && (p.hi.log10() - 0.2).abs() < 1e-12);
     }
 
     #[test]
-    fn log_ticks_cover_narrow_and_wide_ranges() {
-        // Inside one decade: still at least two ticks.
-        let t = log_ticks(2f64.log10(), 8f64.log10(), 6);
-        assert!(t.len() >= 2, "{t:?}");
-        // Many decades: every k-th decade, within the limit.
-        let t = log_ticks(-12.0, 0.0, 6);
-        assert!(t.len() <= 6 && t.len() >= 2, "{t:?}");
-        assert!(t.iter().all(|v| v.fract() == 0.0));
-        // Narrower than the gap between 1…9 ticks: round linear ticks of the quantity.
-        let t = log_ticks(2.1f64.log10(), 2.9f64.log10(), 6);
-        assert!(t.len() >= 2 && t.len() <= 6, "{t:?}");
-        let labels: Vec<_> = t.iter().map(|v| log_label(*v)).collect();
-        assert!(labels.contains(&"2.4".to_string()), "{labels:?}");
-        // Two decades: 1, 2, 5 or decades.
-        let t = log_ticks(-3.0, -1.0, 8);
-        assert!(t.len() <= 8 && t.len() >= 3, "{t:?}");
+    fn log_axes_have_decade_labels() {
+        let f = Axis::tight(0.1, 60.0, true);
+        assert_eq!(labels(&f, 10), ["0.1", "1", "10"]);
+        let psd = Axis::tight(1e-12, 1e-3, true);
+        let l = labels(&psd, 6);
+        assert!(l.len() >= 2 && l.len() <= 6, "{l:?}");
+        assert!(l.iter().all(|l| l.starts_with("1e-")), "{l:?}");
+        // The grid has lines between the labelled decades.
+        let coord = f.log_coord(10);
+        assert!(coord.light_points().len() > coord.bold_points().len());
     }
 
     #[test]
-    fn log_labels() {
-        assert_eq!(log_label(-6.0), "10⁻⁶");
-        assert_eq!(log_label(-6.0 + 2f64.log10()), "2×10⁻⁶");
-        assert_eq!(log_label(0.0), "1");
-        assert_eq!(log_label(-2.0), "0.01");
-        assert_eq!(log_label(-1.0 + 5f64.log10()), "0.5");
-        assert_eq!(log_label(2.0 + 2f64.log10()), "200");
-        assert_eq!(log_label(5.0), "10⁵");
+    fn log_axes_within_a_decade_get_mantissa_labels() {
+        // GA convergence: 0.25 to 1.4 m/s².
+        let a = Axis::padded(0.25, 1.4, true, Y_PADDING);
+        assert_eq!(
+            labels(&a, 10),
+            ["0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9", "1"]
+        );
+        // The light grid covers the part below the first power of ten too.
+        let light = a.log_coord(10).light_points().to_vec();
+        assert!(light.iter().any(|v| (v - 0.3).abs() < 1e-9), "{light:?}");
+    }
+
+    #[test]
+    fn narrow_log_axes_still_have_labels() {
+        let a = Axis::padded(2.2, 2.8, true, Y_PADDING);
+        let l = labels(&a, 6);
+        assert!(l.len() >= 2, "{l:?}");
+        assert!(
+            l.contains(&"2.4".to_string()) || l.contains(&"2.5".to_string()),
+            "{l:?}"
+        );
+        let flat = Axis::tight(3.0, 3.0, true);
+        assert!(labels(&flat, 6).len() >= 2);
+    }
+
+    #[test]
+    fn log_label_forms() {
+        assert_eq!(log_label(1e-6, true), "1e-6");
+        assert_eq!(log_label(2.0000000000000004e-6, true), "2e-6");
+        assert_eq!(log_label(0.001, true), "1e-3");
+        assert_eq!(log_label(1.0, true), "1");
+        assert_eq!(log_label(1e5, true), "1e5");
+        assert_eq!(log_label(1.0, false), "1");
+        assert_eq!(log_label(0.01, false), "0.01");
+        assert_eq!(log_label(0.0010000000000000002, false), "0.001");
+        assert_eq!(log_label(0.5, false), "0.5");
+        assert_eq!(log_label(200.0, false), "200");
+        assert_eq!(log_label(2.45, false), "2.45");
     }
 }

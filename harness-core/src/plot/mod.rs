@@ -1,19 +1,20 @@
 //! Figures as PNG and SVG.
 //!
 //! A [`Figure`] is a stack of [`Chart`] panels (one above the other), each with any number of
-//! line [`Series`], an optional logarithmic y axis (for power spectral densities) and optional
-//! vertical markers with labels (for spectral peaks). [`save`] draws the figure twice with the
-//! `plotters` crate, once into a PNG and once into an SVG, and writes `<path>.png` and
-//! `<path>.svg`.
+//! line [`Series`], optional logarithmic x and y axes (for spectra: frequency and power
+//! spectral density) and optional vertical markers with labels (for spectral peaks). [`save`]
+//! draws the figure twice with the `plotters` crate, once into a PNG and once into an SVG, and
+//! writes `<path>.png` and `<path>.svg`, each atomically.
 //!
 //! Text is rendered with DejaVu Sans, embedded in the binary (the `dejavu` crate), so nothing
 //! depends on fonts installed on the machine. The SVG names the family `sans-serif`, so a viewer
 //! uses its own sans-serif font for the text.
 //!
 //! Axis ranges: x spans the data (and the markers) without padding; y spans the data with 5 %
-//! padding on each side. A constant series gets a flat range around its value (±5 % of it, or ±1
-//! for zero; ±half a decade on a log axis). On a log axis, points with y ≤ 0 are not drawn (a
-//! line is broken where they are). Long traces are thinned for drawing only: per pixel column the
+//! padding on each side (5 % of the decades on a log axis). A constant series gets a flat range
+//! around its value (±5 % of it, or ±1 for zero; ±half a decade on a log axis). Points with a
+//! coordinate ≤ 0 on a log axis are not drawn (a line is broken where they are), nor are markers
+//! at x ≤ 0 on a log x axis. Long traces are thinned for drawing only: per pixel column the
 //! first, last, lowest and highest points are kept, so no peak is lost.
 
 mod axis;
@@ -22,7 +23,6 @@ mod font;
 mod render;
 
 use std::ffi::OsString;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// One line: `y[i]` against `x[i]`.
@@ -51,6 +51,8 @@ pub struct Chart {
     pub x_label: String,
     pub y_label: String,
     pub series: Vec<Series>,
+    /// Logarithmic x axis (frequency in a spectrum); points and markers with x ≤ 0 are skipped.
+    pub log_x: bool,
     /// Logarithmic y axis; points with y ≤ 0 are skipped.
     pub log_y: bool,
     /// Vertical lines at these x values, each with its label (e.g. spectral peaks).
@@ -87,7 +89,7 @@ pub enum PlotError {
     },
     #[error("chart {chart} ('{title}') has no data points to draw")]
     EmptyChart { chart: usize, title: String },
-    #[error("chart {chart} ('{title}') has a log y axis but no positive y values")]
+    #[error("chart {chart} ('{title}') has no point with positive values on its log axes")]
     NoPositiveValues { chart: usize, title: String },
     #[error("chart {chart}, series {series} ('{label}'): x has {x_len} values but y has {y_len}")]
     LengthMismatch {
@@ -129,29 +131,31 @@ pub enum PlotError {
 
 /// Draws `figure` and writes `<path_without_extension>.png` and `<path_without_extension>.svg`
 /// (the extensions are appended to the file name, so `fig.v1` gives `fig.v1.png`). Creates the
-/// parent directory if needed. Returns the two paths, PNG first.
+/// parent directory if needed. Both images are drawn before anything is written, and each file
+/// is written to a temporary file beside it that then replaces it, so a failure leaves the
+/// previous file whole and no temporary file behind. Returns the two paths, PNG first.
 pub fn save(figure: &Figure, path_without_extension: &Path) -> Result<Vec<PathBuf>, PlotError> {
     validate(figure)?;
     font::ensure_registered()?;
 
     let png_path = with_extension_appended(path_without_extension, "png");
     let svg_path = with_extension_appended(path_without_extension, "svg");
+    let rgb = render::render_rgb(figure)?;
+    let png = encode_png(&png_path, figure.width, figure.height, &rgb)?;
+    let svg = render::render_svg(figure)?;
+
     if let Some(parent) = png_path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|source| PlotError::Io {
             path: parent.to_path_buf(),
             source,
         })?;
     }
-
-    let rgb = render::render_rgb(figure)?;
-    write_png(&png_path, figure.width, figure.height, &rgb)?;
-
-    let svg = render::render_svg(figure)?;
-    std::fs::write(&svg_path, svg).map_err(|source| PlotError::Io {
-        path: svg_path.clone(),
-        source,
-    })?;
-
+    for (path, bytes) in [(&png_path, png.as_slice()), (&svg_path, svg.as_bytes())] {
+        crate::output::write_atomically(path, bytes).map_err(|source| PlotError::Io {
+            path: path.clone(),
+            source,
+        })?;
+    }
     Ok(vec![png_path, svg_path])
 }
 
@@ -221,32 +225,16 @@ fn with_extension_appended(path: &Path, ext: &str) -> PathBuf {
     PathBuf::from(s)
 }
 
-fn write_png(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Result<(), PlotError> {
-    let io_err = |source| PlotError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let enc_err = |e: png::EncodingError| match e {
-        png::EncodingError::IoError(source) => PlotError::Io {
+/// The RGB pixels `rgb` of a `width`×`height` image as the bytes of a PNG file (`path` is
+/// for the error message).
+fn encode_png(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Result<Vec<u8>, PlotError> {
+    use image::ImageEncoder;
+    let mut png = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut png)
+        .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
+        .map_err(|e| PlotError::Encode {
             path: path.to_path_buf(),
-            source,
-        },
-        other => PlotError::Encode {
-            path: path.to_path_buf(),
-            message: other.to_string(),
-        },
-    };
-    let file = std::fs::File::create(path).map_err(io_err)?;
-    let mut out = std::io::BufWriter::new(file);
-    {
-        let mut encoder = png::Encoder::new(&mut out, width, height);
-        encoder.set_color(png::ColorType::Rgb);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder.set_compression(png::Compression::Balanced);
-        let mut writer = encoder.write_header().map_err(enc_err)?;
-        writer.write_image_data(rgb).map_err(enc_err)?;
-        writer.finish().map_err(enc_err)?;
-    }
-    out.flush().map_err(io_err)?;
-    Ok(())
+            message: e.to_string(),
+        })?;
+    Ok(png)
 }

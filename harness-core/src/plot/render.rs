@@ -1,12 +1,13 @@
-//! Drawing a validated figure on a plotters backend (bitmap or SVG).
+//! Drawing a validated figure with plotters, as PNG bytes or as an SVG document.
 
+use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::drawing::DrawingAreaErrorKind;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters_backend::DrawingErrorKind;
 
-use super::axis::Axis;
+use super::axis::{Axis, LIGHT_LINES, Y_PADDING};
 use super::decimate::min_max_per_column;
 use super::font::FAMILY;
 use super::{Chart, Figure, PlotError, Series};
@@ -34,16 +35,22 @@ const TICK_SIZE: f64 = 13.0;
 const LEGEND_SIZE: f64 = 13.0;
 const MARKER_SIZE: f64 = 12.0;
 
+/// Legend layout: the length of the line sample, the padding inside the box, and the gap
+/// between the plotting area and the legend on its right.
+const LEGEND_SAMPLE: u32 = 28;
+const LEGEND_PADDING: u32 = 6;
+const LEGEND_GAP: u32 = 12;
+
 /// The RGB pixels (row-major, 3 bytes a pixel) of the figure.
 pub(crate) fn render_rgb(figure: &Figure) -> Result<Vec<u8>, PlotError> {
     let (w, h) = (figure.width, figure.height);
-    let mut buf = vec![0u8; w as usize * h as usize * 3];
+    let mut rgb = vec![0u8; w as usize * h as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
         draw_figure(&root, figure)?;
         root.present().map_err(draw_error)?;
     }
-    Ok(buf)
+    Ok(rgb)
 }
 
 /// The SVG document of the figure.
@@ -70,19 +77,17 @@ fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) ->
 /// A series to draw: its index (for its colour), itself, and its drawable segments.
 type Drawn<'a> = (usize, &'a Series, Vec<Vec<(f64, f64)>>);
 
-/// The points of `series` that can be drawn on an axis pair, split where a log axis has no place
-/// for a point (y ≤ 0); y values are in axis units (decades on a log axis).
-fn segments(series: &Series, log_y: bool) -> Vec<Vec<(f64, f64)>> {
+/// The points of `series` that have a place on both axes, split where one has none (x or y ≤ 0
+/// on a log axis).
+fn segments(series: &Series, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     let mut current = Vec::new();
-    for (&x, &y) in series.x.iter().zip(&series.y) {
-        if log_y && y <= 0.0 {
-            if !current.is_empty() {
-                out.push(std::mem::take(&mut current));
-            }
-            continue;
+    for (&px, &py) in series.x.iter().zip(&series.y) {
+        if x.holds(px) && y.holds(py) {
+            current.push((px, py));
+        } else if !current.is_empty() {
+            out.push(std::mem::take(&mut current));
         }
-        current.push((x, if log_y { y.log10() } else { y }));
     }
     if !current.is_empty() {
         out.push(current);
@@ -92,13 +97,15 @@ fn segments(series: &Series, log_y: bool) -> Vec<Vec<(f64, f64)>> {
 
 /// The x and y axes of chart number `index`, or why it has nothing to draw.
 pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), PlotError> {
+    let on_x = |v: f64| !chart.log_x || v > 0.0;
+    let on_y = |v: f64| !chart.log_y || v > 0.0;
     let (mut x_min, mut x_max) = (f64::INFINITY, f64::NEG_INFINITY);
     let (mut y_min, mut y_max) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut any_point = false;
     for s in &chart.series {
         for (&x, &y) in s.x.iter().zip(&s.y) {
             any_point = true;
-            if chart.log_y && y <= 0.0 {
+            if !on_x(x) || !on_y(y) {
                 continue;
             }
             x_min = x_min.min(x);
@@ -119,16 +126,12 @@ pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), Pl
             title: chart.title.clone(),
         });
     }
-    for (x, _) in &chart.markers {
+    for (x, _) in chart.markers.iter().filter(|(x, _)| on_x(*x)) {
         x_min = x_min.min(*x);
         x_max = x_max.max(*x);
     }
-    let x = Axis::tight(x_min, x_max);
-    let y = if chart.log_y {
-        Axis::log_padded(y_min, y_max)
-    } else {
-        Axis::padded(y_min, y_max)
-    };
+    let x = Axis::tight(x_min, x_max, chart.log_x);
+    let y = Axis::padded(y_min, y_max, chart.log_y, Y_PADDING);
     Ok((x, y))
 }
 
@@ -169,6 +172,27 @@ where
     Ok(())
 }
 
+/// What a chart needs besides its coordinates: axes, tick label counts and label areas, and
+/// the series to draw.
+struct Layout<'a> {
+    chart: &'a Chart,
+    x: Axis,
+    y: Axis,
+    x_labels: usize,
+    y_labels: usize,
+    x_area: u32,
+    y_area: u32,
+    top: u32,
+    drawn: Vec<Drawn<'a>>,
+}
+
+/// The legend: each shown entry's colour index and text, then a line for those left out.
+struct Legend {
+    entries: Vec<(usize, String)>,
+    more: Option<String>,
+    width: u32,
+}
+
 fn draw_chart<DB: DrawingBackend>(
     panel: &DrawingArea<DB, Shift>,
     index: usize,
@@ -177,31 +201,22 @@ fn draw_chart<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let (mut x_axis, mut y_axis) = chart_axes(index, chart)?;
+    let (x, y) = chart_axes(index, chart)?;
     let drawn: Vec<Drawn> = chart
         .series
         .iter()
         .enumerate()
-        .map(|(i, s)| (i, s, segments(s, chart.log_y)))
+        .map(|(i, s)| (i, s, segments(s, &x, &y)))
         .filter(|(_, _, segs)| !segs.is_empty())
         .collect();
 
-    // The legend, when there is one, gets a column on the right of the panel.
     let (panel_w, panel_h) = panel.dim_in_pixel();
-    let show_legend = drawn.len() > 1;
-    let legend_w = if show_legend {
-        let widest = drawn
-            .iter()
-            .map(|(_, s, _)| text_size(&s.label, LEGEND_SIZE).0)
-            .max()
-            .unwrap_or(0);
-        (widest + 44).clamp(80, panel_w * 3 / 10)
-    } else {
-        0
-    };
-    let (plot_panel, legend_panel) = panel.split_horizontally(panel_w - legend_w);
-
     let top = if chart.title.is_empty() { 10 } else { 0 };
+    let caption_h = if chart.title.is_empty() {
+        0
+    } else {
+        TITLE_SIZE as u32 + 12
+    };
     let x_area = TICK_SIZE as u32
         + 14
         + if chart.x_label.is_empty() {
@@ -209,19 +224,18 @@ where
         } else {
             DESC_SIZE as u32 + 6
         };
-    let caption_h = if chart.title.is_empty() {
-        0
-    } else {
-        TITLE_SIZE as u32 + 12
-    };
-    let plot_w = (panel_w - legend_w).saturating_sub(110);
-    let plot_h = panel_h.saturating_sub(x_area + caption_h + 12);
-    x_axis.labels = (plot_w / 80).clamp(3, 12) as usize;
-    y_axis.labels = (plot_h / 32).clamp(3, 10) as usize;
-    let widest_y_label = y_axis
-        .labels_text()
+    let plot_h = panel_h.saturating_sub(x_area + caption_h + 12 + top);
+    let legend = (drawn.len() > 1).then(|| legend(&drawn, panel_w, plot_h));
+    let legend_w = legend.as_ref().map_or(0, |l| l.width);
+
+    let plot_w = panel_w.saturating_sub(legend_w + 110);
+    let x_labels = (plot_w / 80).clamp(3, 12) as usize;
+    let y_labels = (plot_h / 32).clamp(3, 10) as usize;
+    let y_format = y.formatter(y_labels);
+    let widest_y_label = y
+        .label_values(y_labels)
         .iter()
-        .map(|l| text_size(l, TICK_SIZE).0)
+        .map(|v| text_size(&y_format(v), TICK_SIZE).0)
         .max()
         .unwrap_or(0);
     let y_area = widest_y_label
@@ -232,14 +246,98 @@ where
             DESC_SIZE as u32 + 8
         };
 
-    let mut builder = ChartBuilder::on(&plot_panel);
+    let layout = Layout {
+        chart,
+        x,
+        y,
+        x_labels,
+        y_labels,
+        x_area,
+        y_area,
+        top,
+        drawn,
+    };
+    // The legend, when there is one, has a column right of the plotting area, never over the
+    // data.
+    let (plot_panel, legend_panel) = panel.split_horizontally(panel_w - legend_w);
+    let plot_top = match (x.log, y.log) {
+        (false, false) => draw_on(&plot_panel, &layout, x.lo..x.hi, y.lo..y.hi),
+        (false, true) => draw_on(&plot_panel, &layout, x.lo..x.hi, y.log_coord(y_labels)),
+        (true, false) => draw_on(&plot_panel, &layout, x.log_coord(x_labels), y.lo..y.hi),
+        (true, true) => draw_on(
+            &plot_panel,
+            &layout,
+            x.log_coord(x_labels),
+            y.log_coord(y_labels),
+        ),
+    }?;
+    if let Some(legend) = legend {
+        let offset = plot_top - legend_panel.get_pixel_range().1.start;
+        draw_legend(&legend_panel, &legend, offset.max(0) as u32)?;
+    }
+    Ok(())
+}
+
+/// The legend of `drawn` for a panel `panel_w` wide whose plotting area is about `plot_h`
+/// high: as many rows as fit, the rest summed up in a last row; labels cut to at most 30 % of
+/// the panel width.
+fn legend(drawn: &[Drawn], panel_w: u32, plot_h: u32) -> Legend {
+    let text_w = (panel_w * 3 / 10).saturating_sub(LEGEND_SAMPLE + 2 * LEGEND_PADDING);
+    let row_h = LEGEND_SIZE * 1.25;
+    let fits = ((plot_h.saturating_sub(2 * LEGEND_PADDING)) as f64 / row_h) as usize;
+    let shown = if drawn.len() <= fits.max(1) {
+        drawn.len()
+    } else {
+        fits.max(2) - 1
+    };
+    let entries: Vec<(usize, String)> = drawn
+        .iter()
+        .take(shown)
+        .map(|(i, s, _)| (*i, fit_text(&s.label, LEGEND_SIZE, text_w)))
+        .collect();
+    let more = (shown < drawn.len()).then(|| format!("… {} more", drawn.len() - shown));
+    let widest = entries
+        .iter()
+        .map(|(_, l)| l)
+        .chain(&more)
+        .map(|l| text_size(l, LEGEND_SIZE).0)
+        .max()
+        .unwrap_or(0);
+    Legend {
+        entries,
+        more,
+        width: widest + LEGEND_SAMPLE + 2 * LEGEND_PADDING + LEGEND_GAP + 8,
+    }
+}
+
+/// Draws the chart of `layout` on coordinates `x_spec` × `y_spec` (a linear range or a log
+/// coordinate each); returns the top pixel row of the plotting area.
+fn draw_on<DB, X, Y>(
+    panel: &DrawingArea<DB, Shift>,
+    layout: &Layout,
+    x_spec: X,
+    y_spec: Y,
+) -> Result<i32, PlotError>
+where
+    DB: DrawingBackend,
+    DB::ErrorType: 'static,
+    X: AsRangedCoord<Value = f64>,
+    Y: AsRangedCoord<Value = f64>,
+    X::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let Layout {
+        chart, x, y, top, ..
+    } = *layout;
+
+    let mut builder = ChartBuilder::on(panel);
     builder
         .margin_top(6 + top)
         .margin_bottom(4)
         .margin_left(6)
         .margin_right(16)
-        .x_label_area_size(x_area)
-        .y_label_area_size(y_area);
+        .x_label_area_size(layout.x_area)
+        .y_label_area_size(layout.y_area);
     if !chart.title.is_empty() {
         builder.caption(
             &chart.title,
@@ -247,27 +345,32 @@ where
         );
     }
     let mut ctx = builder
-        .build_cartesian_2d(x_axis, y_axis)
+        .build_cartesian_2d(x_spec, y_spec)
         .map_err(draw_error)?;
 
+    let x_format = x.formatter(layout.x_labels);
+    let y_format = y.formatter(layout.y_labels);
     ctx.configure_mesh()
-        .x_labels(x_axis.labels)
-        .y_labels(y_axis.labels)
+        .x_labels(layout.x_labels)
+        .y_labels(layout.y_labels)
+        .x_label_formatter(&x_format)
+        .y_label_formatter(&y_format)
         .x_desc(chart.x_label.as_str())
         .y_desc(chart.y_label.as_str())
         .label_style((FAMILY, TICK_SIZE).into_font().color(&TEXT_COLOUR))
         .axis_desc_style((FAMILY, DESC_SIZE).into_font().color(&TEXT_COLOUR))
         .bold_line_style(BLACK.mix(0.13))
         .light_line_style(BLACK.mix(0.045))
-        .max_light_lines(4)
+        .max_light_lines(LIGHT_LINES)
         .axis_style(BLACK.mix(0.7))
         .draw()
         .map_err(draw_error)?;
 
     // Markers behind the data.
-    for (x, _) in &chart.markers {
+    let markers: Vec<&(f64, String)> = chart.markers.iter().filter(|(m, _)| x.holds(*m)).collect();
+    for (m, _) in &markers {
         ctx.draw_series(DashedLineSeries::new(
-            vec![(*x, y_axis.lo), (*x, y_axis.hi)],
+            vec![(*m, y.lo), (*m, y.hi)],
             5,
             4,
             MARKER_COLOUR.stroke_width(1),
@@ -276,14 +379,16 @@ where
     }
 
     let columns = ctx.plotting_area().dim_in_pixel().0 as usize;
-    for (i, _, segs) in &drawn {
+    for (i, _, segs) in &layout.drawn {
         let colour = PALETTE[i % PALETTE.len()];
         for seg in segs {
             if seg.len() == 1 {
                 ctx.draw_series(std::iter::once(Circle::new(seg[0], 2, colour.filled())))
                     .map_err(draw_error)?;
             } else {
-                let pts = min_max_per_column(seg, x_axis.lo, x_axis.hi, columns);
+                let pts = min_max_per_column(seg, columns, |px| {
+                    i64::from(ctx.backend_coord(&(px, y.lo)).0)
+                });
                 ctx.draw_series(LineSeries::new(pts, colour.stroke_width(1)))
                     .map_err(draw_error)?;
             }
@@ -291,13 +396,13 @@ where
     }
 
     // Marker labels on top, on a light box, staggered over three rows so neighbours stay legible.
-    let (x_pixels, _) = ctx.plotting_area().get_pixel_range();
-    for (k, (x, label)) in chart.markers.iter().enumerate() {
+    let (x_pixels, y_pixels) = ctx.plotting_area().get_pixel_range();
+    for (k, (m, label)) in markers.iter().enumerate() {
         if label.is_empty() {
             continue;
         }
         let (tw, th) = text_size(label, MARKER_SIZE);
-        let (px, _) = ctx.backend_coord(&(*x, y_axis.hi));
+        let (px, _) = ctx.backend_coord(&(*m, y.hi));
         let dy = 4 + (k % 3) as i32 * (th as i32 + 5);
         let right_side = px + 4 + tw as i32 + 2 < x_pixels.end;
         let (dx, anchor) = if right_side {
@@ -314,7 +419,7 @@ where
             .into_font()
             .color(&MARKER_COLOUR)
             .pos(Pos::new(anchor, VPos::Top));
-        let element = EmptyElement::at((*x, y_axis.hi))
+        let element = EmptyElement::at((*m, y.hi))
             + Rectangle::new(
                 [(bx0, dy - 2), (bx1, dy + th as i32 + 2)],
                 WHITE.mix(0.85).filled(),
@@ -323,48 +428,48 @@ where
         ctx.draw_series(std::iter::once(element))
             .map_err(draw_error)?;
     }
-
-    if show_legend {
-        draw_legend(&legend_panel, &drawn, caption_h + 6 + top)?;
-    }
-    Ok(())
+    Ok(y_pixels.start)
 }
 
+/// Draws `legend` in `area`, `top` pixels down: plotters' series labels, on a chart of its
+/// own so that the box stays beside the data rather than over it.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    drawn: &[Drawn],
+    legend: &Legend,
     top: u32,
 ) -> Result<(), PlotError>
 where
     DB::ErrorType: 'static,
 {
-    let (w, h) = area.dim_in_pixel();
-    let row = LEGEND_SIZE as i32 + 6;
-    let text_w = w.saturating_sub(36);
-    let fits = ((h.saturating_sub(top + 8)) as i32 / row).max(1) as usize;
-    let shown = if drawn.len() <= fits {
-        drawn.len()
-    } else {
-        fits - 1
-    };
-    let style = (FAMILY, LEGEND_SIZE).into_font().color(&TEXT_COLOUR);
-    for (k, (i, series, _)) in drawn.iter().take(shown).enumerate() {
-        let y = top as i32 + k as i32 * row;
-        let colour = PALETTE[i % PALETTE.len()];
-        area.draw(&PathElement::new(
-            vec![(4, y + row / 2 - 2), (26, y + row / 2 - 2)],
-            colour.stroke_width(2),
-        ))
+    let mut ctx = ChartBuilder::on(area)
+        .margin_top(top)
+        .margin_left(LEGEND_GAP)
+        .build_cartesian_2d(0.0..1.0, 0.0..1.0)
         .map_err(draw_error)?;
-        let label = fit_text(&series.label, LEGEND_SIZE, text_w);
-        area.draw(&Text::new(label, (32, y), style.clone()))
-            .map_err(draw_error)?;
+    for (i, text) in &legend.entries {
+        let colour = PALETTE[i % PALETTE.len()];
+        ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(draw_error)?
+            .label(text.as_str())
+            .legend(move |(lx, ly)| {
+                PathElement::new(
+                    vec![(lx, ly), (lx + LEGEND_SAMPLE as i32 - 6, ly)],
+                    colour.stroke_width(2),
+                )
+            });
     }
-    if shown < drawn.len() {
-        let y = top as i32 + shown as i32 * row;
-        let more = format!("… {} more", drawn.len() - shown);
-        area.draw(&Text::new(more, (32, y), style))
-            .map_err(draw_error)?;
+    if let Some(more) = &legend.more {
+        ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+            .map_err(draw_error)?
+            .label(more.as_str());
     }
-    Ok(())
+    ctx.configure_series_labels()
+        .position(SeriesLabelPosition::Coordinate(0, 0))
+        .margin(LEGEND_PADDING)
+        .legend_area_size(LEGEND_SAMPLE)
+        .label_font((FAMILY, LEGEND_SIZE).into_font().color(&TEXT_COLOUR))
+        .background_style(WHITE.filled())
+        .border_style(BLACK.mix(0.3))
+        .draw()
+        .map_err(draw_error)
 }
