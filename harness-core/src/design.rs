@@ -8,8 +8,8 @@ use serde::Serialize;
 
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
 use crate::objective::{
-    check_design_variables, DesignEvaluator, FailedDesign, FailureLog, ObjectiveError, ObjectiveKind, ObjectiveSpec,
-    PeakConstraint,
+    check_design_variables, DesignEvaluator, FailedDesign, FailureLog, ObjectiveError,
+    ObjectiveKind, ObjectiveSpec, PeakConstraint,
 };
 use crate::optimize::{
     parse_variable, with_threaded_evaluator, GaOptions, GenerationRecord, GeneticAlgorithm,
@@ -287,38 +287,25 @@ pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignEr
         .map_err(|error| write_error(&out.join("history.csv"), error.to_string()))?;
     crate::output::write_atomically(&out.join("history.csv"), &history)
         .map_err(|error| write_error(&out.join("history.csv"), error.to_string()))?;
-    let generations: Vec<f64> = report
-        .result
-        .history
-        .iter()
-        .map(|record| record.generation as f64)
-        .collect();
-    let best: Vec<f64> = report
-        .result
-        .history
-        .iter()
-        .map(|record| record.best_objective)
-        .collect();
-    let mean: Vec<f64> = report
-        .result
-        .history
-        .iter()
-        .map(|record| record.mean_objective)
-        .collect();
+    // A generation whose designs all failed has no finite objective: it is left out.
+    let finite_series = |label: &str, value: fn(&GenerationRecord) -> f64| {
+        let (x, y) = report
+            .result
+            .history
+            .iter()
+            .filter(|record| value(record).is_finite())
+            .map(|record| (record.generation as f64, value(record)))
+            .unzip();
+        crate::plot::Series::new(label, x, y)
+    };
     let figure = crate::plot::Figure {
         charts: vec![crate::plot::Chart {
             title: "GA convergence".into(),
             x_label: "generation".into(),
             y_label: "objective (m/s²)".into(),
             series: vec![
-                crate::plot::Series::new("best", generations.clone(), best),
-                crate::plot::Series::new(
-                    "population mean",
-                    generations,
-                    mean.iter()
-                        .map(|value| if value.is_finite() { *value } else { f64::NAN })
-                        .collect(),
-                ),
+                finite_series("best", |record| record.best_objective),
+                finite_series("population mean", |record| record.mean_objective),
             ],
             log_y: true,
             ..crate::plot::Chart::default()

@@ -4,39 +4,10 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-/// Builds the Oscillator test FMU into `folder` and returns the .fmu's path.
-fn oscillator(folder: &Path) -> PathBuf {
-    let source = common::workspace_root().join("tests/fmus/oscillator");
-    let library = folder.join("binaries/linux64/Oscillator.so");
-    std::fs::create_dir_all(library.parent().unwrap()).unwrap();
-    let status = Command::new("gcc")
-        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
-        .arg(&library)
-        .arg(source.join("oscillator.c"))
-        .arg("-lm")
-        .status()
-        .expect("running gcc");
-    assert!(status.success());
-    let fmu = folder.join("Oscillator.fmu");
-    let description = std::fs::read(source.join("modelDescription.xml")).unwrap();
-    let binary = std::fs::read(&library).unwrap();
-    common::write_zip(
-        &fmu,
-        &[
-            ("modelDescription.xml", &description),
-            ("binaries/linux64/Oscillator.so", &binary),
-        ],
-    );
-    fmu
-}
-
 #[test]
 fn another_fmu_is_simulated_without_a_rating() {
     let folder = tempfile::tempdir().unwrap();
-    let fmu = oscillator(folder.path());
+    let fmu = common::oscillator(folder.path());
     let out = folder.path().join("run.csv");
     let (ok, stdout, stderr) = common::harness(&[
         "simulate",
@@ -64,7 +35,7 @@ fn another_fmu_is_simulated_without_a_rating() {
 fn a_record_that_cannot_be_rated_is_a_warning() {
     // 100 Hz is below the 200 Hz that Wk's 100 Hz band limit needs.
     let folder = tempfile::tempdir().unwrap();
-    let fmu = oscillator(folder.path());
+    let fmu = common::oscillator(folder.path());
     let out = folder.path().join("run.csv");
     let (ok, _, stderr) = common::harness(&[
         "simulate",

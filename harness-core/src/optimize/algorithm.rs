@@ -231,6 +231,20 @@ fn evaluate_batch<V: Evaluator + ?Sized>(
         .collect()
 }
 
+/// The mean of the finite values (a failed design's +∞ would swamp it), +∞ if none is.
+fn finite_mean(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, count) = values
+        .filter(|value| value.is_finite())
+        .fold((0.0, 0usize), |(sum, count), value| {
+            (sum + value, count + 1)
+        });
+    if count == 0 {
+        f64::INFINITY
+    } else {
+        sum / count as f64
+    }
+}
+
 /// The record of one generation.
 fn summarize(
     generation: usize,
@@ -244,7 +258,7 @@ fn summarize(
         generation,
         best_objective: scores[best].objective,
         best_violation: scores[best].violation,
-        mean_objective: objectives.clone().sum::<f64>() / scores.len() as f64,
+        mean_objective: finite_mean(objectives.clone()),
         worst_objective: objectives.fold(f64::NEG_INFINITY, f64::max),
         feasible: scores.iter().filter(|s| s.is_feasible()).count(),
         best_values: population[best].clone(),

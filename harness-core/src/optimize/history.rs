@@ -15,7 +15,8 @@ pub struct GenerationRecord {
     pub best_objective: f64,
     /// Constraint violation of the population's best individual.
     pub best_violation: f64,
-    /// Mean objective over the population (feasible or not; NaN counted as +∞).
+    /// Mean of the finite objectives of the population (feasible or not; +∞ when none is
+    /// finite, as when every design failed to simulate).
     pub mean_objective: f64,
     /// Largest objective in the population (feasible or not; NaN counted as +∞).
     pub worst_objective: f64,

@@ -57,3 +57,29 @@ pub fn harness(arguments: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&output.stderr).into_owned(),
     )
 }
+
+/// Builds the Oscillator test FMU into `folder` and returns the .fmu's path.
+pub fn oscillator(folder: &Path) -> PathBuf {
+    let source = workspace_root().join("tests/fmus/oscillator");
+    let library = folder.join("binaries/linux64/Oscillator.so");
+    std::fs::create_dir_all(library.parent().unwrap()).unwrap();
+    let status = Command::new("gcc")
+        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
+        .arg(&library)
+        .arg(source.join("oscillator.c"))
+        .arg("-lm")
+        .status()
+        .expect("running gcc");
+    assert!(status.success());
+    let fmu = folder.join("Oscillator.fmu");
+    let description = std::fs::read(source.join("modelDescription.xml")).unwrap();
+    let binary = std::fs::read(&library).unwrap();
+    write_zip(
+        &fmu,
+        &[
+            ("modelDescription.xml", &description),
+            ("binaries/linux64/Oscillator.so", &binary),
+        ],
+    );
+    fmu
+}

@@ -7,6 +7,13 @@
  * Each communication step is split into RK4 steps of at most max_step seconds, so the
  * trace depends only on the communication grid. Outputs: position, velocity and
  * acceleration (Real) and the number of steps taken (Integer). Built by the tests with gcc.
+ *
+ * For the tests of a master's robustness the FMU can misbehave, chosen by the environment
+ * variable OSCILLATOR_MISBEHAVIOUR when it is instantiated:
+ *   error-1-percent   fmi2DoStep returns fmi2Error for about 1 % of the parameter sets
+ *   fatal-1-percent   the same with fmi2Fatal
+ * Which sets fail is a fixed function (a hash) of mass, stiffness and damping, so a design
+ * fails on every run and on every instance.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -28,6 +35,7 @@ typedef struct {
     double time, position, velocity;
     int steps;
     int initialised;
+    fmi2Status failure; /* what a failing parameter set makes fmi2DoStep return, or fmi2OK */
 } Instance;
 
 static void log_error(Instance *instance, const char *format, ...) {
@@ -55,6 +63,14 @@ static void rk4(Instance *instance, double h) {
     instance->position = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
     instance->velocity = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
     instance->steps += 1;
+}
+
+/* Whether this parameter set is one of the about 1 % that fail: FNV-1a over the bytes. */
+static int fails(const Instance *instance) {
+    unsigned long long hash = 1469598103934665603ULL;
+    const unsigned char *bytes = (const unsigned char *)&instance->parameters[VR_MASS];
+    for (size_t i = 0; i < 3 * sizeof(double); i++) hash = (hash ^ bytes[i]) * 1099511628211ULL;
+    return hash % 100 == 0;
 }
 
 static void start(Instance *instance) {
@@ -85,6 +101,10 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2St
     instance->functions = functions;
     snprintf(instance->name, sizeof instance->name, "%s", name);
     start(instance);
+    const char *misbehaviour = getenv("OSCILLATOR_MISBEHAVIOUR");
+    instance->failure = fmi2OK;
+    if (misbehaviour && strcmp(misbehaviour, "error-1-percent") == 0) instance->failure = fmi2Error;
+    if (misbehaviour && strcmp(misbehaviour, "fatal-1-percent") == 0) instance->failure = fmi2Fatal;
     return instance;
 }
 
@@ -227,6 +247,10 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real st
     if (!instance->initialised || !(step > 0.0)) {
         log_error(instance, "fmi2DoStep: not initialised, or a step of %g s", step);
         return fmi2Error;
+    }
+    if (instance->failure != fmi2OK && fails(instance)) {
+        log_error(instance, "fmi2DoStep: this parameter set fails (OSCILLATOR_MISBEHAVIOUR)");
+        return instance->failure;
     }
     const double max_step = instance->parameters[VR_MAX_STEP];
     const int count = (int)ceil(step / max_step - 1e-9);

@@ -1,0 +1,103 @@
+//! A GA run survives designs whose simulation fails: with the Oscillator test FMU failing
+//! about 1 % of its parameter sets (fmi2Error, or fmi2Fatal, which loses the instance), the
+//! run completes, reports those designs as failed, and finds the optimum it finds without
+//! them.
+
+mod common;
+
+use std::process::Command;
+
+fn optimize(fmu: &std::path::Path, misbehaviour: Option<&str>) -> serde_json::Value {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_harness"));
+    command.args([
+        "optimize",
+        fmu.to_str().unwrap(),
+        "--var",
+        "damping=1:40",
+        "--var",
+        "mass=1:4",
+        "--output",
+        "position",
+        "--population",
+        "30",
+        "--generations",
+        "20",
+        "--stop",
+        "2",
+        "--step",
+        "0.01",
+        "--threads",
+        "2",
+        "--json",
+    ]);
+    match misbehaviour {
+        Some(value) => command.env("OSCILLATOR_MISBEHAVIOUR", value),
+        None => command.env_remove("OSCILLATOR_MISBEHAVIOUR"),
+    };
+    let output = command.output().expect("running the harness");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{misbehaviour:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    serde_json::from_slice(&output.stdout).expect("optimize --json prints JSON")
+}
+
+fn best(report: &serde_json::Value) -> (f64, Vec<f64>) {
+    let result = &report["result"];
+    let values = result["best_values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|value| value.as_f64().unwrap())
+        .collect();
+    (result["best_objective"].as_f64().unwrap(), values)
+}
+
+#[test]
+fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+
+    let clean = optimize(&fmu, None);
+    assert!(clean["failed_designs"].as_array().unwrap().is_empty());
+    let (clean_objective, clean_values) = best(&clean);
+    // The lightest mass, and the damping that ends the free vibration fastest (about half
+    // the critical damping 2·sqrt(k·m) = 56.6 N·s/m: overdamped, it creeps back slower).
+    assert!((clean_values[1] - 1.0).abs() < 1e-3, "{clean_values:?}");
+    assert!((20.0..40.0).contains(&clean_values[0]), "{clean_values:?}");
+
+    for misbehaviour in ["error-1-percent", "fatal-1-percent"] {
+        let report = optimize(&fmu, Some(misbehaviour));
+        let failed = report["failed_designs"].as_array().unwrap();
+        let evaluations = report["result"]["evaluations"].as_u64().unwrap() as usize;
+        assert!(
+            !failed.is_empty() && failed.len() * 20 < evaluations,
+            "{misbehaviour}: {} of {evaluations} designs failed",
+            failed.len()
+        );
+        for design in failed {
+            let reason = design["reason"].as_str().unwrap();
+            assert!(
+                reason.contains("fmi2DoStep") && reason.contains("this parameter set fails"),
+                "{misbehaviour}: {reason}"
+            );
+        }
+        // The GA's path differs once some designs score infeasible, so its answer is
+        // compared at the precision of the search, not bit for bit.
+        let (objective, values) = best(&report);
+        assert!(
+            (objective - clean_objective).abs() <= 1e-3 * clean_objective,
+            "{misbehaviour}: {objective} against {clean_objective}"
+        );
+        for (value, clean) in values.iter().zip(&clean_values) {
+            assert!(
+                (value - clean).abs() <= 0.02 * clean,
+                "{misbehaviour}: {values:?} against {clean_values:?}"
+            );
+        }
+        assert_eq!(
+            report["confirmed"],
+            serde_json::Value::Bool(true),
+            "{misbehaviour}"
+        );
+    }
+}
