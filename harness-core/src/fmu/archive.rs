@@ -15,14 +15,21 @@ use fmi_schema::fmi2::Fmi2ModelDescription;
 
 use super::description::{fmi_version, ModelInfo};
 use super::error::FmuError;
+use super::library::Library;
 use super::unpack::{self, ArchiveLimits};
 
-/// An FMU ready to instantiate.
+/// An FMU ready to instantiate: unpacked, its library checked and loaded.
 #[derive(Debug)]
 pub struct Fmu {
     pub path: PathBuf,
     pub info: ModelInfo,
-    pub(super) import: Fmi2Import,
+    /// The `file:` URI of the unpacked `resources/` folder, for `fmi2Instantiate`.
+    pub(super) resource_location: String,
+    /// Declared before the unpacked folder, so the library is unloaded before the folder is
+    /// removed.
+    pub(super) library: Library,
+    /// Owns the unpacked folder (a temporary folder, removed when the `Fmu` is dropped).
+    _unpacked: Fmi2Import,
 }
 
 /// Opens `path` (a `.fmu` file or an unpacked FMU folder) within the default limits and
@@ -71,10 +78,14 @@ pub fn open_with(path: &Path, limits: &ArchiveLimits) -> Result<Fmu, FmuError> {
             expected: library.display().to_string(),
         });
     }
+    let loaded = super::library::load(path, &unpacked_library, &library.display().to_string())?;
+    let resource_location = import.canonical_resource_path_string();
     Ok(Fmu {
         path: path.to_path_buf(),
         info,
-        import,
+        resource_location,
+        library: loaded,
+        _unpacked: import,
     })
 }
 

@@ -26,14 +26,21 @@ pub enum FmuError {
     NoCoSimulation { path: PathBuf },
     #[error("{path}: no binary for this platform: expected {expected}")]
     NoBinary { path: PathBuf, expected: String },
+    #[error("{path}: the binary {binary} is unusable: {reason}")]
+    BadBinary {
+        path: PathBuf,
+        binary: String,
+        reason: String,
+    },
     #[error("{path}: could not unpack or read the FMU: {reason}")]
     Io { path: PathBuf, reason: String },
     #[error("unknown variable \"{name}\"{hint}")]
     UnknownVariable { name: String, hint: String },
     #[error("variable \"{name}\": {reason}")]
     BadValue { name: String, reason: String },
-    #[error("{call} failed{at}: {reason}")]
+    #[error("{path}: {call} failed{at}: {reason}")]
     Call {
+        path: PathBuf,
         call: &'static str,
         at: String,
         reason: String,
@@ -43,9 +50,16 @@ pub enum FmuError {
 }
 
 impl FmuError {
-    /// A failed FMI call, with the FMU's own last message when it logged one.
-    pub fn call(call: &'static str, time: Option<f64>, reason: impl Into<String>) -> Self {
+    /// A failed FMI call of the FMU at `path`, with the FMU's own last message when it
+    /// logged one.
+    pub fn call(
+        path: &std::path::Path,
+        call: &'static str,
+        time: Option<f64>,
+        reason: impl Into<String>,
+    ) -> Self {
         FmuError::Call {
+            path: path.to_path_buf(),
             call,
             at: time.map_or(String::new(), |time| format!(" at t = {time} s")),
             reason: reason.into(),

@@ -1,18 +1,12 @@
 //! The master: instantiates a Co-Simulation FMU, sets parameters, steps it with a fixed
 //! communication step and records outputs at every communication point.
 
-use std::cell::Cell;
-use std::mem::ManuallyDrop;
 use std::sync::atomic::{AtomicU64, Ordering};
-
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::Fmi2Error;
-use fmi::traits::FmiInstance;
 
 use super::archive::Fmu;
 use super::description::{ModelInfo, ValueType, VariableInfo};
 use super::error::FmuError;
-use super::messages;
+use super::instance::{Fault, Instance};
 
 /// A value to set, type-checked against the model description.
 #[derive(Debug, Clone, PartialEq)]
@@ -266,12 +260,7 @@ struct Recorded {
 /// One instance of an FMU, reusable for many runs (through `fmi2Reset`).
 pub struct Session<'a> {
     fmu: &'a Fmu,
-    /// Freed on drop unless a call returned fmi2Fatal, after which the standard allows no
-    /// call at all, `fmi2FreeInstance` included (the instance is then left allocated).
-    instance: ManuallyDrop<InstanceCS>,
-    /// Whether a call returned fmi2Fatal.
-    fatal: Cell<bool>,
-    name: String,
+    instance: Instance<'a>,
     names: Vec<String>,
     recorded: Vec<Recorded>,
     real_references: Vec<u32>,
@@ -281,14 +270,23 @@ pub struct Session<'a> {
     used: bool,
 }
 
+/// Numbers the instances of this process, so each has its own name in messages.
 static INSTANCE_COUNTER: AtomicU64 = AtomicU64::new(0);
 
+/// The most bytes a run may hold in memory as its trace, unless the machine reports less
+/// memory available (then half of that).
+const TRACE_MEMORY_LIMIT: u64 = 8 << 30;
+
 impl<'a> Session<'a> {
-    /// Instantiates the FMU to record `outputs` (all outputs when empty).
+    /// Instantiates the FMU to record `outputs` (when empty: all outputs but String ones,
+    /// which a numeric trace cannot hold).
     pub fn new(fmu: &'a Fmu, outputs: &[String]) -> Result<Session<'a>, FmuError> {
-        messages::install(false);
         let chosen: Vec<&VariableInfo> = if outputs.is_empty() {
-            fmu.info.outputs()
+            fmu.info
+                .outputs()
+                .into_iter()
+                .filter(|variable| variable.value_type != ValueType::String)
+                .collect()
         } else {
             outputs
                 .iter()
@@ -308,13 +306,14 @@ impl<'a> Session<'a> {
             fmu.info.model_name,
             INSTANCE_COUNTER.fetch_add(1, Ordering::Relaxed)
         );
-        let instance = fmu
-            .import
-            .instantiate_cs(&name, false, false)
-            .map_err(|error| {
-                let reason = messages::take_last_error(&name).unwrap_or_else(|| error.to_string());
-                FmuError::call("fmi2Instantiate", None, reason)
-            })?;
+        let instance = Instance::new(
+            &fmu.library.functions,
+            &fmu.info,
+            &name,
+            &fmu.resource_location,
+            false,
+        )
+        .map_err(|failure| FmuError::call(&fmu.path, "fmi2Instantiate", None, failure.reason))?;
         let real_positions: Vec<usize> = chosen
             .iter()
             .enumerate()
@@ -323,9 +322,7 @@ impl<'a> Session<'a> {
             .collect();
         Ok(Session {
             fmu,
-            instance: ManuallyDrop::new(instance),
-            fatal: Cell::new(false),
-            name,
+            instance,
             real_references: real_positions
                 .iter()
                 .map(|&position| chosen[position].value_reference)
@@ -351,45 +348,45 @@ impl<'a> Session<'a> {
         &self.fmu.info
     }
 
+    /// The names of the recorded variables, in the order of each sample's values.
+    pub fn recorded_names(&self) -> &[String] {
+        &self.names
+    }
+
     /// Whether a call returned fmi2Fatal: the instance may not be called again, and a new
     /// session is needed for another run.
     pub fn is_lost(&self) -> bool {
-        self.fatal.get()
+        self.instance.is_lost()
     }
 
-    fn failure(&self, call: &'static str, time: Option<f64>, error: Fmi2Error) -> FmuError {
-        if matches!(error, Fmi2Error::Fatal) {
-            self.fatal.set(true);
-        }
-        let reason =
-            messages::take_last_error(&self.name).unwrap_or_else(|| format!("status {error}"));
-        FmuError::call(call, time, reason)
+    fn failure(&self, call: &'static str, time: Option<f64>, fault: Fault) -> FmuError {
+        let reason = match self.instance.take_last_error() {
+            Some(message) => format!("{fault}: {message}"),
+            None => format!("it returned {fault}"),
+        };
+        FmuError::call(&self.fmu.path, call, time, reason)
     }
 
     fn apply(&mut self, assignment: &Assignment, time: Option<f64>) -> Result<(), FmuError> {
-        let references = [assignment.value_reference];
+        let reference = assignment.value_reference;
         let result = match &assignment.value {
-            Value::Real(value) => self.instance.set_real(&references, &[*value]),
-            Value::Integer(value) => self.instance.set_integer(&references, &[*value]),
-            Value::Boolean(value) => self.instance.set_boolean(&references, &[i32::from(*value)]),
+            Value::Real(value) => self.instance.set_real(reference, *value),
+            Value::Integer(value) => self.instance.set_integer(reference, *value),
+            Value::Boolean(value) => self.instance.set_boolean(reference, *value),
             Value::String(value) => {
                 let text =
                     std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
                         name: assignment.name.clone(),
                         reason: "the text contains a NUL character".into(),
                     })?;
-                self.instance
-                    .set_string(&references, &[text])
-                    .map(|_| fmi::fmi2::Fmi2Res::OK)
+                self.instance.set_string(reference, &text)
             }
         };
-        result
-            .map(|_| ())
-            .map_err(|error| self.failure("fmi2Set", time, error))
+        result.map_err(|fault| self.failure("fmi2Set", time, fault))
     }
 
     /// Reads every recorded variable: all reals in one `fmi2GetReal`, others one by one.
-    fn sample(&mut self, values: &mut [f64]) -> Result<(), Fmi2Error> {
+    fn sample(&mut self, values: &mut [f64]) -> Result<(), Fault> {
         if !self.real_references.is_empty() {
             self.instance
                 .get_real(&self.real_references, &mut self.real_buffer)?;
@@ -401,100 +398,54 @@ impl<'a> Session<'a> {
             return Ok(());
         }
         for (slot, recorded) in values.iter_mut().zip(&self.recorded) {
-            let references = [recorded.value_reference];
             match recorded.value_type {
                 ValueType::Real | ValueType::String => {}
                 ValueType::Integer | ValueType::Enumeration => {
-                    let mut value = [0];
-                    self.instance.get_integer(&references, &mut value)?;
-                    *slot = f64::from(value[0]);
+                    *slot = f64::from(self.instance.get_integer(recorded.value_reference)?);
                 }
                 ValueType::Boolean => {
-                    let mut value = [0];
-                    self.instance.get_boolean(&references, &mut value)?;
-                    *slot = f64::from(value[0]);
+                    *slot = f64::from(u8::from(
+                        self.instance.get_boolean(recorded.value_reference)?,
+                    ));
                 }
             }
         }
         Ok(())
     }
 
-    /// One run: reset (from the second run on), set the values, initialise, step to the
-    /// stop time recording at every communication point, terminate.
+    /// One run held in memory: [`Session::run_with`] collecting every sample into a
+    /// [`Trace`]. A run whose trace would not fit in the memory this machine has is refused
+    /// before it starts (stream it with `run_with` instead).
     pub fn run(
         &mut self,
         assignments: &[Assignment],
         experiment: &Experiment,
     ) -> Result<Trace, FmuError> {
-        if self.is_lost() {
-            return Err(FmuError::call(
-                "fmi2Reset",
-                None,
-                "the instance returned fmi2Fatal earlier and may not be called again",
-            ));
+        let samples = experiment.steps().saturating_add(1);
+        let bytes = samples
+            .saturating_mul(self.recorded.len() as u64 + 1)
+            .saturating_mul(8);
+        let limit = memory_limit();
+        if bytes > limit {
+            return Err(FmuError::Settings(format!(
+                "{samples} samples of {} variables need {:.1} GiB in memory, more than the {:.1} GiB \
+                 allowed here: use a longer step or a shorter run, or stream the samples to a \
+                 file (simulate --out without rating)",
+                self.recorded.len(),
+                bytes as f64 / GIBIBYTE,
+                limit as f64 / GIBIBYTE
+            )));
         }
-        if self.used {
-            Common::reset(&mut *self.instance)
-                .map_err(|error| self.failure("fmi2Reset", None, error))?;
-        }
-        self.used = true;
-        for assignment in assignments {
-            self.apply(assignment, None)?;
-        }
-        let start = experiment.start_time;
-        Common::setup_experiment(&mut *self.instance, None, start, Some(experiment.stop_time))
-            .map_err(|error| self.failure("fmi2SetupExperiment", Some(start), error))?;
-        Common::enter_initialization_mode(&mut *self.instance)
-            .map_err(|error| self.failure("fmi2EnterInitializationMode", Some(start), error))?;
-        Common::exit_initialization_mode(&mut *self.instance)
-            .map_err(|error| self.failure("fmi2ExitInitializationMode", Some(start), error))?;
-
-        let steps = experiment.steps();
-        let capacity = steps as usize + 1;
+        let capacity = samples as usize;
         let mut columns = vec![Vec::with_capacity(capacity); self.recorded.len()];
         let mut times = Vec::with_capacity(capacity);
-        let mut values = vec![0.0; self.recorded.len()];
-        let mut record =
-            |session: &mut Self, time: f64, times: &mut Vec<f64>, columns: &mut Vec<Vec<f64>>| {
-                session
-                    .sample(&mut values)
-                    .map_err(|error| session.failure("fmi2Get", Some(time), error))?;
-                times.push(time);
-                for (column, value) in columns.iter_mut().zip(&values) {
-                    column.push(*value);
-                }
-                Ok::<(), FmuError>(())
-            };
-        record(self, start, &mut times, &mut columns)?;
-        let mut terminated_at = None;
-        let mut time = start;
-        for step in 1..=steps {
-            let next = experiment.time(step);
-            match self.instance.do_step(time, next - time, true) {
-                Ok(_) => {
-                    time = next;
-                    record(self, time, &mut times, &mut columns)?;
-                }
-                Err(Fmi2Error::Discard) => {
-                    // The standard way: did the FMU end the simulation, and where?
-                    let terminated = self.instance.terminated().unwrap_or(false);
-                    if !terminated {
-                        return Err(self.failure("fmi2DoStep", Some(time), Fmi2Error::Discard));
-                    }
-                    let reached = self.instance.last_successful_time().unwrap_or(time);
-                    if reached > time {
-                        record(self, reached, &mut times, &mut columns)?;
-                    }
-                    terminated_at = Some(reached);
-                    break;
-                }
-                Err(error) => return Err(self.failure("fmi2DoStep", Some(time), error)),
+        let terminated_at = self.run_with(assignments, experiment, |time, values| {
+            times.push(time);
+            for (column, value) in columns.iter_mut().zip(values) {
+                column.push(*value);
             }
-        }
-        if terminated_at.is_none() {
-            Common::terminate(&mut *self.instance)
-                .map_err(|error| self.failure("fmi2Terminate", Some(time), error))?;
-        }
+            Ok(())
+        })?;
         Ok(Trace {
             names: self.names.clone(),
             times,
@@ -502,6 +453,104 @@ impl<'a> Session<'a> {
             terminated_at,
         })
     }
+
+    /// One run: reset (from the second run on), set the values, initialise, step to the
+    /// stop time handing each communication point's time and recorded values to `sample`,
+    /// terminate. Returns the time the FMU ended the run at, if it ended it early (Discard
+    /// with `fmi2Terminated`). An error of `sample` ends the run with that error.
+    pub fn run_with(
+        &mut self,
+        assignments: &[Assignment],
+        experiment: &Experiment,
+        mut sample: impl FnMut(f64, &[f64]) -> Result<(), FmuError>,
+    ) -> Result<Option<f64>, FmuError> {
+        if self.is_lost() {
+            return Err(FmuError::call(
+                &self.fmu.path,
+                "fmi2Reset",
+                None,
+                "the instance returned fmi2Fatal earlier and may not be called again",
+            ));
+        }
+        if self.used {
+            self.instance
+                .reset()
+                .map_err(|fault| self.failure("fmi2Reset", None, fault))?;
+        }
+        self.used = true;
+        for assignment in assignments {
+            self.apply(assignment, None)?;
+        }
+        let start = experiment.start_time;
+        self.instance
+            .setup_experiment(start, Some(experiment.stop_time))
+            .map_err(|fault| self.failure("fmi2SetupExperiment", Some(start), fault))?;
+        self.instance
+            .enter_initialization_mode()
+            .map_err(|fault| self.failure("fmi2EnterInitializationMode", Some(start), fault))?;
+        self.instance
+            .exit_initialization_mode()
+            .map_err(|fault| self.failure("fmi2ExitInitializationMode", Some(start), fault))?;
+
+        let mut values = vec![0.0; self.recorded.len()];
+        let mut record = |session: &mut Self, time: f64, values: &mut Vec<f64>| {
+            session
+                .sample(values)
+                .map_err(|fault| session.failure("fmi2Get", Some(time), fault))?;
+            sample(time, values)
+        };
+        record(self, start, &mut values)?;
+        let mut terminated_at = None;
+        let mut time = start;
+        for step in 1..=experiment.steps() {
+            let next = experiment.time(step);
+            match self.instance.do_step(time, next - time) {
+                Ok(()) => {
+                    time = next;
+                    record(self, time, &mut values)?;
+                }
+                Err(Fault::Discard) => {
+                    // The standard way: did the FMU end the simulation, and where?
+                    let terminated = self.instance.terminated().unwrap_or(false);
+                    if !terminated {
+                        return Err(self.failure("fmi2DoStep", Some(time), Fault::Discard));
+                    }
+                    let reached = self.instance.last_successful_time().unwrap_or(time);
+                    if reached > time {
+                        record(self, reached, &mut values)?;
+                    }
+                    terminated_at = Some(reached);
+                    break;
+                }
+                Err(fault) => return Err(self.failure("fmi2DoStep", Some(time), fault)),
+            }
+        }
+        if terminated_at.is_none() {
+            self.instance
+                .terminate()
+                .map_err(|fault| self.failure("fmi2Terminate", Some(time), fault))?;
+        }
+        Ok(terminated_at)
+    }
+}
+
+const GIBIBYTE: f64 = (1u64 << 30) as f64;
+
+/// The memory a trace may take: [`TRACE_MEMORY_LIMIT`], or half the memory the system
+/// reports available if that is less (Linux; elsewhere the fixed limit).
+fn memory_limit() -> u64 {
+    let available = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| {
+            let line = text
+                .lines()
+                .find(|line| line.starts_with("MemAvailable:"))?;
+            let kibibytes: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+            Some(kibibytes.saturating_mul(1024))
+        });
+    available.map_or(TRACE_MEMORY_LIMIT, |bytes| {
+        (bytes / 2).min(TRACE_MEMORY_LIMIT)
+    })
 }
 
 /// Opens a session and runs once.
@@ -512,15 +561,6 @@ pub fn simulate(
     outputs: &[String],
 ) -> Result<Trace, FmuError> {
     Session::new(fmu, outputs)?.run(assignments, experiment)
-}
-
-impl Drop for Session<'_> {
-    fn drop(&mut self) {
-        if !self.fatal.get() {
-            // SAFETY: the instance is dropped once, here, and never used afterwards.
-            unsafe { ManuallyDrop::drop(&mut self.instance) };
-        }
-    }
 }
 
 impl std::fmt::Debug for Session<'_> {

@@ -1,12 +1,15 @@
-//! FMI 2.0 import (on the `fmi` crate) and the master that steps an FMU and records its
-//! outputs.
+//! FMI 2.0 import and the master that steps an FMU and records its outputs. The model
+//! description schema and library loading are the `fmi` and `fmi-sys` crates'; the calls
+//! into the FMU, its callbacks and the logger are this module's own (see `instance`), so a
+//! misbehaving FMU's status values and messages are never trusted.
 
 pub mod archive;
 pub mod csv_output;
 pub mod description;
 pub mod error;
+mod instance;
+mod library;
 pub mod master;
-pub mod messages;
 pub mod unpack;
 
 pub use archive::{describe, open, open_with, Fmu};

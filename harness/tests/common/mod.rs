@@ -60,11 +60,23 @@ pub fn harness(arguments: &[&str]) -> (bool, String, String) {
 
 /// Builds the Oscillator test FMU into `folder` and returns the .fmu's path.
 pub fn oscillator(folder: &Path) -> PathBuf {
+    oscillator_with(folder, &[], |binary| binary)
+}
+
+/// Builds the Oscillator test FMU into `folder` with extra gcc `flags`, packing the binary
+/// as `change` returns it, and returns the .fmu's path.
+pub fn oscillator_with(
+    folder: &Path,
+    flags: &[&str],
+    change: impl FnOnce(Vec<u8>) -> Vec<u8>,
+) -> PathBuf {
     let source = workspace_root().join("tests/fmus/oscillator");
     let library = folder.join("binaries/linux64/Oscillator.so");
     std::fs::create_dir_all(library.parent().unwrap()).unwrap();
     let status = Command::new("gcc")
-        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
+        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden"])
+        .args(flags)
+        .arg("-o")
         .arg(&library)
         .arg(source.join("oscillator.c"))
         .arg("-lm")
@@ -73,7 +85,7 @@ pub fn oscillator(folder: &Path) -> PathBuf {
     assert!(status.success());
     let fmu = folder.join("Oscillator.fmu");
     let description = std::fs::read(source.join("modelDescription.xml")).unwrap();
-    let binary = std::fs::read(&library).unwrap();
+    let binary = change(std::fs::read(&library).unwrap());
     write_zip(
         &fmu,
         &[

@@ -12,8 +12,16 @@
  * variable OSCILLATOR_MISBEHAVIOUR when it is instantiated:
  *   error-1-percent   fmi2DoStep returns fmi2Error for about 1 % of the parameter sets
  *   fatal-1-percent   the same with fmi2Fatal
+ *   fatal             fmi2DoStep returns fmi2Fatal at once
+ *   status-42         fmi2DoStep returns 42, which is no fmi2Status
+ *   pending           fmi2DoStep returns fmi2Pending (asynchronous steps were not asked for)
+ *   hostile-logger    fmi2DoStep logs with a NULL instance name and category, the status
+ *                     fmi2Pending and then 42, a format with a %s whose argument is text
+ *                     full of directives, and a %s with no argument at all, then fails
  * Which sets fail is a fixed function (a hash) of mass, stiffness and damping, so a design
- * fails on every run and on every instance.
+ * fails on every run and on every instance. If OSCILLATOR_FREED_AFTER_FATAL names a file,
+ * fmi2FreeInstance creates it when called on an instance that returned fmi2Fatal (which the
+ * standard forbids). Compiled with -DWITHOUT_DO_STEP, the library lacks fmi2DoStep.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -36,6 +44,8 @@ typedef struct {
     int steps;
     int initialised;
     fmi2Status failure; /* what a failing parameter set makes fmi2DoStep return, or fmi2OK */
+    const char *misbehaviour; /* OSCILLATOR_MISBEHAVIOUR, or "" */
+    int returned_fatal;
 } Instance;
 
 static void log_error(Instance *instance, const char *format, ...) {
@@ -102,13 +112,22 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2St
     snprintf(instance->name, sizeof instance->name, "%s", name);
     start(instance);
     const char *misbehaviour = getenv("OSCILLATOR_MISBEHAVIOUR");
+    instance->misbehaviour = misbehaviour ? misbehaviour : "";
     instance->failure = fmi2OK;
     if (misbehaviour && strcmp(misbehaviour, "error-1-percent") == 0) instance->failure = fmi2Error;
     if (misbehaviour && strcmp(misbehaviour, "fatal-1-percent") == 0) instance->failure = fmi2Fatal;
     return instance;
 }
 
-FMI2_EXPORT void fmi2FreeInstance(fmi2Component c) { free(c); }
+FMI2_EXPORT void fmi2FreeInstance(fmi2Component c) {
+    Instance *instance = c;
+    const char *marker = getenv("OSCILLATOR_FREED_AFTER_FATAL");
+    if (instance && instance->returned_fatal && marker) {
+        FILE *file = fopen(marker, "w");
+        if (file) fclose(file);
+    }
+    free(c);
+}
 
 FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolerance_defined, fmi2Real tolerance,
                                       fmi2Real start_time, fmi2Boolean stop_defined, fmi2Real stop_time) {
@@ -241,15 +260,41 @@ FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2V
     return unsupported(c, "fmi2GetRealOutputDerivatives");
 }
 
+/* The misbehaviours of fmi2DoStep that do not depend on the parameters, or fmi2OK. */
+static fmi2Status misbehave(Instance *instance) {
+    const char *mode = instance->misbehaviour;
+    if (strcmp(mode, "fatal") == 0) return fmi2Fatal;
+    if (strcmp(mode, "status-42") == 0) return (fmi2Status)42;
+    if (strcmp(mode, "pending") == 0) return fmi2Pending;
+    if (strcmp(mode, "hostile-logger") == 0) {
+        fmi2CallbackLogger logger = instance->functions->logger;
+        void *environment = instance->functions->componentEnvironment;
+        logger(environment, NULL, fmi2Pending, NULL, "pending with %s", "no name");
+        logger(environment, instance->name, (fmi2Status)42, "logError", "status 42");
+        logger(environment, instance->name, fmi2Error, "logError", "%s", "%s %n %x %p");
+        logger(environment, instance->name, fmi2Error, "logError", "missing argument: %s%n");
+        logger(environment, NULL, fmi2Error, NULL, "last words");
+        return fmi2Error;
+    }
+    return fmi2OK;
+}
+
+#ifndef WITHOUT_DO_STEP
 FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real step, fmi2Boolean no_prior) {
     Instance *instance = c;
     (void)no_prior;
+    fmi2Status misbehaviour = misbehave(instance);
+    if (misbehaviour != fmi2OK) {
+        if (misbehaviour == fmi2Fatal) instance->returned_fatal = 1;
+        return misbehaviour;
+    }
     if (!instance->initialised || !(step > 0.0)) {
         log_error(instance, "fmi2DoStep: not initialised, or a step of %g s", step);
         return fmi2Error;
     }
     if (instance->failure != fmi2OK && fails(instance)) {
         log_error(instance, "fmi2DoStep: this parameter set fails (OSCILLATOR_MISBEHAVIOUR)");
+        if (instance->failure == fmi2Fatal) instance->returned_fatal = 1;
         return instance->failure;
     }
     const double max_step = instance->parameters[VR_MAX_STEP];
@@ -258,6 +303,7 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real st
     instance->time = current + step;
     return fmi2OK;
 }
+#endif
 
 FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
 

@@ -1,0 +1,136 @@
+//! FMUs that misbehave inside the master: invalid status values, a hostile logger, fmi2Fatal,
+//! missing functions and a binary for another CPU. Each is an error naming the `.fmu` and the
+//! fault; none crashes or aborts the harness. The FMU is `tests/fmus/oscillator/`, built here
+//! with gcc and told how to misbehave by `OSCILLATOR_MISBEHAVIOUR`.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+/// Runs `harness simulate FMU` with the misbehaviour; returns (exit code, stderr).
+fn simulate(fmu: &Path, misbehaviour: &str, environment: &[(&str, &str)]) -> (Option<i32>, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args([
+            "simulate",
+            fmu.to_str().unwrap(),
+            "--stop",
+            "0.1",
+            "--step",
+            "0.01",
+        ])
+        .env("OSCILLATOR_MISBEHAVIOUR", misbehaviour)
+        .envs(environment.iter().copied())
+        .output()
+        .expect("running the harness");
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    assert!(!stderr.contains("panicked"), "{misbehaviour}: {stderr}");
+    (output.status.code(), stderr)
+}
+
+#[test]
+fn status_values_outside_the_standard_are_errors_not_crashes() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    for (misbehaviour, expected) in [
+        (
+            "status-42",
+            "fmi2DoStep failed at t = 0 s: it returned the invalid status 42",
+        ),
+        (
+            "pending",
+            "fmi2DoStep failed at t = 0 s: it returned fmi2Pending",
+        ),
+        (
+            "fatal",
+            "fmi2DoStep failed at t = 0 s: it returned fmi2Fatal",
+        ),
+    ] {
+        let (code, stderr) = simulate(&fmu, misbehaviour, &[]);
+        assert_eq!(code, Some(1), "{misbehaviour}: {stderr}");
+        assert!(
+            stderr.contains("Oscillator.fmu") && stderr.contains(expected),
+            "{misbehaviour}: {stderr}"
+        );
+        assert_eq!(stderr.lines().count(), 1, "one line: {stderr}");
+    }
+}
+
+#[test]
+fn no_call_follows_fmi2_fatal_not_even_fmi2_free_instance() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let marker = folder.path().join("freed-after-fatal");
+    let marker_text = marker.to_str().unwrap();
+    let (code, _) = simulate(
+        &fmu,
+        "fatal",
+        &[("OSCILLATOR_FREED_AFTER_FATAL", marker_text)],
+    );
+    assert_eq!(code, Some(1));
+    assert!(
+        !marker.exists(),
+        "fmi2FreeInstance was called after fmi2Fatal"
+    );
+}
+
+#[test]
+fn a_hostile_logger_call_is_shown_safely() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let (code, stderr) = simulate(&fmu, "hostile-logger", &[]);
+    assert_eq!(code, Some(1), "{stderr}");
+    // NULL names, statuses 5 and 42, directives inside an argument and a %s without an
+    // argument neither crash nor abort; the error shows the FMU's last message. (How each
+    // message is formatted is tested on the logger itself, in `fmu::instance`.)
+    assert!(
+        stderr.contains("Oscillator.fmu") && stderr.contains("fmi2Error: last words"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_library_without_the_fmi_functions_is_refused_before_any_call() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator_with(folder.path(), &["-DWITHOUT_DO_STEP"], |binary| binary);
+    let (code, stderr) = simulate(&fmu, "", &[]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("Oscillator.fmu")
+            && stderr.contains("binaries/linux64/Oscillator.so")
+            && stderr.contains("does not export the FMI 2.0 Co-Simulation functions fmi2DoStep"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_binary_for_another_cpu_or_not_a_library_is_refused_before_loading() {
+    let folder = tempfile::tempdir().unwrap();
+    // The same library with its ELF machine set to 64-bit ARM.
+    let fmu = common::oscillator_with(folder.path(), &[], |mut binary| {
+        binary[18..20].copy_from_slice(&183u16.to_le_bytes());
+        binary
+    });
+    let (code, stderr) = simulate(&fmu, "", &[]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("Oscillator.fmu")
+            && stderr.contains("it is built for 64-bit ARM, this machine is x86-64"),
+        "{stderr}"
+    );
+
+    let other = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator_with(other.path(), &[], |_| {
+        b"#!/bin/sh\necho not a library\n".to_vec()
+    });
+    let (code, stderr) = simulate(&fmu, "", &[]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("Oscillator.fmu") && stderr.contains("is not a Linux shared library"),
+        "{stderr}"
+    );
+    assert!(
+        !stderr.contains("/tmp/harness-fmu"),
+        "the temporary path is not shown: {stderr}"
+    );
+}
