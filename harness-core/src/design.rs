@@ -140,10 +140,12 @@ pub fn optimize(
     let spec = settings.spec(fmu)?;
     let genetic_algorithm = GeneticAlgorithm::new(variables.clone(), settings.options())
         .map_err(|error| DesignError::Settings(error.to_string()))?;
+    // One FMU instance per thread: more threads than cores only cost memory.
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
     let threads = if settings.threads == 0 {
-        std::thread::available_parallelism().map_or(1, usize::from)
+        cores
     } else {
-        settings.threads
+        settings.threads.min(cores)
     };
     let started = std::time::Instant::now();
     let failure_log = FailureLog::default();

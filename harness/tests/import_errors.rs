@@ -208,6 +208,10 @@ fn the_command_line_reports_errors_without_panicking() {
             vec!["simulate", &fmu, "--settle", "-2"],
             "-2 s must be finite and not negative",
         ),
+        (
+            vec!["optimize", &fmu, "--population", "100000000"],
+            "population size must be at most 100000",
+        ),
     ];
     for (arguments, expected) in cases {
         let (success, _, stderr) = common::harness(&arguments);
@@ -218,4 +222,27 @@ fn the_command_line_reports_errors_without_panicking() {
         );
         assert!(!stderr.contains("panicked"), "{arguments:?}: {stderr}");
     }
+}
+
+#[test]
+fn more_threads_than_cores_are_capped_not_spawned() {
+    let fmu = common::packed_fmu().to_str().unwrap().to_string();
+    let (success, stdout, stderr) = common::harness(&[
+        "optimize",
+        &fmu,
+        "--population",
+        "4",
+        "--generations",
+        "1",
+        "--stop",
+        "0.5",
+        "--threads",
+        "20000",
+        "--no-check",
+        "--json",
+    ]);
+    assert!(success, "{stderr}");
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    assert_eq!(report["threads"].as_u64(), Some(cores as u64));
 }

@@ -20,35 +20,60 @@ pub fn format_number(value: f64) -> String {
 
 /// Writes `trace` through the csv crate: the header quoted as fmpy quotes it (a name with a
 /// comma or a quote stays one field), the numbers unquoted.
-pub fn write_trace(trace: &Trace, mut out: impl Write) -> std::io::Result<()> {
-    {
-        let mut header = csv::WriterBuilder::new()
-            .quote_style(csv::QuoteStyle::Always)
-            .from_writer(&mut out);
-        header
-            .write_record(std::iter::once("time").chain(trace.names.iter().map(String::as_str)))
-            .map_err(std::io::Error::other)?;
-        header.flush()?;
-    }
-    let mut rows = csv::WriterBuilder::new()
-        .quote_style(csv::QuoteStyle::Necessary)
-        .from_writer(&mut out);
-    let mut row_fields: Vec<String> = Vec::with_capacity(trace.columns.len() + 1);
+pub fn write_trace(trace: &Trace, out: impl Write) -> std::io::Result<()> {
+    let mut writer = TraceWriter::new(out, &trace.names)?;
+    let mut values = vec![0.0; trace.columns.len()];
     for (row, time) in trace.times.iter().enumerate() {
-        row_fields.clear();
-        row_fields.push(format_number(*time));
-        row_fields.extend(
-            trace
-                .columns
-                .iter()
-                .map(|column| format_number(column[row])),
-        );
-        rows.write_record(&row_fields)
-            .map_err(std::io::Error::other)?;
+        for (value, column) in values.iter_mut().zip(&trace.columns) {
+            *value = column[row];
+        }
+        writer.row(*time, &values)?;
     }
-    rows.flush()?;
-    drop(rows);
-    out.flush()
+    writer.finish()
+}
+
+/// A trace written row by row as it is simulated, in the layout of [`write_trace`].
+pub struct TraceWriter<W: Write> {
+    rows: csv::Writer<W>,
+    fields: Vec<String>,
+}
+
+impl<W: Write> TraceWriter<W> {
+    /// Writes the header: `time`, then `names`.
+    pub fn new(mut out: W, names: &[String]) -> std::io::Result<Self> {
+        {
+            let mut header = csv::WriterBuilder::new()
+                .quote_style(csv::QuoteStyle::Always)
+                .from_writer(&mut out);
+            header
+                .write_record(std::iter::once("time").chain(names.iter().map(String::as_str)))
+                .map_err(std::io::Error::other)?;
+            header.flush()?;
+        }
+        let rows = csv::WriterBuilder::new()
+            .quote_style(csv::QuoteStyle::Necessary)
+            .from_writer(out);
+        Ok(TraceWriter {
+            rows,
+            fields: Vec::with_capacity(names.len() + 1),
+        })
+    }
+
+    /// Writes one communication point.
+    pub fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
+        self.fields.clear();
+        self.fields.push(format_number(time));
+        self.fields
+            .extend(values.iter().map(|value| format_number(*value)));
+        self.rows
+            .write_record(&self.fields)
+            .map_err(std::io::Error::other)
+    }
+
+    /// Flushes what is buffered.
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.rows.flush()
+    }
 }
 
 #[cfg(test)]

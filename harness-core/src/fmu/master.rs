@@ -536,9 +536,9 @@ impl<'a> Session<'a> {
 
 const GIBIBYTE: f64 = (1u64 << 30) as f64;
 
-/// The memory a trace may take: [`TRACE_MEMORY_LIMIT`], or half the memory the system
+/// The memory a run may hold (a trace, or the samples to rate): [`TRACE_MEMORY_LIMIT`], or half the memory the system
 /// reports available if that is less (Linux; elsewhere the fixed limit).
-fn memory_limit() -> u64 {
+pub fn memory_limit() -> u64 {
     let available = std::fs::read_to_string("/proc/meminfo")
         .ok()
         .and_then(|text| {

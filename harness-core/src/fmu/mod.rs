@@ -15,5 +15,7 @@ pub mod unpack;
 pub use archive::{describe, open, open_with, Fmu};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
-pub use master::{find_variable, simulate, Assignment, Experiment, Session, Trace, Value};
+pub use master::{
+    find_variable, memory_limit, simulate, Assignment, Experiment, Session, Trace, Value,
+};
 pub use unpack::ArchiveLimits;

@@ -52,6 +52,10 @@ pub enum ConfigError {
     #[error("population size must be at least 2, got {0}")]
     PopulationTooSmall(usize),
 
+    /// The population is larger than [`super::options::MAX_POPULATION`].
+    #[error("population size must be at most {max}, got {0}", max = super::options::MAX_POPULATION)]
+    PopulationTooLarge(usize),
+
     /// The elites would fill the whole population.
     #[error("the number of elites ({elites}) must be below the population size ({population})")]
     TooManyElites {

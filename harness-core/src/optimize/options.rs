@@ -4,6 +4,10 @@ use serde::Serialize;
 
 use super::error::ConfigError;
 
+/// The largest population accepted: far above what a GA needs (tens to hundreds), low
+/// enough that the population and its evaluations fit in memory.
+pub const MAX_POPULATION: usize = 100_000;
+
 /// Stop when the best individual has not improved by more than `tolerance` for
 /// `generations` consecutive generations.
 ///
@@ -71,6 +75,9 @@ impl GaOptions {
     pub fn validate(&self) -> Result<(), ConfigError> {
         if self.population_size < 2 {
             return Err(ConfigError::PopulationTooSmall(self.population_size));
+        }
+        if self.population_size > MAX_POPULATION {
+            return Err(ConfigError::PopulationTooLarge(self.population_size));
         }
         if self.elites >= self.population_size {
             return Err(ConfigError::TooManyElites {

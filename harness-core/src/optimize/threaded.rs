@@ -41,6 +41,15 @@ pub enum ThreadedError<E> {
         error: E,
     },
 
+    /// The operating system refused to start a worker thread.
+    #[error("starting worker thread {worker} failed: {reason}")]
+    Spawn {
+        /// Worker index.
+        worker: usize,
+        /// The system's reason.
+        reason: String,
+    },
+
     /// A worker panicked, now or in an earlier batch.
     #[error("worker {worker} panicked: {message}")]
     WorkerPanicked {
@@ -91,18 +100,29 @@ where
     };
     thread::scope(|scope| {
         let mut workers = Vec::with_capacity(threads);
+        let mut failure = None;
         for worker in 0..threads {
             let (job_sender, jobs) = channel();
             let (reply_sender, replies) = channel();
             let (make_state, evaluate) = (&make_state, &evaluate);
-            scope.spawn(move || run_worker(worker, make_state, evaluate, jobs, reply_sender));
+            let spawned = thread::Builder::new()
+                .name(format!("evaluator-{worker}"))
+                .spawn_scoped(scope, move || {
+                    run_worker(worker, make_state, evaluate, jobs, reply_sender)
+                });
+            if let Err(error) = spawned {
+                failure = Some(ThreadedError::Spawn {
+                    worker,
+                    reason: error.to_string(),
+                });
+                break;
+            }
             workers.push(WorkerLink {
                 jobs: job_sender,
                 replies,
             });
         }
 
-        let mut failure = None;
         for (worker, link) in workers.iter().enumerate() {
             let error = match link.replies.recv() {
                 Ok(Reply::Ready) => continue,

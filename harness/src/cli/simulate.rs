@@ -8,7 +8,8 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use harness_core::assessment::{assess, AxisRecord};
-use harness_core::fmu::{Assignment, Experiment};
+use harness_core::fmu::csv_output::TraceWriter;
+use harness_core::fmu::{Assignment, Experiment, Session};
 use harness_core::iso2631::{Axis, Weighting};
 use serde::Serialize;
 
@@ -126,16 +127,73 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             recorded.push(name.clone());
         }
     }
-    let trace = harness_core::fmu::simulate(&fmu, &assignments, &experiment, &recorded)?;
-    if let Some(out) = &arguments.out {
-        harness_core::output::write_atomically_with(out, |writer| {
-            harness_core::fmu::csv_output::write_trace(&trace, writer)
-        })
-        .with_context(|| format!("writing {}", out.display()))?;
-    }
+    // The samples stream to the CSV as they are simulated; only the rated output, if any,
+    // is kept in memory.
+    let mut session = Session::new(&fmu, &recorded)?;
+    let names = session.recorded_names().to_vec();
+    let rated_index = rated
+        .as_ref()
+        .and_then(|(name, _)| names.iter().position(|candidate| candidate == name));
+    // Rating needs the rated output in memory: refuse it, not the simulation, when it would
+    // not fit.
+    let rated_bytes = experiment.steps().saturating_add(1).saturating_mul(8);
+    let too_long_to_rate = rated_index.is_some() && rated_bytes > harness_core::fmu::memory_limit();
+    let rated_index = if too_long_to_rate { None } else { rated_index };
+    let mut rated_samples = Vec::new();
+    let mut samples = 0usize;
+    let mut last_time = arguments.start;
+    let mut keep = |time: f64, values: &[f64]| {
+        samples += 1;
+        last_time = time;
+        if let Some(index) = rated_index {
+            rated_samples.push(values[index]);
+        }
+    };
+    let terminated_at = match &arguments.out {
+        None => session.run_with(&assignments, &experiment, |time, values| {
+            keep(time, values);
+            Ok(())
+        })?,
+        Some(out) => {
+            let mut simulation_error = None;
+            let mut terminated_at = None;
+            let written = harness_core::output::write_atomically_with(out, |writer| {
+                let mut csv = TraceWriter::new(writer, &names)?;
+                let run = session.run_with(&assignments, &experiment, |time, values| {
+                    keep(time, values);
+                    csv.row(time, values)
+                        .map_err(|error| harness_core::fmu::FmuError::Io {
+                            path: out.clone(),
+                            reason: error.to_string(),
+                        })
+                });
+                match run {
+                    Ok(reached) => terminated_at = reached,
+                    Err(error) => {
+                        simulation_error = Some(error);
+                        return Err(std::io::Error::other("the simulation failed"));
+                    }
+                }
+                csv.finish()
+            });
+            if let Some(error) = simulation_error {
+                return Err(error.into());
+            }
+            written.with_context(|| format!("writing {}", out.display()))?;
+            terminated_at
+        }
+    };
     let (assessment, warning) = match &rated {
         None => (None, None),
-        Some((name, axis)) => match rate(&trace, name, *axis, step, &arguments) {
+        Some((name, _)) if too_long_to_rate => (
+            None,
+            Some(format!(
+                "{name} was not rated by ISO 2631-1: {} samples do not fit in the memory \
+                 allowed here: use a longer step or a shorter run",
+                experiment.steps() + 1
+            )),
+        ),
+        Some((name, axis)) => match rate(&rated_samples, *axis, name, step, &arguments) {
             Ok(assessment) => (Some(assessment), None),
             Err(error) => (
                 None,
@@ -154,8 +212,8 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             step,
             set: arguments.set.iter().map(String::as_str).collect(),
             csv: arguments.out.as_ref().map(|out| out.display().to_string()),
-            samples: trace.times.len(),
-            terminated_at: trace.terminated_at,
+            samples,
+            terminated_at,
             output: rated.as_ref().map(|(name, _)| name.as_str()),
             assessment,
             warning,
@@ -165,24 +223,20 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         "Simulated {} from {} s to {} s with a communication step of {} s ({} samples){}",
         path.display(),
         arguments.start,
-        trace.times.last().copied().unwrap_or(stop),
+        last_time,
         step,
-        trace.times.len(),
+        samples,
         if arguments.set.is_empty() {
             String::new()
         } else {
             format!(", {}", arguments.set.join(", "))
         }
     );
-    if let Some(time) = trace.terminated_at {
+    if let Some(time) = terminated_at {
         println!("The FMU ended the simulation at t = {time} s.");
     }
     if let Some(out) = &arguments.out {
-        println!(
-            "Wrote {} ({} columns)",
-            out.display(),
-            trace.names.len() + 1
-        );
+        println!("Wrote {} ({} columns)", out.display(), names.len() + 1);
     }
     if let Some(assessment) = assessment {
         print!("{}", assessment.to_text());
@@ -192,16 +246,13 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
 
 /// The ISO 2631-1 assessment of one recorded output.
 fn rate(
-    trace: &harness_core::fmu::Trace,
-    name: &str,
+    samples: &[f64],
     axis: Axis,
+    name: &str,
     step: f64,
     arguments: &SimulateArguments,
 ) -> Result<harness_core::assessment::Assessment> {
-    let samples = trace
-        .column(name)
-        .with_context(|| format!("{name} was not recorded"))?;
-    if trace.times.len() < 2 {
+    if samples.len() < 2 {
         bail!("the run recorded fewer than two samples");
     }
     let record = AxisRecord {
