@@ -7,19 +7,20 @@ use std::path::Path;
 use serde::Serialize;
 
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
+use crate::isolation::{Worker, WorkerCommand};
 use crate::objective::{
-    check_design_variables, DesignEvaluator, FailedDesign, FailureLog, ObjectiveError,
-    ObjectiveKind, ObjectiveSpec, PeakConstraint,
+    check_design_variables, DesignEvaluator, FailedDesign, FailureLog, IsolatedDesignEvaluator,
+    ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint, WorkerAnswer,
 };
 use crate::optimize::{
-    parse_variable, with_threaded_evaluator, GaOptions, GenerationRecord, GeneticAlgorithm,
-    OptimizationResult, StallCriterion, Variable,
+    parse_variable, with_threaded_evaluator, Evaluation, GaOptions, GenerationRecord,
+    GeneticAlgorithm, OptimizationResult, StallCriterion, Variable,
 };
 use crate::plot::PlotError;
 use crate::verification::{compass_search, SearchResult};
 
 /// What an optimisation is asked to do.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct OptimizeSettings {
     /// The design variables and their ranges, NAME=LOW:HIGH each.
     pub variables: Vec<String>,
@@ -44,6 +45,95 @@ pub struct OptimizeSettings {
     pub threads: usize,
     /// Skip the compass-search check.
     pub no_check: bool,
+    /// The longest wall-clock time one design's run may take, s; a design that takes
+    /// longer fails (and is scored infeasible).
+    pub time_limit_s: Option<f64>,
+    /// Run the FMU in child processes started by this command (one per worker thread), so
+    /// that a design crashing, aborting or hanging its FMU fails alone.
+    #[serde(skip)]
+    pub isolation: Option<WorkerCommand>,
+}
+
+/// The first line a design worker reads: which FMU, within which limits, for which
+/// optimisation.
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
+pub struct WorkerSetup {
+    pub fmu: std::path::PathBuf,
+    pub limits: crate::fmu::ArchiveLimits,
+    pub settings: OptimizeSettings,
+}
+
+/// The child's side of isolated evaluation: reads a [`WorkerSetup`] line, answers `ready`
+/// (or a [`WorkerAnswer::Failed`] line if the set-up fails), then answers each line of design
+/// values (a JSON array) with one [`WorkerAnswer`] line, until its input ends.
+pub fn serve_designs(
+    input: impl std::io::BufRead,
+    mut output: impl std::io::Write,
+) -> Result<(), DesignError> {
+    let io = |error: std::io::Error| DesignError::Run(format!("the design worker: {error}"));
+    let mut lines = input.lines();
+    let Some(setup) = lines.next() else {
+        return Ok(());
+    };
+    let answer = |output: &mut dyn std::io::Write, answer: &WorkerAnswer| {
+        let line = serde_json::to_string(answer).unwrap_or_default();
+        writeln!(output, "{line}").and_then(|()| output.flush())
+    };
+    let prepared = (|| {
+        let setup: WorkerSetup = serde_json::from_str(&setup.map_err(|e| e.to_string())?)
+            .map_err(|error| format!("a bad set-up line: {error}"))?;
+        let fmu = crate::fmu::open_with(&setup.fmu, &setup.limits).map_err(|e| e.to_string())?;
+        Ok::<_, String>((fmu, setup.settings))
+    })();
+    let (fmu, settings) = match prepared {
+        Ok(prepared) => prepared,
+        Err(reason) => return answer(&mut output, &WorkerAnswer::Failed { reason }).map_err(io),
+    };
+    let spec_and_variables = settings
+        .spec(&fmu)
+        .and_then(|spec| Ok((spec, settings.variables()?)));
+    let (spec, variables) = match spec_and_variables {
+        Ok(prepared) => prepared,
+        Err(error) => {
+            let reason = error.to_string();
+            return answer(&mut output, &WorkerAnswer::Failed { reason }).map_err(io);
+        }
+    };
+    let failures = FailureLog::default();
+    let mut evaluator = match DesignEvaluator::new(&fmu, &spec, &variables) {
+        Ok(evaluator) => evaluator.tolerating_failures(&failures),
+        Err(error) => {
+            let reason = error.to_string();
+            return answer(&mut output, &WorkerAnswer::Failed { reason }).map_err(io);
+        }
+    };
+    writeln!(output, "ready")
+        .and_then(|()| output.flush())
+        .map_err(io)?;
+    for line in lines {
+        let line = line.map_err(io)?;
+        let reply = match serde_json::from_str::<Vec<f64>>(&line) {
+            Err(error) => WorkerAnswer::Failed {
+                reason: format!("a bad request {line:?}: {error}"),
+            },
+            Ok(values) => match evaluator.evaluate(&values) {
+                Err(error) => WorkerAnswer::Failed {
+                    reason: error.to_string(),
+                },
+                Ok(evaluation) => match failures.lock().ok().and_then(|mut log| log.pop()) {
+                    Some(failed) => WorkerAnswer::Failed {
+                        reason: failed.reason,
+                    },
+                    None => WorkerAnswer::Measured {
+                        objective: Some(evaluation.objective).filter(|x| x.is_finite()),
+                        violation: Some(evaluation.violation).filter(|x| x.is_finite()),
+                    },
+                },
+            },
+        };
+        answer(&mut output, &reply).map_err(io)?;
+    }
+    Ok(())
 }
 
 /// Why an optimisation could not run.
@@ -125,8 +215,33 @@ impl OptimizeSettings {
             experiment: Experiment::new(0.0, self.stop, self.step)?,
             fixed,
             constraints: self.constraints.clone(),
+            time_limit_s: self.time_limit_s,
         })
     }
+}
+
+/// An isolated design's answer may come this long after its run's time limit, s.
+const ANSWER_GRACE_S: f64 = 1.0;
+
+/// The wait for an isolated design's answer when no time limit is set, s.
+const ISOLATED_DEFAULT_LIMIT_S: f64 = 600.0;
+
+/// How long to wait for an isolated design's answer: its run may take its time limit, and
+/// the answer then still has to come.
+fn isolated_answer_limit(settings: &OptimizeSettings) -> std::time::Duration {
+    std::time::Duration::from_secs_f64(
+        settings.time_limit_s.unwrap_or(ISOLATED_DEFAULT_LIMIT_S) + ANSWER_GRACE_S,
+    )
+}
+
+/// The set-up line of this optimisation's design workers.
+fn worker_setup(fmu: &Fmu, settings: &OptimizeSettings) -> Result<String, DesignError> {
+    let setup = WorkerSetup {
+        fmu: std::path::absolute(&fmu.path).unwrap_or_else(|_| fmu.path.clone()),
+        limits: fmu.limits,
+        settings: settings.clone(),
+    };
+    serde_json::to_string(&setup).map_err(|error| DesignError::Run(error.to_string()))
 }
 
 /// Runs the GA (and its check) as configured; `progress` is called after each generation.
@@ -149,31 +264,53 @@ pub fn optimize(
     };
     let started = std::time::Instant::now();
     let failure_log = FailureLog::default();
-    let result = with_threaded_evaluator(
-        threads,
-        |_worker| {
-            DesignEvaluator::new(fmu, &spec, &variables)
-                .map(|evaluator| evaluator.tolerating_failures(&failure_log))
-        },
-        |evaluator, values| evaluator.evaluate(values),
-        |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
-    )
+    let result = match &settings.isolation {
+        None => with_threaded_evaluator(
+            threads,
+            |_worker| {
+                DesignEvaluator::new(fmu, &spec, &variables)
+                    .map(|evaluator| evaluator.tolerating_failures(&failure_log))
+            },
+            |evaluator, values| evaluator.evaluate(values),
+            |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
+        ),
+        Some(command) => {
+            let setup = worker_setup(fmu, settings)?;
+            let limit = isolated_answer_limit(settings);
+            with_threaded_evaluator(
+                threads,
+                |_worker| {
+                    let worker = Worker::new(command.clone(), setup.clone());
+                    Ok::<_, ObjectiveError>(IsolatedDesignEvaluator::new(
+                        worker,
+                        limit,
+                        &failure_log,
+                    ))
+                },
+                |evaluator, values| evaluator.evaluate(values),
+                |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
+            )
+        }
+    }
     .map_err(|error| DesignError::Run(error.to_string()))?
     .map_err(|error| DesignError::Run(error.to_string()))?;
     let wall_time_s = started.elapsed().as_secs_f64();
-    let check = if settings.no_check {
-        None
-    } else {
-        let mut evaluator =
-            DesignEvaluator::new(fmu, &spec, &variables)?.tolerating_failures(&failure_log);
-        Some(compass_search(
-            &variables,
-            &result.best_values,
-            0.05,
-            1e-4,
-            2000,
-            |values| evaluator.evaluate(values),
-        )?)
+    let search = |evaluate: &mut dyn FnMut(&[f64]) -> Result<Evaluation, ObjectiveError>| {
+        compass_search(&variables, &result.best_values, 0.05, 1e-4, 2000, evaluate)
+    };
+    let check = match (&settings.isolation, settings.no_check) {
+        (_, true) => None,
+        (None, false) => {
+            let mut evaluator =
+                DesignEvaluator::new(fmu, &spec, &variables)?.tolerating_failures(&failure_log);
+            Some(search(&mut |values| evaluator.evaluate(values))?)
+        }
+        (Some(command), false) => {
+            let worker = Worker::new(command.clone(), worker_setup(fmu, settings)?);
+            let limit = isolated_answer_limit(settings);
+            let mut evaluator = IsolatedDesignEvaluator::new(worker, limit, &failure_log);
+            Some(search(&mut |values| evaluator.evaluate(values))?)
+        }
     };
     let confirmed = check.as_ref().map(|check| {
         check.best_violation >= result.best_violation

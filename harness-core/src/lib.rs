@@ -11,12 +11,14 @@
 //! - [`modal`]: the modes of a linear second-order system M q'' + C q' + K q = f;
 //! - [`optimize`]: the genetic algorithm; [`verification`]: the compass search that checks
 //!   it; [`objective`]: an FMU output as the objective; [`design`]: the three together;
-//! - [`plot`]: figures as PNG and SVG; [`output`]: result files written atomically.
+//! - [`plot`]: figures as PNG and SVG; [`output`]: result files written atomically;
+//! - [`isolation`]: untrusted FMUs run in child processes.
 
 pub mod assessment;
 pub mod design;
 pub mod fmu;
 pub mod iso2631;
+pub mod isolation;
 pub mod modal;
 pub mod objective;
 pub mod optimize;

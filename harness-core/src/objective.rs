@@ -9,7 +9,7 @@ use crate::iso2631::{Iso2631Error, Weighting, WeightingFilter};
 use crate::optimize::{Evaluation, Variable};
 
 /// What is minimised.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ObjectiveKind {
     /// Unweighted r.m.s. acceleration over every recorded sample.
@@ -19,7 +19,7 @@ pub enum ObjectiveKind {
 }
 
 /// A limit on the peak absolute value of a recorded output (a suspension's travel, say).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct PeakConstraint {
     pub output: String,
     pub limit: f64,
@@ -73,6 +73,8 @@ pub struct ObjectiveSpec {
     #[serde(skip)]
     pub fixed: Vec<Assignment>,
     pub constraints: Vec<PeakConstraint>,
+    /// The longest wall-clock time one design's run may take, s.
+    pub time_limit_s: Option<f64>,
 }
 
 /// Errors of objective set-up and evaluation.
@@ -162,7 +164,8 @@ impl<'a> DesignEvaluator<'a> {
                 recorded.push(constraint.output.clone());
             }
         }
-        let session = Session::new(fmu, &recorded)?;
+        let mut session = Session::new(fmu, &recorded)?;
+        session.set_time_limit(spec.time_limit_s.map(std::time::Duration::from_secs_f64));
         let design_references = variables
             .iter()
             .map(|variable| {
@@ -244,7 +247,9 @@ impl<'a> DesignEvaluator<'a> {
                 return Ok(Evaluation::new(measures.objective, measures.violation))
             }
             Ok(measures) => format!("the objective is {}", measures.objective),
-            Err(ObjectiveError::Fmu(error @ FmuError::Call { .. })) => error.to_string(),
+            Err(ObjectiveError::Fmu(
+                error @ (FmuError::Call { .. } | FmuError::TimedOut { .. }),
+            )) => error.to_string(),
             Err(error) => return Err(error),
         };
         if let Ok(mut failures) = log.lock() {
@@ -255,6 +260,79 @@ impl<'a> DesignEvaluator<'a> {
         }
         if self.session.is_lost() {
             self.session = Session::new(self.fmu, &self.recorded)?;
+            self.session.set_time_limit(
+                self.spec
+                    .time_limit_s
+                    .map(std::time::Duration::from_secs_f64),
+            );
+        }
+        Ok(Evaluation::new(f64::INFINITY, f64::INFINITY))
+    }
+}
+
+/// The answer of a design worker (see [`crate::design::serve_designs`]) to one design.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WorkerAnswer {
+    /// The design was simulated: its measures (`None` stands for a non-finite value).
+    Measured {
+        objective: Option<f64>,
+        violation: Option<f64>,
+    },
+    /// The design's simulation failed.
+    Failed { reason: String },
+}
+
+/// A design evaluator whose FMU runs in a child process ([`crate::isolation::Worker`]): a
+/// crash, an abort or a hang of the FMU fails that design only.
+pub struct IsolatedDesignEvaluator<'a> {
+    worker: crate::isolation::Worker,
+    limit: std::time::Duration,
+    failures: &'a FailureLog,
+}
+
+impl<'a> IsolatedDesignEvaluator<'a> {
+    /// `worker` answers designs (its set-up already given); each answer is awaited at most
+    /// `limit`.
+    pub fn new(
+        worker: crate::isolation::Worker,
+        limit: std::time::Duration,
+        failures: &'a FailureLog,
+    ) -> Self {
+        IsolatedDesignEvaluator {
+            worker,
+            limit,
+            failures,
+        }
+    }
+
+    /// The design's evaluation; a failed design is infeasible (objective and violation +∞)
+    /// and noted in the failure log.
+    pub fn evaluate(&mut self, values: &[f64]) -> Result<Evaluation, ObjectiveError> {
+        let request = serde_json::to_string(values).unwrap_or_default();
+        let reason = match self.worker.request(&request, self.limit) {
+            Ok(line) => match serde_json::from_str::<WorkerAnswer>(&line) {
+                Ok(WorkerAnswer::Measured {
+                    objective,
+                    violation,
+                }) => {
+                    let objective = objective.unwrap_or(f64::INFINITY);
+                    let violation = violation.unwrap_or(f64::INFINITY);
+                    if objective.is_finite() {
+                        return Ok(Evaluation::new(objective, violation));
+                    }
+                    format!("the objective is {objective}")
+                }
+                Ok(WorkerAnswer::Failed { reason }) => reason,
+                Err(error) => format!("the FMU's process answered {line:?}: {error}"),
+            },
+            Err(fault) => fault.to_string(),
+        };
+        if let Ok(mut failures) = self.failures.lock() {
+            failures.push(FailedDesign {
+                values: values.to_vec(),
+                reason,
+            });
         }
         Ok(Evaluation::new(f64::INFINITY, f64::INFINITY))
     }

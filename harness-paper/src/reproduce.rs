@@ -89,6 +89,8 @@ fn table_three_settings(settings: &ReproduceSettings, seed: u64) -> OptimizeSett
         step: 0.002,
         threads: settings.threads,
         no_check: false,
+        time_limit_s: None,
+        isolation: None,
     }
 }
 

@@ -104,6 +104,7 @@ fn main() {
         experiment,
         fixed: Vec::new(),
         constraints: Vec::new(),
+        time_limit_s: None,
     };
     let genetic_algorithm = GeneticAlgorithm::new(
         variables.clone(),

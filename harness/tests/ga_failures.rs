@@ -8,6 +8,14 @@ mod common;
 use std::process::Command;
 
 fn optimize(fmu: &std::path::Path, misbehaviour: Option<&str>) -> serde_json::Value {
+    optimize_with(fmu, misbehaviour, &[])
+}
+
+fn optimize_with(
+    fmu: &std::path::Path,
+    misbehaviour: Option<&str>,
+    extra: &[&str],
+) -> serde_json::Value {
     let mut command = Command::new(env!("CARGO_BIN_EXE_harness"));
     command.args([
         "optimize",
@@ -30,6 +38,10 @@ fn optimize(fmu: &std::path::Path, misbehaviour: Option<&str>) -> serde_json::Va
         "2",
         "--json",
     ]);
+    command.args(extra);
+    // Every unpacked FMU, the children's included, must be gone afterwards.
+    let temporary = tempfile::tempdir().unwrap();
+    command.env("TMPDIR", temporary.path());
     match misbehaviour {
         Some(value) => command.env("OSCILLATOR_MISBEHAVIOUR", value),
         None => command.env_remove("OSCILLATOR_MISBEHAVIOUR"),
@@ -38,6 +50,8 @@ fn optimize(fmu: &std::path::Path, misbehaviour: Option<&str>) -> serde_json::Va
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{misbehaviour:?}: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
+    let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
+    assert!(left.is_empty(), "{misbehaviour:?} left {left:?}");
     serde_json::from_slice(&output.stdout).expect("optimize --json prints JSON")
 }
 
@@ -65,8 +79,25 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
     assert!((clean_values[1] - 1.0).abs() < 1e-3, "{clean_values:?}");
     assert!((20.0..40.0).contains(&clean_values[0]), "{clean_values:?}");
 
-    for misbehaviour in ["error-1-percent", "fatal-1-percent"] {
-        let report = optimize(&fmu, Some(misbehaviour));
+    let cases: [(&str, &[&str], &str); 6] = [
+        ("error-1-percent", &[], "this parameter set fails"),
+        ("fatal-1-percent", &[], "this parameter set fails"),
+        // The same failures of an FMU in child processes come back the same way.
+        (
+            "error-1-percent",
+            &["--isolate"],
+            "this parameter set fails",
+        ),
+        ("crash-1-percent", &["--isolate"], "SIGSEGV"),
+        ("abort-1-percent", &["--isolate"], "SIGABRT"),
+        (
+            "hang-1-percent",
+            &["--isolate", "--timeout", "0.5"],
+            "did not finish within",
+        ),
+    ];
+    for (misbehaviour, options, expected) in cases {
+        let report = optimize_with(&fmu, Some(misbehaviour), options);
         let failed = report["failed_designs"].as_array().unwrap();
         let evaluations = report["result"]["evaluations"].as_u64().unwrap() as usize;
         assert!(
@@ -76,10 +107,7 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
         );
         for design in failed {
             let reason = design["reason"].as_str().unwrap();
-            assert!(
-                reason.contains("fmi2DoStep") && reason.contains("this parameter set fails"),
-                "{misbehaviour}: {reason}"
-            );
+            assert!(reason.contains(expected), "{misbehaviour}: {reason}");
         }
         // The GA's path differs once some designs score infeasible, so its answer is
         // compared at the precision of the search, not bit for bit.

@@ -134,3 +134,90 @@ fn a_binary_for_another_cpu_or_not_a_library_is_refused_before_loading() {
         "the temporary path is not shown: {stderr}"
     );
 }
+
+#[test]
+fn in_a_child_process_a_crash_an_abort_or_a_hang_is_an_error_of_the_run() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    for (misbehaviour, options, expected) in [
+        (
+            "crash",
+            &[][..],
+            "the FMU's process died (killed by signal 11 (SIGSEGV: a crash))",
+        ),
+        (
+            "abort",
+            &[][..],
+            "the FMU's process died (killed by signal 6 (SIGABRT: an abort))",
+        ),
+        (
+            "hang",
+            &["--timeout", "0.5"][..],
+            "did not finish within 1.5 s and was stopped",
+        ),
+    ] {
+        let temporary = tempfile::tempdir().unwrap();
+        let output = Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args([
+                "simulate",
+                fmu.to_str().unwrap(),
+                "--stop",
+                "0.1",
+                "--step",
+                "0.01",
+            ])
+            .arg("--isolate")
+            .args(options)
+            .env("OSCILLATOR_MISBEHAVIOUR", misbehaviour)
+            .env("TMPDIR", temporary.path())
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{misbehaviour}: {stderr}");
+        assert!(
+            stderr.contains("Oscillator.fmu") && stderr.contains(expected),
+            "{misbehaviour}: {stderr}"
+        );
+        let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
+        assert!(left.is_empty(), "{misbehaviour} left {left:?}");
+    }
+    // A well-behaved run in a child process writes the same CSV as in this process.
+    let direct = folder.path().join("direct.csv");
+    let isolated = folder.path().join("isolated.csv");
+    for (out, isolate) in [(&direct, false), (&isolated, true)] {
+        let mut command = Command::new(env!("CARGO_BIN_EXE_harness"));
+        command.args([
+            "simulate",
+            fmu.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        if isolate {
+            command.arg("--isolate");
+        }
+        assert!(command
+            .env_remove("OSCILLATOR_MISBEHAVIOUR")
+            .status()
+            .unwrap()
+            .success());
+    }
+    assert_eq!(
+        std::fs::read(&direct).unwrap(),
+        std::fs::read(&isolated).unwrap()
+    );
+}
+
+#[test]
+fn a_run_longer_than_its_timeout_is_stopped_with_an_error() {
+    let fmu = common::packed_fmu().to_str().unwrap().to_string();
+    let started = std::time::Instant::now();
+    let (success, _, stderr) =
+        common::harness(&["simulate", &fmu, "--stop", "1e6", "--timeout", "1"]);
+    assert!(!success);
+    assert!(
+        stderr.contains("SeatHarvester.fmu") && stderr.contains("longer than its limit of 1 s"),
+        "{stderr}"
+    );
+    // Not a speed assertion: without the limit this run takes hours.
+    assert!(started.elapsed().as_secs() < 60);
+}

@@ -23,6 +23,8 @@ use super::unpack::{self, ArchiveLimits};
 pub struct Fmu {
     pub path: PathBuf,
     pub info: ModelInfo,
+    /// The limits it was opened within (a child process opening it again uses the same).
+    pub limits: ArchiveLimits,
     /// The `file:` URI of the unpacked `resources/` folder, for `fmi2Instantiate`.
     pub(super) resource_location: String,
     /// Declared before the unpacked folder, so the library is unloaded before the folder is
@@ -83,6 +85,7 @@ pub fn open_with(path: &Path, limits: &ArchiveLimits) -> Result<Fmu, FmuError> {
     Ok(Fmu {
         path: path.to_path_buf(),
         info,
+        limits: *limits,
         resource_location,
         library: loaded,
         _unpacked: import,

@@ -47,6 +47,12 @@ pub enum FmuError {
     },
     #[error("invalid simulation settings: {0}")]
     Settings(String),
+    #[error("{path}: the run took longer than its limit of {limit_s} s (stopped at t = {time} s)")]
+    TimedOut {
+        path: PathBuf,
+        limit_s: f64,
+        time: f64,
+    },
 }
 
 impl FmuError {

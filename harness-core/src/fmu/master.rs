@@ -268,6 +268,8 @@ pub struct Session<'a> {
     real_positions: Vec<usize>,
     real_buffer: Vec<f64>,
     used: bool,
+    /// The longest wall-clock time a run may take, checked between communication steps.
+    time_limit: Option<std::time::Duration>,
 }
 
 /// Numbers the instances of this process, so each has its own name in messages.
@@ -341,7 +343,15 @@ impl<'a> Session<'a> {
                 })
                 .collect(),
             used: false,
+            time_limit: None,
         })
+    }
+
+    /// Ends each later run with [`FmuError::TimedOut`] once it has taken more than `limit`
+    /// of wall-clock time (checked between communication steps: a call that never returns
+    /// needs the child-process isolation of [`crate::isolation`]).
+    pub fn set_time_limit(&mut self, limit: Option<std::time::Duration>) {
+        self.time_limit = limit;
     }
 
     pub fn info(&self) -> &ModelInfo {
@@ -502,7 +512,17 @@ impl<'a> Session<'a> {
         record(self, start, &mut values)?;
         let mut terminated_at = None;
         let mut time = start;
+        let started = std::time::Instant::now();
         for step in 1..=experiment.steps() {
+            if let Some(limit) = self.time_limit {
+                if started.elapsed() > limit {
+                    return Err(FmuError::TimedOut {
+                        path: self.fmu.path.clone(),
+                        limit_s: limit.as_secs_f64(),
+                        time,
+                    });
+                }
+            }
             let next = experiment.time(step);
             match self.instance.do_step(time, next - time) {
                 Ok(()) => {

@@ -21,7 +21,7 @@ pub const MODEL_DESCRIPTION: &str = "modelDescription.xml";
 pub const MEBIBYTE: u64 = 1 << 20;
 
 /// Bounds on what an archive may unpack to. The defaults are far above any real FMU.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 pub struct ArchiveLimits {
     /// Most entries (files and folders) in the archive.
     pub max_entries: usize,

@@ -66,6 +66,9 @@ enum Command {
     Study(study::StudyArguments),
     Spectrum(spectrum::SpectrumArguments),
     Reproduce(reproduce::ReproduceArguments),
+    /// Answers designs for `optimize --isolate` (started by the harness, not by users).
+    #[command(hide = true)]
+    Worker,
 }
 
 pub fn run(arguments: Arguments) -> anyhow::Result<()> {
@@ -78,6 +81,10 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
         Command::Study(arguments) => study::run(arguments, &limits),
         Command::Spectrum(arguments) => spectrum::run(arguments, &limits),
         Command::Reproduce(arguments) => reproduce::run(arguments, &limits),
+        Command::Worker => Ok(harness_core::design::serve_designs(
+            std::io::stdin().lock(),
+            std::io::stdout().lock(),
+        )?),
     }
 }
 
@@ -158,6 +165,26 @@ fn daily_hours(text: &str) -> Result<f64, String> {
             "{text} h is not a daily exposure: it must lie in (0, 24] hours"
         ))
     }
+}
+
+/// A duration in seconds: finite and above zero.
+pub fn positive_seconds(text: &str) -> Result<f64, String> {
+    let seconds: f64 = text
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a number of seconds"))?;
+    if seconds.is_finite() && seconds > 0.0 {
+        Ok(seconds)
+    } else {
+        Err(format!("{text} s must be finite and above zero"))
+    }
+}
+
+/// The command that starts a design worker: this executable's hidden `worker` command.
+pub fn worker_command() -> anyhow::Result<harness_core::isolation::WorkerCommand> {
+    Ok(harness_core::isolation::WorkerCommand {
+        program: std::env::current_exe()?,
+        arguments: vec!["worker".into()],
+    })
 }
 
 /// A duration in seconds: finite and not negative.

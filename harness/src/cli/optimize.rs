@@ -75,6 +75,14 @@ pub struct DesignArguments {
     /// Skip the independent compass-search check of the GA's answer.
     #[arg(long)]
     pub no_check: bool,
+    /// The longest wall-clock time one design's run may take, s (a slower design fails and
+    /// is scored infeasible).
+    #[arg(long, value_name = "SECONDS", default_value_t = 60.0, value_parser = super::positive_seconds)]
+    pub timeout: f64,
+    /// Run the FMU in child processes (one per thread), so that a design crashing, aborting
+    /// or hanging its FMU fails alone (for FMUs you do not trust; costs a round trip per design).
+    #[arg(long)]
+    pub isolate: bool,
 }
 
 impl DesignArguments {
@@ -108,6 +116,12 @@ impl DesignArguments {
             step: self.step,
             threads: self.threads,
             no_check: self.no_check,
+            time_limit_s: Some(self.timeout),
+            isolation: if self.isolate {
+                Some(super::worker_command()?)
+            } else {
+                None
+            },
         })
     }
 }

@@ -59,6 +59,13 @@ pub struct SimulateArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Stop the run when it has taken this much wall-clock time, s.
+    #[arg(long, value_name = "SECONDS", value_parser = super::positive_seconds)]
+    timeout: Option<f64>,
+    /// Run the FMU in a child process, so that a crash, an abort or a hang of the FMU is an
+    /// error of this run (for FMUs you do not trust).
+    #[arg(long)]
+    isolate: bool,
 }
 
 #[derive(Serialize)]
@@ -105,6 +112,9 @@ fn rated_output(
 
 pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu.clone())?;
+    if arguments.isolate {
+        return run_isolated(&path, &arguments);
+    }
     let fmu = harness_core::fmu::open_with(&path, limits)?;
     let assignments: Vec<Assignment> = arguments
         .set
@@ -130,6 +140,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     // The samples stream to the CSV as they are simulated; only the rated output, if any,
     // is kept in memory.
     let mut session = Session::new(&fmu, &recorded)?;
+    session.set_time_limit(arguments.timeout.map(std::time::Duration::from_secs_f64));
     let names = session.recorded_names().to_vec();
     let rated_index = rated
         .as_ref()
@@ -242,6 +253,28 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         print!("{}", assessment.to_text());
     }
     Ok(())
+}
+
+/// Runs this same command without `--isolate` in a child process: its outputs are the
+/// child's; its death by a signal, or its overrunning `--timeout`, is this run's error.
+fn run_isolated(path: &std::path::Path, arguments: &SimulateArguments) -> Result<()> {
+    let command = harness_core::isolation::WorkerCommand {
+        program: std::env::current_exe()?,
+        arguments: std::env::args_os()
+            .skip(1)
+            .filter(|argument| argument != "--isolate")
+            .collect(),
+    };
+    // The child enforces the time limit between steps; this one catches a call that never
+    // returns.
+    let limit = arguments
+        .timeout
+        .map(|seconds| std::time::Duration::from_secs_f64(seconds + 1.0));
+    match harness_core::isolation::run_to_end(&command, limit) {
+        Ok(0) => Ok(()),
+        Ok(code) => std::process::exit(code),
+        Err(fault) => bail!("{}: {fault}", path.display()),
+    }
 }
 
 /// The ISO 2631-1 assessment of one recorded output.

@@ -12,7 +12,11 @@
  * variable OSCILLATOR_MISBEHAVIOUR when it is instantiated:
  *   error-1-percent   fmi2DoStep returns fmi2Error for about 1 % of the parameter sets
  *   fatal-1-percent   the same with fmi2Fatal
+ *   crash-1-percent   for those sets, fmi2DoStep dies of a segmentation fault
+ *   abort-1-percent   ... calls abort()
+ *   hang-1-percent    ... never returns
  *   fatal             fmi2DoStep returns fmi2Fatal at once
+ *   crash, abort, hang  fmi2DoStep dies of a segmentation fault, aborts, or never returns
  *   status-42         fmi2DoStep returns 42, which is no fmi2Status
  *   pending           fmi2DoStep returns fmi2Pending (asynchronous steps were not asked for)
  *   hostile-logger    fmi2DoStep logs with a NULL instance name and category, the status
@@ -24,6 +28,8 @@
  * standard forbids). Compiled with -DWITHOUT_DO_STEP, the library lacks fmi2DoStep.
  */
 #include <math.h>
+#include <signal.h>
+#include <unistd.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -264,6 +270,9 @@ FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2V
 static fmi2Status misbehave(Instance *instance) {
     const char *mode = instance->misbehaviour;
     if (strcmp(mode, "fatal") == 0) return fmi2Fatal;
+    if (strcmp(mode, "crash") == 0) raise(SIGSEGV);
+    if (strcmp(mode, "abort") == 0) abort();
+    if (strcmp(mode, "hang") == 0) for (;;) pause();
     if (strcmp(mode, "status-42") == 0) return (fmi2Status)42;
     if (strcmp(mode, "pending") == 0) return fmi2Pending;
     if (strcmp(mode, "hostile-logger") == 0) {
@@ -291,6 +300,12 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real st
     if (!instance->initialised || !(step > 0.0)) {
         log_error(instance, "fmi2DoStep: not initialised, or a step of %g s", step);
         return fmi2Error;
+    }
+    const char *mode = instance->misbehaviour;
+    if (fails(instance)) {
+        if (strcmp(mode, "crash-1-percent") == 0) raise(SIGSEGV);
+        if (strcmp(mode, "abort-1-percent") == 0) abort();
+        if (strcmp(mode, "hang-1-percent") == 0) for (;;) pause();
     }
     if (instance->failure != fmi2OK && fails(instance)) {
         log_error(instance, "fmi2DoStep: this parameter set fails (OSCILLATOR_MISBEHAVIOUR)");
