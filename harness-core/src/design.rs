@@ -417,15 +417,23 @@ pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignEr
         path: path.display().to_string(),
         reason,
     };
+    let staged = |error: crate::output::FileSetError| DesignError::Write {
+        path: error.path.display().to_string(),
+        reason: error.source.to_string(),
+    };
     std::fs::create_dir_all(out).map_err(|error| write_error(out, error.to_string()))?;
+    // All four files are written before any replaces the previous run's.
+    let mut files = crate::output::FileSet::new();
     let json = serde_json::to_string_pretty(report)
         .map_err(|error| write_error(&out.join("result.json"), error.to_string()))?;
-    crate::output::write_atomically(&out.join("result.json"), json.as_bytes())
-        .map_err(|error| write_error(&out.join("result.json"), error.to_string()))?;
+    files
+        .add(&out.join("result.json"), json.as_bytes())
+        .map_err(staged)?;
     let history = history_csv(report)
         .map_err(|error| write_error(&out.join("history.csv"), error.to_string()))?;
-    crate::output::write_atomically(&out.join("history.csv"), &history)
-        .map_err(|error| write_error(&out.join("history.csv"), error.to_string()))?;
+    files
+        .add(&out.join("history.csv"), &history)
+        .map_err(staged)?;
     // A generation whose designs all failed has no finite objective: it is left out.
     let finite_series = |label: &str, value: fn(&GenerationRecord) -> f64| {
         let (x, y) = report
@@ -452,7 +460,8 @@ pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignEr
         width: 900,
         height: 500,
     };
-    crate::plot::save(&figure, &out.join("convergence"))?;
+    crate::plot::stage(&figure, &out.join("convergence"), &mut files)?;
+    files.commit().map_err(staged)?;
     Ok(())
 }
 

@@ -18,6 +18,10 @@ use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
 use std::time::Duration;
 
+/// The environment variables that name the temporary folder (Unix reads `TMPDIR`,
+/// Windows `TMP` and `TEMP`); a child gets all three set to its own folder.
+pub const TEMPORARY_FOLDER_VARIABLES: [&str; 3] = ["TMPDIR", "TMP", "TEMP"];
+
 /// How to start a worker: a program and its arguments (the harness itself, with its
 /// hidden worker command).
 #[derive(Debug, Clone, PartialEq)]
@@ -90,7 +94,7 @@ impl Worker {
             .map_err(io)?;
         let mut child = Command::new(&self.command.program)
             .args(&self.command.arguments)
-            .env("TMPDIR", temporary.path())
+            .envs(TEMPORARY_FOLDER_VARIABLES.map(|variable| (variable, temporary.path())))
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
@@ -192,7 +196,7 @@ pub fn run_to_end(command: &WorkerCommand, limit: Option<Duration>) -> Result<i3
         .map_err(io)?;
     let mut child = Command::new(&command.program)
         .args(&command.arguments)
-        .env("TMPDIR", temporary.path())
+        .envs(TEMPORARY_FOLDER_VARIABLES.map(|variable| (variable, temporary.path())))
         .spawn()
         .map_err(io)?;
     let started = std::time::Instant::now();

@@ -1,8 +1,9 @@
 //! Writing result files so that a reader never sees half a file: the bytes go to a temporary
-//! file in the same folder, which then replaces the target in one rename.
+//! file in the same folder, which then replaces the target in one rename; a [`FileSet`]
+//! replaces several files only once all of them are written.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Writes `bytes` to `path` atomically (a crash leaves the old file or none, never a part).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
@@ -15,6 +16,17 @@ pub fn write_atomically_with(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
+    let file = stage(path, write)?;
+    file.persist(path).map_err(|error| error.error)?;
+    Ok(())
+}
+
+/// Writes what `write` produces into a temporary file beside `path`, with the permissions
+/// `path` has (or rw-r--r--), flushed to disk; the file is removed if anything fails.
+fn stage(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<tempfile::NamedTempFile> {
     let folder = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
@@ -36,8 +48,70 @@ pub fn write_atomically_with(
         file.as_file().set_permissions(permissions)?;
     }
     file.as_file().sync_all()?;
-    file.persist(path).map_err(|error| error.error)?;
-    Ok(())
+    Ok(file)
+}
+
+/// Several result files replaced together: each is written in full to a temporary file
+/// beside its target first, and only when all are written do they replace their targets.
+/// A write that fails (a full disk, a size limit) leaves every previous file as it was.
+#[derive(Default)]
+pub struct FileSet {
+    staged: Vec<(PathBuf, tempfile::NamedTempFile)>,
+}
+
+/// Which file of a [`FileSet`] failed, and why.
+#[derive(Debug, thiserror::Error)]
+#[error("writing {}: {source}", path.display())]
+pub struct FileSetError {
+    pub path: PathBuf,
+    pub source: std::io::Error,
+}
+
+impl FileSet {
+    pub fn new() -> FileSet {
+        FileSet::default()
+    }
+
+    /// Writes `bytes` for `path` into its temporary file.
+    pub fn add(&mut self, path: &Path, bytes: &[u8]) -> Result<(), FileSetError> {
+        self.add_with(path, |writer| writer.write_all(bytes))
+    }
+
+    /// Writes what `write` produces for `path` into its temporary file.
+    pub fn add_with(
+        &mut self,
+        path: &Path,
+        write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    ) -> Result<(), FileSetError> {
+        let file = stage(path, write).map_err(|source| FileSetError {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        self.staged.push((path.to_path_buf(), file));
+        Ok(())
+    }
+
+    /// Replaces the targets, in the order they were added. A target that is a folder is
+    /// refused before any is replaced.
+    pub fn commit(self) -> Result<Vec<PathBuf>, FileSetError> {
+        for (path, _) in &self.staged {
+            if path.is_dir() {
+                return Err(FileSetError {
+                    path: path.clone(),
+                    source: std::io::Error::other("it is a folder"),
+                });
+            }
+        }
+        let mut written = Vec::with_capacity(self.staged.len());
+        for (path, file) in self.staged {
+            file.persist(&path).map_err(|error| FileSetError {
+                path: path.clone(),
+                source: error.error,
+            })?;
+            written.push(path);
+        }
+        Ok(written)
+    }
 }
 
 #[cfg(test)]
@@ -60,5 +134,21 @@ mod tests {
             let mode = std::fs::metadata(&fresh).unwrap().permissions().mode();
             assert_eq!(mode & 0o777, 0o644);
         }
+    }
+
+    #[test]
+    fn a_file_set_replaces_nothing_when_one_target_fails() {
+        let folder = tempfile::tempdir().unwrap();
+        let first = folder.path().join("result.json");
+        let second = folder.path().join("figure.png");
+        std::fs::write(&first, "old").unwrap();
+        std::fs::create_dir(&second).unwrap();
+        let mut set = FileSet::new();
+        set.add(&first, b"new").unwrap();
+        set.add(&second, b"png").unwrap();
+        let error = set.commit().unwrap_err();
+        assert_eq!(error.path, second);
+        assert_eq!(std::fs::read_to_string(&first).unwrap(), "old");
+        assert_eq!(std::fs::read_dir(folder.path()).unwrap().count(), 2);
     }
 }

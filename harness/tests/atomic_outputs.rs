@@ -63,3 +63,58 @@ fn a_simulation_csv_that_cannot_be_written_whole_keeps_the_previous_one() {
     assert!(success, "{stderr}");
     assert!(std::fs::read_to_string(&out).unwrap().lines().count() > 5000);
 }
+
+#[test]
+fn an_optimisation_that_cannot_write_all_its_results_keeps_the_previous_ones() {
+    let fmu = common::packed_fmu().to_str().unwrap().to_string();
+    let folder = tempfile::tempdir().unwrap();
+    let out = folder.path().join("design");
+    let out_text = out.to_str().unwrap();
+    let run = |seed: &str| {
+        common::harness(&[
+            "optimize",
+            &fmu,
+            "--population",
+            "6",
+            "--generations",
+            "2",
+            "--stop",
+            "1",
+            "--seed",
+            seed,
+            "--no-check",
+            "--out",
+            out_text,
+        ])
+    };
+    let (success, _, stderr) = run("1");
+    assert!(success, "{stderr}");
+    let result = out.join("result.json");
+    let previous = std::fs::read(&result).unwrap();
+    // The last file to be replaced cannot be: a folder stands in its place.
+    let svg = out.join("convergence.svg");
+    std::fs::remove_file(&svg).unwrap();
+    std::fs::create_dir(&svg).unwrap();
+
+    let (success, _, stderr) = run("2");
+    assert!(!success, "the write should fail");
+    assert!(
+        stderr.contains("convergence.svg") && stderr.contains("it is a folder"),
+        "the error names the file: {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(
+        std::fs::read(&result).unwrap(),
+        previous,
+        "result.json was replaced"
+    );
+    assert_eq!(
+        entries(&out),
+        [
+            "convergence.png",
+            "convergence.svg",
+            "history.csv",
+            "result.json"
+        ]
+    );
+}

@@ -221,3 +221,40 @@ fn a_run_longer_than_its_timeout_is_stopped_with_an_error() {
     // Not a speed assertion: without the limit this run takes hours.
     assert!(started.elapsed().as_secs() < 60);
 }
+
+#[test]
+fn an_interrupted_run_removes_its_unpacked_fmu() {
+    let fmu = common::packed_fmu().to_str().unwrap().to_string();
+    let temporary = tempfile::tempdir().unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["simulate", &fmu, "--stop", "1e6"])
+        .env("TMPDIR", temporary.path())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the FMU is unpacked (its folder appears), then interrupt.
+    let unpacked = || {
+        std::fs::read_dir(temporary.path())
+            .unwrap()
+            .filter_map(Result::ok)
+            .any(|run| std::fs::read_dir(run.path()).is_ok_and(|mut inner| inner.next().is_some()))
+    };
+    let started = std::time::Instant::now();
+    while !unpacked() {
+        assert!(
+            started.elapsed().as_secs() < 60,
+            "the FMU was never unpacked"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}

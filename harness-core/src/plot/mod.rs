@@ -135,6 +135,21 @@ pub enum PlotError {
 /// is written to a temporary file beside it that then replaces it, so a failure leaves the
 /// previous file whole and no temporary file behind. Returns the two paths, PNG first.
 pub fn save(figure: &Figure, path_without_extension: &Path) -> Result<Vec<PathBuf>, PlotError> {
+    let mut files = crate::output::FileSet::new();
+    stage(figure, path_without_extension, &mut files)?;
+    files.commit().map_err(|error| PlotError::Io {
+        path: error.path,
+        source: error.source,
+    })
+}
+
+/// Draws `figure` and adds `<path_without_extension>.png` and `.svg` to `files`, to be
+/// written with the other files of a result (creating the parent directory if needed).
+pub fn stage(
+    figure: &Figure,
+    path_without_extension: &Path,
+    files: &mut crate::output::FileSet,
+) -> Result<(), PlotError> {
     validate(figure)?;
     font::ensure_registered()?;
 
@@ -151,12 +166,12 @@ pub fn save(figure: &Figure, path_without_extension: &Path) -> Result<Vec<PathBu
         })?;
     }
     for (path, bytes) in [(&png_path, png.as_slice()), (&svg_path, svg.as_bytes())] {
-        crate::output::write_atomically(path, bytes).map_err(|source| PlotError::Io {
-            path: path.clone(),
-            source,
+        files.add(path, bytes).map_err(|error| PlotError::Io {
+            path: error.path,
+            source: error.source,
         })?;
     }
-    Ok(vec![png_path, svg_path])
+    Ok(())
 }
 
 /// Checks everything that can be wrong with a figure before anything is drawn or written.
