@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{7a6cfc8e-80b2-5533-9866-dbfb582a56b7}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{68362615-b9d1-58a2-8b4c-f03bef19d381}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -196,6 +196,9 @@
     </ScalarVariable>
     <ScalarVariable name="seat_static_deflection" valueReference="41" description="Static compression of the seat suspension under gravity (half_car)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_steps_per_call" valueReference="42" description="Most internal steps one fmi2DoStep may take: a longer step is refused with fmi2Error" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="10000000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -2,6 +2,7 @@
 //! libloading and called through its function pointers.
 
 use std::ffi::CString;
+use std::time::{Duration, Instant};
 
 use conformance_tests::*;
 
@@ -487,4 +488,412 @@ fn status_inquiries() {
     assert_eq!(terminated, 0);
     assert_eq!(status, OK);
     assert!(instance.logged(&["fmi2CancelStep", "not supported"]));
+}
+
+// ---- Bounded work per call and checked FMU states --------------------------------------
+
+/// A generous bound on one call in a debug build of the tests: the faults these tests
+/// guard against were loops of minutes.
+const PROMPT: Duration = Duration::from_millis(50);
+
+/// The serialized state's header: tag, machine state, start time, stop-time flag, stop
+/// time, flag for a running simulation; the simulation's snapshot follows.
+const MACHINE_STATE: usize = 8;
+const EXPERIMENT_START: usize = 9;
+const STOP_DEFINED: usize = 17;
+const STOP_TIME: usize = 18;
+const RUNNING: usize = 26;
+const SNAPSHOT: usize = 27;
+/// In the snapshot: a tag, one f64 per parameter, the start time, the step count (u64), the
+/// grid state (6 f64), the time and the state (6 f64).
+const PARAMETERS: usize = SNAPSHOT + 8;
+const START_TIME: usize = PARAMETERS + 8 * seat_harvester::model::ParameterId::COUNT;
+const STEP_COUNT: usize = START_TIME + 8;
+const GRID_STATE: usize = STEP_COUNT + 8;
+const TIME: usize = GRID_STATE + 6 * 8;
+/// `MachineState::Error` as the header stores it.
+const ERROR_STATE: u8 = 4;
+
+/// Values that break naive arithmetic on times and parameters.
+const HOSTILE_REALS: [f64; 18] = [
+    -1e150,
+    -1e7,
+    f64::NAN,
+    1e308,
+    -1e308,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    0.0,
+    -0.0,
+    1e-300,
+    5e-324,
+    -1.0,
+    1e7,
+    1e150,
+    f64::MAX,
+    2.0,
+    1e9,
+    0.002,
+];
+
+/// Step counts from none to absurd.
+const HOSTILE_COUNTS: [u64; 8] = [
+    0,
+    1,
+    5_000_000_000,
+    1 << 53,
+    1 << 63,
+    u64::MAX,
+    u64::MAX - 1,
+    499,
+];
+
+fn put(bytes: &mut [u8], offset: usize, value: [u8; 8]) {
+    bytes[offset..offset + 8].copy_from_slice(&value);
+}
+
+/// The FMU state of `instance`, got and serialized.
+fn serialized_state(instance: &Instance) -> Vec<u8> {
+    let b = binding_ref();
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    let mut size = 0usize;
+    unsafe {
+        assert_eq!(b.fmi2GetFMUstate(instance.component, &mut state), OK);
+        assert_eq!(
+            b.fmi2SerializedFMUstateSize(instance.component, state, &mut size),
+            OK
+        );
+        let mut bytes = vec![0u8; size];
+        let buffer = bytes.as_mut_ptr() as *mut fmi2Byte;
+        assert_eq!(
+            b.fmi2SerializeFMUstate(instance.component, state, buffer, size),
+            OK
+        );
+        assert_eq!(b.fmi2FreeFMUstate(instance.component, &mut state), OK);
+        bytes
+    }
+}
+
+/// `fmi2DeSerializeFMUstate` of `bytes` on `instance`: the status, the state (NULL unless
+/// OK; the caller frees it) and how long the call took.
+fn deserialize(instance: &Instance, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate, Duration) {
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    let pointer = bytes.as_ptr() as *const fmi2Byte;
+    let begun = Instant::now();
+    let status = unsafe {
+        binding_ref().fmi2DeSerializeFMUstate(instance.component, pointer, bytes.len(), &mut state)
+    };
+    (status, state, begun.elapsed())
+}
+
+fn set_state(instance: &Instance, state: fmi2FMUstate) -> fmi2Status {
+    unsafe { binding_ref().fmi2SetFMUstate(instance.component, state) }
+}
+
+fn free_state(instance: &Instance, mut state: fmi2FMUstate) {
+    assert_eq!(
+        unsafe { binding_ref().fmi2FreeFMUstate(instance.component, &mut state) },
+        OK
+    );
+}
+
+/// `fmi2DoStep` and how long it took.
+fn timed_step(instance: &Instance, time: f64, step: f64) -> (fmi2Status, Duration) {
+    let begun = Instant::now();
+    let status = instance.do_step(time, step);
+    (status, begun.elapsed())
+}
+
+fn set_integer(instance: &Instance, name: &str, value: i32) -> fmi2Status {
+    let reference = Instance::reference(name);
+    unsafe { binding_ref().fmi2SetInteger(instance.component, &reference, 1, &value) }
+}
+
+#[test]
+fn a_step_beyond_max_steps_per_call_is_refused_at_once_and_changes_nothing() {
+    let instance = Instance::new("too-many-steps");
+    instance.initialize(None);
+    assert_eq!(instance.do_step(0.0, 1.0), OK);
+    let mut saved: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { binding_ref().fmi2GetFMUstate(instance.component, &mut saved) },
+        OK
+    );
+    let before = serialized_state(&instance);
+    let (status, elapsed) = timed_step(&instance, 1.0, 1e9);
+    assert_eq!(status, ERROR);
+    assert!(elapsed < PROMPT, "a refused 1e9 s step took {elapsed:?}");
+    assert!(
+        instance.logged(&[
+            "fmi2DoStep",
+            "step of 1000000000 s",
+            "500000000000 internal steps",
+            "max_steps_per_call = 10000000"
+        ]),
+        "{:?}",
+        instance.messages()
+    );
+    // Nothing moved: the state differs from the one before only in the machine state.
+    assert_eq!(instance.get_real("time"), Ok(1.0));
+    let mut after = serialized_state(&instance);
+    assert_eq!(after[MACHINE_STATE], ERROR_STATE);
+    after[MACHINE_STATE] = before[MACHINE_STATE];
+    assert_eq!(after, before);
+    // After fmi2Error FMI 2.0 goes on from a saved state: the run continues as one that
+    // never saw the refused step.
+    assert_eq!(set_state(&instance, saved), OK);
+    assert_eq!(instance.do_step(1.0, 0.002), OK);
+    let reference = Instance::new("too-many-steps-reference");
+    reference.initialize(None);
+    assert_eq!(reference.do_step(0.0, 1.0), OK);
+    assert_eq!(reference.do_step(1.0, 0.002), OK);
+    assert_eq!(
+        instance.get_real("seat_acceleration").map(f64::to_bits),
+        reference.get_real("seat_acceleration").map(f64::to_bits)
+    );
+    free_state(&instance, saved);
+
+    // The limit is tunable and exact: 100 internal steps pass, 101 do not.
+    assert_eq!(set_integer(&instance, "max_steps_per_call", 100), OK);
+    assert_eq!(instance.do_step(1.002, 0.2), OK);
+    assert_eq!(instance.do_step(1.202, 0.202), ERROR);
+    assert!(instance.logged(&["101 internal steps", "max_steps_per_call = 100"]));
+    assert_eq!(set_integer(&reference, "max_steps_per_call", 0), ERROR);
+    assert!(reference.logged(&["max_steps_per_call", "from 1 to 2147483647"]));
+}
+
+#[test]
+fn non_finite_negative_and_zero_communication_steps_are_refused() {
+    for (index, step) in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -1e9, -0.0, 0.0]
+        .into_iter()
+        .enumerate()
+    {
+        let instance = Instance::new(&format!("hostile-step-{index}"));
+        instance.initialize(None);
+        let (status, elapsed) = timed_step(&instance, 0.0, step);
+        assert_eq!(status, ERROR, "step {step}");
+        assert!(elapsed < PROMPT, "step {step}: {elapsed:?}");
+        assert!(instance.logged(&["communicationStepSize"]), "step {step}");
+        assert_eq!(instance.get_real("time"), Ok(0.0));
+    }
+    for (index, point) in [f64::NAN, 1e9, -1e150, 0.001].into_iter().enumerate() {
+        let instance = Instance::new(&format!("hostile-communication-point-{index}"));
+        instance.initialize(None);
+        let (status, elapsed) = timed_step(&instance, point, 0.002);
+        assert_eq!(status, ERROR, "point {point}");
+        assert!(elapsed < PROMPT, "point {point}: {elapsed:?}");
+        assert!(
+            instance.logged(&["currentCommunicationPoint"]),
+            "point {point}"
+        );
+        assert_eq!(instance.get_real("time"), Ok(0.0));
+    }
+}
+
+#[test]
+fn a_tiny_dt_cannot_make_a_short_step_hang() {
+    let instance = Instance::new("tiny-dt");
+    assert_eq!(instance.set_real(&["dt"], &[1e-300]), OK);
+    instance.initialize(None);
+    let (status, elapsed) = timed_step(&instance, 0.0, 0.002);
+    assert_eq!(status, ERROR);
+    assert!(elapsed < PROMPT, "{elapsed:?}");
+    assert!(
+        instance.logged(&["2e297 internal steps", "max_steps_per_call"]),
+        "{:?}",
+        instance.messages()
+    );
+    assert_eq!(instance.get_real("time"), Ok(0.0));
+    // Where dt is below the rounding of the start time the grid would not advance.
+    let instance = Instance::new("huge-start-time");
+    assert_eq!(instance.setup(-1e150, None), OK);
+    assert_eq!(instance.enter_initialization(), OK);
+    assert_eq!(instance.exit_initialization(), ERROR);
+    assert!(instance.logged(&["fmi2ExitInitializationMode", "too small"]));
+}
+
+#[test]
+fn crafted_start_times_are_refused_at_once() {
+    let instance = Instance::new("crafted-start");
+    instance.initialize(Some(10.0));
+    assert_eq!(instance.do_step(0.0, 1.0), OK);
+    let genuine = serialized_state(&instance);
+    let (status, valid, _) = deserialize(&instance, &genuine);
+    assert_eq!(status, OK);
+    for start in [-1e150f64, -1e7] {
+        // The simulation's start time alone, then with the experiment's.
+        for with_experiment in [false, true] {
+            let mut bytes = genuine.clone();
+            put(&mut bytes, START_TIME, start.to_le_bytes());
+            if with_experiment {
+                put(&mut bytes, EXPERIMENT_START, start.to_le_bytes());
+            }
+            let (status, state, elapsed) = deserialize(&instance, &bytes);
+            assert_eq!(status, ERROR, "start {start}");
+            assert!(state.is_null());
+            assert!(elapsed < PROMPT, "start {start}: {elapsed:?}");
+            // The instance refused the bytes, not the work: a valid state steps at once.
+            assert_eq!(set_state(&instance, valid), OK);
+            let (status, elapsed) = timed_step(&instance, 1.0, 0.002);
+            assert_eq!(status, OK);
+            assert!(elapsed < PROMPT, "{elapsed:?}");
+        }
+    }
+    assert!(instance.logged(&["fmi2DeSerializeFMUstate", "t = 1 s is neither t0 + n·dt"]));
+    assert!(instance.logged(&["fmi2DeSerializeFMUstate", "too small"]));
+    free_state(&instance, valid);
+}
+
+/// Genuine serialized states of several kinds: running on and off the grid, the half-car,
+/// terminated, and before initialisation.
+fn genuine_states() -> Vec<Vec<u8>> {
+    let on_grid = Instance::new("genuine-on-grid");
+    on_grid.initialize(Some(10.0));
+    assert_eq!(on_grid.do_step(0.0, 1.0), OK);
+    let off_grid = Instance::new("genuine-off-grid");
+    off_grid.initialize(None);
+    assert_eq!(off_grid.do_step(0.0, 0.7013), OK);
+    let half_car = Instance::new("genuine-half-car");
+    assert_eq!(set_integer(&half_car, "model", 2), OK);
+    half_car.initialize(None);
+    assert_eq!(half_car.do_step(0.0, 0.5), OK);
+    let terminated = Instance::new("genuine-terminated");
+    terminated.initialize(Some(1.0));
+    assert_eq!(terminated.do_step(0.0, 0.25), OK);
+    assert_eq!(terminated.terminate(), OK);
+    let instantiated = Instance::new("genuine-instantiated");
+    assert_eq!(instantiated.set_real(&["k2"], &[7000.0]), OK);
+    [on_grid, off_grid, half_car, terminated, instantiated]
+        .iter()
+        .map(serialized_state)
+        .collect()
+}
+
+/// The offsets of every f64 of a serialized state.
+fn real_offsets() -> Vec<usize> {
+    let parameters = seat_harvester::model::ParameterId::COUNT;
+    [EXPERIMENT_START, STOP_TIME]
+        .into_iter()
+        .chain((0..=parameters).map(|index| PARAMETERS + 8 * index))
+        .chain((0..13).map(|index| GRID_STATE + 8 * index))
+        .collect()
+}
+
+/// One hostile variant of a genuine state.
+fn mutated(genuine: &[u8], random: &mut impl FnMut(usize) -> usize) -> Vec<u8> {
+    let mut bytes = genuine.to_vec();
+    let reals = real_offsets();
+    match random(8) {
+        0 => {
+            for _ in 0..=random(4) {
+                let index = random(bytes.len());
+                bytes[index] ^= 1 + random(255) as u8;
+            }
+        }
+        1 | 2 => {
+            let offset = reals[random(reals.len())];
+            put(&mut bytes, offset, HOSTILE_REALS[random(18)].to_le_bytes());
+        }
+        3 => {
+            let count = match random(2) {
+                0 => HOSTILE_COUNTS[random(HOSTILE_COUNTS.len())],
+                _ => (random(usize::MAX) as u64) << random(32),
+            };
+            put(&mut bytes, STEP_COUNT, count.to_le_bytes());
+        }
+        4 => bytes.truncate(random(bytes.len())),
+        5 => bytes.extend((0..=random(64)).map(|_| random(256) as u8)),
+        6 => {
+            let offset = [MACHINE_STATE, STOP_DEFINED, RUNNING][random(3)];
+            bytes[offset] = random(256) as u8;
+        }
+        _ => {
+            // Start, experiment start and time moved together, from step 0: consistent
+            // unless the value itself is hostile.
+            let value = HOSTILE_REALS[random(18)].to_le_bytes();
+            for offset in [EXPERIMENT_START, START_TIME, TIME] {
+                put(&mut bytes, offset, value);
+            }
+            put(&mut bytes, STEP_COUNT, 0u64.to_le_bytes());
+            bytes.copy_within(GRID_STATE..GRID_STATE + 48, TIME + 8);
+        }
+    }
+    bytes
+}
+
+/// Random bytes: any length, the length of a state, or the length and the tags of one
+/// with random fields.
+fn random_blob(genuine: &[u8], random: &mut impl FnMut(usize) -> usize) -> Vec<u8> {
+    let length = match random(3) {
+        0 => random(2 * genuine.len()),
+        _ => genuine.len(),
+    };
+    let mut bytes: Vec<u8> = (0..length).map(|_| random(256) as u8).collect();
+    if length == genuine.len() && random(2) == 0 {
+        bytes[..8].copy_from_slice(&genuine[..8]);
+        bytes[SNAPSHOT..PARAMETERS].copy_from_slice(&genuine[SNAPSHOT..PARAMETERS]);
+        bytes[MACHINE_STATE] = random(5) as u8;
+        bytes[STOP_DEFINED] = random(2) as u8;
+        bytes[RUNNING] = random(2) as u8;
+    }
+    bytes
+}
+
+/// 10 000 random blobs and 10 000 mutations of genuine states: each deserialisation is
+/// answered (OK or fmi2Error) within milliseconds; an accepted one steps 2 ms within
+/// milliseconds too; after a refused one, a valid state steps 2 ms at once.
+#[test]
+fn hostile_serialized_states_are_answered_within_milliseconds() {
+    use rand_core::{Rng, SeedableRng};
+    let mut generator = rand_chacha::ChaCha20Rng::seed_from_u64(0x5eed_fa11);
+    let mut random = move |bound: usize| (generator.next_u64() % bound.max(1) as u64) as usize;
+    let genuine = genuine_states();
+    let instance = Instance::new("hostile-states");
+    let probe = Instance::new("hostile-states-probe");
+    let (status, valid, _) = deserialize(&instance, &genuine[0]);
+    assert_eq!(status, OK);
+    let mut slowest = [Duration::ZERO; 3];
+    let mut accepted = [0usize; 2];
+    for round in 0..20_000 {
+        let blob = round < 10_000;
+        let base = &genuine[random(genuine.len())];
+        let bytes = if blob {
+            random_blob(base, &mut random)
+        } else {
+            mutated(base, &mut random)
+        };
+        let (status, state, elapsed) = deserialize(&instance, &bytes);
+        slowest[usize::from(!blob)] = slowest[usize::from(!blob)].max(elapsed);
+        assert!(elapsed < PROMPT, "round {round}: {elapsed:?} for {bytes:?}");
+        match status {
+            OK => {
+                accepted[usize::from(!blob)] += 1;
+                assert_eq!(set_state(&probe, state), OK);
+                if let Ok(time) = probe.get_real("time") {
+                    let (status, elapsed) = timed_step(&probe, time, 0.002);
+                    assert!(status == OK || status == ERROR, "round {round}: {status}");
+                    assert!(
+                        elapsed < PROMPT,
+                        "round {round}: a 2 ms step took {elapsed:?}"
+                    );
+                    slowest[2] = slowest[2].max(elapsed);
+                }
+                free_state(&probe, state);
+            }
+            ERROR => {
+                assert!(state.is_null());
+                assert_eq!(set_state(&instance, valid), OK);
+                let (status, elapsed) = timed_step(&instance, 1.0, 0.002);
+                assert_eq!(status, OK, "round {round}");
+                assert!(elapsed < PROMPT, "round {round}: {elapsed:?}");
+            }
+            other => panic!("round {round}: status {other}"),
+        }
+    }
+    println!(
+        "slowest deserialisation: {:?} (random blobs), {:?} (mutations); slowest 2 ms step \
+         after an accepted one: {:?}; accepted: {} blobs, {} mutations",
+        slowest[0], slowest[1], slowest[2], accepted[0], accepted[1]
+    );
+    free_state(&instance, valid);
 }

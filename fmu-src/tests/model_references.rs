@@ -279,6 +279,83 @@ fn a_restored_snapshot_continues_bit_for_bit() {
     assert!(Simulation::from_bytes(&corrupted).is_err());
 }
 
+/// The byte offset of the start time in a simulation's snapshot: after the tag and one f64
+/// per parameter; the step count, the grid state and the time follow it.
+const START_TIME_OFFSET: usize = 8 + 8 * seat_harvester::model::ParameterId::COUNT;
+const STEP_COUNT_OFFSET: usize = START_TIME_OFFSET + 8;
+const TIME_OFFSET: usize = STEP_COUNT_OFFSET + 8 + 6 * 8;
+
+fn put(bytes: &mut [u8], offset: usize, value: [u8; 8]) {
+    bytes[offset..offset + 8].copy_from_slice(&value);
+}
+
+#[test]
+fn a_snapshot_whose_time_does_not_follow_from_its_start_and_step_count_is_refused() {
+    let mut simulation = Simulation::new(Parameters::default(), 0.0).unwrap();
+    simulation.advance_to(1.0).unwrap();
+    let genuine = simulation.to_bytes();
+    for start in [-1e150, -1e7, -1.0, 1e-3, f64::NAN, 1e308] {
+        let mut bytes = genuine.clone();
+        put(&mut bytes, START_TIME_OFFSET, start.to_le_bytes());
+        let begun = std::time::Instant::now();
+        let error = Simulation::from_bytes(&bytes).unwrap_err().to_string();
+        assert!(begun.elapsed().as_millis() < 50, "start {start}: {error}");
+        assert!(error.contains("invalid"), "start {start}: {error}");
+    }
+    for count in [0, 499, 501, 1 << 53, u64::MAX] {
+        let mut bytes = genuine.clone();
+        put(&mut bytes, STEP_COUNT_OFFSET, count.to_le_bytes());
+        let error = Simulation::from_bytes(&bytes).unwrap_err().to_string();
+        assert!(error.contains("n = "), "count {count}: {error}");
+    }
+    // Start, time and step count consistent at t = -1e7 s: accepted, and the next 2 ms is
+    // one internal step.
+    let mut bytes = genuine.clone();
+    put(&mut bytes, START_TIME_OFFSET, (-1e7f64).to_le_bytes());
+    put(&mut bytes, STEP_COUNT_OFFSET, 0u64.to_le_bytes());
+    put(&mut bytes, TIME_OFFSET, (-1e7f64).to_le_bytes());
+    let begun = std::time::Instant::now();
+    let mut restored = Simulation::from_bytes(&bytes).unwrap();
+    restored.advance_to(-1e7 + 0.002).unwrap();
+    assert!(begun.elapsed().as_millis() < 50);
+    // At -1e150 s no start, time and step count are consistent: dt is below the rounding.
+    put(&mut bytes, START_TIME_OFFSET, (-1e150f64).to_le_bytes());
+    put(&mut bytes, TIME_OFFSET, (-1e150f64).to_le_bytes());
+    let error = Simulation::from_bytes(&bytes).unwrap_err().to_string();
+    assert!(error.contains("too small"), "{error}");
+    assert!(Simulation::new(Parameters::default(), -1e150).is_err());
+}
+
+#[test]
+fn a_step_beyond_max_steps_per_call_is_refused_before_any_work() {
+    let parameters = Parameters {
+        max_steps_per_call: 100,
+        ..Parameters::default()
+    };
+    let mut simulation = Simulation::new(parameters, 0.0).unwrap();
+    simulation.advance_to(0.2).unwrap();
+    let before = simulation.to_bytes();
+    let error = simulation.advance_to(0.402).unwrap_err().to_string();
+    for part in ["0.202", "101 internal steps", "max_steps_per_call = 100"] {
+        assert!(error.contains(part), "{error}");
+    }
+    assert_eq!(
+        simulation.to_bytes(),
+        before,
+        "a refused step changed the run"
+    );
+    simulation.advance_to(0.4).unwrap();
+    // dt = 1e-300 s: a 2 ms step needs 2e297 internal steps, refused at once.
+    let parameters = Parameters {
+        solver_step: 1e-300,
+        ..Parameters::default()
+    };
+    let mut simulation = Simulation::new(parameters, 0.0).unwrap();
+    let error = simulation.advance_to(0.002).unwrap_err().to_string();
+    assert!(error.contains("2e297 internal steps"), "{error}");
+    assert_eq!(simulation.time(), 0.0);
+}
+
 #[test]
 fn a_blowing_up_system_is_reported_not_continued() {
     // A tiny seat mass with a huge stiffness is unstable for RK4 at dt = 0.002 s.

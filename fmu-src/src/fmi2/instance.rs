@@ -76,6 +76,27 @@ pub struct Experiment {
     pub stop_time: Option<f64>,
 }
 
+impl Experiment {
+    /// The experiment of `fmi2SetupExperiment`: a finite start time, and a finite stop time
+    /// not before it if there is one.
+    pub fn new(start_time: f64, stop_time: Option<f64>) -> Result<Experiment, CallError> {
+        if !start_time.is_finite() {
+            return Err(CallError(format!("startTime {start_time} is not finite")));
+        }
+        if let Some(stop_time) = stop_time {
+            if !stop_time.is_finite() || stop_time < start_time {
+                return Err(CallError(format!(
+                    "stopTime {stop_time} must be finite and not before startTime {start_time}"
+                )));
+            }
+        }
+        Ok(Experiment {
+            start_time,
+            stop_time,
+        })
+    }
+}
+
 impl Default for Experiment {
     fn default() -> Self {
         Experiment {
@@ -117,6 +138,11 @@ impl SavedState {
         bytes
     }
 
+    /// The state saved in `bytes`, refused unless it is one that [`SavedState::to_bytes`]
+    /// could have written: flags of 0 or 1, an experiment that `fmi2SetupExperiment` accepts,
+    /// a running simulation exactly when the machine state has one (started at the
+    /// experiment's start time, not past its stop time), otherwise the one at rest that
+    /// carries the parameters; the simulation itself is checked by [`Simulation::from_bytes`].
     pub fn from_bytes(bytes: &[u8]) -> Result<SavedState, CallError> {
         const HEADER: usize = 8 + 1 + 8 + 1 + 8 + 1;
         if bytes.len() < HEADER || &bytes[..8] != SAVED_STATE_TAG {
@@ -127,6 +153,13 @@ impl SavedState {
         let real = |offset: usize| {
             f64::from_le_bytes(bytes[offset..offset + 8].try_into().expect("8 bytes"))
         };
+        let flag = |offset: usize, what: &str| match bytes[offset] {
+            0 => Ok(false),
+            1 => Ok(true),
+            other => Err(CallError(format!(
+                "the flag {what} of the serialized state is {other}, not 0 or 1"
+            ))),
+        };
         let machine_state = MachineState::from_index(bytes[8]).ok_or_else(|| {
             CallError(format!(
                 "unknown machine state {} in the serialized state",
@@ -134,15 +167,60 @@ impl SavedState {
             ))
         })?;
         let start_time = real(9);
-        let stop_time = (bytes[17] != 0).then(|| real(18));
-        let running = bytes[26] != 0;
+        let stop_time = match flag(17, "stopTimeDefined")? {
+            true => Some(real(18)),
+            false if real(18).to_bits() == 0 => None,
+            false => {
+                return Err(CallError(format!(
+                    "the serialized state has no stop time but {} in its place",
+                    real(18)
+                )))
+            }
+        };
+        let running = flag(26, "for a running simulation")?;
+        let experiment = Experiment::new(start_time, stop_time).map_err(|error| {
+            CallError(format!("the serialized experiment is invalid: {}", error.0))
+        })?;
+        let has_simulation = match machine_state {
+            MachineState::Instantiated | MachineState::InitializationMode => Some(false),
+            MachineState::StepComplete | MachineState::Terminated => Some(true),
+            MachineState::Error => None,
+        };
+        if has_simulation.is_some_and(|expected| expected != running) {
+            return Err(CallError(format!(
+                "a serialized state in {} {} a running simulation",
+                machine_state.name(),
+                if running { "cannot have" } else { "must have" }
+            )));
+        }
         let simulation = Simulation::from_bytes(&bytes[HEADER..])?;
+        if running {
+            if simulation.start_time().to_bits() != start_time.to_bits() {
+                return Err(CallError(format!(
+                    "the serialized simulation starts at t = {} s, its experiment at \
+                     {start_time} s",
+                    simulation.start_time()
+                )));
+            }
+            if let Some(stop_time) = stop_time {
+                if simulation.time() > stop_time + simulation.time_tolerance(stop_time) {
+                    return Err(CallError(format!(
+                        "the serialized simulation is at t = {} s, past the stop time \
+                         {stop_time} s",
+                        simulation.time()
+                    )));
+                }
+            }
+        } else if !(simulation.start_time() == 0.0 && simulation.is_at_rest_at_start()) {
+            return Err(CallError(
+                "the serialized state has no running simulation, so its simulation must be the \
+                 one at rest at t = 0 that carries the parameters"
+                    .into(),
+            ));
+        }
         Ok(SavedState {
             machine_state,
-            experiment: Experiment {
-                start_time,
-                stop_time,
-            },
+            experiment,
             parameters: *simulation.parameters(),
             simulation: running.then_some(simulation),
         })
@@ -188,20 +266,7 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), CallError> {
-        if !start_time.is_finite() {
-            return Err(CallError(format!("startTime {start_time} is not finite")));
-        }
-        if let Some(stop_time) = stop_time {
-            if !stop_time.is_finite() || stop_time < start_time {
-                return Err(CallError(format!(
-                    "stopTime {stop_time} must be finite and not before startTime {start_time}"
-                )));
-            }
-        }
-        self.experiment = Experiment {
-            start_time,
-            stop_time,
-        };
+        self.experiment = Experiment::new(start_time, stop_time)?;
         Ok(())
     }
 

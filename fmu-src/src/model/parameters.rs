@@ -158,10 +158,11 @@ macro_rules! parameter_table {
             }
 
             /// Whether the parameter may change between communication steps (FMI variability
-            /// "tunable"): the speed, the excitation amplitudes and the seat's stiffness and
-            /// damping (a speed change, a semi-active seat damper). The masses, the geometry,
-            /// the frame suspension, the terrain's wavelength and delay, the solver step and
-            /// the seed shape the whole run and are fixed after initialisation.
+            /// "tunable"): the speed, the excitation amplitudes, the seat's stiffness and
+            /// damping (a speed change, a semi-active seat damper) and the limit on internal
+            /// steps per `fmi2DoStep`. The masses, the geometry, the frame suspension, the
+            /// terrain's wavelength and delay, the solver step and the seed shape the whole run
+            /// and are fixed after initialisation.
             pub const fn is_tunable(self) -> bool {
                 match self {
                     $(ParameterId::$variant => parameter_table!(@tunable $variability),)*
@@ -304,6 +305,9 @@ parameter_table! {
     Gravity: gravity: f64 = 9.806_65,
         "g", 35, Real, "m/s2", fixed, NonNegative,
         "Gravitational acceleration for the static equilibrium (half_car)";
+    MaxStepsPerCall: max_steps_per_call: i32 = 10_000_000,
+        "max_steps_per_call", 42, Integer, -, tunable, Integer { min: 1, max: i32::MAX },
+        "Most internal steps one fmi2DoStep may take: a longer step is refused with fmi2Error";
 }
 
 impl fmt::Display for ParameterId {

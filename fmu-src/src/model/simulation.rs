@@ -7,6 +7,9 @@
 //! step of length t − t_n from the grid state at t_n; the grid state itself stays at t_n, and
 //! the next request continues from there. Outputs at any instant are therefore a function of
 //! that instant alone, not of the communication steps that led there.
+//!
+//! One request takes at most `max_steps_per_call` internal steps: a longer one is refused
+//! before any work, so a huge step (or a tiny Δt) cannot make a call run for hours.
 
 use nalgebra::Vector3;
 
@@ -16,7 +19,7 @@ use std::sync::Arc;
 use super::excitation::{Excitation, WheelForces};
 use super::parameters::{InvalidParameter, ModelKind, ParameterId, Parameters};
 use super::road::RoadProfile;
-use super::snapshot::SnapshotParts;
+use super::snapshot::{SnapshotError, SnapshotParts};
 
 /// Everything the FMU reports at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -62,6 +65,18 @@ pub enum SimulationError {
     InvalidParameter(InvalidParameter),
     /// The half-car's road position is V·(t − t0), so V cannot change during its run.
     SpeedFixedForHalfCar,
+    /// Δt is not well above the rounding of instants near `time` (the time tolerance is a
+    /// quarter of Δt or more): the grid t0 + n·Δt would not advance.
+    UnresolvedStep { time: f64, solver_step: f64 },
+    /// A step from `from` to `to` needs `steps` internal steps, more than `limit`
+    /// (`max_steps_per_call`); nothing was done.
+    TooManySteps {
+        from: f64,
+        to: f64,
+        steps: f64,
+        solver_step: f64,
+        limit: i32,
+    },
 }
 
 impl std::fmt::Display for SimulationError {
@@ -85,6 +100,25 @@ impl std::fmt::Display for SimulationError {
             SimulationError::InvalidParameter(error) => error.fmt(formatter),
             SimulationError::SpeedFixedForHalfCar => formatter.write_str(
                 "V cannot change during a half_car run (the wheels' road position is V·(t − t0)); set it before initialisation",
+            ),
+            SimulationError::UnresolvedStep { time, solver_step } => write!(
+                formatter,
+                "dt = {solver_step} s is too small for instants near t = {time} s: their rounding \
+                 error is more than a quarter of dt, so the grid t0 + n·dt would not advance"
+            ),
+            SimulationError::TooManySteps {
+                from,
+                to,
+                steps,
+                solver_step,
+                limit,
+            } => write!(
+                formatter,
+                "the step of {} s from t = {from} s to t = {to} s needs {} internal steps of \
+                 dt = {solver_step} s, more than max_steps_per_call = {limit}; nothing was done \
+                 (take shorter communication steps or raise max_steps_per_call)",
+                to - from,
+                step_count_text(*steps),
             ),
         }
     }
@@ -134,6 +168,12 @@ impl Simulation {
                 requested: start_time,
             });
         }
+        if !resolves_step(parameters.solver_step, start_time, start_time) {
+            return Err(SimulationError::UnresolvedStep {
+                time: start_time,
+                solver_step: parameters.solver_step,
+            });
+        }
         let system = LinearSystem::new(&parameters);
         let static_deflections = static_deflections(&parameters, &system);
         let mut simulation = Simulation {
@@ -177,6 +217,14 @@ impl Simulation {
         &self.outputs
     }
 
+    /// Whether the run is still where [`Simulation::new`] put it: at rest at its start time.
+    pub fn is_at_rest_at_start(&self) -> bool {
+        self.step_count == 0
+            && self.time == self.start_time
+            && self.grid_state == State::default()
+            && self.state == State::default()
+    }
+
     pub fn static_deflections(&self) -> &StaticDeflections {
         &self.static_deflections
     }
@@ -215,8 +263,7 @@ impl Simulation {
     /// The tolerance within which two instants are the same: importers send communication
     /// points that differ from ours by a few ULPs.
     pub fn time_tolerance(&self, time: f64) -> f64 {
-        1e-9 * self.parameters.solver_step
-            + 8.0 * f64::EPSILON * time.abs().max(self.start_time.abs())
+        time_tolerance(self.parameters.solver_step, self.start_time, time)
     }
 
     fn grid_time(&self, step_count: u64) -> f64 {
@@ -236,6 +283,21 @@ impl Simulation {
             });
         }
         let (target_step, on_grid) = self.grid_position(target, tolerance);
+        let limit = self.parameters.max_steps_per_call;
+        if target_step - self.step_count > u64::from(limit.unsigned_abs()) {
+            let solver_step = self.parameters.solver_step;
+            return Err(SimulationError::TooManySteps {
+                from: self.time,
+                to: target,
+                steps: if target_step == u64::MAX {
+                    ((target - self.grid_time(self.step_count)) / solver_step).floor()
+                } else {
+                    (target_step - self.step_count) as f64
+                },
+                solver_step,
+                limit,
+            });
+        }
         while self.step_count < target_step {
             self.grid_state = self.grid_step(self.grid_state, self.step_count);
             self.step_count += 1;
@@ -270,18 +332,31 @@ impl Simulation {
         Ok(())
     }
 
-    /// The grid point at or just before `target`, and whether `target` is that point.
+    /// The grid point at or just before `target`, and whether `target` is that point (not
+    /// before the current grid point).
+    ///
+    /// The quotient (t − t0)/Δt is within a step of the answer, as Δt is far above the
+    /// rounding of instants (checked at the start, see [`SimulationError::UnresolvedStep`]),
+    /// so a few corrections suffice; they are bounded whatever the numbers (the conversions
+    /// to u64 saturate).
     fn grid_position(&self, target: f64, tolerance: f64) -> (u64, bool) {
+        const CORRECTIONS: usize = 4;
         let position = ((target - self.start_time) / self.parameters.solver_step).max(0.0);
         let nearest = position.round() as u64;
         if (target - self.grid_time(nearest)).abs() <= tolerance {
             return (nearest.max(self.step_count), true);
         }
         let mut step = position.floor() as u64;
-        while self.grid_time(step + 1) <= target {
+        for _ in 0..CORRECTIONS {
+            if step == u64::MAX || self.grid_time(step + 1) > target {
+                break;
+            }
             step += 1;
         }
-        while step > 0 && self.grid_time(step) > target {
+        for _ in 0..CORRECTIONS {
+            if step == 0 || self.grid_time(step) <= target {
+                break;
+            }
             step -= 1;
         }
         (step.max(self.step_count), false)
@@ -332,8 +407,15 @@ impl Simulation {
         }
     }
 
-    pub(super) fn from_snapshot_parts(parts: SnapshotParts) -> Result<Simulation, SimulationError> {
-        let mut simulation = Simulation::new(parts.parameters, parts.start_time)?;
+    /// The run of a decoded snapshot, after checking that its parts are those of a run: valid
+    /// parameters, a start time whose grid resolves Δt, a time on the grid point of the step
+    /// count or between it and the next (the grid state equal to the state on a grid point).
+    /// The checks come first and cost nothing; only then is the excitation built (for the
+    /// half-car, its road profile: milliseconds). Nothing is replayed.
+    pub(super) fn from_snapshot_parts(parts: SnapshotParts) -> Result<Simulation, SnapshotError> {
+        check_snapshot(&parts).map_err(SnapshotError::Invalid)?;
+        let mut simulation = Simulation::new(parts.parameters, parts.start_time)
+            .map_err(|error| SnapshotError::Invalid(error.to_string()))?;
         simulation.step_count = parts.step_count;
         simulation.grid_state = parts.grid_state;
         simulation.time = parts.time;
@@ -385,6 +467,64 @@ impl Simulation {
             rear_wheel_force: forces.rear,
         };
     }
+}
+
+/// The tolerance within which two instants near `time` are the same, for a grid from
+/// `start_time` with step `solver_step`: 1e-9·Δt plus 8 ULPs of the larger instant.
+fn time_tolerance(solver_step: f64, start_time: f64, time: f64) -> f64 {
+    1e-9 * solver_step + 8.0 * f64::EPSILON * time.abs().max(start_time.abs())
+}
+
+/// Whether Δt is well above the rounding of instants near `time` (the tolerance is under a
+/// quarter step), so that consecutive grid points differ and a step count follows from an
+/// instant. With Δt = 2 ms this holds for |t| below about 2.8e11 s.
+fn resolves_step(solver_step: f64, start_time: f64, time: f64) -> bool {
+    time_tolerance(solver_step, start_time, time) < 0.25 * solver_step
+}
+
+/// A step count for a message: exact below 2^53, otherwise in exponent form.
+fn step_count_text(steps: f64) -> String {
+    if steps < 9_007_199_254_740_992.0 {
+        format!("{steps:.0}")
+    } else {
+        format!("{steps:e}")
+    }
+}
+
+/// Why the parts of a snapshot are not those of a run, if they are not.
+fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
+    parts
+        .parameters
+        .validate()
+        .map_err(|error| error.to_string())?;
+    let (start, time, n) = (parts.start_time, parts.time, parts.step_count);
+    let solver_step = parts.parameters.solver_step;
+    let finite = [start, time].iter().all(|value| value.is_finite());
+    if !(finite && parts.grid_state.is_finite() && parts.state.is_finite()) {
+        return Err("non-finite time or state".to_string());
+    }
+    if !resolves_step(solver_step, start, time) {
+        return Err(SimulationError::UnresolvedStep { time, solver_step }.to_string());
+    }
+    // As `advance_to` leaves a run: on the grid point n (within the tolerance), with the
+    // state the grid state, or between it and the next one, clear of both.
+    let tolerance = time_tolerance(solver_step, start, time);
+    let grid_time = start + n as f64 * solver_step;
+    let next_grid_time = start + n.saturating_add(1) as f64 * solver_step;
+    let on_grid = (time - grid_time).abs() <= tolerance;
+    if !(on_grid || (time > grid_time + tolerance && time < next_grid_time - tolerance)) {
+        return Err(format!(
+            "t = {time} s is neither t0 + n·dt nor between it and the next grid point \
+             (t0 = {start} s, n = {n}, dt = {solver_step} s: t0 + n·dt = {grid_time} s)"
+        ));
+    }
+    if on_grid && parts.grid_state != parts.state {
+        return Err(format!(
+            "t = {time} s is the grid point t0 + n·dt but the state there differs from the \
+             grid state"
+        ));
+    }
+    Ok(())
 }
 
 /// The half-car's static deflections (zero for the paper's model, which carries no weight).

@@ -3,7 +3,10 @@
 //! Layout (little-endian): the 8-byte tag, every parameter in table order as f64, the
 //! start time, the step count (u64), the grid state (6 × f64), the current instant and the
 //! state there (7 × f64). The random sequence and the matrices are rebuilt from the
-//! parameters, so a restored run continues bit for bit as the original would.
+//! parameters, so a restored run continues bit for bit as the original would. Decoding
+//! replays nothing (the random sequence seeks to any step count at once) and refuses bytes
+//! that are not the state of a run: parameters out of their domains, non-finite numbers, a
+//! time that does not follow from the start time and the step count.
 
 use nalgebra::Vector3;
 
@@ -11,7 +14,8 @@ use super::dynamics::State;
 use super::parameters::{ParameterId, Parameters};
 use super::simulation::Simulation;
 
-const TAG: &[u8; 8] = b"SEATHV02";
+/// The tag, with the layout's version (03: `max_steps_per_call` joined the parameters).
+const TAG: &[u8; 8] = b"SEATHV03";
 const ENCODED_LENGTH: usize = 8 + 8 * ParameterId::ALL.len() + 8 + 8 + 6 * 8 + 8 + 6 * 8;
 
 /// Why bytes could not be decoded into a simulation.
@@ -118,12 +122,6 @@ pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
     let grid_state = reader.state();
     let time = reader.real();
     let state = reader.state();
-    if !(start_time.is_finite() && time.is_finite() && grid_state.is_finite() && state.is_finite())
-    {
-        return Err(SnapshotError::Invalid(
-            "non-finite time or state".to_string(),
-        ));
-    }
     Ok(SnapshotParts {
         parameters,
         start_time,
@@ -140,10 +138,9 @@ impl Simulation {
         encode(&self.snapshot_parts())
     }
 
-    /// A run restored from [`Simulation::to_bytes`].
+    /// A run restored from [`Simulation::to_bytes`]. Bytes that are not the state of a run
+    /// (see `Simulation::from_snapshot_parts` for the checks) are refused, in bounded time.
     pub fn from_bytes(bytes: &[u8]) -> Result<Simulation, SnapshotError> {
-        let parts = decode(bytes)?;
-        Simulation::from_snapshot_parts(parts)
-            .map_err(|error| SnapshotError::Invalid(error.to_string()))
+        Simulation::from_snapshot_parts(decode(bytes)?)
     }
 }
