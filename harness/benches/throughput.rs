@@ -4,7 +4,11 @@
 //!    the model in-process, the harness's master through the packed FMU, and
 //!    `fmpy.simulate_fmu` on the same FMU;
 //! 2. a paper-sized GA (population 50, 100 generations) on 1 and 2 threads, and the same
-//!    number of evaluations driven through fmpy (estimated from its per-simulation time).
+//!    number of evaluations driven through fmpy (estimated from its per-simulation time);
+//! 3. the cost of `--isolate` (the FMU in a child process), as whole `harness` processes:
+//!    `simulate` of 10 s and of 100 s with and without it (the difference per step, and per
+//!    run), and a small `optimize` (population 20, 10 generations) with and without it (the
+//!    difference per design).
 //!
 //! Run: `cargo xtask pack && cargo bench -p harness --bench throughput` (fmpy from `.venv`).
 
@@ -153,4 +157,76 @@ fn main() {
             evaluations * seconds / results[1].1.as_secs_f64()
         );
     }
+
+    isolation_cost(&fmu_path);
+}
+
+/// Wall time of a whole `harness` process, fastest of `repetitions`.
+fn harness_run(arguments: &[&str], repetitions: usize) -> Duration {
+    fastest(repetitions, || {
+        let status = Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args(arguments)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("running the harness");
+        assert!(status.success(), "{arguments:?}");
+    })
+}
+
+fn isolation_cost(fmu_path: &Path) {
+    let fmu = fmu_path.to_str().unwrap();
+    println!("Isolation (--isolate: the FMU in a child process), whole processes, fastest of 5:");
+    let mut per_run = Vec::new();
+    for stop in ["10", "100"] {
+        let direct = harness_run(&["simulate", fmu, "--stop", stop], 5);
+        let isolated = harness_run(&["simulate", fmu, "--stop", stop, "--isolate"], 5);
+        let steps: f64 = stop.parse::<f64>().unwrap() / 0.002;
+        let extra = isolated.as_secs_f64() - direct.as_secs_f64();
+        per_run.push((steps, extra));
+        println!(
+            "  simulate --stop {stop} ({steps} steps): {:.1} ms, isolated {:.1} ms ({:.2}x)",
+            direct.as_secs_f64() * 1e3,
+            isolated.as_secs_f64() * 1e3,
+            isolated.as_secs_f64() / direct.as_secs_f64()
+        );
+    }
+    // The extra time grows by (extra_100 - extra_10) over 45 000 more steps.
+    let per_step = (per_run[1].1 - per_run[0].1) / (per_run[1].0 - per_run[0].0);
+    println!(
+        "  extra per step {:.0} ns (the run is the same code in the child), extra per run {:.1} ms",
+        per_step * 1e9,
+        (per_run[0].1 - per_step * per_run[0].0) * 1e3
+    );
+    let optimize = [
+        "optimize",
+        fmu,
+        "--population",
+        "20",
+        "--generations",
+        "10",
+        "--no-check",
+        "--threads",
+        "2",
+    ];
+    let direct = harness_run(&optimize, 3);
+    let mut isolated_arguments = optimize.to_vec();
+    isolated_arguments.push("--isolate");
+    let isolated = harness_run(&isolated_arguments, 3);
+    let mut counted = optimize.to_vec();
+    counted.push("--json");
+    let report = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(&counted)
+        .output()
+        .expect("running the harness");
+    let designs = serde_json::from_slice::<serde_json::Value>(&report.stdout).unwrap()["result"]
+        ["evaluations"]
+        .as_f64()
+        .unwrap();
+    println!(
+        "  optimize, {designs} designs on 2 threads: {:.2} s, isolated {:.2} s ({:.2}x; {:.2} ms more per design and thread)",
+        direct.as_secs_f64(),
+        isolated.as_secs_f64(),
+        isolated.as_secs_f64() / direct.as_secs_f64(),
+        (isolated.as_secs_f64() - direct.as_secs_f64()) / designs * 2.0 * 1e3
+    );
 }

@@ -103,8 +103,10 @@ impl std::fmt::Display for SimulationError {
             ),
             SimulationError::UnresolvedStep { time, solver_step } => write!(
                 formatter,
-                "dt = {solver_step} s is too small for instants near t = {time} s: their rounding \
-                 error is more than a quarter of dt, so the grid t0 + n·dt would not advance"
+                "dt = {} s is too small for instants near t = {} s: their rounding \
+                 error is more than a quarter of dt, so the grid t0 + n·dt would not advance",
+                number(*solver_step),
+                number(*time)
             ),
             SimulationError::TooManySteps {
                 from,
@@ -114,17 +116,31 @@ impl std::fmt::Display for SimulationError {
                 limit,
             } => write!(
                 formatter,
-                "the step of {} s from t = {from} s to t = {to} s needs {} internal steps of \
-                 dt = {solver_step} s, more than max_steps_per_call = {limit}; nothing was done \
+                "the step of {} s from t = {} s to t = {} s needs {} internal steps of \
+                 dt = {} s, more than max_steps_per_call = {limit}; nothing was done \
                  (take shorter communication steps or raise max_steps_per_call)",
-                to - from,
+                number(to - from),
+                number(*from),
+                number(*to),
                 step_count_text(*steps),
+                number(*solver_step),
             ),
         }
     }
 }
 
 impl std::error::Error for SimulationError {}
+
+/// A number for a message: as Rust writes it between 1e-4 and 1e15 in magnitude, in
+/// exponent form outside (1e300, not three hundred digits).
+pub(crate) fn number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
 
 impl From<InvalidParameter> for SimulationError {
     fn from(error: InvalidParameter) -> Self {
@@ -514,14 +530,19 @@ fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
     let on_grid = (time - grid_time).abs() <= tolerance;
     if !(on_grid || (time > grid_time + tolerance && time < next_grid_time - tolerance)) {
         return Err(format!(
-            "t = {time} s is neither t0 + n·dt nor between it and the next grid point \
-             (t0 = {start} s, n = {n}, dt = {solver_step} s: t0 + n·dt = {grid_time} s)"
+            "t = {} s is neither t0 + n·dt nor between it and the next grid point \
+             (t0 = {} s, n = {n}, dt = {} s: t0 + n·dt = {} s)",
+            number(time),
+            number(start),
+            number(solver_step),
+            number(grid_time)
         ));
     }
     if on_grid && parts.grid_state != parts.state {
         return Err(format!(
-            "t = {time} s is the grid point t0 + n·dt but the state there differs from the \
-             grid state"
+            "t = {} s is the grid point t0 + n·dt but the state there differs from the \
+             grid state",
+            number(time)
         ));
     }
     Ok(())
