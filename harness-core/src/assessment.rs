@@ -7,10 +7,12 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
+use crate::record::{scan_csv, RecordError, RecordShape};
+
 use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
-    evaluate_axis_with, exposure_vdv, vector_sum, Axis, AxisSummary, CautionZoneEquation,
-    CautionZoneVerdict, EuVerdict, EvaluationOptions, Iso2631Error, Weighting,
+    evaluate_axis_with, exposure_vdv, vector_sum, Axis, AxisAccumulator, AxisSummary,
+    CautionZoneEquation, CautionZoneVerdict, EuVerdict, EvaluationOptions, Iso2631Error, Weighting,
 };
 
 /// One axis to assess.
@@ -58,21 +60,123 @@ pub fn assess(
     exposure_hours: f64,
     options: &EvaluationOptions,
 ) -> Result<Assessment, Iso2631Error> {
-    let mut axes = BTreeMap::new();
-    let mut sources = BTreeMap::new();
-    let mut a_w = [0.0; 3];
-    let mut vdv = [0.0; 3];
-    let mut duration_s = 0.0;
+    let mut summaries = Vec::with_capacity(records.len());
     for record in records {
         let weighting = record
             .weighting
             .unwrap_or_else(|| record.axis.seated_weighting());
         let summary = evaluate_axis_with(record.samples, sample_rate_hz, weighting, options)?;
-        a_w[record.axis.index()] = summary.a_w;
-        vdv[record.axis.index()] = summary.vdv;
+        summaries.push((record.axis, record.source.clone(), summary));
+    }
+    combine(summaries, exposure_hours)
+}
+
+/// One axis of a record read from a file: which column, which axis, which weighting.
+#[derive(Debug, Clone)]
+pub struct AxisColumn {
+    pub axis: Axis,
+    pub column: String,
+    /// `None`: Wd for x and y, Wk for z.
+    pub weighting: Option<Weighting>,
+}
+
+/// Why a record file could not be assessed.
+#[derive(Debug, thiserror::Error)]
+pub enum AssessError {
+    #[error(transparent)]
+    Record(#[from] RecordError),
+    #[error("{path}: {source}")]
+    Evaluation { path: String, source: Iso2631Error },
+}
+
+/// [`assess`] of the columns of a CSV file, in constant memory: a first pass checks the
+/// record and finds its sample rate and each column's mean, a second weights and evaluates
+/// it sample by sample. The numbers are those of [`assess`] on the record read into memory.
+pub fn assess_csv(
+    path: &std::path::Path,
+    time_column: &str,
+    axes: &[AxisColumn],
+    exposure_hours: f64,
+    options: &EvaluationOptions,
+) -> Result<(Assessment, RecordShape), AssessError> {
+    let columns: Vec<String> = axes.iter().map(|axis| axis.column.clone()).collect();
+    let mut sums = vec![0.0; columns.len()];
+    let shape = scan_csv(path, time_column, &columns, |_, values| {
+        for (sum, value) in sums.iter_mut().zip(values) {
+            *sum += value;
+        }
+        Ok::<(), RecordError>(())
+    })?;
+    let evaluation = |source: Iso2631Error| AssessError::Evaluation {
+        path: path.display().to_string(),
+        source,
+    };
+    let mut accumulators = axes
+        .iter()
+        .zip(&sums)
+        .map(|(axis, sum)| {
+            let weighting = axis
+                .weighting
+                .unwrap_or_else(|| axis.axis.seated_weighting());
+            let offset = if options.remove_mean {
+                sum / shape.samples as f64
+            } else {
+                0.0
+            };
+            AxisAccumulator::new(weighting, shape.sample_rate_hz, options, offset)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(evaluation)?;
+    let mut failure = None;
+    scan_csv(path, time_column, &columns, |_, values| {
+        if failure.is_some() {
+            return Ok(());
+        }
+        for (accumulator, value) in accumulators.iter_mut().zip(values) {
+            if let Err(error) = accumulator.push(*value) {
+                failure.get_or_insert(error);
+            }
+        }
+        Ok::<(), RecordError>(())
+    })?;
+    if let Some(error) = failure {
+        return Err(evaluation(error));
+    }
+    let summaries = axes
+        .iter()
+        .zip(&accumulators)
+        .map(|(axis, accumulator)| {
+            Ok((
+                axis.axis,
+                format!("column {}", axis.column),
+                accumulator.finish()?,
+            ))
+        })
+        .collect::<Result<Vec<_>, Iso2631Error>>()
+        .map_err(evaluation)?;
+    Ok((
+        combine(summaries, exposure_hours).map_err(evaluation)?,
+        shape,
+    ))
+}
+
+/// The assessment built on the axes' summaries.
+fn combine(
+    summaries: Vec<(Axis, String, AxisSummary)>,
+    exposure_hours: f64,
+) -> Result<Assessment, Iso2631Error> {
+    let mut axes = BTreeMap::new();
+    let mut sources = BTreeMap::new();
+    let mut a_w = [0.0; 3];
+    let mut vdv = [0.0; 3];
+    let mut duration_s = 0.0;
+    let first_axis = summaries.first().map(|(axis, _, _)| *axis);
+    for (axis, source, summary) in summaries {
+        a_w[axis.index()] = summary.a_w;
+        vdv[axis.index()] = summary.vdv;
         duration_s = summary.duration_s;
-        axes.insert(record.axis.to_string(), summary);
-        sources.insert(record.axis.to_string(), record.source.clone());
+        axes.insert(axis.to_string(), summary);
+        sources.insert(axis.to_string(), source);
     }
     let health = Axis::ALL.map(Axis::health_factor);
     let comfort = Axis::ALL.map(Axis::comfort_factor);
@@ -82,7 +186,7 @@ pub fn assess(
     let (mut dominant_axis, dominant_a_w) = dominant_axis(a_w, health)?;
     if dominant_a_w == 0.0 {
         // All zero: name an axis that was given, not the tie-breaking x.
-        dominant_axis = records.first().map_or(Axis::Z, |record| record.axis);
+        dominant_axis = first_axis.unwrap_or(Axis::Z);
     }
     let a8 = daily_exposure(dominant_a_w, exposure_hours)?;
     let vdv_exposure = exposure_vdv(dominant_vdv, duration_s, exposure_hours)?;

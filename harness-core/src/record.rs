@@ -138,6 +138,96 @@ pub fn parse_csv(
     time_column: &str,
     columns: &[String],
 ) -> Result<Record, RecordError> {
+    let mut times = Vec::new();
+    let mut values = vec![Vec::new(); columns.len()];
+    let shape = scan(reader, path, time_column, columns, |time, row| {
+        times.push(time);
+        for (column, value) in values.iter_mut().zip(row) {
+            column.push(*value);
+        }
+        Ok::<(), RecordError>(())
+    })?;
+    Ok(Record {
+        columns: columns.to_vec(),
+        times,
+        values,
+        sample_rate_hz: shape.sample_rate_hz,
+    })
+}
+
+/// What a pass over a record found, without holding its samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordShape {
+    pub samples: usize,
+    pub first_time: f64,
+    pub last_time: f64,
+    /// `(samples − 1) / (last − first)`: the rate from the whole span, so rounding in the
+    /// time stamps averages out.
+    pub sample_rate_hz: f64,
+}
+
+impl RecordShape {
+    pub fn duration_s(&self) -> f64 {
+        self.last_time - self.first_time
+    }
+}
+
+/// Reads the CSV file at `path` row by row, with every check of [`read_csv`], handing each
+/// row's time and values (in the order of `columns`) to `row`, in constant memory.
+pub fn scan_csv<E: From<RecordError>>(
+    path: &Path,
+    time_column: &str,
+    columns: &[String],
+    row: impl FnMut(f64, &[f64]) -> Result<(), E>,
+) -> Result<RecordShape, E> {
+    let shown = path.display().to_string();
+    let file = std::fs::File::open(path).map_err(|error| RecordError::Io {
+        path: shown.clone(),
+        reason: error.to_string(),
+    })?;
+    scan(
+        std::io::BufReader::new(file),
+        &shown,
+        time_column,
+        columns,
+        row,
+    )
+}
+
+/// The checked pass over a record, with the caller's error type for `row_sink`.
+fn scan<E: From<RecordError>>(
+    reader: impl std::io::Read,
+    path: &str,
+    time_column: &str,
+    columns: &[String],
+    mut row_sink: impl FnMut(f64, &[f64]) -> Result<(), E>,
+) -> Result<RecordShape, E> {
+    let mut failure = None;
+    let result = scan_rows(reader, path, time_column, columns, |time, values| {
+        row_sink(time, values).map_err(|error| {
+            failure = Some(error);
+            // Stops the pass; the caller's error is returned instead.
+            RecordError::Io {
+                path: path.to_string(),
+                reason: "stopped".into(),
+            }
+        })
+    });
+    match (result, failure) {
+        (_, Some(error)) => Err(error),
+        (Ok(shape), None) => Ok(shape),
+        (Err(error), None) => Err(error.into()),
+    }
+}
+
+/// The checked pass over a record: header, columns, then each row.
+fn scan_rows(
+    reader: impl std::io::Read,
+    path: &str,
+    time_column: &str,
+    columns: &[String],
+    mut row_sink: impl FnMut(f64, &[f64]) -> Result<(), RecordError>,
+) -> Result<RecordShape, RecordError> {
     if columns.is_empty() {
         return Err(RecordError::Columns(
             "give at least one acceleration column".into(),
@@ -184,8 +274,10 @@ pub fn parse_csv(
         .map(|column| index_of(column))
         .collect::<Result<_, _>>()?;
 
-    let mut times = Vec::new();
-    let mut values = vec![Vec::new(); columns.len()];
+    let mut samples = 0usize;
+    let mut first_time = 0.0;
+    let mut previous_time: Option<f64> = None;
+    let mut row_values = vec![0.0; columns.len()];
     let mut expected_step: Option<f64> = None;
     for row in csv_reader.records() {
         let row = row.map_err(io)?;
@@ -235,7 +327,7 @@ pub fn parse_csv(
             Ok(value)
         };
         let time = number(time_index, time_column)?;
-        if let Some(&previous) = times.last() {
+        if let Some(previous) = previous_time {
             let step = time - previous;
             if step <= 0.0 {
                 return Err(RecordError::TimeNotIncreasing {
@@ -263,26 +355,29 @@ pub fn parse_csv(
                 Some(_) => {}
             }
         }
-        times.push(time);
-        for ((column_values, &index), column) in values.iter_mut().zip(&value_indices).zip(columns)
-        {
-            column_values.push(number(index, column)?);
+        for ((value, &index), column) in row_values.iter_mut().zip(&value_indices).zip(columns) {
+            *value = number(index, column)?;
         }
+        if previous_time.is_none() {
+            first_time = time;
+        }
+        previous_time = Some(time);
+        samples += 1;
+        row_sink(time, &row_values)?;
     }
-    if times.len() < MINIMUM_SAMPLES {
+    if samples < MINIMUM_SAMPLES {
         return Err(RecordError::TooShort {
             path: path.to_string(),
-            samples: times.len(),
+            samples,
             minimum: MINIMUM_SAMPLES,
         });
     }
-    // The rate from the whole span, not one step, so rounding in the time stamps averages out.
-    let sample_rate_hz = (times.len() - 1) as f64 / (times[times.len() - 1] - times[0]);
-    Ok(Record {
-        columns: columns.to_vec(),
-        times,
-        values,
-        sample_rate_hz,
+    let last_time = previous_time.unwrap_or(first_time);
+    Ok(RecordShape {
+        samples,
+        first_time,
+        last_time,
+        sample_rate_hz: (samples - 1) as f64 / (last_time - first_time),
     })
 }
 

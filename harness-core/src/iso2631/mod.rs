@@ -74,6 +74,7 @@
 //!   29(4), 1993.
 //! * M. Vicanek, "Matched Second Order Digital Filters", 2016.
 
+pub mod accumulator;
 pub mod axes;
 pub mod comfort;
 mod error;
@@ -86,6 +87,7 @@ mod reference;
 pub mod summary;
 pub mod weighting;
 
+pub use accumulator::AxisAccumulator;
 pub use axes::{dominant_axis, vector_sum, Axis, SEATED_COMFORT_FACTORS, SEATED_HEALTH_FACTORS};
 pub use comfort::{comfort_label, comfort_reactions, ComfortReaction};
 pub use error::Iso2631Error;

@@ -3,13 +3,10 @@
 
 use serde::Serialize;
 
+use super::accumulator::AxisAccumulator;
 use super::axes::{dominant_axis, vector_sum, Axis, SEATED_COMFORT_FACTORS, SEATED_HEALTH_FACTORS};
-use super::error::{check_finite, check_magnitude, Iso2631Error};
-use super::filter::WeightingFilter;
-use super::metrics::{
-    check_length, crest_factor, mtvv, mtvv_ratio, peak, rms, vdv, vdv_ratio, window_samples,
-    CREST_FACTOR_THRESHOLD, DEFAULT_INTEGRATION_TIME_S, MTVV_RATIO_THRESHOLD, VDV_RATIO_THRESHOLD,
-};
+use super::error::{check_finite, Iso2631Error};
+use super::metrics::DEFAULT_INTEGRATION_TIME_S;
 use super::weighting::Weighting;
 
 /// Options of [`evaluate_axis_with`] and [`evaluate_seated_with`].
@@ -118,7 +115,7 @@ pub fn evaluate_axis(
     evaluate_axis_with(samples, sample_rate_hz, w, &EvaluationOptions::default())
 }
 
-/// Evaluates one axis with weighting `w`: weights the record with [`WeightingFilter`] (from
+/// Evaluates one axis with weighting `w`: weights the record with [`super::WeightingFilter`] (from
 /// rest) and computes the quantities of [`AxisSummary`] on the weighted record (after the
 /// settling time of `options`).
 ///
@@ -131,59 +128,18 @@ pub fn evaluate_axis_with(
     w: Weighting,
     options: &EvaluationOptions,
 ) -> Result<AxisSummary, Iso2631Error> {
-    let filter = WeightingFilter::new(w, sample_rate_hz)?;
-    let window = window_samples(sample_rate_hz, options.integration_time_s)?;
-    if samples.is_empty() {
-        return Err(Iso2631Error::EmptyRecord);
-    }
+    // A non-finite sample is reported by its index, before it can spoil the mean.
     check_finite(samples)?;
-    let settling_s = check_magnitude("settling time", options.settling_s)?;
-    // Saturates for absurd settling times; the length check below then refuses the record.
-    let skip = (settling_s * sample_rate_hz).round() as usize;
-    check_length(
-        samples.len().saturating_sub(skip),
-        window,
-        options.integration_time_s,
-    )?;
-
-    let weighted = if options.remove_mean {
-        let mean = samples.iter().sum::<f64>() / samples.len() as f64;
-        let centred: Vec<f64> = samples.iter().map(|x| x - mean).collect();
-        filter.apply(&centred)
+    let offset = if options.remove_mean && !samples.is_empty() {
+        samples.iter().sum::<f64>() / samples.len() as f64
     } else {
-        filter.apply(samples)
+        0.0
     };
-    let (samples, weighted) = (&samples[skip..], &weighted[skip..]);
-    // A finite input can still overflow to infinity for values near f64::MAX.
-    check_finite(weighted)?;
-
-    let unweighted_rms = rms(samples)?;
-    let duration_s = samples.len() as f64 / sample_rate_hz;
-    let a_w = rms(weighted)?;
-    let mtvv_value = mtvv(weighted, sample_rate_hz, options.integration_time_s)?;
-    let vdv_value = vdv(weighted, sample_rate_hz)?;
-    let crest = crest_factor(weighted)?;
-    let m_ratio = mtvv_ratio(mtvv_value, a_w);
-    let v_ratio = vdv_ratio(vdv_value, a_w, duration_s);
-    Ok(AxisSummary {
-        weighting: w,
-        sample_rate_hz,
-        samples: samples.len(),
-        duration_s,
-        settling_s,
-        integration_time_s: options.integration_time_s,
-        rms: unweighted_rms,
-        a_w,
-        mtvv: mtvv_value,
-        vdv: vdv_value,
-        peak: peak(weighted)?,
-        crest_factor: crest,
-        mtvv_ratio: m_ratio,
-        vdv_ratio: v_ratio,
-        crest_factor_exceeded: crest.is_some_and(|c| c > CREST_FACTOR_THRESHOLD),
-        mtvv_ratio_exceeded: m_ratio.is_some_and(|r| r > MTVV_RATIO_THRESHOLD),
-        vdv_ratio_exceeded: v_ratio.is_some_and(|r| r > VDV_RATIO_THRESHOLD),
-    })
+    let mut accumulator = AxisAccumulator::new(w, sample_rate_hz, options, offset)?;
+    for &sample in samples {
+        accumulator.push(sample)?;
+    }
+    accumulator.finish()
 }
 
 /// The evaluation of the three seat-surface axes of a seated person.

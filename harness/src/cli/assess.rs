@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Result};
 use clap::Args;
-use harness_core::assessment::{assess, AxisRecord};
+use harness_core::assessment::{assess_csv, AxisColumn};
 use harness_core::iso2631::{Axis, Weighting};
 
 #[derive(Debug, Args)]
@@ -61,22 +61,21 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             arguments.weightings.len()
         );
     }
-    let record =
-        harness_core::record::read_csv(&arguments.csv, &arguments.time_column, &arguments.columns)?;
-    let records: Vec<AxisRecord> = axes
+    // Read twice, in constant memory: a record of any length can be rated.
+    let columns: Vec<AxisColumn> = axes
         .iter()
         .enumerate()
-        .map(|(index, &axis)| AxisRecord {
+        .map(|(index, &axis)| AxisColumn {
             axis,
-            source: format!("column {}", arguments.columns[index]),
-            samples: &record.values[index],
+            column: arguments.columns[index].clone(),
             weighting: arguments.weightings.get(index).copied(),
         })
         .collect();
     let options = arguments.evaluation.options();
-    let assessment = assess(
-        &records,
-        record.sample_rate_hz,
+    let (assessment, shape) = assess_csv(
+        &arguments.csv,
+        &arguments.time_column,
+        &columns,
         arguments.evaluation.hours,
         &options,
     )?;
@@ -86,9 +85,9 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
     println!(
         "{}: {} samples at {:.6} Hz ({:.3} s)",
         arguments.csv.display(),
-        record.times.len(),
-        record.sample_rate_hz,
-        record.duration_s()
+        shape.samples,
+        shape.sample_rate_hz,
+        shape.duration_s()
     );
     print!("{}", assessment.to_text());
     Ok(())

@@ -1,0 +1,182 @@
+//! One axis evaluated sample by sample, in constant memory: the weighting is a causal
+//! filter and every quantity of an [`AxisSummary`] is a running sum, a running maximum or a
+//! window of one integration time, so a record of any length can be rated as it is read.
+//!
+//! The sums run in the order of the samples, exactly as the functions of `metrics` sum a
+//! record held in memory, so both give the same numbers, bit for bit
+//! ([`super::evaluate_axis_with`] is this accumulator fed from a slice).
+
+use super::error::{check_magnitude, Iso2631Error};
+use super::filter::{WeightingFilter, WeightingStream};
+use super::metrics::{
+    check_length, mtvv_ratio, vdv_ratio, window_samples, CREST_FACTOR_THRESHOLD,
+    MTVV_RATIO_THRESHOLD, VDV_RATIO_THRESHOLD,
+};
+use super::summary::{AxisSummary, EvaluationOptions};
+use super::weighting::Weighting;
+
+/// The running evaluation of one axis.
+pub struct AxisAccumulator {
+    weighting: Weighting,
+    sample_rate_hz: f64,
+    integration_time_s: f64,
+    settling_s: f64,
+    stream: WeightingStream,
+    /// Subtracted from every sample before weighting (the record's mean, or 0).
+    offset: f64,
+    /// Samples left out at the start (the settling time).
+    skip: usize,
+    /// Samples pushed so far, the skipped ones included.
+    pushed: usize,
+    /// Samples evaluated (after the settling time).
+    evaluated: usize,
+    unweighted_squares: f64,
+    weighted_squares: f64,
+    weighted_fourth_powers: f64,
+    peak: f64,
+    /// The last window's squared weighted samples, sample `k` at `k % window`.
+    window: Vec<f64>,
+    window_sum: f64,
+    mtvv: f64,
+}
+
+impl AxisAccumulator {
+    /// An accumulator for weighting `w` at `sample_rate_hz` with `options`; `offset` is
+    /// subtracted from every sample before weighting (the record's mean when
+    /// `options.remove_mean`; pass 0 otherwise).
+    ///
+    /// # Errors
+    /// As [`WeightingFilter::new`], [`Iso2631Error::InvalidIntegrationTime`], and
+    /// [`Iso2631Error::InvalidValue`] for a bad settling time.
+    pub fn new(
+        w: Weighting,
+        sample_rate_hz: f64,
+        options: &EvaluationOptions,
+        offset: f64,
+    ) -> Result<AxisAccumulator, Iso2631Error> {
+        let filter = WeightingFilter::new(w, sample_rate_hz)?;
+        let window = window_samples(sample_rate_hz, options.integration_time_s)?;
+        let settling_s = check_magnitude("settling time", options.settling_s)?;
+        // Saturates for absurd settling times; `finish` then refuses the record as short.
+        let skip = (settling_s * sample_rate_hz).round() as usize;
+        if window > MAX_WINDOW_SAMPLES {
+            return Err(Iso2631Error::InvalidIntegrationTime(
+                options.integration_time_s,
+            ));
+        }
+        Ok(AxisAccumulator {
+            weighting: w,
+            sample_rate_hz,
+            integration_time_s: options.integration_time_s,
+            settling_s,
+            stream: filter.stream(),
+            offset,
+            skip,
+            pushed: 0,
+            evaluated: 0,
+            unweighted_squares: 0.0,
+            weighted_squares: 0.0,
+            weighted_fourth_powers: 0.0,
+            peak: 0.0,
+            window: vec![0.0; window],
+            window_sum: 0.0,
+            mtvv: 0.0,
+        })
+    }
+
+    /// Takes the next sample.
+    ///
+    /// # Errors
+    /// [`Iso2631Error::NonFiniteSample`] for a non-finite sample (its index in the record),
+    /// or a weighted value that overflowed (its index after the settling time).
+    pub fn push(&mut self, sample: f64) -> Result<(), Iso2631Error> {
+        if !sample.is_finite() {
+            return Err(Iso2631Error::NonFiniteSample {
+                index: self.pushed,
+                value: sample,
+            });
+        }
+        self.pushed += 1;
+        let weighted = self.stream.process(sample - self.offset);
+        if self.pushed <= self.skip {
+            return Ok(());
+        }
+        if !weighted.is_finite() {
+            return Err(Iso2631Error::NonFiniteSample {
+                index: self.evaluated,
+                value: weighted,
+            });
+        }
+        let square = weighted * weighted;
+        self.unweighted_squares += sample * sample;
+        self.weighted_squares += square;
+        self.weighted_fourth_powers += square * square;
+        self.peak = self.peak.max(weighted.abs());
+
+        // The running r.m.s. over the last `window` samples (ISO 2631-1 eq. (2)), summed as
+        // `metrics::running_rms` sums: in order up to the first full window, then by adding
+        // the newest square and taking off the oldest, re-summed whenever the window starts
+        // on a multiple of its length so that rounding cannot accumulate.
+        let end = self.evaluated;
+        let length = self.window.len();
+        let slot = end % length;
+        let oldest = std::mem::replace(&mut self.window[slot], square);
+        self.evaluated += 1;
+        if end + 1 < length {
+            self.window_sum += square;
+            return Ok(());
+        }
+        if end + 1 == length {
+            self.window_sum += square;
+        } else if (end + 1 - length) % length == 0 {
+            self.window_sum = self.window.iter().sum();
+        } else {
+            self.window_sum += square - oldest;
+        }
+        let running = (self.window_sum.max(0.0) / length as f64).sqrt();
+        self.mtvv = self.mtvv.max(running);
+        Ok(())
+    }
+
+    /// The summary of the samples pushed.
+    ///
+    /// # Errors
+    /// [`Iso2631Error::EmptyRecord`] if none was pushed, [`Iso2631Error::RecordTooShort`] if
+    /// fewer than one integration window remain after the settling time.
+    pub fn finish(&self) -> Result<AxisSummary, Iso2631Error> {
+        if self.pushed == 0 {
+            return Err(Iso2631Error::EmptyRecord);
+        }
+        check_length(self.evaluated, self.window.len(), self.integration_time_s)?;
+        let count = self.evaluated as f64;
+        let duration_s = count / self.sample_rate_hz;
+        let a_w = (self.weighted_squares / count).sqrt();
+        let vdv = (self.weighted_fourth_powers / self.sample_rate_hz).powf(0.25);
+        let crest = (a_w > 0.0).then(|| self.peak / a_w);
+        let m_ratio = mtvv_ratio(self.mtvv, a_w);
+        let v_ratio = vdv_ratio(vdv, a_w, duration_s);
+        Ok(AxisSummary {
+            weighting: self.weighting,
+            sample_rate_hz: self.sample_rate_hz,
+            samples: self.evaluated,
+            duration_s,
+            settling_s: self.settling_s,
+            integration_time_s: self.integration_time_s,
+            rms: (self.unweighted_squares / count).sqrt(),
+            a_w,
+            mtvv: self.mtvv,
+            vdv,
+            peak: self.peak,
+            crest_factor: crest,
+            mtvv_ratio: m_ratio,
+            vdv_ratio: v_ratio,
+            crest_factor_exceeded: crest.is_some_and(|c| c > CREST_FACTOR_THRESHOLD),
+            mtvv_ratio_exceeded: m_ratio.is_some_and(|r| r > MTVV_RATIO_THRESHOLD),
+            vdv_ratio_exceeded: v_ratio.is_some_and(|r| r > VDV_RATIO_THRESHOLD),
+        })
+    }
+}
+
+/// The longest integration window held, in samples (an hour at 10 kHz): the window is the
+/// accumulator's only memory that grows with the settings.
+const MAX_WINDOW_SAMPLES: usize = 36_000_000;

@@ -1,0 +1,77 @@
+//! Rating a CSV file as it streams gives the numbers of rating it in memory, bit for bit.
+
+use harness_core::assessment::{assess, assess_csv, AxisColumn, AxisRecord};
+use harness_core::iso2631::{Axis, EvaluationOptions};
+use harness_core::record::read_csv;
+
+/// A three-axis record with a mean, a few tones and deterministic noise, at 500 Hz.
+fn write_record(path: &std::path::Path, seconds: f64) {
+    let fs = 500.0;
+    let mut text = String::from("\"time\",\"ax\",\"ay\",\"az\"\n");
+    let mut noise: u64 = 0x2545_f491_4f6c_dd1d;
+    let samples = (seconds * fs) as usize;
+    for n in 0..samples {
+        let t = n as f64 / fs;
+        noise ^= noise << 13;
+        noise ^= noise >> 7;
+        noise ^= noise << 17;
+        let random = (noise >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let ax = 0.3 * (two_pi * 1.7 * t).sin() + 0.05 * random;
+        let ay = 0.2 * (two_pi * 3.1 * t).cos() - 0.02 * random;
+        let az = 9.81 + 0.8 * (two_pi * 5.3 * t).sin() + 0.4 * random;
+        text.push_str(&format!("{t},{ax},{ay},{az}\n"));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+#[test]
+fn a_streamed_assessment_equals_the_one_in_memory() {
+    let folder = tempfile::tempdir().unwrap();
+    let path = folder.path().join("seat.csv");
+    write_record(&path, 30.0);
+    let columns: Vec<String> = ["ax", "ay", "az"].map(String::from).to_vec();
+    let axes = [Axis::X, Axis::Y, Axis::Z];
+    for options in [
+        EvaluationOptions::default(),
+        EvaluationOptions {
+            settling_s: 2.5,
+            remove_mean: false,
+            ..EvaluationOptions::default()
+        },
+    ] {
+        let record = read_csv(&path, "time", &columns).unwrap();
+        let records: Vec<AxisRecord> = axes
+            .iter()
+            .zip(&columns)
+            .zip(&record.values)
+            .map(|((&axis, column), samples)| AxisRecord {
+                axis,
+                source: format!("column {column}"),
+                samples,
+                weighting: None,
+            })
+            .collect();
+        let in_memory = assess(&records, record.sample_rate_hz, 6.0, &options).unwrap();
+        let axis_columns: Vec<AxisColumn> = axes
+            .iter()
+            .zip(&columns)
+            .map(|(&axis, column)| AxisColumn {
+                axis,
+                column: column.clone(),
+                weighting: None,
+            })
+            .collect();
+        let (streamed, shape) = assess_csv(&path, "time", &axis_columns, 6.0, &options).unwrap();
+        assert_eq!(shape.samples, record.times.len());
+        assert_eq!(
+            shape.sample_rate_hz.to_bits(),
+            record.sample_rate_hz.to_bits()
+        );
+        // Compared as JSON text: every number in its shortest round-trip form.
+        assert_eq!(
+            serde_json::to_string(&streamed).unwrap(),
+            serde_json::to_string(&in_memory).unwrap()
+        );
+    }
+}
