@@ -128,7 +128,7 @@ impl AxisAccumulator {
         }
         if end + 1 == length {
             self.window_sum += square;
-        } else if (end + 1 - length) % length == 0 {
+        } else if (end + 1 - length).is_multiple_of(length) {
             self.window_sum = self.window.iter().sum();
         } else {
             self.window_sum += square - oldest;
