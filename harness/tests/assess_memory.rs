@@ -17,7 +17,9 @@ fn write_record(path: &std::path::Path, rows: usize) {
     }
 }
 
-/// Peak resident memory of `harness assess` on `path`, in KiB.
+/// Peak resident memory of `harness assess` on `path`, in KiB. The child is reaped by
+/// `wait4`, which also reports its resource use.
+#[allow(clippy::zombie_processes)]
 fn peak_memory_kib(path: &std::path::Path) -> i64 {
     let child = Command::new(env!("CARGO_BIN_EXE_harness"))
         .args([
