@@ -258,3 +258,19 @@ fn an_interrupted_run_removes_its_unpacked_fmu() {
     let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
     assert!(left.is_empty(), "left behind: {left:?}");
 }
+
+#[test]
+fn a_trace_too_large_for_memory_is_refused_before_the_run() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = harness_core::fmu::open(&common::oscillator(folder.path())).unwrap();
+    let mut session = harness_core::fmu::Session::new(&fmu, &[]).unwrap();
+    // 1e9 samples of 4 outputs and the time: 37 GiB.
+    let experiment = harness_core::fmu::Experiment::new(0.0, 10.0, 1e-8).unwrap();
+    let started = std::time::Instant::now();
+    let error = session.run(&[], &experiment).unwrap_err().to_string();
+    assert!(
+        error.contains("1000000001 samples of 4 variables need 37.3 GiB"),
+        "{error}"
+    );
+    assert!(started.elapsed().as_secs() < 5, "refused before running");
+}
