@@ -11,7 +11,7 @@
 //! One request takes at most `max_steps_per_call` internal steps: a longer one is refused
 //! before any work, so a huge step (or a tiny Δt) cannot make a call run for hours.
 
-use nalgebra::Vector3;
+use nalgebra::{SMatrix, SVector, Vector3};
 
 use super::dynamics::{LinearSystem, State, FRAME_DISPLACEMENT, PITCH_ANGLE, SEAT_DISPLACEMENT};
 use std::sync::Arc;
@@ -163,6 +163,117 @@ pub struct Simulation {
     time: f64,
     state: State,
     outputs: Outputs,
+    /// One grid step as a linear map (derived from the parameters, never serialised).
+    propagator: Propagator,
+}
+
+/// One classical RK4 step of length h of the linear system x' = A x + B u(t), written as
+/// the linear map it is:
+///
+///   x_{n+1} = P x_n + G0 u(t_n) + Gh u(t_n + h/2) + G1 u(t_n + h),
+///
+/// with x = [q, q̇] and u = the two wheel forces. Expanding k1..k4 (k2 and k3 both at
+/// t_n + h/2) with Z = hA gives P = I + Z + Z²/2 + Z³/6 + Z⁴/24,
+/// G0 = (I + Z + Z²/2 + Z³/4)·hB/6, Gh = (4I + 2Z + Z²/2)·hB/6 and G1 = hB/6. The matrices
+/// are obtained by applying the staged step [`rk4_staged`] to unit vectors, so they are
+/// those polynomials by construction, with the model's own A and B.
+#[derive(Debug, Clone, PartialEq)]
+struct Propagator {
+    /// [P | G0 | Gh | G1]: 6 × (6 + 3·2).
+    matrix: SMatrix<f64, 6, 12>,
+}
+
+impl Propagator {
+    fn new(system: &LinearSystem, step: f64) -> Self {
+        let zero = WheelForces {
+            front: 0.0,
+            rear: 0.0,
+        };
+        let mut matrix = SMatrix::<f64, 6, 12>::zeros();
+        for column in 0..6 {
+            let mut state = State::default();
+            if column < 3 {
+                state.displacement[column] = 1.0;
+            } else {
+                state.velocity[column - 3] = 1.0;
+            }
+            let image = to_vector(&rk4_staged(system, state, [zero; 3], step));
+            matrix.set_column(column, &image);
+        }
+        for stage in 0..3 {
+            for wheel in 0..2 {
+                let mut forces = [zero; 3];
+                if wheel == 0 {
+                    forces[stage].front = 1.0;
+                } else {
+                    forces[stage].rear = 1.0;
+                }
+                let image = to_vector(&rk4_staged(system, State::default(), forces, step));
+                matrix.set_column(6 + 2 * stage + wheel, &image);
+            }
+        }
+        Propagator { matrix }
+    }
+
+    #[inline]
+    fn step(&self, state: &State, forces: [WheelForces; 3]) -> State {
+        let input = SVector::<f64, 12>::from_column_slice(&[
+            state.displacement[0],
+            state.displacement[1],
+            state.displacement[2],
+            state.velocity[0],
+            state.velocity[1],
+            state.velocity[2],
+            forces[0].front,
+            forces[0].rear,
+            forces[1].front,
+            forces[1].rear,
+            forces[2].front,
+            forces[2].rear,
+        ]);
+        let next = self.matrix * input;
+        State {
+            displacement: Vector3::new(next[0], next[1], next[2]),
+            velocity: Vector3::new(next[3], next[4], next[5]),
+        }
+    }
+}
+
+fn to_vector(state: &State) -> SVector<f64, 6> {
+    SVector::<f64, 6>::from_column_slice(&[
+        state.displacement[0],
+        state.displacement[1],
+        state.displacement[2],
+        state.velocity[0],
+        state.velocity[1],
+        state.velocity[2],
+    ])
+}
+
+/// The classical RK4 step of length `step` with the forcing `forces` at the start, the
+/// middle and the end of the step, stage by stage: the reference of [`Propagator`], and
+/// the step to an instant between grid points.
+fn rk4_staged(
+    system: &LinearSystem,
+    state: State,
+    [start_forces, middle_forces, end_forces]: [WheelForces; 3],
+    step: f64,
+) -> State {
+    let half = 0.5 * step;
+    let rate1 = system.rate(&state, start_forces);
+    let rate2 = system.rate(&state.advanced(&rate1, half), middle_forces);
+    let rate3 = system.rate(&state.advanced(&rate2, half), middle_forces);
+    let rate4 = system.rate(&state.advanced(&rate3, step), end_forces);
+    let sixth = step / 6.0;
+    State {
+        displacement: state.displacement
+            + (rate1.velocity + (rate2.velocity + rate3.velocity) * 2.0 + rate4.velocity) * sixth,
+        velocity: state.velocity
+            + (rate1.acceleration
+                + (rate2.acceleration + rate3.acceleration) * 2.0
+                + rate4.acceleration)
+                * sixth,
+    }
 }
 
 impl Simulation {
@@ -192,7 +303,9 @@ impl Simulation {
         }
         let system = LinearSystem::new(&parameters);
         let static_deflections = static_deflections(&parameters, &system);
+        let propagator = Propagator::new(&system, parameters.solver_step);
         let mut simulation = Simulation {
+            propagator,
             excitation: Excitation::new(&parameters, start_time, road),
             system,
             static_deflections,
@@ -270,6 +383,7 @@ impl Simulation {
         }
         self.parameters = parameters;
         self.system = LinearSystem::new(&parameters);
+        self.propagator = Propagator::new(&self.system, parameters.solver_step);
         self.excitation.retune(&parameters);
         self.static_deflections = static_deflections(&parameters, &self.system);
         self.update_outputs();
@@ -378,8 +492,19 @@ impl Simulation {
         (step.max(self.step_count), false)
     }
 
-    /// One full step from grid point n to n + 1.
+    /// One full step from grid point n to n + 1, by the propagator.
     fn grid_step(&mut self, state: State, step_count: u64) -> State {
+        let start = self.grid_time(step_count);
+        let end = self.grid_time(step_count + 1);
+        let forces =
+            self.excitation
+                .stage_forces(start, end, self.parameters.solver_step, step_count);
+        self.propagator.step(&state, forces)
+    }
+
+    /// The same step stage by stage (the reference of the propagator).
+    #[cfg(test)]
+    fn grid_step_staged(&mut self, state: State, step_count: u64) -> State {
         let start = self.grid_time(step_count);
         let end = self.grid_time(step_count + 1);
         self.rk4_step(state, start, end, self.parameters.solver_step, step_count)
@@ -388,28 +513,8 @@ impl Simulation {
     /// The classical RK4 step of length `step` from `start` to `end`, with the forcing at the
     /// stage instants; the random force is that of interval `interval`.
     fn rk4_step(&mut self, state: State, start: f64, end: f64, step: f64, interval: u64) -> State {
-        let [start_forces, middle_forces, end_forces] =
-            self.excitation.stage_forces(start, end, step, interval);
-        let half = 0.5 * step;
-        let rate1 = self.system.rate(&state, start_forces);
-        let rate2 = self
-            .system
-            .rate(&state.advanced(&rate1, half), middle_forces);
-        let rate3 = self
-            .system
-            .rate(&state.advanced(&rate2, half), middle_forces);
-        let rate4 = self.system.rate(&state.advanced(&rate3, step), end_forces);
-        let sixth = step / 6.0;
-        State {
-            displacement: state.displacement
-                + (rate1.velocity + (rate2.velocity + rate3.velocity) * 2.0 + rate4.velocity)
-                    * sixth,
-            velocity: state.velocity
-                + (rate1.acceleration
-                    + (rate2.acceleration + rate3.acceleration) * 2.0
-                    + rate4.acceleration)
-                    * sixth,
-        }
+        let forces = self.excitation.stage_forces(start, end, step, interval);
+        rk4_staged(&self.system, state, forces, step)
     }
 
     pub(super) fn snapshot_parts(&self) -> SnapshotParts {
@@ -561,5 +666,83 @@ fn static_deflections(parameters: &Parameters, system: &LinearSystem) -> StaticD
         front_tyre: -frame_at(parameters.front_wheel_distance),
         rear_tyre: -frame_at(-parameters.rear_wheel_distance),
         seat: -(q[SEAT_DISPLACEMENT] - frame_at(parameters.seat_position)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The largest difference between the propagator's and the staged RK4's trajectories
+    /// (each run on its own from rest) at every grid point of `steps` steps, per component
+    /// relative to its max |x| over the run.
+    fn largest_relative_difference(parameters: Parameters, steps: u64) -> f64 {
+        let mut propagated = Simulation::new(parameters, 0.0).unwrap();
+        let mut staged = propagated.clone();
+        let mut scale = [0.0f64; 6];
+        let mut difference = [0.0f64; 6];
+        let mut state = State::default();
+        let mut reference = State::default();
+        for n in 0..steps {
+            state = propagated.grid_step(state, n);
+            reference = staged.grid_step_staged(reference, n);
+            let (a, b) = (to_vector(&state), to_vector(&reference));
+            for i in 0..6 {
+                scale[i] = scale[i].max(b[i].abs());
+                difference[i] = difference[i].max((a[i] - b[i]).abs());
+            }
+        }
+        (0..6)
+            .filter(|&i| scale[i] > 0.0)
+            .map(|i| difference[i] / scale[i])
+            .fold(0.0, f64::max)
+    }
+
+    fn assert_agrees(name: &str, parameters: Parameters) {
+        let steps = (10.0 / parameters.solver_step).round() as u64;
+        let relative = largest_relative_difference(parameters, steps);
+        eprintln!("{name}: propagator vs staged RK4, largest relative difference {relative:e}");
+        assert!(relative <= 1e-12, "{name}: {relative:e}");
+    }
+
+    #[test]
+    fn the_propagator_agrees_with_the_staged_rk4() {
+        assert_agrees("paper, defaults", Parameters::default());
+        assert_agrees(
+            "paper, Table III",
+            Parameters {
+                seat_mass: 40.05,
+                seat_stiffness: 18726.12,
+                seat_damping: 19940.50,
+                travel_speed: 2.48,
+                ..Parameters::default()
+            },
+        );
+        for road_class in [1, 3, 8] {
+            assert_agrees(
+                &format!("half_car, class {road_class}"),
+                Parameters {
+                    model: ModelKind::HalfCar,
+                    road_class,
+                    ..Parameters::default()
+                },
+            );
+        }
+    }
+
+    #[test]
+    fn the_propagator_is_recomputed_on_a_parameter_change() {
+        let mut simulation = Simulation::new(Parameters::default(), 0.0).unwrap();
+        simulation.advance_to(1.0).unwrap();
+        let changed = Parameters {
+            seat_stiffness: 2.0 * Parameters::default().seat_stiffness,
+            ..Parameters::default()
+        };
+        simulation.set_parameters(changed).unwrap();
+        let fresh = LinearSystem::new(&changed);
+        assert_eq!(
+            simulation.propagator,
+            Propagator::new(&fresh, changed.solver_step)
+        );
     }
 }
