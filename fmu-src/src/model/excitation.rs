@@ -59,6 +59,21 @@ impl RandomSequence {
     }
 }
 
+/// The grid points whose sinusoid phase is evaluated directly; the phase at the grid points
+/// between is the one before rotated by ω·Δt (so the phase at t0 + n·Δt is the direct one at
+/// the anchor a = n − n mod 64 rotated n − a times: a function of n alone, whatever the
+/// access pattern, within about 64 rounding errors of sin(ω·t)).
+pub const PHASE_ANCHOR_INTERVAL: u64 = 64;
+
+/// (sin, cos) of the sum of two angles given by their (sin, cos).
+#[inline]
+fn rotate((sine, cosine): (f64, f64), (rotation_sine, rotation_cosine): (f64, f64)) -> (f64, f64) {
+    (
+        sine * rotation_cosine + cosine * rotation_sine,
+        cosine * rotation_cosine - sine * rotation_sine,
+    )
+}
+
 /// The two wheel forces at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelForces {
@@ -86,13 +101,27 @@ pub struct TerrainExcitation {
     last_phase: Option<(u64, (f64, f64))>,
     /// The last increment h and (sin ωh, cos ωh).
     last_rotation: Option<(u64, (f64, f64))>,
+    /// The grid t0 + n·Δt.
+    start_time: f64,
+    solver_step: f64,
+    /// (sin, cos) of ω·Δt and of ω·Δt/2.
+    step_rotation: (f64, f64),
+    half_step_rotation: (f64, f64),
+    /// The last grid point whose phase was computed, and the phase there.
+    last_grid_phase: Option<(u64, (f64, f64))>,
 }
 
 impl TerrainExcitation {
-    pub fn new(parameters: &Parameters) -> Self {
+    pub fn new(parameters: &Parameters, start_time: f64) -> Self {
         let angular_frequency = parameters.angular_frequency();
         let (phase_sine, phase_cosine) = (angular_frequency * parameters.wheel_delay).sin_cos();
+        let solver_step = parameters.solver_step;
         TerrainExcitation {
+            start_time,
+            solver_step,
+            step_rotation: (angular_frequency * solver_step).sin_cos(),
+            half_step_rotation: (angular_frequency * (0.5 * solver_step)).sin_cos(),
+            last_grid_phase: None,
             angular_frequency,
             phase_sine,
             phase_cosine,
@@ -115,6 +144,53 @@ impl TerrainExcitation {
         self.random_amplitude = parameters.random_amplitude;
         self.last_phase = None;
         self.last_rotation = None;
+        self.step_rotation = (self.angular_frequency * self.solver_step).sin_cos();
+        self.half_step_rotation = (self.angular_frequency * (0.5 * self.solver_step)).sin_cos();
+        self.last_grid_phase = None;
+    }
+
+    /// (sin ωt, cos ωt) at the grid point t0 + n·Δt: see [`PHASE_ANCHOR_INTERVAL`].
+    #[inline]
+    fn grid_phase(&mut self, interval: u64) -> (f64, f64) {
+        if let Some((last, phase)) = self.last_grid_phase {
+            if last == interval {
+                return phase;
+            }
+            if last.checked_add(1) == Some(interval) && interval % PHASE_ANCHOR_INTERVAL != 0 {
+                let phase = rotate(phase, self.step_rotation);
+                self.last_grid_phase = Some((interval, phase));
+                return phase;
+            }
+        }
+        let anchor = interval - interval % PHASE_ANCHOR_INTERVAL;
+        let anchor_time = self.start_time + anchor as f64 * self.solver_step;
+        let mut phase = (self.angular_frequency * anchor_time).sin_cos();
+        for _ in anchor..interval {
+            phase = rotate(phase, self.step_rotation);
+        }
+        self.last_grid_phase = Some((interval, phase));
+        phase
+    }
+
+    /// The forces at the grid point t0 + n·Δt (n = `interval`).
+    pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
+        let phase = self.grid_phase(interval);
+        let random = self.random_terms(interval);
+        self.forces_at_phase(phase, random)
+    }
+
+    /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt to
+    /// t0 + (n + 1)·Δt (n = `interval`), without a `sin_cos`: the phases by rotation.
+    #[inline]
+    pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
+        let start = self.grid_phase(interval);
+        let middle = rotate(start, self.half_step_rotation);
+        let random = self.random_terms(interval);
+        let start_forces = self.forces_at_phase(start, random);
+        let middle_forces = self.forces_at_phase(middle, random);
+        let end = self.grid_phase(interval.saturating_add(1));
+        let end_forces = self.forces_at_phase(end, random);
+        [start_forces, middle_forces, end_forces]
     }
 
     /// (sin ωt, cos ωt), remembered for the last instant asked.
@@ -175,18 +251,18 @@ impl TerrainExcitation {
         self.forces_at_phase(phase, random)
     }
 
-    /// The forces at the three RK4 stage instants of a step from `start` to `end` of length
-    /// `step`, in interval `interval`: at the start and the end from the sinusoid there, at
-    /// the middle by rotating the start's phase by ω·step/2 (one `sin_cos` per step, as the
-    /// end of one step is the start of the next).
+    /// The forces at the three RK4 stage instants of a step from `start`, the grid point
+    /// t0 + n·Δt of n = `interval`, to `end` of length `step` (a partial step to an instant
+    /// before the next grid point): at the start as on the grid, at the end from the
+    /// sinusoid there, at the middle by rotating the start's phase by ω·step/2.
     pub fn stage_forces(
         &mut self,
-        start: f64,
+        _start: f64,
         end: f64,
         step: f64,
         interval: u64,
     ) -> [WheelForces; 3] {
-        let (start_sine, start_cosine) = self.phase_at(start);
+        let (start_sine, start_cosine) = self.grid_phase(interval);
         let (rotation_sine, rotation_cosine) = self.rotation(0.5 * step);
         let middle = (
             start_sine * rotation_cosine + start_cosine * rotation_sine,
@@ -212,6 +288,10 @@ pub struct RoadExcitation {
     wheelbase: f64,
     stiffness: [f64; 2],
     damping: [f64; 2],
+    solver_step: f64,
+    /// The last grid point whose forces were computed, and the forces there (the end of one
+    /// step is the start of the next).
+    last_grid_forces: Option<(u64, WheelForces)>,
 }
 
 impl RoadExcitation {
@@ -226,7 +306,35 @@ impl RoadExcitation {
                 parameters.rear_tyre_stiffness,
             ],
             damping: [parameters.front_tyre_damping, parameters.rear_tyre_damping],
+            solver_step: parameters.solver_step,
+            last_grid_forces: None,
         }
+    }
+
+    fn grid_time(&self, interval: u64) -> f64 {
+        self.start_time + interval as f64 * self.solver_step
+    }
+
+    /// The forces at the grid point t0 + n·Δt (n = `interval`).
+    #[inline]
+    pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
+        match self.last_grid_forces {
+            Some((last, forces)) if last == interval => forces,
+            _ => {
+                let forces = self.forces(self.grid_time(interval));
+                self.last_grid_forces = Some((interval, forces));
+                forces
+            }
+        }
+    }
+
+    /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt.
+    #[inline]
+    pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
+        let start = self.grid_forces(interval);
+        let middle = self.forces(self.grid_time(interval) + 0.5 * self.solver_step);
+        let end = self.grid_forces(interval.saturating_add(1));
+        [start, middle, end]
     }
 
     /// Road heights under the front and the rear wheel, m.
@@ -268,7 +376,7 @@ impl Excitation {
     /// its seed and class, and generates it otherwise.
     pub fn new(parameters: &Parameters, start_time: f64, road: Option<Arc<RoadProfile>>) -> Self {
         match parameters.model {
-            ModelKind::Paper => Excitation::Terrain(TerrainExcitation::new(parameters)),
+            ModelKind::Paper => Excitation::Terrain(TerrainExcitation::new(parameters, start_time)),
             ModelKind::HalfCar => {
                 let profile = road
                     .filter(|profile| profile.matches(parameters.seed, parameters.road_class))
@@ -313,6 +421,25 @@ impl Excitation {
         }
     }
 
+    /// The forces at the grid point t0 + n·Δt (n = `interval`).
+    #[inline]
+    pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
+        match self {
+            Excitation::Terrain(terrain) => terrain.grid_forces(interval),
+            Excitation::Road(road) => road.grid_forces(interval),
+        }
+    }
+
+    /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt.
+    #[inline]
+    pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
+        match self {
+            Excitation::Terrain(terrain) => terrain.grid_stage_forces(interval),
+            Excitation::Road(road) => road.grid_stage_forces(interval),
+        }
+    }
+
+    /// The forces of a partial step from the grid point `start` (interval `interval`).
     #[inline]
     pub fn stage_forces(
         &mut self,
@@ -386,14 +513,42 @@ mod tests {
             random_amplitude: 0.0,
             ..Parameters::default()
         };
-        let mut excitation = TerrainExcitation::new(&parameters);
-        let mut direct = TerrainExcitation::new(&parameters);
+        let mut excitation = TerrainExcitation::new(&parameters, 0.0);
+        let mut direct = TerrainExcitation::new(&parameters, 0.0);
         for n in 0..5000u64 {
             let (start, end) = (n as f64 * 0.002, (n + 1) as f64 * 0.002);
             let [_, middle, _] = excitation.stage_forces(start, end, 0.002, n);
             let expected = direct.forces((n as f64 + 0.5) * 0.002, n);
             assert!((middle.front - expected.front).abs() < 1e-12 * parameters.sinusoid_amplitude);
             assert!((middle.rear - expected.rear).abs() < 1e-12 * parameters.sinusoid_amplitude);
+        }
+    }
+
+    #[test]
+    fn the_grid_phase_matches_a_direct_evaluation_whatever_the_access_order() {
+        let parameters = Parameters {
+            random_amplitude: 0.0,
+            ..Parameters::default()
+        };
+        let start_time = 0.37;
+        let mut sequential = TerrainExcitation::new(&parameters, start_time);
+        let mut direct = TerrainExcitation::new(&parameters, start_time);
+        let amplitude = parameters.sinusoid_amplitude;
+        let mut largest = 0.0f64;
+        let values: Vec<WheelForces> = (0..20_000u64)
+            .map(|n| {
+                let forces = sequential.grid_forces(n);
+                let expected = direct.forces(start_time + n as f64 * parameters.solver_step, n);
+                largest = largest
+                    .max((forces.front - expected.front).abs())
+                    .max((forces.rear - expected.rear).abs());
+                forces
+            })
+            .collect();
+        assert!(largest <= 1e-12 * amplitude, "{largest:e}");
+        let mut jumping = TerrainExcitation::new(&parameters, start_time);
+        for n in [19_999u64, 0, 150, 151, 3, 128, 127, 64, 7_777] {
+            assert_eq!(jumping.grid_forces(n), values[n as usize]);
         }
     }
 
@@ -411,7 +566,7 @@ mod tests {
             sinusoid_amplitude: 0.0,
             ..Parameters::default()
         };
-        let mut excitation = TerrainExcitation::new(&parameters);
+        let mut excitation = TerrainExcitation::new(&parameters, 0.0);
         let rear_at_zero = excitation.forces(0.0, 0).rear;
         let front_at_tau = excitation.forces(0.1, 50).front;
         assert_eq!(rear_at_zero, front_at_tau);

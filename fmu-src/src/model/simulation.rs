@@ -458,7 +458,7 @@ impl Simulation {
         } else {
             target
         };
-        self.update_outputs_at(output_time, self.step_count);
+        self.update_outputs_at(output_time, self.step_count, on_grid);
         Ok(())
     }
 
@@ -494,20 +494,15 @@ impl Simulation {
 
     /// One full step from grid point n to n + 1, by the propagator.
     fn grid_step(&mut self, state: State, step_count: u64) -> State {
-        let start = self.grid_time(step_count);
-        let end = self.grid_time(step_count + 1);
-        let forces =
-            self.excitation
-                .stage_forces(start, end, self.parameters.solver_step, step_count);
+        let forces = self.excitation.grid_stage_forces(step_count);
         self.propagator.step(&state, forces)
     }
 
     /// The same step stage by stage (the reference of the propagator).
     #[cfg(test)]
     fn grid_step_staged(&mut self, state: State, step_count: u64) -> State {
-        let start = self.grid_time(step_count);
-        let end = self.grid_time(step_count + 1);
-        self.rk4_step(state, start, end, self.parameters.solver_step, step_count)
+        let forces = self.excitation.grid_stage_forces(step_count);
+        rk4_staged(&self.system, state, forces, self.parameters.solver_step)
     }
 
     /// The classical RK4 step of length `step` from `start` to `end`, with the forcing at the
@@ -553,13 +548,17 @@ impl Simulation {
         } else {
             self.time
         };
-        self.update_outputs_at(time, step);
+        self.update_outputs_at(time, step, on_grid);
     }
 
     /// Outputs at `time`, which lies in internal interval `interval`: the sinusoid at that
-    /// instant, the random value of that interval.
-    fn update_outputs_at(&mut self, time: f64, interval: u64) {
-        let forces: WheelForces = self.excitation.forces(time, interval);
+    /// instant, the random value of that interval (`on_grid`: `time` is its grid point).
+    fn update_outputs_at(&mut self, time: f64, interval: u64, on_grid: bool) {
+        let forces: WheelForces = if on_grid {
+            self.excitation.grid_forces(interval)
+        } else {
+            self.excitation.forces(time, interval)
+        };
         let acceleration: Vector3<f64> = self.system.acceleration(&self.state, forces);
         let displacement = self.state.displacement;
         let velocity = self.state.velocity;
