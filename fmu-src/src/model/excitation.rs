@@ -156,7 +156,9 @@ impl TerrainExcitation {
             if last == interval {
                 return phase;
             }
-            if last.checked_add(1) == Some(interval) && interval % PHASE_ANCHOR_INTERVAL != 0 {
+            if last.checked_add(1) == Some(interval)
+                && !interval.is_multiple_of(PHASE_ANCHOR_INTERVAL)
+            {
                 let phase = rotate(phase, self.step_rotation);
                 self.last_grid_phase = Some((interval, phase));
                 return phase;
