@@ -96,6 +96,13 @@ pub struct TerrainExcitation {
     rear_interval_offset: u64,
     front_sequence: RandomSequence,
     rear_sequence: RandomSequence,
+    /// The rear wheel's last values r_j (it reads the same sequence `rear_interval_offset`
+    /// intervals ahead), so that the front wheel reads r_k from here rather than from its
+    /// own generator: `recent[j % len]` holds r_j for `recent_from <= j <= recent_to`.
+    /// Empty when the offset is too large to keep.
+    recent: Vec<f64>,
+    recent_from: u64,
+    recent_to: Option<u64>,
     /// The last instant whose phase was computed, and (sin ωt, cos ωt) there: RK4's last
     /// stage of one step and the first of the next (and the outputs) share an instant.
     last_phase: Option<(u64, (f64, f64))>,
@@ -130,6 +137,12 @@ impl TerrainExcitation {
             rear_interval_offset: interval_offset(parameters.wheel_delay, parameters.solver_step),
             front_sequence: RandomSequence::new(parameters.seed),
             rear_sequence: RandomSequence::new(parameters.seed),
+            recent: recent_buffer(interval_offset(
+                parameters.wheel_delay,
+                parameters.solver_step,
+            )),
+            recent_from: 0,
+            recent_to: None,
             last_phase: None,
             last_rotation: None,
         }
@@ -221,15 +234,43 @@ impl TerrainExcitation {
     }
 
     /// Ar·(2·r − 1) of both wheels in interval `interval` (the rear wheel τ later).
+    #[inline]
     fn random_terms(&mut self, interval: u64) -> (f64, f64) {
-        let front_random = self.front_sequence.value(interval);
-        let rear_random = self
-            .rear_sequence
-            .value(interval.saturating_add(self.rear_interval_offset));
+        let rear_index = interval.saturating_add(self.rear_interval_offset);
+        let rear_random = self.rear_sequence.value(rear_index);
+        let front_random = self.recent_value(rear_index, rear_random, interval);
         (
             self.random_amplitude * (2.0 * front_random - 1.0),
             self.random_amplitude * (2.0 * rear_random - 1.0),
         )
+    }
+
+    /// Records r_j = `value` (j = `index`) and returns r_k (k = `wanted`), from the values
+    /// kept when it is one of them, from the front wheel's own generator otherwise.
+    #[inline]
+    fn recent_value(&mut self, index: u64, value: f64, wanted: u64) -> f64 {
+        let length = self.recent.len() as u64;
+        if length == 0 {
+            return self.front_sequence.value(wanted);
+        }
+        match self.recent_to {
+            Some(last) if last == index => {}
+            Some(last) if last.checked_add(1) == Some(index) => {
+                self.recent[(index % length) as usize] = value;
+                self.recent_to = Some(index);
+                self.recent_from = self.recent_from.max((index + 1).saturating_sub(length));
+            }
+            _ => {
+                self.recent[(index % length) as usize] = value;
+                self.recent_to = Some(index);
+                self.recent_from = index;
+            }
+        }
+        if wanted >= self.recent_from && wanted <= index {
+            self.recent[(wanted % length) as usize]
+        } else {
+            self.front_sequence.value(wanted)
+        }
     }
 
     /// The forces for the phase (sin ωt, cos ωt) and the random terms; the rear wheel's
@@ -461,6 +502,17 @@ impl Excitation {
     }
 }
 
+/// The rear wheel's values kept for the front wheel: offset + 1 of them, none beyond 4096
+/// (the front wheel then draws its own).
+fn recent_buffer(offset: u64) -> Vec<f64> {
+    const MOST: u64 = 4096;
+    if offset < MOST {
+        vec![0.0; offset as usize + 1]
+    } else {
+        Vec::new()
+    }
+}
+
 /// ⌊τ/Δt⌋, the number of whole intervals in the delay, robust to τ/Δt landing a rounding
 /// error below a whole number (0.1/0.002 is exactly 50 in decimal, 50.000000000000007 or
 /// 49.99999999999999 in binary depending on how it is computed).
@@ -551,6 +603,30 @@ mod tests {
         let mut jumping = TerrainExcitation::new(&parameters, start_time);
         for n in [19_999u64, 0, 150, 151, 3, 128, 127, 64, 7_777] {
             assert_eq!(jumping.grid_forces(n), values[n as usize]);
+        }
+    }
+
+    #[test]
+    fn the_front_wheel_reads_the_rear_wheels_values_bit_for_bit() {
+        for wheel_delay in [0.0, 0.1, 0.0031, 10.0] {
+            let parameters = Parameters {
+                sinusoid_amplitude: 0.0,
+                wheel_delay,
+                ..Parameters::default()
+            };
+            let mut excitation = TerrainExcitation::new(&parameters, 0.0);
+            let mut front = RandomSequence::new(parameters.seed);
+            let mut rear = RandomSequence::new(parameters.seed);
+            let offset = interval_offset(wheel_delay, parameters.solver_step);
+            let amplitude = parameters.random_amplitude;
+            let order = (0..300u64).chain([1000, 2, 3, 1001, 1002, 7, 8, 9]);
+            for k in order {
+                let (front_term, rear_term) = excitation.random_terms(k);
+                let expected_front = amplitude * (2.0 * front.value(k) - 1.0);
+                let expected_rear = amplitude * (2.0 * rear.value(k + offset) - 1.0);
+                assert_eq!(front_term.to_bits(), expected_front.to_bits(), "k = {k}");
+                assert_eq!(rear_term.to_bits(), expected_rear.to_bits(), "k = {k}");
+            }
         }
     }
 
