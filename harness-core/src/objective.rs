@@ -149,6 +149,8 @@ pub struct DesignEvaluator<'a> {
     design_references: Vec<(String, u32)>,
     filter: Option<WeightingFilter>,
     assignments: Vec<Assignment>,
+    /// The peak magnitude of each recorded output in the last run.
+    peaks: Vec<f64>,
     failures: Option<&'a FailureLog>,
 }
 
@@ -164,6 +166,7 @@ impl<'a> DesignEvaluator<'a> {
                 recorded.push(constraint.output.clone());
             }
         }
+        let recorded_count = recorded.len();
         let mut session = Session::new(fmu, &recorded)?;
         session.set_time_limit(spec.time_limit_s.map(std::time::Duration::from_secs_f64));
         let design_references = variables
@@ -188,6 +191,7 @@ impl<'a> DesignEvaluator<'a> {
             design_references,
             filter,
             assignments: Vec::new(),
+            peaks: vec![0.0; recorded_count],
             failures: None,
         })
     }
@@ -211,21 +215,45 @@ impl<'a> DesignEvaluator<'a> {
                 value: Value::Real(value),
             });
         }
-        let trace = self.session.run(&self.assignments, &self.spec.experiment)?;
-        let samples = trace.column(&self.spec.output).unwrap_or_default();
-        let objective = match &self.filter {
-            None => crate::signal::root_mean_square(samples),
-            Some(filter) => crate::signal::root_mean_square(&filter.apply(samples)),
+        // Measured as the run goes, with nothing stored: the objective's r.m.s. (of the
+        // weighted output when the objective is Wk) and each recorded output's peak. The
+        // sums run in the order of the samples, as `root_mean_square` and `peak_magnitude`
+        // sum a stored trace, so the numbers are the same.
+        let mut weighting = self.filter.as_ref().map(WeightingFilter::stream);
+        let mut squares = 0.0;
+        let mut samples = 0usize;
+        let peaks = &mut self.peaks;
+        peaks.iter_mut().for_each(|peak| *peak = 0.0);
+        self.session
+            .run_with(&self.assignments, &self.spec.experiment, |_, values| {
+                // The objective's output is recorded first.
+                let value = match weighting.as_mut() {
+                    None => values[0],
+                    Some(stream) => stream.process(values[0]),
+                };
+                squares += value * value;
+                samples += 1;
+                for (peak, value) in peaks.iter_mut().zip(values) {
+                    *peak = peak.max(value.abs());
+                }
+                Ok(())
+            })?;
+        let objective = if samples == 0 {
+            0.0
+        } else {
+            (squares / samples as f64).sqrt()
         };
         let violation = self
             .spec
             .constraints
             .iter()
             .map(|constraint| {
-                let peak = crate::signal::peak_magnitude(
-                    trace.column(&constraint.output).unwrap_or_default(),
-                );
-                (peak - constraint.limit).max(0.0)
+                let column = self
+                    .recorded
+                    .iter()
+                    .position(|name| *name == constraint.output)
+                    .unwrap_or(0);
+                (self.peaks[column] - constraint.limit).max(0.0)
             })
             .sum();
         Ok(DesignMeasures {
