@@ -198,11 +198,7 @@ impl OptimizeSettings {
     }
 
     pub fn spec(&self, fmu: &Fmu) -> Result<ObjectiveSpec, DesignError> {
-        let fixed = self
-            .set
-            .iter()
-            .map(|text| Assignment::parse(&fmu.info, text))
-            .collect::<Result<_, _>>()?;
+        let fixed = Assignment::parse_all(&fmu.info, &self.set)?;
         find_variable(&fmu.info, &self.output)
             .map_err(|error| DesignError::Settings(format!("the output to minimise: {error}")))?;
         for constraint in &self.constraints {

@@ -35,6 +35,17 @@ impl Assignment {
         Assignment::new(info, name.trim(), value.trim())
     }
 
+    /// Parses every `NAME=VALUE` of `texts` against the model (the `--set` options).
+    pub fn parse_all(
+        info: &ModelInfo,
+        texts: &[impl AsRef<str>],
+    ) -> Result<Vec<Assignment>, FmuError> {
+        texts
+            .iter()
+            .map(|text| Assignment::parse(info, text.as_ref()))
+            .collect()
+    }
+
     pub fn new(info: &ModelInfo, name: &str, value: &str) -> Result<Assignment, FmuError> {
         let variable = find_variable(info, name)?;
         Assignment::for_variable(variable, value)

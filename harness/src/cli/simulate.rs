@@ -116,11 +116,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         return run_isolated(&path, &arguments);
     }
     let fmu = harness_core::fmu::open_with(&path, limits)?;
-    let assignments: Vec<Assignment> = arguments
-        .set
-        .iter()
-        .map(|text| Assignment::parse(&fmu.info, text))
-        .collect::<Result<_, _>>()?;
+    let assignments = Assignment::parse_all(&fmu.info, &arguments.set)?;
     let stop = arguments
         .stop
         .or(fmu.info.default_stop_time)

@@ -88,11 +88,7 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
         let model = match &arguments.fmu {
             Some(path) => {
                 let fmu = harness_core::fmu::open_with(path, limits)?;
-                let assignments: Vec<Assignment> = arguments
-                    .set
-                    .iter()
-                    .map(|text| Assignment::parse(&fmu.info, text))
-                    .collect::<Result<_, _>>()?;
+                let assignments = Assignment::parse_all(&fmu.info, &arguments.set)?;
                 explanations(&fmu, &assignments)
             }
             None => PeakExplanations::default(),
@@ -110,11 +106,7 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
         }
         let path = super::fmu_path(arguments.fmu.clone())?;
         let fmu = harness_core::fmu::open_with(&path, limits)?;
-        let assignments: Vec<Assignment> = arguments
-            .set
-            .iter()
-            .map(|text| Assignment::parse(&fmu.info, text))
-            .collect::<Result<_, _>>()?;
+        let assignments = Assignment::parse_all(&fmu.info, &arguments.set)?;
         let output = super::chosen_output(arguments.output.as_deref(), &fmu.info, "analyse")?;
         let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;
         let trace = harness_core::fmu::simulate(
