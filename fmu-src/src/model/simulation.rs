@@ -217,20 +217,11 @@ impl Propagator {
 
     #[inline]
     fn step(&self, state: &State, forces: [WheelForces; 3]) -> State {
-        let input = SVector::<f64, 12>::from_column_slice(&[
-            state.displacement[0],
-            state.displacement[1],
-            state.displacement[2],
-            state.velocity[0],
-            state.velocity[1],
-            state.velocity[2],
-            forces[0].front,
-            forces[0].rear,
-            forces[1].front,
-            forces[1].rear,
-            forces[2].front,
-            forces[2].rear,
-        ]);
+        let mut input = SVector::<f64, 12>::zeros();
+        input.fixed_rows_mut::<6>(0).copy_from(&to_vector(state));
+        for (pair, force) in input.as_mut_slice()[6..].chunks_exact_mut(2).zip(forces) {
+            pair.copy_from_slice(&[force.front, force.rear]);
+        }
         let next = self.matrix * input;
         State {
             displacement: Vector3::new(next[0], next[1], next[2]),
