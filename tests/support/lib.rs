@@ -191,14 +191,7 @@ impl Instance {
 
     pub fn set_real(&self, names: &[&str], values: &[f64]) -> fmi2Status {
         let references: Vec<_> = names.iter().map(|name| Self::reference(name)).collect();
-        unsafe {
-            binding().fmi2SetReal(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                values.as_ptr(),
-            )
-        }
+        self.set_real_by_reference(&references, values)
     }
 
     pub fn set_real_by_reference(
