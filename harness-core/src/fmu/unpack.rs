@@ -73,15 +73,24 @@ pub(super) fn open_checked(
         });
     }
     for index in 0..archive.len() {
-        let entry = archive
-            .by_index_raw(index)
-            .map_err(|error| FmuError::NotAZip {
-                path: path.to_path_buf(),
-                reason: error.to_string(),
-            })?;
+        let entry = raw_entry(path, &mut archive, index)?;
         check_entry_name(path, entry.name(), entry.is_symlink())?;
     }
     Ok(archive)
+}
+
+/// Entry `index` of the archive at `path`, as stored (not decompressed).
+fn raw_entry<'a>(
+    path: &Path,
+    archive: &'a mut zip::ZipArchive<File>,
+    index: usize,
+) -> Result<zip::read::ZipFile<'a, File>, FmuError> {
+    archive
+        .by_index_raw(index)
+        .map_err(|error| FmuError::NotAZip {
+            path: path.to_path_buf(),
+            reason: error.to_string(),
+        })
 }
 
 /// Refuses an entry that would be written outside the unpacking folder.
@@ -178,12 +187,7 @@ pub(super) fn unpack(
 ) -> Result<(), FmuError> {
     let mut total = 0u64;
     for index in 0..archive.len() {
-        let entry = archive
-            .by_index_raw(index)
-            .map_err(|error| FmuError::NotAZip {
-                path: path.to_path_buf(),
-                reason: error.to_string(),
-            })?;
+        let entry = raw_entry(path, archive, index)?;
         let name = entry.name().to_string();
         let target = destination.join(&name);
         let write_error = |error: io::Error| FmuError::Io {
