@@ -7,6 +7,8 @@ use std::path::Path;
 use serde::Serialize;
 
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
+use std::time::Duration;
+
 use crate::isolation::{Worker, WorkerCommand};
 use crate::objective::{
     check_design_variables, DesignEvaluator, FailedDesign, FailureLog, IsolatedDesignEvaluator,
@@ -224,8 +226,8 @@ const ISOLATED_DEFAULT_LIMIT_S: f64 = 600.0;
 
 /// How long to wait for an isolated design's answer: its run may take its time limit, and
 /// the answer then still has to come.
-fn isolated_answer_limit(settings: &OptimizeSettings) -> std::time::Duration {
-    std::time::Duration::from_secs_f64(
+fn isolated_answer_limit(settings: &OptimizeSettings) -> Duration {
+    Duration::from_secs_f64(
         settings.time_limit_s.unwrap_or(ISOLATED_DEFAULT_LIMIT_S) + ANSWER_GRACE_S,
     )
 }
@@ -260,7 +262,21 @@ pub fn optimize(
     };
     let started = std::time::Instant::now();
     let failure_log = FailureLog::default();
-    let result = match &settings.isolation {
+    // With isolation, every evaluator (the GA's workers and the check) is a child process
+    // started with the same set-up line.
+    let isolation = match &settings.isolation {
+        None => None,
+        Some(command) => Some((
+            command,
+            worker_setup(fmu, settings)?,
+            isolated_answer_limit(settings),
+        )),
+    };
+    let isolated_evaluator = |(command, setup, limit): &(&WorkerCommand, String, Duration)| {
+        let worker = Worker::new((*command).clone(), setup.clone());
+        IsolatedDesignEvaluator::new(worker, *limit, &failure_log)
+    };
+    let result = match &isolation {
         None => with_threaded_evaluator(
             threads,
             |_worker| {
@@ -270,23 +286,12 @@ pub fn optimize(
             |evaluator, values| evaluator.evaluate(values),
             |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
         ),
-        Some(command) => {
-            let setup = worker_setup(fmu, settings)?;
-            let limit = isolated_answer_limit(settings);
-            with_threaded_evaluator(
-                threads,
-                |_worker| {
-                    let worker = Worker::new(command.clone(), setup.clone());
-                    Ok::<_, ObjectiveError>(IsolatedDesignEvaluator::new(
-                        worker,
-                        limit,
-                        &failure_log,
-                    ))
-                },
-                |evaluator, values| evaluator.evaluate(values),
-                |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
-            )
-        }
+        Some(isolation) => with_threaded_evaluator(
+            threads,
+            |_worker| Ok::<_, ObjectiveError>(isolated_evaluator(isolation)),
+            |evaluator, values| evaluator.evaluate(values),
+            |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
+        ),
     }
     .map_err(|error| DesignError::Run(error.to_string()))?
     .map_err(|error| DesignError::Run(error.to_string()))?;
@@ -294,17 +299,15 @@ pub fn optimize(
     let search = |evaluate: &mut dyn FnMut(&[f64]) -> Result<Evaluation, ObjectiveError>| {
         compass_search(&variables, &result.best_values, 0.05, 1e-4, 2000, evaluate)
     };
-    let check = match (&settings.isolation, settings.no_check) {
+    let check = match (&isolation, settings.no_check) {
         (_, true) => None,
         (None, false) => {
             let mut evaluator =
                 DesignEvaluator::new(fmu, &spec, &variables)?.tolerating_failures(&failure_log);
             Some(search(&mut |values| evaluator.evaluate(values))?)
         }
-        (Some(command), false) => {
-            let worker = Worker::new(command.clone(), worker_setup(fmu, settings)?);
-            let limit = isolated_answer_limit(settings);
-            let mut evaluator = IsolatedDesignEvaluator::new(worker, limit, &failure_log);
+        (Some(isolation), false) => {
+            let mut evaluator = isolated_evaluator(isolation);
             Some(search(&mut |values| evaluator.evaluate(values))?)
         }
     };

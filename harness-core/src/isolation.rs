@@ -30,6 +30,22 @@ pub struct WorkerCommand {
     pub arguments: Vec<OsString>,
 }
 
+impl WorkerCommand {
+    /// The command, with a new temporary folder of its own as its `TMPDIR` (`TMP`, `TEMP`);
+    /// the folder is removed when the returned guard is dropped.
+    fn in_own_folder(&self, prefix: &str) -> Result<(Command, tempfile::TempDir), WorkerFault> {
+        let temporary = tempfile::Builder::new()
+            .prefix(prefix)
+            .tempdir()
+            .map_err(|error| WorkerFault::Io(error.to_string()))?;
+        let mut command = Command::new(&self.program);
+        command
+            .args(&self.arguments)
+            .envs(TEMPORARY_FOLDER_VARIABLES.map(|variable| (variable, temporary.path())));
+        Ok((command, temporary))
+    }
+}
+
 /// Why a request got no answer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum WorkerFault {
@@ -88,13 +104,8 @@ impl Worker {
 
     fn start(&self) -> Result<Running, WorkerFault> {
         let io = |error: std::io::Error| WorkerFault::Io(error.to_string());
-        let temporary = tempfile::Builder::new()
-            .prefix("harness-worker")
-            .tempdir()
-            .map_err(io)?;
-        let mut child = Command::new(&self.command.program)
-            .args(&self.command.arguments)
-            .envs(TEMPORARY_FOLDER_VARIABLES.map(|variable| (variable, temporary.path())))
+        let (mut command, temporary) = self.command.in_own_folder("harness-worker")?;
+        let mut child = command
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
@@ -190,15 +201,9 @@ impl Drop for Worker {
 /// child that is killed by a signal or overruns the limit is a [`WorkerFault`].
 pub fn run_to_end(command: &WorkerCommand, limit: Option<Duration>) -> Result<i32, WorkerFault> {
     let io = |error: std::io::Error| WorkerFault::Io(error.to_string());
-    let temporary = tempfile::Builder::new()
-        .prefix("harness-child")
-        .tempdir()
-        .map_err(io)?;
-    let mut child = Command::new(&command.program)
-        .args(&command.arguments)
-        .envs(TEMPORARY_FOLDER_VARIABLES.map(|variable| (variable, temporary.path())))
-        .spawn()
-        .map_err(io)?;
+    // Dropped after the child has ended, which removes the child's folder.
+    let (mut child_command, _temporary) = command.in_own_folder("harness-child")?;
+    let mut child = child_command.spawn().map_err(io)?;
     let started = std::time::Instant::now();
     let status = loop {
         if let Some(status) = child.try_wait().map_err(io)? {
