@@ -151,6 +151,8 @@ pub struct DesignEvaluator<'a> {
     assignments: Vec<Assignment>,
     /// The peak magnitude of each recorded output in the last run.
     peaks: Vec<f64>,
+    /// For each constraint of the spec, the position of its output in `recorded`.
+    constraint_columns: Vec<usize>,
     failures: Option<&'a FailureLog>,
 }
 
@@ -167,6 +169,16 @@ impl<'a> DesignEvaluator<'a> {
             }
         }
         let recorded_count = recorded.len();
+        let constraint_columns = spec
+            .constraints
+            .iter()
+            .map(|constraint| {
+                recorded
+                    .iter()
+                    .position(|name| *name == constraint.output)
+                    .unwrap_or(0)
+            })
+            .collect();
         let mut session = Session::new(fmu, &recorded)?;
         session.set_time_limit(spec.time_limit_s.map(std::time::Duration::from_secs_f64));
         let design_references = variables
@@ -192,6 +204,7 @@ impl<'a> DesignEvaluator<'a> {
             filter,
             assignments: Vec::new(),
             peaks: vec![0.0; recorded_count],
+            constraint_columns,
             failures: None,
         })
     }
@@ -247,14 +260,8 @@ impl<'a> DesignEvaluator<'a> {
             .spec
             .constraints
             .iter()
-            .map(|constraint| {
-                let column = self
-                    .recorded
-                    .iter()
-                    .position(|name| *name == constraint.output)
-                    .unwrap_or(0);
-                (self.peaks[column] - constraint.limit).max(0.0)
-            })
+            .zip(&self.constraint_columns)
+            .map(|(constraint, &column)| (self.peaks[column] - constraint.limit).max(0.0))
             .sum();
         Ok(DesignMeasures {
             objective,
