@@ -14,6 +14,7 @@
 
 use std::collections::HashMap;
 use std::ffi::{c_char, c_void, CStr, CString};
+use std::mem::ManuallyDrop;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Mutex;
 
@@ -232,10 +233,11 @@ pub(crate) struct Instance<'a> {
     functions: &'a Functions,
     component: binding::fmi2Component,
     name: String,
-    /// Boxed so their addresses stay fixed while the FMU holds them.
-    book: Box<LogBook>,
-    environment: Box<Environment>,
-    callbacks: Box<binding::fmi2CallbackFunctions>,
+    /// Boxed so their addresses stay fixed while the FMU holds them; dropped only after
+    /// `fmi2FreeInstance`, and never after fmi2Fatal (the FMU may still hold them then).
+    book: ManuallyDrop<Box<LogBook>>,
+    environment: ManuallyDrop<Box<Environment>>,
+    callbacks: ManuallyDrop<Box<binding::fmi2CallbackFunctions>>,
     lost: bool,
 }
 
@@ -297,9 +299,9 @@ impl<'a> Instance<'a> {
             functions,
             component,
             name: name.to_string(),
-            book,
-            environment,
-            callbacks,
+            book: ManuallyDrop::new(book),
+            environment: ManuallyDrop::new(environment),
+            callbacks: ManuallyDrop::new(callbacks),
             lost: false,
         })
     }
@@ -492,21 +494,22 @@ impl Drop for Instance<'_> {
     fn drop(&mut self) {
         if self.lost {
             // The standard allows no call after fmi2Fatal: the FMU keeps its memory, and
-            // keeps the callbacks it was given, which must then stay valid.
-            let book = std::mem::replace(&mut self.book, Box::new(LogBook::empty()));
-            Box::leak(book);
-            let environment =
-                std::mem::replace(&mut self.environment, Box::new(Environment::none()));
-            Box::leak(environment);
-            let callbacks = std::mem::replace(&mut self.callbacks, Box::new(no_callbacks()));
-            Box::leak(callbacks);
+            // keeps the callbacks it was given, which therefore stay allocated.
             return;
         }
-        // SAFETY: a live component, freed once; nothing uses it afterwards.
-        unsafe { (self.functions.free_instance)(self.component) };
+        // SAFETY: a live component, freed once; nothing uses it afterwards. The callbacks
+        // are dropped once, after the FMU has let go of them.
+        unsafe {
+            (self.functions.free_instance)(self.component);
+            ManuallyDrop::drop(&mut self.callbacks);
+            ManuallyDrop::drop(&mut self.environment);
+            ManuallyDrop::drop(&mut self.book);
+        }
     }
 }
 
+/// A log book knowing no variable names, for the logger's tests.
+#[cfg(test)]
 impl LogBook {
     fn empty() -> LogBook {
         LogBook {
@@ -514,25 +517,6 @@ impl LogBook {
             echo: false,
             names: HashMap::new(),
         }
-    }
-}
-
-impl Environment {
-    fn none() -> Environment {
-        Environment {
-            sink: receive_message,
-            context: std::ptr::null_mut(),
-        }
-    }
-}
-
-fn no_callbacks() -> binding::fmi2CallbackFunctions {
-    binding::fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
     }
 }
 
