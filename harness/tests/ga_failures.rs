@@ -50,7 +50,7 @@ fn optimize_with(
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{misbehaviour:?}: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
-    let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
+    let left = common::entries_left(temporary.path());
     assert!(left.is_empty(), "{misbehaviour:?} left {left:?}");
     serde_json::from_slice(&output.stdout).expect("optimize --json prints JSON")
 }

@@ -118,10 +118,6 @@ fn harness_in(temporary: &Path, arguments: &[&str]) -> (bool, String) {
     )
 }
 
-fn is_empty(folder: &Path) -> bool {
-    std::fs::read_dir(folder).unwrap().next().is_none()
-}
-
 #[test]
 fn a_zip_bomb_is_stopped_early_and_leaves_nothing_behind() {
     let folder = tempfile::tempdir().unwrap();
@@ -142,7 +138,7 @@ fn a_zip_bomb_is_stopped_early_and_leaves_nothing_behind() {
     let bomb_text = bomb.to_str().unwrap();
     let (success, stderr) = harness_in(temporary.path(), &["info", bomb_text]);
     assert!(success, "{stderr}");
-    assert!(is_empty(temporary.path()));
+    assert!(common::entries_left(temporary.path()).is_empty());
 
     let started = std::time::Instant::now();
     let (success, stderr) = harness_in(
@@ -155,7 +151,10 @@ fn a_zip_bomb_is_stopped_early_and_leaves_nothing_behind() {
         "{stderr}"
     );
     assert!(!stderr.contains("panicked"), "{stderr}");
-    assert!(is_empty(temporary.path()), "the unpacking folder is left");
+    assert!(
+        common::entries_left(temporary.path()).is_empty(),
+        "the unpacking folder is left"
+    );
     // Not a timing assertion on the code's speed: a bomb unpacked to its end would take
     // minutes and fill the disk; stopping it takes a fraction of a second.
     assert!(started.elapsed().as_secs() < 60);
@@ -187,7 +186,7 @@ fn the_total_unpacked_size_is_bounded_and_can_be_raised() {
         stderr.contains("large.fmu") && stderr.contains("limit of 2 MiB"),
         "{stderr}"
     );
-    assert!(is_empty(temporary.path()));
+    assert!(common::entries_left(temporary.path()).is_empty());
 
     // Within a raised limit the archive unpacks, and fails only for its missing binary.
     let (success, stderr) = harness_in(
@@ -196,7 +195,7 @@ fn the_total_unpacked_size_is_bounded_and_can_be_raised() {
     );
     assert!(!success);
     assert!(stderr.contains("no binary for this platform"), "{stderr}");
-    assert!(is_empty(temporary.path()));
+    assert!(common::entries_left(temporary.path()).is_empty());
 }
 
 #[test]
@@ -224,7 +223,7 @@ fn an_oversized_model_description_is_refused_before_it_is_read_whole() {
             && stderr.contains("limit of 16 MiB for a model description"),
         "{stderr}"
     );
-    assert!(is_empty(temporary.path()));
+    assert!(common::entries_left(temporary.path()).is_empty());
 }
 
 #[test]

@@ -10,6 +10,16 @@ use std::process::Command;
 
 /// Runs `harness simulate FMU` with the misbehaviour; returns (exit code, stderr).
 fn simulate(fmu: &Path, misbehaviour: &str, environment: &[(&str, &str)]) -> (Option<i32>, String) {
+    simulate_with(fmu, misbehaviour, environment, &[])
+}
+
+/// [`simulate`] with more command-line `options`.
+fn simulate_with(
+    fmu: &Path,
+    misbehaviour: &str,
+    environment: &[(&str, &str)],
+    options: &[&str],
+) -> (Option<i32>, String) {
     let output = Command::new(env!("CARGO_BIN_EXE_harness"))
         .args([
             "simulate",
@@ -19,6 +29,7 @@ fn simulate(fmu: &Path, misbehaviour: &str, environment: &[(&str, &str)]) -> (Op
             "--step",
             "0.01",
         ])
+        .args(options)
         .env("OSCILLATOR_MISBEHAVIOUR", misbehaviour)
         .envs(environment.iter().copied())
         .output()
@@ -157,28 +168,21 @@ fn in_a_child_process_a_crash_an_abort_or_a_hang_is_an_error_of_the_run() {
         ),
     ] {
         let temporary = tempfile::tempdir().unwrap();
-        let output = Command::new(env!("CARGO_BIN_EXE_harness"))
-            .args([
-                "simulate",
-                fmu.to_str().unwrap(),
-                "--stop",
-                "0.1",
-                "--step",
-                "0.01",
-            ])
-            .arg("--isolate")
-            .args(options)
-            .env("OSCILLATOR_MISBEHAVIOUR", misbehaviour)
-            .env("TMPDIR", temporary.path())
-            .output()
-            .unwrap();
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(1), "{misbehaviour}: {stderr}");
+        let isolated: Vec<&str> = std::iter::once("--isolate")
+            .chain(options.iter().copied())
+            .collect();
+        let (code, stderr) = simulate_with(
+            &fmu,
+            misbehaviour,
+            &[("TMPDIR", temporary.path().to_str().unwrap())],
+            &isolated,
+        );
+        assert_eq!(code, Some(1), "{misbehaviour}: {stderr}");
         assert!(
             stderr.contains("Oscillator.fmu") && stderr.contains(expected),
             "{misbehaviour}: {stderr}"
         );
-        let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
+        let left = common::entries_left(temporary.path());
         assert!(left.is_empty(), "{misbehaviour} left {left:?}");
     }
     // A well-behaved run in a child process writes the same CSV as in this process.
@@ -255,7 +259,7 @@ fn an_interrupted_run_removes_its_unpacked_fmu() {
     assert!(status.success());
     let status = child.wait().unwrap();
     assert_eq!(status.code(), Some(130));
-    let left: Vec<_> = std::fs::read_dir(temporary.path()).unwrap().collect();
+    let left = common::entries_left(temporary.path());
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 

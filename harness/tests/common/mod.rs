@@ -31,6 +31,14 @@ pub fn packed_fmu() -> &'static Path {
     })
 }
 
+/// What is left in `folder` (a temporary folder that should be empty after a run).
+pub fn entries_left(folder: &Path) -> Vec<PathBuf> {
+    std::fs::read_dir(folder)
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .collect()
+}
+
 /// Writes a zip archive with the given entries.
 pub fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
     use std::io::Write;
