@@ -2,7 +2,7 @@
 //! the model description, its GUID, the get/set code and the README's table are all derived
 //! from it. The parameters' rows come from the parameter table of [`crate::model::parameters`].
 
-use crate::model::{Outputs, ParameterId, Parameters, StaticDeflections};
+use crate::model::{Output, ParameterId, Parameters, StaticDeflections};
 
 /// The FMI causality of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,46 +99,6 @@ pub const ENUMERATIONS: &[(&str, &str, &[EnumerationItem])] = &[
     ),
 ];
 
-/// The outputs, one per field of [`Outputs`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum OutputId {
-    SeatAcceleration,
-    SeatDisplacement,
-    SeatVelocity,
-    FrameDisplacement,
-    FrameVelocity,
-    FrameAcceleration,
-    PitchAngle,
-    PitchRate,
-    PitchAcceleration,
-    FrontWheelForce,
-    RearWheelForce,
-    SeatTravel,
-    FrontRoadHeight,
-    RearRoadHeight,
-}
-
-impl OutputId {
-    pub fn value(self, outputs: &Outputs) -> f64 {
-        match self {
-            OutputId::SeatAcceleration => outputs.seat_acceleration,
-            OutputId::SeatDisplacement => outputs.seat_displacement,
-            OutputId::SeatVelocity => outputs.seat_velocity,
-            OutputId::FrameDisplacement => outputs.frame_displacement,
-            OutputId::FrameVelocity => outputs.frame_velocity,
-            OutputId::FrameAcceleration => outputs.frame_acceleration,
-            OutputId::PitchAngle => outputs.pitch_angle,
-            OutputId::PitchRate => outputs.pitch_rate,
-            OutputId::PitchAcceleration => outputs.pitch_acceleration,
-            OutputId::FrontWheelForce => outputs.front_wheel_force,
-            OutputId::RearWheelForce => outputs.rear_wheel_force,
-            OutputId::SeatTravel => outputs.seat_travel,
-            OutputId::FrontRoadHeight => outputs.front_road_height,
-            OutputId::RearRoadHeight => outputs.rear_road_height,
-        }
-    }
-}
-
 /// The calculated parameters: the half-car's static deflections.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StaticId {
@@ -162,7 +122,7 @@ impl StaticId {
 pub enum Quantity {
     Time,
     Parameter(ParameterId),
-    Output(OutputId),
+    Output(Output),
     Static(StaticId),
 }
 
@@ -220,7 +180,7 @@ const fn parameter(id: ParameterId) -> Variable {
 
 const fn output(
     value_reference: u32,
-    id: OutputId,
+    id: Output,
     name: &'static str,
     unit: &'static str,
     description: &'static str,
@@ -270,98 +230,98 @@ const OTHER_VARIABLES: &[(u32, Variable)] = &[
     (0, TIME),
     output(
         17,
-        OutputId::SeatAcceleration,
+        Output::SeatAcceleration,
         "seat_acceleration",
         "m/s2",
         "Vertical seat acceleration z2'' from the equations of motion",
     ),
     output(
         18,
-        OutputId::SeatDisplacement,
+        Output::SeatDisplacement,
         "seat_displacement",
         "m",
         "Vertical seat displacement z2",
     ),
     output(
         19,
-        OutputId::SeatVelocity,
+        Output::SeatVelocity,
         "seat_velocity",
         "m/s",
         "Vertical seat velocity z2'",
     ),
     output(
         20,
-        OutputId::FrameDisplacement,
+        Output::FrameDisplacement,
         "frame_displacement",
         "m",
         "Vertical frame displacement z1",
     ),
     output(
         21,
-        OutputId::FrameVelocity,
+        Output::FrameVelocity,
         "frame_velocity",
         "m/s",
         "Vertical frame velocity z1'",
     ),
     output(
         22,
-        OutputId::FrameAcceleration,
+        Output::FrameAcceleration,
         "frame_acceleration",
         "m/s2",
         "Vertical frame acceleration z1''",
     ),
     output(
         23,
-        OutputId::PitchAngle,
+        Output::PitchAngle,
         "pitch_angle",
         "rad",
         "Frame pitch angle theta1",
     ),
     output(
         24,
-        OutputId::PitchRate,
+        Output::PitchRate,
         "pitch_rate",
         "rad/s",
         "Frame pitch rate theta1'",
     ),
     output(
         25,
-        OutputId::PitchAcceleration,
+        Output::PitchAcceleration,
         "pitch_acceleration",
         "rad/s2",
         "Frame pitch acceleration theta1''",
     ),
     output(
         26,
-        OutputId::FrontWheelForce,
+        Output::FrontWheelForce,
         "front_wheel_force",
         "N",
         "Front wheel excitation force Fr1",
     ),
     output(
         27,
-        OutputId::RearWheelForce,
+        Output::RearWheelForce,
         "rear_wheel_force",
         "N",
         "Rear wheel excitation force Fr2",
     ),
     output(
         36,
-        OutputId::SeatTravel,
+        Output::SeatTravel,
         "seat_travel",
         "m",
         "Seat displacement relative to its mounting on the frame",
     ),
     output(
         37,
-        OutputId::FrontRoadHeight,
+        Output::FrontRoadHeight,
         "front_road_height",
         "m",
         "Road height under the front wheel (half_car)",
     ),
     output(
         38,
-        OutputId::RearRoadHeight,
+        Output::RearRoadHeight,
         "rear_road_height",
         "m",
         "Road height under the rear wheel (half_car)",

@@ -5,7 +5,7 @@
 use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64;
 use seat_harvester::model::excitation::RandomSequence;
-use seat_harvester::model::{Parameters, Simulation};
+use seat_harvester::model::{ModelKind, Parameters, Simulation};
 
 fn sinusoid_only() -> Parameters {
     Parameters {
@@ -179,7 +179,7 @@ fn pitch_of_the_random_force_is_its_exact_double_sum() {
             / parameters.frame_pitch_inertia;
         expected += angular_acceleration * step * (end - k as f64 * step - 0.5 * step);
     }
-    let simulation = run_to(parameters, end);
+    let mut simulation = run_to(parameters, end);
     let pitch = simulation.outputs().pitch_angle;
     eprintln!("random-force pitch {pitch} rad vs exact sum {expected}");
     assert!(
@@ -388,4 +388,39 @@ fn the_readme_shows_the_variable_table() {
         readme.contains(&seat_harvester::variables::markdown_table()),
         "the README's variable table is out of date: paste `cargo xtask variable-table`"
     );
+}
+
+/// Outputs are evaluated when asked for: reading them at every instant, or only at some and
+/// in another order, gives the same bits, on and off the grid, for both models.
+#[test]
+fn outputs_read_at_some_instants_equal_those_read_at_every_instant() {
+    use seat_harvester::model::Output;
+    for model in [ModelKind::Paper, ModelKind::HalfCar] {
+        let parameters = Parameters {
+            model,
+            ..Parameters::default()
+        };
+        let mut every = Simulation::new(parameters, 0.0).unwrap();
+        let mut some = Simulation::new(parameters, 0.0).unwrap();
+        for n in 1..=3000u32 {
+            // Grid points, with an instant between grid points every 13th request.
+            let time = if n % 13 == 0 {
+                f64::from(n) * 0.002 - 0.0007
+            } else {
+                f64::from(n) * 0.002
+            };
+            every.advance_to(time).unwrap();
+            some.advance_to(time).unwrap();
+            let all = every.outputs();
+            if n % 7 == 0 || n % 13 == 0 {
+                for output in Output::ALL.into_iter().rev() {
+                    assert_eq!(
+                        some.output(output).to_bits(),
+                        all.get(output).to_bits(),
+                        "{model:?}, t = {time} s, {output:?}"
+                    );
+                }
+            }
+        }
+    }
 }

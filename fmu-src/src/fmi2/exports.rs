@@ -22,6 +22,7 @@ const ERROR: fmi2Status = fmi2Status_fmi2Error;
 /// Runs `body` on the instance behind `component` if `function` may be called in its
 /// current state. A refused call changes nothing; an error from `body` (or a panic) is
 /// logged and puts the instance in the Error state, as FMI 2.0 prescribes.
+#[inline(always)]
 unsafe fn guarded(
     component: fmi2Component,
     function: &str,
@@ -38,18 +39,13 @@ unsafe fn guarded(
         let instance = unsafe { &mut *instance_pointer };
         instance.log_call(function);
         if instance.state.bit() & allowed_states == 0 {
-            let message = format!(
-                "{function} must not be called in state {}",
-                instance.state.name()
-            );
-            instance.log_error(&message);
+            refuse_in_state(instance, function);
             return ERROR;
         }
         match body(instance) {
             Ok(()) => OK,
             Err(error) => {
-                instance.log_error(&format!("{function}: {}", error.0));
-                instance.state = MachineState::Error;
+                fail(instance, function, error);
                 ERROR
             }
         }
@@ -57,17 +53,45 @@ unsafe fn guarded(
     match outcome {
         Ok(status) => status,
         Err(_) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: as above.
-                let instance = unsafe { &mut *instance_pointer };
-                instance.state = MachineState::Error;
-                instance.log_error(&format!(
-                    "{function}: internal error (panic); the instance is in the Error state"
-                ));
-            }));
+            // SAFETY: as above.
+            unsafe { recover_from_panic(instance_pointer, function) };
             ERROR
         }
     }
+}
+
+/// A call the current state does not allow: logged, nothing changes. Out of line, as are
+/// the two below, so that the calls that succeed carry none of their code.
+#[cold]
+#[inline(never)]
+fn refuse_in_state(instance: &Instance, function: &str) {
+    let message = format!(
+        "{function} must not be called in state {}",
+        instance.state.name()
+    );
+    instance.log_error(&message);
+}
+
+/// A call that failed: logged, and the instance is in the Error state.
+#[cold]
+#[inline(never)]
+fn fail(instance: &mut Instance, function: &str, error: CallError) {
+    instance.log_error(&format!("{function}: {}", error.0));
+    instance.state = MachineState::Error;
+}
+
+/// A call that panicked: the instance is in the Error state, and says so.
+#[cold]
+#[inline(never)]
+unsafe fn recover_from_panic(instance_pointer: *mut Instance, function: &str) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the pointer of the call that panicked (see `guarded`).
+        let instance = unsafe { &mut *instance_pointer };
+        instance.state = MachineState::Error;
+        instance.log_error(&format!(
+            "{function}: internal error (panic); the instance is in the Error state"
+        ));
+    }));
 }
 
 /// A C array as a slice; `count == 0` allows a null pointer.
@@ -76,14 +100,19 @@ unsafe fn slice<'a, T>(pointer: *const T, count: usize, what: &str) -> Result<&'
         return Ok(&[]);
     }
     if pointer.is_null() {
-        return Err(CallError(format!(
-            "{what} is NULL but {count} values were announced"
-        )));
+        return Err(null_array(what, count));
     }
     // SAFETY: the importer promises `count` readable values at `pointer`.
     Ok(unsafe { std::slice::from_raw_parts(pointer, count) })
 }
 
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, count: usize) -> CallError {
+    CallError(format!("{what} is NULL but {count} values were announced"))
+}
+
+/// A writable C array as a slice; `count == 0` allows a null pointer.
 unsafe fn slice_mut<'a, T>(
     pointer: *mut T,
     count: usize,
@@ -93,9 +122,7 @@ unsafe fn slice_mut<'a, T>(
         return Ok(&mut []);
     }
     if pointer.is_null() {
-        return Err(CallError(format!(
-            "{what} is NULL but {count} values were announced"
-        )));
+        return Err(null_array(what, count));
     }
     // SAFETY: the importer promises `count` writable values at `pointer`.
     Ok(unsafe { std::slice::from_raw_parts_mut(pointer, count) })

@@ -310,48 +310,22 @@ impl Instance {
     /// `fmi2GetReal` / `fmi2GetInteger` (as f64). On an error the values are undefined, as
     /// FMI 2.0 has it.
     pub fn get(
-        &self,
+        &mut self,
         value_references: &[u32],
         expected: VariableType,
         values: &mut [f64],
     ) -> Result<(), CallError> {
-        let Some(simulation) = &self.simulation else {
+        let parameters = &self.parameters;
+        let Some(simulation) = &mut self.simulation else {
             // Before initialisation ends: outputs of the system at rest, as set up so far.
-            let at_rest = Simulation::with_road(
+            let mut at_rest = Simulation::with_road(
                 self.parameters,
                 self.experiment.start_time,
                 self.road.clone(),
             )?;
-            return self.read(&at_rest, value_references, expected, values);
+            return read(parameters, &mut at_rest, value_references, expected, values);
         };
-        self.read(simulation, value_references, expected, values)
-    }
-
-    fn read(
-        &self,
-        simulation: &Simulation,
-        value_references: &[u32],
-        expected: VariableType,
-        values: &mut [f64],
-    ) -> Result<(), CallError> {
-        for (slot, &value_reference) in values.iter_mut().zip(value_references) {
-            let variable = Self::variable(value_reference, expected)?;
-            *slot = self.value_of(simulation, variable.quantity);
-        }
-        Ok(())
-    }
-
-    /// One value. Kept out of line: inlined into the loop above, the compiler loads every
-    /// parameter and output before the first iteration, which costs more than the call for
-    /// the usual one or few references.
-    #[inline(never)]
-    fn value_of(&self, simulation: &Simulation, quantity: Quantity) -> f64 {
-        match quantity {
-            Quantity::Parameter(parameter) => self.parameters.get(parameter),
-            Quantity::Time => simulation.time(),
-            Quantity::Output(output) => output.value(simulation.outputs()),
-            Quantity::Static(deflection) => deflection.value(simulation.static_deflections()),
-        }
+        read(parameters, simulation, value_references, expected, values)
     }
 
     /// `fmi2SetReal` / `fmi2SetInteger`: every value is checked first; on any error
@@ -462,6 +436,34 @@ impl Instance {
     #[cfg(test)]
     fn parameter(&self, parameter: crate::model::ParameterId) -> f64 {
         self.parameters.get(parameter)
+    }
+}
+
+/// The values of `value_references`, each checked to be a variable of type `expected`.
+fn read(
+    parameters: &Parameters,
+    simulation: &mut Simulation,
+    value_references: &[u32],
+    expected: VariableType,
+    values: &mut [f64],
+) -> Result<(), CallError> {
+    for (slot, &value_reference) in values.iter_mut().zip(value_references) {
+        let variable = Instance::variable(value_reference, expected)?;
+        *slot = value_of(parameters, simulation, variable.quantity);
+    }
+    Ok(())
+}
+
+/// One value. Kept out of line: inlined into the loop above, the compiler loads every
+/// parameter before the first iteration, which costs more than the call for the usual one
+/// or few references.
+#[inline(never)]
+fn value_of(parameters: &Parameters, simulation: &mut Simulation, quantity: Quantity) -> f64 {
+    match quantity {
+        Quantity::Parameter(parameter) => parameters.get(parameter),
+        Quantity::Time => simulation.time(),
+        Quantity::Output(output) => simulation.output(output),
+        Quantity::Static(deflection) => deflection.value(simulation.static_deflections()),
     }
 }
 

@@ -130,6 +130,31 @@ impl LinearSystem {
             - self.inverse_mass_stiffness * state.displacement
     }
 
+    /// Whether the wheel forces act on coordinate `coordinate`: the force vector (9) has
+    /// no seat component.
+    pub fn is_forced(coordinate: usize) -> bool {
+        coordinate != SEAT_DISPLACEMENT
+    }
+
+    /// One component of [`LinearSystem::acceleration`], with the same operations in the
+    /// same order (so the same bits).
+    #[inline]
+    pub fn acceleration_of(&self, coordinate: usize, state: &State, forces: WheelForces) -> f64 {
+        let row = |matrix: &Matrix3<f64>, vector: &Vector3<f64>| {
+            matrix[(coordinate, 0)] * vector[0]
+                + matrix[(coordinate, 1)] * vector[1]
+                + matrix[(coordinate, 2)] * vector[2]
+        };
+        let forced = if LinearSystem::is_forced(coordinate) {
+            row(&self.inverse_mass, &self.force_vector(forces))
+        } else {
+            0.0
+        };
+        forced
+            - row(&self.inverse_mass_damping, &state.velocity)
+            - row(&self.inverse_mass_stiffness, &state.displacement)
+    }
+
     /// The derivative of the first-order system.
     pub fn rate(&self, state: &State, forces: WheelForces) -> StateRate {
         StateRate {
@@ -179,4 +204,42 @@ fn half_car_matrix(parameters: &Parameters, front: f64, rear: f64, seat: f64) ->
         -seat * ls,
         seat,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_acceleration_component_has_the_bits_of_the_whole_vector() {
+        let mut value = 0.37f64;
+        let mut next = || {
+            value = (value * 3.7 + 0.11).fract();
+            (value - 0.5) * 10f64.powi((value * 9.0) as i32 - 4)
+        };
+        for model in [ModelKind::Paper, ModelKind::HalfCar] {
+            let system = LinearSystem::new(&Parameters {
+                model,
+                ..Parameters::default()
+            });
+            for _ in 0..1000 {
+                let state = State {
+                    displacement: Vector3::new(next(), next(), next()),
+                    velocity: Vector3::new(next(), next(), next()),
+                };
+                let forces = WheelForces {
+                    front: next(),
+                    rear: next(),
+                };
+                let whole = system.acceleration(&state, forces);
+                for coordinate in 0..3 {
+                    assert_eq!(
+                        system.acceleration_of(coordinate, &state, forces).to_bits(),
+                        whole[coordinate].to_bits(),
+                        "{model:?}, coordinate {coordinate}, {state:?}, {forces:?}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -14,21 +14,28 @@ use rand_core::{Rng, SeedableRng};
 use std::sync::Arc;
 
 use super::parameters::{ModelKind, Parameters};
+use super::propagator::StageForceMap;
 use super::road::RoadProfile;
+use super::simulation::count_as_real;
 
 /// The ChaCha words used by one value: each value is made from one 64-bit output.
 const WORDS_PER_VALUE: u128 = 2;
 
-/// Sequential access to the values r_k = U[0, 1) of the seeded sequence, with seeking.
+/// The values drawn together: 32 values are 256 bytes, the four ChaCha blocks the generator
+/// computes at once.
+const BLOCK_LENGTH: usize = 32;
+
+/// The values r_k = U[0, 1) of the seeded sequence, drawn block by block.
 ///
-/// Reading k, k+1, k+2, ... is one generator step each; any other index seeks the
-/// generator, so any access pattern gives the same values.
+/// Reading the values of one block is a look-up; the next block continues the generator,
+/// any other one seeks it first, so any access pattern gives the same values.
 #[derive(Debug, Clone)]
 pub struct RandomSequence {
     generator: ChaCha20Rng,
-    /// Index of `value`, or `None` before the first read.
-    index: Option<u64>,
-    value: f64,
+    /// Index of the block in `values` (r_k for k in block·32 .. block·32 + 32), or `None`
+    /// before the first read.
+    block: Option<u64>,
+    values: [f64; BLOCK_LENGTH],
 }
 
 impl RandomSequence {
@@ -37,25 +44,33 @@ impl RandomSequence {
         let generator = ChaCha20Rng::seed_from_u64(i64::from(seed) as u64);
         RandomSequence {
             generator,
-            index: None,
-            value: 0.0,
+            block: None,
+            values: [0.0; BLOCK_LENGTH],
         }
     }
 
     /// r_k, uniform on [0, 1) with 53 random bits.
     #[inline]
     pub fn value(&mut self, index: u64) -> f64 {
-        match self.index {
-            Some(current) if current == index => return self.value,
-            Some(current) if current.checked_add(1) == Some(index) => {}
-            _ => self
-                .generator
-                .set_word_pos(u128::from(index) * WORDS_PER_VALUE),
+        let block = index / BLOCK_LENGTH as u64;
+        if self.block != Some(block) {
+            self.load(block);
         }
-        let bits = self.generator.next_u64() >> 11;
-        self.value = bits as f64 * (1.0 / (1u64 << 53) as f64);
-        self.index = Some(index);
-        self.value
+        self.values[(index % BLOCK_LENGTH as u64) as usize]
+    }
+
+    #[cold]
+    fn load(&mut self, block: u64) {
+        if self.block.and_then(|last| last.checked_add(1)) != Some(block) {
+            let first_value = u128::from(block) * BLOCK_LENGTH as u128;
+            self.generator.set_word_pos(first_value * WORDS_PER_VALUE);
+        }
+        for value in &mut self.values {
+            let bits = self.generator.next_u64() >> 11;
+            // `bits` < 2^53: the signed conversion is exact (and one instruction).
+            *value = bits as i64 as f64 * (1.0 / (1u64 << 53) as f64);
+        }
+        self.block = Some(block);
     }
 }
 
@@ -98,7 +113,7 @@ pub struct TerrainExcitation {
     rear_sequence: RandomSequence,
     /// The rear wheel's last values r_j (it reads the same sequence `rear_interval_offset`
     /// intervals ahead), so that the front wheel reads r_k from here rather than from its
-    /// own generator: `recent[j % len]` holds r_j for `recent_from <= j <= recent_to`.
+    /// own generator: `recent[j & (len − 1)]` holds r_j for `recent_from <= j <= recent_to`.
     /// Empty when the offset is too large to keep.
     recent: Vec<f64>,
     recent_from: u64,
@@ -178,7 +193,7 @@ impl TerrainExcitation {
             }
         }
         let anchor = interval - interval % PHASE_ANCHOR_INTERVAL;
-        let anchor_time = self.start_time + anchor as f64 * self.solver_step;
+        let anchor_time = self.start_time + count_as_real(anchor) * self.solver_step;
         let mut phase = (self.angular_frequency * anchor_time).sin_cos();
         for _ in anchor..interval {
             phase = rotate(phase, self.step_rotation);
@@ -208,6 +223,41 @@ impl TerrainExcitation {
         [start_forces, middle_forces, end_forces]
     }
 
+    /// The four values w of the grid step from t0 + n·Δt (n = `interval`) whose linear map
+    /// [`TerrainExcitation::stage_force_map`] gives its stage forces: sin ωt_n, cos ωt_n
+    /// and the two held random terms.
+    #[inline]
+    pub fn grid_step_values(&mut self, interval: u64) -> [f64; 4] {
+        let (sine, cosine) = self.grid_phase(interval);
+        let (front_random, rear_random) = self.random_terms(interval);
+        // The next step starts from the phase at the end of this one.
+        self.grid_phase(interval.saturating_add(1));
+        [sine, cosine, front_random, rear_random]
+    }
+
+    /// The forces at t_n, t_n + Δt/2 and t_n + Δt as a linear map of the values of
+    /// [`TerrainExcitation::grid_step_values`]: at t_n + a,
+    /// F_r1 = As·(sin ωt_n·cos ωa + cos ωt_n·sin ωa) + front term and
+    /// F_r2 = As·(sin ωt_n·cos(ωa + φ) + cos ωt_n·sin(ωa + φ)) + rear term.
+    pub fn stage_force_map(&self) -> StageForceMap {
+        let amplitude = self.sinusoid_amplitude;
+        let phase = (self.phase_sine, self.phase_cosine);
+        let mut map = StageForceMap::zeros();
+        let stage_rotations = [(0.0, 1.0), self.half_step_rotation, self.step_rotation];
+        for (stage, rotation) in stage_rotations.into_iter().enumerate() {
+            let (front_sine, front_cosine) = rotation;
+            let (rear_sine, rear_cosine) = rotate(rotation, phase);
+            let (front, rear) = (2 * stage, 2 * stage + 1);
+            map[(front, 0)] = amplitude * front_cosine;
+            map[(front, 1)] = amplitude * front_sine;
+            map[(front, 2)] = 1.0;
+            map[(rear, 0)] = amplitude * rear_cosine;
+            map[(rear, 1)] = amplitude * rear_sine;
+            map[(rear, 3)] = 1.0;
+        }
+        map
+    }
+
     /// (sin ωt, cos ωt), remembered for the last instant asked.
     fn phase_at(&mut self, time: f64) -> (f64, f64) {
         match self.last_phase {
@@ -234,7 +284,7 @@ impl TerrainExcitation {
     }
 
     /// Ar·(2·r − 1) of both wheels in interval `interval` (the rear wheel τ later).
-    #[inline]
+    #[inline(always)]
     fn random_terms(&mut self, interval: u64) -> (f64, f64) {
         let rear_index = interval.saturating_add(self.rear_interval_offset);
         let rear_random = self.rear_sequence.value(rear_index);
@@ -247,27 +297,29 @@ impl TerrainExcitation {
 
     /// Records r_j = `value` (j = `index`) and returns r_k (k = `wanted`), from the values
     /// kept when it is one of them, from the front wheel's own generator otherwise.
-    #[inline]
+    #[inline(always)]
     fn recent_value(&mut self, index: u64, value: f64, wanted: u64) -> f64 {
         let length = self.recent.len() as u64;
         if length == 0 {
             return self.front_sequence.value(wanted);
         }
+        // The length is a power of two: the slot of j is j & mask.
+        let mask = length - 1;
         match self.recent_to {
             Some(last) if last == index => {}
             Some(last) if last.checked_add(1) == Some(index) => {
-                self.recent[(index % length) as usize] = value;
+                self.recent[(index & mask) as usize] = value;
                 self.recent_to = Some(index);
                 self.recent_from = self.recent_from.max((index + 1).saturating_sub(length));
             }
             _ => {
-                self.recent[(index % length) as usize] = value;
+                self.recent[(index & mask) as usize] = value;
                 self.recent_to = Some(index);
                 self.recent_from = index;
             }
         }
         if wanted >= self.recent_from && wanted <= index {
-            self.recent[(wanted % length) as usize]
+            self.recent[(wanted & mask) as usize]
         } else {
             self.front_sequence.value(wanted)
         }
@@ -355,7 +407,7 @@ impl RoadExcitation {
     }
 
     fn grid_time(&self, interval: u64) -> f64 {
-        self.start_time + interval as f64 * self.solver_step
+        self.start_time + count_as_real(interval) * self.solver_step
     }
 
     /// The forces at the grid point t0 + n·Δt (n = `interval`).
@@ -464,6 +516,15 @@ impl Excitation {
         }
     }
 
+    /// The terrain's [`TerrainExcitation::stage_force_map`]; zero for the road, whose steps
+    /// take the forces themselves.
+    pub fn stage_force_map(&self) -> StageForceMap {
+        match self {
+            Excitation::Terrain(terrain) => terrain.stage_force_map(),
+            Excitation::Road(_) => StageForceMap::zeros(),
+        }
+    }
+
     /// The forces at the grid point t0 + n·Δt (n = `interval`).
     #[inline]
     pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
@@ -502,12 +563,12 @@ impl Excitation {
     }
 }
 
-/// The rear wheel's values kept for the front wheel: offset + 1 of them, none beyond 4096
-/// (the front wheel then draws its own).
+/// The rear wheel's values kept for the front wheel: offset + 1 of them or more (a power of
+/// two), none beyond 4096 (the front wheel then draws its own).
 fn recent_buffer(offset: u64) -> Vec<f64> {
     const MOST: u64 = 4096;
     if offset < MOST {
-        vec![0.0; offset as usize + 1]
+        vec![0.0; (offset as usize + 1).next_power_of_two()]
     } else {
         Vec::new()
     }
@@ -540,6 +601,16 @@ mod tests {
             assert_eq!(jumping.value(k).to_bits(), values[k as usize].to_bits());
         }
         assert!(values.iter().all(|&value| (0.0..1.0).contains(&value)));
+    }
+
+    #[test]
+    fn the_blocks_hold_the_generators_outputs_in_order() {
+        let mut generator = ChaCha20Rng::seed_from_u64(i64::from(-5) as u64);
+        let mut sequence = RandomSequence::new(-5);
+        for k in 0..(3 * BLOCK_LENGTH as u64 + 5) {
+            let expected = (generator.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            assert_eq!(sequence.value(k).to_bits(), expected.to_bits(), "k = {k}");
+        }
     }
 
     #[test]

@@ -4,13 +4,16 @@
 
 pub mod dynamics;
 pub mod excitation;
+pub mod outputs;
 pub mod parameters;
+pub mod propagator;
 pub mod road;
 pub mod simulation;
 pub mod snapshot;
 
 pub use dynamics::{LinearSystem, State};
 pub use excitation::{Excitation, RoadExcitation, TerrainExcitation, WheelForces};
+pub use outputs::{Output, Outputs};
 pub use parameters::{InvalidParameter, ModelKind, ParameterId, Parameters, ROAD_CLASSES};
-pub use simulation::{Outputs, Simulation, SimulationError, StaticDeflections};
+pub use simulation::{Simulation, SimulationError, StaticDeflections};
 pub use snapshot::SnapshotError;

@@ -11,36 +11,15 @@
 //! One request takes at most `max_steps_per_call` internal steps: a longer one is refused
 //! before any work, so a huge step (or a tiny Δt) cannot make a call run for hours.
 
-use nalgebra::{SMatrix, SVector, Vector3};
-
 use super::dynamics::{LinearSystem, State, FRAME_DISPLACEMENT, PITCH_ANGLE, SEAT_DISPLACEMENT};
 use std::sync::Arc;
 
 use super::excitation::{Excitation, WheelForces};
+use super::outputs::{Output, Outputs};
 use super::parameters::{InvalidParameter, ModelKind, ParameterId, Parameters};
+use super::propagator::{rk4_staged, Propagator};
 use super::road::RoadProfile;
 use super::snapshot::{SnapshotError, SnapshotParts};
-
-/// Everything the FMU reports at one instant.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Outputs {
-    pub seat_displacement: f64,
-    pub seat_velocity: f64,
-    pub seat_acceleration: f64,
-    pub frame_displacement: f64,
-    pub frame_velocity: f64,
-    pub frame_acceleration: f64,
-    pub pitch_angle: f64,
-    pub pitch_rate: f64,
-    pub pitch_acceleration: f64,
-    pub front_wheel_force: f64,
-    pub rear_wheel_force: f64,
-    /// Seat displacement relative to its mounting on the frame: z2 − z1 for the paper's
-    /// model, z2 − (z1 + ls·θ1) for the half-car, m.
-    pub seat_travel: f64,
-    pub front_road_height: f64,
-    pub rear_road_height: f64,
-}
 
 /// The half-car's static deflections under gravity (compression positive), m.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -162,109 +141,21 @@ pub struct Simulation {
     /// The instant last reached (as requested) and the state there.
     time: f64,
     state: State,
-    outputs: Outputs,
+    /// Where the outputs of `time` are evaluated, and the forces there once asked for:
+    /// outputs are computed only when asked for.
+    point: OutputPoint,
+    point_forces: Option<WheelForces>,
     /// One grid step as a linear map (derived from the parameters, never serialised).
     propagator: Propagator,
 }
 
-/// One classical RK4 step of length h of the linear system x' = A x + B u(t), written as
-/// the linear map it is:
-///
-///   x_{n+1} = P x_n + G0 u(t_n) + Gh u(t_n + h/2) + G1 u(t_n + h),
-///
-/// with x = [q, q̇] and u = the two wheel forces. Expanding k1..k4 (k2 and k3 both at
-/// t_n + h/2) with Z = hA gives P = I + Z + Z²/2 + Z³/6 + Z⁴/24,
-/// G0 = (I + Z + Z²/2 + Z³/4)·hB/6, Gh = (4I + 2Z + Z²/2)·hB/6 and G1 = hB/6. The matrices
-/// are obtained by applying the staged step [`rk4_staged`] to unit vectors, so they are
-/// those polynomials by construction, with the model's own A and B.
-#[derive(Debug, Clone, PartialEq)]
-struct Propagator {
-    /// [P | G0 | Gh | G1]: 6 × (6 + 3·2).
-    matrix: SMatrix<f64, 6, 12>,
-}
-
-impl Propagator {
-    fn new(system: &LinearSystem, step: f64) -> Self {
-        let zero = WheelForces {
-            front: 0.0,
-            rear: 0.0,
-        };
-        let mut matrix = SMatrix::<f64, 6, 12>::zeros();
-        for column in 0..6 {
-            let mut state = State::default();
-            if column < 3 {
-                state.displacement[column] = 1.0;
-            } else {
-                state.velocity[column - 3] = 1.0;
-            }
-            let image = to_vector(&rk4_staged(system, state, [zero; 3], step));
-            matrix.set_column(column, &image);
-        }
-        for stage in 0..3 {
-            for wheel in 0..2 {
-                let mut forces = [zero; 3];
-                if wheel == 0 {
-                    forces[stage].front = 1.0;
-                } else {
-                    forces[stage].rear = 1.0;
-                }
-                let image = to_vector(&rk4_staged(system, State::default(), forces, step));
-                matrix.set_column(6 + 2 * stage + wheel, &image);
-            }
-        }
-        Propagator { matrix }
-    }
-
-    #[inline]
-    fn step(&self, state: &State, forces: [WheelForces; 3]) -> State {
-        let mut input = SVector::<f64, 12>::zeros();
-        input.fixed_rows_mut::<6>(0).copy_from(&to_vector(state));
-        for (pair, force) in input.as_mut_slice()[6..].chunks_exact_mut(2).zip(forces) {
-            pair.copy_from_slice(&[force.front, force.rear]);
-        }
-        let next = self.matrix * input;
-        State {
-            displacement: Vector3::new(next[0], next[1], next[2]),
-            velocity: Vector3::new(next[3], next[4], next[5]),
-        }
-    }
-}
-
-fn to_vector(state: &State) -> SVector<f64, 6> {
-    SVector::<f64, 6>::from_column_slice(&[
-        state.displacement[0],
-        state.displacement[1],
-        state.displacement[2],
-        state.velocity[0],
-        state.velocity[1],
-        state.velocity[2],
-    ])
-}
-
-/// The classical RK4 step of length `step` with the forcing `forces` at the start, the
-/// middle and the end of the step, stage by stage: the reference of [`Propagator`], and
-/// the step to an instant between grid points.
-fn rk4_staged(
-    system: &LinearSystem,
-    state: State,
-    [start_forces, middle_forces, end_forces]: [WheelForces; 3],
-    step: f64,
-) -> State {
-    let half = 0.5 * step;
-    let rate1 = system.rate(&state, start_forces);
-    let rate2 = system.rate(&state.advanced(&rate1, half), middle_forces);
-    let rate3 = system.rate(&state.advanced(&rate2, half), middle_forces);
-    let rate4 = system.rate(&state.advanced(&rate3, step), end_forces);
-    let sixth = step / 6.0;
-    State {
-        displacement: state.displacement
-            + (rate1.velocity + (rate2.velocity + rate3.velocity) * 2.0 + rate4.velocity) * sixth,
-        velocity: state.velocity
-            + (rate1.acceleration
-                + (rate2.acceleration + rate3.acceleration) * 2.0
-                + rate4.acceleration)
-                * sixth,
-    }
+/// The instant whose outputs are reported: a grid point (its time t0 + n·Δt) or an instant
+/// between grid points, in internal interval `interval`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct OutputPoint {
+    time: f64,
+    interval: u64,
+    on_grid: bool,
 }
 
 impl Simulation {
@@ -294,10 +185,15 @@ impl Simulation {
         }
         let system = LinearSystem::new(&parameters);
         let static_deflections = static_deflections(&parameters, &system);
-        let propagator = Propagator::new(&system, parameters.solver_step);
+        let excitation = Excitation::new(&parameters, start_time, road);
+        let propagator = Propagator::new(
+            &system,
+            parameters.solver_step,
+            &excitation.stage_force_map(),
+        );
         let mut simulation = Simulation {
             propagator,
-            excitation: Excitation::new(&parameters, start_time, road),
+            excitation,
             system,
             static_deflections,
             parameters,
@@ -306,9 +202,14 @@ impl Simulation {
             grid_state: State::default(),
             time: start_time,
             state: State::default(),
-            outputs: Outputs::default(),
+            point: OutputPoint {
+                time: start_time,
+                interval: 0,
+                on_grid: true,
+            },
+            point_forces: None,
         };
-        simulation.update_outputs();
+        simulation.mark_current_output_point();
         Ok(simulation)
     }
 
@@ -333,8 +234,74 @@ impl Simulation {
         &self.state
     }
 
-    pub fn outputs(&self) -> &Outputs {
-        &self.outputs
+    /// One output at the current instant, computed from the state now (nothing else is).
+    pub fn output(&mut self, output: Output) -> f64 {
+        let displacement = &self.state.displacement;
+        let velocity = &self.state.velocity;
+        match output {
+            Output::SeatDisplacement => displacement[SEAT_DISPLACEMENT],
+            Output::SeatVelocity => velocity[SEAT_DISPLACEMENT],
+            Output::SeatAcceleration => self.acceleration(SEAT_DISPLACEMENT),
+            Output::FrameDisplacement => displacement[FRAME_DISPLACEMENT],
+            Output::FrameVelocity => velocity[FRAME_DISPLACEMENT],
+            Output::FrameAcceleration => self.acceleration(FRAME_DISPLACEMENT),
+            Output::PitchAngle => displacement[PITCH_ANGLE],
+            Output::PitchRate => velocity[PITCH_ANGLE],
+            Output::PitchAcceleration => self.acceleration(PITCH_ANGLE),
+            Output::FrontWheelForce => self.point_forces().front,
+            Output::RearWheelForce => self.point_forces().rear,
+            Output::SeatTravel => {
+                let mounting = match self.parameters.model {
+                    ModelKind::Paper => displacement[FRAME_DISPLACEMENT],
+                    ModelKind::HalfCar => {
+                        displacement[FRAME_DISPLACEMENT]
+                            + self.parameters.seat_position * displacement[PITCH_ANGLE]
+                    }
+                };
+                displacement[SEAT_DISPLACEMENT] - mounting
+            }
+            Output::FrontRoadHeight => self.excitation.road_heights(self.point.time)[0],
+            Output::RearRoadHeight => self.excitation.road_heights(self.point.time)[1],
+        }
+    }
+
+    /// Every output at the current instant.
+    pub fn outputs(&mut self) -> Outputs {
+        Outputs::from_fn(|output| self.output(output))
+    }
+
+    /// q̈ of one coordinate; the wheel forces are evaluated only for the coordinates they
+    /// act on (the frame's, eq (9)).
+    fn acceleration(&mut self, coordinate: usize) -> f64 {
+        let forces = if LinearSystem::is_forced(coordinate) {
+            self.point_forces()
+        } else {
+            WheelForces {
+                front: 0.0,
+                rear: 0.0,
+            }
+        };
+        self.system.acceleration_of(coordinate, &self.state, forces)
+    }
+
+    /// The wheel forces at the current instant: the sinusoid at that instant, the random
+    /// value of its interval.
+    fn point_forces(&mut self) -> WheelForces {
+        if let Some(forces) = self.point_forces {
+            return forces;
+        }
+        let OutputPoint {
+            time,
+            interval,
+            on_grid,
+        } = self.point;
+        let forces = if on_grid {
+            self.excitation.grid_forces(interval)
+        } else {
+            self.excitation.forces(time, interval)
+        };
+        self.point_forces = Some(forces);
+        forces
     }
 
     /// Whether the run is still where [`Simulation::new`] put it: at rest at its start time.
@@ -374,10 +341,14 @@ impl Simulation {
         }
         self.parameters = parameters;
         self.system = LinearSystem::new(&parameters);
-        self.propagator = Propagator::new(&self.system, parameters.solver_step);
         self.excitation.retune(&parameters);
+        self.propagator = Propagator::new(
+            &self.system,
+            parameters.solver_step,
+            &self.excitation.stage_force_map(),
+        );
         self.static_deflections = static_deflections(&parameters, &self.system);
-        self.update_outputs();
+        self.mark_current_output_point();
         Ok(())
     }
 
@@ -388,7 +359,7 @@ impl Simulation {
     }
 
     fn grid_time(&self, step_count: u64) -> f64 {
-        self.start_time + step_count as f64 * self.parameters.solver_step
+        self.start_time + count_as_real(step_count) * self.parameters.solver_step
     }
 
     /// Advances to `target` (s). See the module documentation for off-grid instants.
@@ -403,7 +374,13 @@ impl Simulation {
                 current: self.time,
             });
         }
-        let (target_step, on_grid) = self.grid_position(target, tolerance);
+        // The usual request, the next grid point, needs no search.
+        let next_step = self.step_count.saturating_add(1);
+        let (target_step, on_grid) = if (target - self.grid_time(next_step)).abs() <= tolerance {
+            (next_step, true)
+        } else {
+            self.grid_position(target, tolerance)
+        };
         let limit = self.parameters.max_steps_per_call;
         if target_step - self.step_count > u64::from(limit.unsigned_abs()) {
             let solver_step = self.parameters.solver_step;
@@ -419,17 +396,20 @@ impl Simulation {
                 limit,
             });
         }
-        while self.step_count < target_step {
-            self.grid_state = self.grid_step(self.grid_state, self.step_count);
-            self.step_count += 1;
-            if !self.grid_state.is_finite() {
+        let (mut state, mut step_count) = (self.grid_state, self.step_count);
+        while step_count < target_step {
+            state = self.grid_step(state, step_count);
+            step_count += 1;
+            if !state.is_finite() {
+                (self.grid_state, self.step_count) = (state, step_count);
                 return Err(SimulationError::NonFiniteState {
-                    time: self.grid_time(self.step_count),
+                    time: self.grid_time(step_count),
                 });
             }
         }
+        (self.grid_state, self.step_count) = (state, step_count);
         self.state = if on_grid {
-            self.grid_state
+            state
         } else {
             let grid_time = self.grid_time(self.step_count);
             self.rk4_step(
@@ -449,7 +429,7 @@ impl Simulation {
         } else {
             target
         };
-        self.update_outputs_at(output_time, self.step_count, on_grid);
+        self.mark_output_point(output_time, self.step_count, on_grid);
         Ok(())
     }
 
@@ -463,11 +443,18 @@ impl Simulation {
     fn grid_position(&self, target: f64, tolerance: f64) -> (u64, bool) {
         const CORRECTIONS: usize = 4;
         let position = ((target - self.start_time) / self.parameters.solver_step).max(0.0);
-        let nearest = position.round() as u64;
+        // ⌊position⌋ and the nearest whole number by conversions (which saturate), not by
+        // calls to `floor` and `round`: position − ⌊position⌋ is exact.
+        let below = position as u64;
+        let nearest = if position - count_as_real(below) >= 0.5 {
+            below.saturating_add(1)
+        } else {
+            below
+        };
         if (target - self.grid_time(nearest)).abs() <= tolerance {
             return (nearest.max(self.step_count), true);
         }
-        let mut step = position.floor() as u64;
+        let mut step = below;
         for _ in 0..CORRECTIONS {
             if step == u64::MAX || self.grid_time(step + 1) > target {
                 break;
@@ -484,9 +471,16 @@ impl Simulation {
     }
 
     /// One full step from grid point n to n + 1, by the propagator.
+    #[inline]
     fn grid_step(&mut self, state: State, step_count: u64) -> State {
-        let forces = self.excitation.grid_stage_forces(step_count);
-        self.propagator.step(&state, forces)
+        match &mut self.excitation {
+            Excitation::Terrain(terrain) => self
+                .propagator
+                .step_reduced(&state, terrain.grid_step_values(step_count)),
+            Excitation::Road(road) => self
+                .propagator
+                .step(&state, road.grid_stage_forces(step_count)),
+        }
     }
 
     /// The same step stage by stage (the reference of the propagator).
@@ -527,57 +521,39 @@ impl Simulation {
         simulation.grid_state = parts.grid_state;
         simulation.time = parts.time;
         simulation.state = parts.state;
-        simulation.update_outputs();
+        simulation.mark_current_output_point();
         Ok(simulation)
     }
 
-    /// Outputs at the current instant, wherever it lies.
-    fn update_outputs(&mut self) {
+    /// The output point of the current instant, wherever it lies.
+    fn mark_current_output_point(&mut self) {
         let (step, on_grid) = self.grid_position(self.time, self.time_tolerance(self.time));
         let time = if on_grid {
             self.grid_time(step)
         } else {
             self.time
         };
-        self.update_outputs_at(time, step, on_grid);
+        self.mark_output_point(time, step, on_grid);
     }
 
-    /// Outputs at `time`, which lies in internal interval `interval`: the sinusoid at that
-    /// instant, the random value of that interval (`on_grid`: `time` is its grid point).
-    fn update_outputs_at(&mut self, time: f64, interval: u64, on_grid: bool) {
-        let forces: WheelForces = if on_grid {
-            self.excitation.grid_forces(interval)
-        } else {
-            self.excitation.forces(time, interval)
+    /// The outputs are those of `time`, which lies in internal interval `interval`
+    /// (`on_grid`: `time` is its grid point); they are evaluated when asked for.
+    fn mark_output_point(&mut self, time: f64, interval: u64, on_grid: bool) {
+        self.point = OutputPoint {
+            time,
+            interval,
+            on_grid,
         };
-        let acceleration: Vector3<f64> = self.system.acceleration(&self.state, forces);
-        let displacement = self.state.displacement;
-        let velocity = self.state.velocity;
-        let mounting = match self.parameters.model {
-            ModelKind::Paper => displacement[FRAME_DISPLACEMENT],
-            ModelKind::HalfCar => {
-                displacement[FRAME_DISPLACEMENT]
-                    + self.parameters.seat_position * displacement[PITCH_ANGLE]
-            }
-        };
-        let [front_road_height, rear_road_height] = self.excitation.road_heights(time);
-        self.outputs = Outputs {
-            seat_travel: displacement[SEAT_DISPLACEMENT] - mounting,
-            front_road_height,
-            rear_road_height,
-            seat_displacement: displacement[SEAT_DISPLACEMENT],
-            seat_velocity: velocity[SEAT_DISPLACEMENT],
-            seat_acceleration: acceleration[SEAT_DISPLACEMENT],
-            frame_displacement: displacement[FRAME_DISPLACEMENT],
-            frame_velocity: velocity[FRAME_DISPLACEMENT],
-            frame_acceleration: acceleration[FRAME_DISPLACEMENT],
-            pitch_angle: displacement[PITCH_ANGLE],
-            pitch_rate: velocity[PITCH_ANGLE],
-            pitch_acceleration: acceleration[PITCH_ANGLE],
-            front_wheel_force: forces.front,
-            rear_wheel_force: forces.rear,
-        };
+        self.point_forces = None;
     }
+}
+
+/// A step count as a real number: `count as f64` below 2^63 (the only counts a run
+/// reaches, as Δt must stay above the rounding of its instants), by the signed conversion,
+/// one instruction where the unsigned one takes several; 2^63 above.
+#[inline]
+pub(crate) fn count_as_real(count: u64) -> f64 {
+    count.min(i64::MAX as u64) as i64 as f64
 }
 
 /// The tolerance within which two instants near `time` are the same, for a grid from
@@ -620,8 +596,8 @@ fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
     // As `advance_to` leaves a run: on the grid point n (within the tolerance), with the
     // state the grid state, or between it and the next one, clear of both.
     let tolerance = time_tolerance(solver_step, start, time);
-    let grid_time = start + n as f64 * solver_step;
-    let next_grid_time = start + n.saturating_add(1) as f64 * solver_step;
+    let grid_time = start + count_as_real(n) * solver_step;
+    let next_grid_time = start + count_as_real(n.saturating_add(1)) * solver_step;
     let on_grid = (time - grid_time).abs() <= tolerance;
     if !(on_grid || (time > grid_time + tolerance && time < next_grid_time - tolerance)) {
         return Err(format!(
@@ -661,6 +637,7 @@ fn static_deflections(parameters: &Parameters, system: &LinearSystem) -> StaticD
 
 #[cfg(test)]
 mod tests {
+    use super::super::propagator::to_vector;
     use super::*;
 
     /// The largest difference between the propagator's and the staged RK4's trajectories
@@ -730,9 +707,10 @@ mod tests {
         };
         simulation.set_parameters(changed).unwrap();
         let fresh = LinearSystem::new(&changed);
+        let excitation = Excitation::new(&changed, 0.0, None);
         assert_eq!(
             simulation.propagator,
-            Propagator::new(&fresh, changed.solver_step)
+            Propagator::new(&fresh, changed.solver_step, &excitation.stage_force_map())
         );
     }
 }

@@ -1,0 +1,101 @@
+//! The quantities the model reports at an instant, one by one or all together.
+
+/// One reported quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Output {
+    SeatAcceleration,
+    SeatDisplacement,
+    SeatVelocity,
+    FrameDisplacement,
+    FrameVelocity,
+    FrameAcceleration,
+    PitchAngle,
+    PitchRate,
+    PitchAcceleration,
+    FrontWheelForce,
+    RearWheelForce,
+    SeatTravel,
+    FrontRoadHeight,
+    RearRoadHeight,
+}
+
+impl Output {
+    pub const ALL: [Output; 14] = [
+        Output::SeatAcceleration,
+        Output::SeatDisplacement,
+        Output::SeatVelocity,
+        Output::FrameDisplacement,
+        Output::FrameVelocity,
+        Output::FrameAcceleration,
+        Output::PitchAngle,
+        Output::PitchRate,
+        Output::PitchAcceleration,
+        Output::FrontWheelForce,
+        Output::RearWheelForce,
+        Output::SeatTravel,
+        Output::FrontRoadHeight,
+        Output::RearRoadHeight,
+    ];
+}
+
+/// Every output at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    pub seat_displacement: f64,
+    pub seat_velocity: f64,
+    pub seat_acceleration: f64,
+    pub frame_displacement: f64,
+    pub frame_velocity: f64,
+    pub frame_acceleration: f64,
+    pub pitch_angle: f64,
+    pub pitch_rate: f64,
+    pub pitch_acceleration: f64,
+    pub front_wheel_force: f64,
+    pub rear_wheel_force: f64,
+    /// Seat displacement relative to its mounting on the frame: z2 − z1 for the paper's
+    /// model, z2 − (z1 + ls·θ1) for the half-car, m.
+    pub seat_travel: f64,
+    pub front_road_height: f64,
+    pub rear_road_height: f64,
+}
+
+impl Outputs {
+    /// The outputs from a function giving each one.
+    pub fn from_fn(mut value: impl FnMut(Output) -> f64) -> Outputs {
+        Outputs {
+            seat_displacement: value(Output::SeatDisplacement),
+            seat_velocity: value(Output::SeatVelocity),
+            seat_acceleration: value(Output::SeatAcceleration),
+            frame_displacement: value(Output::FrameDisplacement),
+            frame_velocity: value(Output::FrameVelocity),
+            frame_acceleration: value(Output::FrameAcceleration),
+            pitch_angle: value(Output::PitchAngle),
+            pitch_rate: value(Output::PitchRate),
+            pitch_acceleration: value(Output::PitchAcceleration),
+            front_wheel_force: value(Output::FrontWheelForce),
+            rear_wheel_force: value(Output::RearWheelForce),
+            seat_travel: value(Output::SeatTravel),
+            front_road_height: value(Output::FrontRoadHeight),
+            rear_road_height: value(Output::RearRoadHeight),
+        }
+    }
+
+    pub fn get(&self, output: Output) -> f64 {
+        match output {
+            Output::SeatAcceleration => self.seat_acceleration,
+            Output::SeatDisplacement => self.seat_displacement,
+            Output::SeatVelocity => self.seat_velocity,
+            Output::FrameDisplacement => self.frame_displacement,
+            Output::FrameVelocity => self.frame_velocity,
+            Output::FrameAcceleration => self.frame_acceleration,
+            Output::PitchAngle => self.pitch_angle,
+            Output::PitchRate => self.pitch_rate,
+            Output::PitchAcceleration => self.pitch_acceleration,
+            Output::FrontWheelForce => self.front_wheel_force,
+            Output::RearWheelForce => self.rear_wheel_force,
+            Output::SeatTravel => self.seat_travel,
+            Output::FrontRoadHeight => self.front_road_height,
+            Output::RearRoadHeight => self.rear_road_height,
+        }
+    }
+}
