@@ -160,6 +160,122 @@ pub fn assess_csv(
     ))
 }
 
+/// Why a [`StreamedAxis`] could not be assessed.
+#[derive(Debug, thiserror::Error)]
+pub enum StreamedAssessError {
+    #[error(transparent)]
+    Evaluation(#[from] Iso2631Error),
+    #[error("keeping the samples in a temporary file until their mean is known: {0}")]
+    Spool(#[from] std::io::Error),
+}
+
+/// One axis assessed from samples that arrive one at a time (a simulation's output), in
+/// memory independent of their number. The numbers are those of [`assess`] on the samples
+/// stored: without mean removal each sample is weighted as it arrives; with it (the
+/// default), the mean is summed as the samples arrive and the samples wait in an anonymous
+/// temporary file, 8 bytes each, until it is known.
+pub struct StreamedAxis {
+    axis: Axis,
+    source: String,
+    weighting: Weighting,
+    sample_rate_hz: f64,
+    options: EvaluationOptions,
+    sum: f64,
+    count: usize,
+    /// The first non-finite sample, by index, reported before anything else.
+    non_finite: Option<(usize, f64)>,
+    state: StreamState,
+}
+
+enum StreamState {
+    Weighting(Box<AxisAccumulator>),
+    Spooling(std::io::BufWriter<std::fs::File>),
+}
+
+impl StreamedAxis {
+    /// An axis of samples at `sample_rate_hz`; `weighting` `None` is Wd for x and y, Wk for z.
+    pub fn new(
+        axis: Axis,
+        source: &str,
+        weighting: Option<Weighting>,
+        sample_rate_hz: f64,
+        options: &EvaluationOptions,
+    ) -> Result<StreamedAxis, StreamedAssessError> {
+        let weighting = weighting.unwrap_or_else(|| axis.seated_weighting());
+        // Checks the rate and the options now, whatever the state.
+        let accumulator = AxisAccumulator::new(weighting, sample_rate_hz, options, 0.0)?;
+        let state = if options.remove_mean {
+            StreamState::Spooling(std::io::BufWriter::new(tempfile::tempfile()?))
+        } else {
+            StreamState::Weighting(Box::new(accumulator))
+        };
+        Ok(StreamedAxis {
+            axis,
+            source: source.to_string(),
+            weighting,
+            sample_rate_hz,
+            options: *options,
+            // The sum [`assess`] takes of the stored samples, in the same order.
+            sum: -0.0,
+            count: 0,
+            non_finite: None,
+            state,
+        })
+    }
+
+    /// The next sample.
+    pub fn push(&mut self, sample: f64) -> Result<(), StreamedAssessError> {
+        if !sample.is_finite() && self.non_finite.is_none() {
+            self.non_finite = Some((self.count, sample));
+        }
+        self.sum += sample;
+        self.count += 1;
+        match &mut self.state {
+            StreamState::Weighting(accumulator) => {
+                if self.non_finite.is_none() {
+                    accumulator.push(sample)?;
+                }
+            }
+            StreamState::Spooling(file) => {
+                std::io::Write::write_all(file, &sample.to_le_bytes())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The assessment of the samples pushed, for a daily exposure of `exposure_hours`.
+    pub fn finish(self, exposure_hours: f64) -> Result<Assessment, StreamedAssessError> {
+        if let Some((index, value)) = self.non_finite {
+            return Err(Iso2631Error::NonFiniteSample { index, value }.into());
+        }
+        let summary = match self.state {
+            StreamState::Weighting(accumulator) => accumulator.finish()?,
+            StreamState::Spooling(file) => {
+                let mean = if self.count == 0 {
+                    0.0
+                } else {
+                    self.sum / self.count as f64
+                };
+                let mut accumulator =
+                    AxisAccumulator::new(self.weighting, self.sample_rate_hz, &self.options, mean)?;
+                let mut file = file.into_inner().map_err(|error| error.into_error())?;
+                std::io::Seek::rewind(&mut file)?;
+                let mut reader = std::io::BufReader::new(file);
+                let mut bytes = [0u8; 8];
+                for _ in 0..self.count {
+                    std::io::Read::read_exact(&mut reader, &mut bytes)?;
+                    accumulator.push(f64::from_le_bytes(bytes))?;
+                }
+                accumulator.finish()?
+            }
+        };
+        Ok(combine(
+            vec![(self.axis, self.source, summary)],
+            exposure_hours,
+        )?)
+    }
+}
+
 /// The assessment built on the axes' summaries.
 fn combine(
     summaries: Vec<(Axis, String, AxisSummary)>,

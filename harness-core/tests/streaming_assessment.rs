@@ -75,3 +75,62 @@ fn a_streamed_assessment_equals_the_one_in_memory() {
         );
     }
 }
+
+/// A simulation's output rated sample by sample as it arrives, with and without mean
+/// removal: the numbers of rating the stored samples, bit for bit; a non-finite sample is
+/// reported by its index as in memory.
+#[test]
+fn an_axis_rated_as_its_samples_arrive_equals_the_one_in_memory() {
+    use harness_core::assessment::StreamedAxis;
+    let fs = 250.0;
+    let samples: Vec<f64> = (0..7_500)
+        .map(|n| {
+            let t = f64::from(n) / fs;
+            9.81 + 0.7 * (2.0 * std::f64::consts::PI * 4.3 * t).sin() + 0.1 * (t * 37.0).cos()
+        })
+        .collect();
+    for options in [
+        EvaluationOptions::default(),
+        EvaluationOptions {
+            settling_s: 2.5,
+            remove_mean: false,
+            ..EvaluationOptions::default()
+        },
+    ] {
+        let record = AxisRecord {
+            axis: Axis::Z,
+            source: "seat_acceleration".into(),
+            samples: &samples,
+            weighting: None,
+        };
+        let in_memory = assess(&[record], fs, 8.0, &options).unwrap();
+        let mut streamed =
+            StreamedAxis::new(Axis::Z, "seat_acceleration", None, fs, &options).unwrap();
+        for &sample in &samples {
+            streamed.push(sample).unwrap();
+        }
+        let streamed = streamed.finish(8.0).unwrap();
+        assert_eq!(
+            serde_json::to_string(&streamed).unwrap(),
+            serde_json::to_string(&in_memory).unwrap(),
+            "{options:?}"
+        );
+
+        let mut spoiled = samples.clone();
+        spoiled[4_000] = f64::NAN;
+        let record = AxisRecord {
+            axis: Axis::Z,
+            source: "seat_acceleration".into(),
+            samples: &spoiled,
+            weighting: None,
+        };
+        let expected = assess(&[record], fs, 8.0, &options).unwrap_err();
+        let mut streamed =
+            StreamedAxis::new(Axis::Z, "seat_acceleration", None, fs, &options).unwrap();
+        for &sample in &spoiled {
+            streamed.push(sample).unwrap();
+        }
+        let error = streamed.finish(8.0).unwrap_err();
+        assert_eq!(error.to_string(), expected.to_string());
+    }
+}

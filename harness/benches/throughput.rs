@@ -53,10 +53,10 @@ fn main() {
         )
         .unwrap();
         let mut trace = Vec::with_capacity(5001);
-        trace.push(simulation.outputs().seat_acceleration);
+        trace.push(simulation.output(seat_harvester::model::Output::SeatAcceleration));
         for n in 1..=5000u64 {
             simulation.advance_to(n as f64 * 0.002).unwrap();
-            trace.push(simulation.outputs().seat_acceleration);
+            trace.push(simulation.output(seat_harvester::model::Output::SeatAcceleration));
         }
         black_box(trace);
     });
@@ -75,28 +75,6 @@ fn main() {
         .filter(|output| output.status.success())
         .and_then(|output| serde_json::from_slice::<serde_json::Value>(&output.stdout).ok())
         .and_then(|value| value["simulation_s"].as_f64());
-
-    println!("One 10 s simulation (5000 steps), fastest of several:");
-    println!(
-        "  model in-process        {:9.3} ms",
-        in_process.as_secs_f64() * 1e3
-    );
-    println!(
-        "  harness master (FMU)    {:9.3} ms   {:.2}x the in-process loop (target at most 1.3)",
-        master.as_secs_f64() * 1e3,
-        master.as_secs_f64() / in_process.as_secs_f64()
-    );
-    match fmpy_seconds {
-        Some(seconds) => println!(
-            "  fmpy.simulate_fmu       {:9.3} ms   harness is {:.0}x faster (target at least 100)",
-            seconds * 1e3,
-            seconds / master.as_secs_f64()
-        ),
-        None => println!(
-            "  fmpy.simulate_fmu       not measured ({} not found or failed)",
-            python.display()
-        ),
-    }
 
     let variables: Vec<_> = ["m2=40:80", "k2=2000:20000", "c2=500:20000", "V=0.5:2.5"]
         .iter()
@@ -133,32 +111,132 @@ fn main() {
         .unwrap();
         results.push((threads, start.elapsed(), result));
     }
-    println!("Paper-sized GA (population 50, 100 generations):");
-    for (threads, elapsed, result) in &results {
-        println!(
-            "  {threads} thread(s): {:6.2} s, {} evaluations, {:6.0} evaluations/s (target: at most 2 s on 2 cores)",
-            elapsed.as_secs_f64(),
-            result.evaluations,
-            result.evaluations as f64 / elapsed.as_secs_f64()
-        );
-    }
     assert_eq!(
         results[0].2.best_values, results[1].2.best_values,
         "thread count changed the result"
     );
-    let speedup = results[0].1.as_secs_f64() / results[1].1.as_secs_f64();
-    println!("  speed-up on 2 threads: {speedup:.2}x (target at least 1.8)");
-    if let Some(seconds) = fmpy_seconds {
-        let evaluations = results[1].2.evaluations as f64;
+    let long_run = long_simulation(&fmu_path, &python);
+
+    let milliseconds = |duration: Duration| duration.as_secs_f64() * 1e3;
+    let ga_seconds = |index: usize| results[index].1.as_secs_f64();
+    let evaluations = results[1].2.evaluations as f64;
+    println!("| measure | before | target | now |");
+    println!("|---|---|---|---|");
+    println!(
+        "| one 10 s simulation, model in-process | 0.54 ms | | {:.3} ms |",
+        milliseconds(in_process)
+    );
+    println!(
+        "| one 10 s simulation, harness master through the FMU | 1.26× in-process | | {:.3} ms ({:.2}× in-process) |",
+        milliseconds(master),
+        master.as_secs_f64() / in_process.as_secs_f64()
+    );
+    match fmpy_seconds {
+        Some(seconds) => println!(
+            "| one 10 s simulation vs `fmpy.simulate_fmu` ({:.2} ms) | 34–47× faster | ≥ 150× faster | {:.0}× faster |",
+            seconds * 1e3,
+            seconds / master.as_secs_f64()
+        ),
+        None => println!(
+            "| one 10 s simulation vs `fmpy.simulate_fmu` | 34–47× faster | ≥ 150× faster | not measured ({} not found or failed) |",
+            python.display()
+        ),
+    }
+    if let Some(long_run) = &long_run {
         println!(
-            "  the same {} evaluations through fmpy: about {:.0} s; the harness on 2 threads is {:.0}x faster (target at least 100)",
-            evaluations,
+            "| `harness simulate --stop 2000` (10⁶ steps), whole process, vs fmpy ({:.2} s, {:.0} MiB) | 14× faster, 145 MB | ≥ 100× faster, memory independent of the length | {:.0}× faster ({:.3} s); {:.1} MiB, {:.1} MiB for 200 s |",
+            long_run.fmpy_s,
+            long_run.fmpy_mib,
+            long_run.fmpy_s / long_run.harness_s,
+            long_run.harness_s,
+            long_run.harness_mib,
+            long_run.short_harness_mib
+        );
+    }
+    println!(
+        "| paper-sized GA (50 × 100, {} evaluations), 2 threads | 1.5–2.2 s | ≤ 0.5 s | {:.2} s ({:.2} s on 1 thread) |",
+        results[1].2.evaluations,
+        ga_seconds(1),
+        ga_seconds(0)
+    );
+    println!(
+        "| GA speed-up 1 → 2 threads | 1.94× | ≥ 1.85× | {:.2}× |",
+        ga_seconds(0) / ga_seconds(1)
+    );
+    if let Some(seconds) = fmpy_seconds {
+        println!(
+            "| GA vs the same evaluations through fmpy (about {:.0} s) | 52–76× | ≥ 200× | {:.0}× |",
             evaluations * seconds,
-            evaluations * seconds / results[1].1.as_secs_f64()
+            evaluations * seconds / ga_seconds(1)
         );
     }
 
     isolation_cost(&fmu_path);
+}
+
+/// `harness simulate FMU --stop 2000` (10⁶ steps, rated, nothing written) against
+/// `fmpy.simulate_fmu` of the same run, as whole processes: wall time and peak memory, and the
+/// harness's peak memory for a run a tenth as long.
+struct LongRun {
+    harness_s: f64,
+    harness_mib: f64,
+    short_harness_mib: f64,
+    fmpy_s: f64,
+    fmpy_mib: f64,
+}
+
+/// Wall time (fastest of `repetitions`) and peak resident memory (the largest) of a command,
+/// each run's own, as `wait4` reports it.
+fn whole_process(command: &mut Command, repetitions: usize) -> Option<(f64, f64)> {
+    let mut fastest = f64::INFINITY;
+    let mut peak_mib = 0.0f64;
+    for _ in 0..repetitions {
+        let start = Instant::now();
+        let child = command.stdout(std::process::Stdio::null()).spawn().ok()?;
+        let mut status = 0;
+        // SAFETY: waits for our own child, filling the two values it is given.
+        let usage = unsafe {
+            let mut usage = std::mem::zeroed::<libc::rusage>();
+            if libc::wait4(child.id() as libc::pid_t, &mut status, 0, &mut usage) < 0 {
+                return None;
+            }
+            usage
+        };
+        let elapsed = start.elapsed().as_secs_f64();
+        if !(libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0) {
+            return None;
+        }
+        fastest = fastest.min(elapsed);
+        peak_mib = peak_mib.max(usage.ru_maxrss as f64 / 1024.0);
+    }
+    Some((fastest, peak_mib))
+}
+
+fn long_simulation(fmu_path: &Path, python: &Path) -> Option<LongRun> {
+    let fmu = fmu_path.to_str()?;
+    let harness = |stop: &str| {
+        let mut command = Command::new(env!("CARGO_BIN_EXE_harness"));
+        command.args(["simulate", fmu, "--stop", stop, "--step", "0.002"]);
+        command
+    };
+    let (_, short_harness_mib) = whole_process(&mut harness("200"), 3)?;
+    let (harness_s, harness_mib) = whole_process(&mut harness("2000"), 5)?;
+    let (fmpy_s, fmpy_mib) = whole_process(
+        Command::new(python).args([
+            "-c",
+            "import sys, fmpy; fmpy.simulate_fmu(sys.argv[1], stop_time=2000, \
+             output_interval=0.002, output=['seat_acceleration'])",
+            fmu,
+        ]),
+        2,
+    )?;
+    Some(LongRun {
+        harness_s,
+        harness_mib,
+        short_harness_mib,
+        fmpy_s,
+        fmpy_mib,
+    })
 }
 
 /// Wall time of a whole `harness` process, fastest of `repetitions`.

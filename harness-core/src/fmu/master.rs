@@ -232,7 +232,14 @@ impl Experiment {
 
     /// Communication point n, from the integer count; the last is the stop time.
     pub fn time(&self, step: u64) -> f64 {
-        if step >= self.steps() {
+        self.point(step, self.steps())
+    }
+
+    /// Communication point `step` of a run of `steps` steps ([`Experiment::steps`], counted
+    /// once by the caller).
+    #[inline]
+    fn point(&self, step: u64, steps: u64) -> f64 {
+        if step >= steps {
             self.stop_time
         } else {
             self.start_time + step as f64 * self.step_size
@@ -446,7 +453,13 @@ impl<'a> Session<'a> {
         let bytes = samples
             .saturating_mul(self.recorded.len() as u64 + 1)
             .saturating_mul(8);
-        let limit = memory_limit();
+        // The system's available memory is consulted only for a trace that could exceed it.
+        const SMALL_TRACE_BYTES: u64 = 1 << 26;
+        let limit = if bytes <= SMALL_TRACE_BYTES {
+            u64::MAX
+        } else {
+            memory_limit()
+        };
         if bytes > limit {
             return Err(FmuError::Settings(format!(
                 "{samples} samples of {} variables need {:.1} GiB in memory, more than the {:.1} GiB \
@@ -524,17 +537,26 @@ impl<'a> Session<'a> {
         let mut terminated_at = None;
         let mut time = start;
         let started = std::time::Instant::now();
-        for step in 1..=experiment.steps() {
-            if let Some(limit) = self.time_limit {
-                if started.elapsed() > limit {
+        let steps = experiment.steps();
+        // The clock costs as much to read as a fast model step: it is read after every step
+        // while steps are slow, every CLOCK_INTERVAL steps once they take under
+        // FAST_STEPS / CLOCK_INTERVAL each.
+        let (mut next_check, mut last_check) = (1, std::time::Duration::ZERO);
+        for step in 1..=steps {
+            if let (Some(limit), true) = (self.time_limit, step >= next_check) {
+                let elapsed = started.elapsed();
+                if elapsed > limit {
                     return Err(FmuError::TimedOut {
                         path: self.fmu.path.clone(),
                         limit_s: limit.as_secs_f64(),
                         time,
                     });
                 }
+                let fast = elapsed - last_check < FAST_STEPS;
+                next_check = step + if fast { CLOCK_INTERVAL } else { 1 };
+                last_check = elapsed;
             }
-            let next = experiment.time(step);
+            let next = experiment.point(step, steps);
             match self.instance.do_step(time, next - time) {
                 Ok(()) => {
                     time = next;
@@ -566,6 +588,11 @@ impl<'a> Session<'a> {
 }
 
 const GIBIBYTE: f64 = (1u64 << 30) as f64;
+
+/// A run's time limit is checked every this many steps while they are fast: while
+/// this many steps take under [`FAST_STEPS`].
+const CLOCK_INTERVAL: u64 = 64;
+const FAST_STEPS: std::time::Duration = std::time::Duration::from_millis(1);
 
 /// The memory a run may hold (a trace, or the samples to rate): [`TRACE_MEMORY_LIMIT`], or half the memory the system
 /// reports available if that is less (Linux; elsewhere the fixed limit).

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness_core::assessment::{assess, AxisRecord};
+use harness_core::assessment::StreamedAxis;
 use harness_core::fmu::csv_output::TraceWriter;
 use harness_core::fmu::{Assignment, Experiment, Session};
 use harness_core::iso2631::{Axis, Weighting};
@@ -128,10 +128,13 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     let experiment = Experiment::new(arguments.start, stop, step)?;
     let rated = rated_output(&arguments, &fmu.info)?;
     let mut recorded = arguments.record.clone();
-    if let Some((name, _)) = &rated {
-        if !recorded.is_empty() && !recorded.contains(name) {
+    match (&rated, &arguments.out) {
+        // Nothing is written: only the rated output is read from the FMU.
+        (Some((name, _)), None) => recorded = vec![name.clone()],
+        (Some((name, _)), Some(_)) if !recorded.is_empty() && !recorded.contains(name) => {
             recorded.push(name.clone());
         }
+        _ => {}
     }
     // The samples stream to the CSV as they are simulated; only the rated output, if any,
     // is kept in memory.
@@ -141,19 +144,27 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     let rated_index = rated
         .as_ref()
         .and_then(|(name, _)| names.iter().position(|candidate| candidate == name));
-    // Rating needs the rated output in memory: refuse it, not the simulation, when it would
-    // not fit.
-    let rated_bytes = experiment.steps().saturating_add(1).saturating_mul(8);
-    let too_long_to_rate = rated_index.is_some() && rated_bytes > harness_core::fmu::memory_limit();
-    let rated_index = if too_long_to_rate { None } else { rated_index };
-    let mut rated_samples = Vec::new();
+    // The rated output is assessed as it is simulated, in memory independent of the run's
+    // length; an error of the rating is reported after the run, which it does not stop.
+    let mut rating = match (&rated, rated_index) {
+        (Some((name, axis)), Some(_)) => Some(StreamedAxis::new(
+            *axis,
+            name,
+            arguments.weighting,
+            1.0 / step,
+            &arguments.evaluation.options(),
+        )),
+        _ => None,
+    };
     let mut samples = 0usize;
     let mut last_time = arguments.start;
     let mut keep = |time: f64, values: &[f64]| {
         samples += 1;
         last_time = time;
-        if let Some(index) = rated_index {
-            rated_samples.push(values[index]);
+        if let (Some(Ok(axis)), Some(index)) = (&mut rating, rated_index) {
+            if let Err(error) = axis.push(values[index]) {
+                rating = Some(Err(error));
+            }
         }
     };
     let terminated_at = match &arguments.out {
@@ -190,23 +201,20 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             terminated_at
         }
     };
-    let (assessment, warning) = match &rated {
-        None => (None, None),
-        Some((name, _)) if too_long_to_rate => (
-            None,
-            Some(format!(
-                "{name} was not rated by ISO 2631-1: {} samples do not fit in the memory \
-                 allowed here: use a longer step or a shorter run",
-                experiment.steps() + 1
-            )),
-        ),
-        Some((name, axis)) => match rate(&rated_samples, *axis, name, step, &arguments) {
-            Ok(assessment) => (Some(assessment), None),
-            Err(error) => (
-                None,
-                Some(format!("{name} was not rated by ISO 2631-1: {error:#}")),
-            ),
-        },
+    let (assessment, warning) = match (&rated, rating) {
+        (Some((name, _)), Some(rating)) => {
+            match rating
+                .map_err(anyhow::Error::from)
+                .and_then(|axis| rate(axis, samples, &arguments))
+            {
+                Ok(assessment) => (Some(assessment), None),
+                Err(error) => (
+                    None,
+                    Some(format!("{name} was not rated by ISO 2631-1: {error:#}")),
+                ),
+            }
+        }
+        _ => (None, None),
     };
     if let Some(warning) = &warning {
         eprintln!("warning: {warning}");
@@ -275,26 +283,12 @@ fn run_isolated(path: &std::path::Path, arguments: &SimulateArguments) -> Result
 
 /// The ISO 2631-1 assessment of one recorded output.
 fn rate(
-    samples: &[f64],
-    axis: Axis,
-    name: &str,
-    step: f64,
+    axis: StreamedAxis,
+    samples: usize,
     arguments: &SimulateArguments,
 ) -> Result<harness_core::assessment::Assessment> {
-    if samples.len() < 2 {
+    if samples < 2 {
         bail!("the run recorded fewer than two samples");
     }
-    let record = AxisRecord {
-        axis,
-        source: name.to_string(),
-        samples,
-        weighting: arguments.weighting,
-    };
-    let options = arguments.evaluation.options();
-    Ok(assess(
-        &[record],
-        1.0 / step,
-        arguments.evaluation.hours,
-        &options,
-    )?)
+    Ok(axis.finish(arguments.evaluation.hours)?)
 }
