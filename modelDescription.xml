@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{68362615-b9d1-58a2-8b4c-f03bef19d381}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{246dee31-ba71-5478-8e6e-9692b790ca8a}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -34,6 +34,9 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -80,10 +83,10 @@
     <ScalarVariable name="I1" valueReference="2" description="Pitch moment of inertia of the harvester body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="500" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="k1" valueReference="3" description="Stiffness of the harvester frame suspension" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1" valueReference="3" description="Stiffness of the harvester frame suspension (paper model; not used by half_car)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="20000" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c1" valueReference="4" description="Damping coefficient of the harvester frame" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c1" valueReference="4" description="Damping coefficient of the harvester frame (paper model; not used by half_car)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="800" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="l1" valueReference="5" description="Distance from the body centre to the front wheel" causality="parameter" variability="fixed" initial="exact">
@@ -104,16 +107,16 @@
     <ScalarVariable name="V" valueReference="10" description="Harvester travelling speed" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="1.3888888888888888" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="As" valueReference="11" description="Amplitude of the periodic excitation force" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="As" valueReference="11" description="Amplitude of the periodic excitation force (paper model; not used by half_car)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="2036" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="Ar" valueReference="12" description="Amplitude of the random excitation force" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="Ar" valueReference="12" description="Amplitude of the random excitation force (paper model; not used by half_car)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="7.2" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda" valueReference="13" description="Terrain wavelength: omega = 2 pi V / lambda" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda" valueReference="13" description="Terrain wavelength: omega = 2 pi V / lambda (paper model; not used by half_car)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau" valueReference="14" description="Delay between front and rear wheel: phase = omega tau" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau" valueReference="14" description="Delay between front and rear wheel: phase = omega tau (paper model; half_car uses (l1 + l2) / V)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="dt" valueReference="15" description="Fixed internal RK4 step" causality="parameter" variability="fixed" initial="exact">
@@ -149,10 +152,10 @@
     <ScalarVariable name="pitch_acceleration" valueReference="25" description="Frame pitch acceleration theta1&apos;&apos;" causality="output" variability="continuous">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="front_wheel_force" valueReference="26" description="Front wheel excitation force Fr1" causality="output" variability="continuous">
+    <ScalarVariable name="front_wheel_force" valueReference="26" description="Front wheel excitation force Fr1 (half_car: the road term kt h + ct V h&apos;, not the tyre force)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear_wheel_force" valueReference="27" description="Rear wheel excitation force Fr2" causality="output" variability="continuous">
+    <ScalarVariable name="rear_wheel_force" valueReference="27" description="Rear wheel excitation force Fr2 (half_car: the road term kt h + ct V h&apos;, not the tyre force)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="model" valueReference="28" description="Equations of motion: paper (published, default) or half_car" causality="parameter" variability="fixed" initial="exact">
@@ -200,6 +203,24 @@
     <ScalarVariable name="max_steps_per_call" valueReference="42" description="Most internal steps one fmi2DoStep may take: a longer step is refused with fmi2Error" causality="parameter" variability="tunable" initial="exact">
       <Integer start="10000000"/>
     </ScalarVariable>
+    <ScalarVariable name="front_tyre_force" valueReference="43" description="Front tyre force on the road, static load included, never negative (half_car)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_tyre_force" valueReference="44" description="Rear tyre force on the road, static load included, never negative (half_car)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_contact_loss_fraction" valueReference="45" description="Fraction of the run so far with the front tyre off the road (half_car)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_contact_loss_fraction" valueReference="46" description="Fraction of the run so far with the rear tyre off the road (half_car)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_longest_airborne_time" valueReference="47" description="Longest interval so far with the front tyre off the road (half_car)" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_longest_airborne_time" valueReference="48" description="Longest interval so far with the rear tyre off the road (half_car)" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -217,6 +238,12 @@
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18"/>
@@ -236,6 +263,12 @@
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -232,13 +232,27 @@ impl SpectralReport {
             ));
         }
         for (index, mode) in self.modes.iter().enumerate() {
-            text.push_str(&format!(
-                "  mode {}: damped natural frequency {:.3} Hz, undamped {:.3} Hz, damping ratio {:.3}\n",
-                index + 1,
-                mode.damped_frequency_hz,
-                mode.natural_frequency_hz,
-                mode.damping_ratio
-            ));
+            if mode.time_constants_s.is_empty() {
+                text.push_str(&format!(
+                    "  mode {}: damped natural frequency {:.3} Hz, undamped {:.3} Hz, damping ratio {:.3}\n",
+                    index + 1,
+                    mode.damped_frequency_hz,
+                    mode.natural_frequency_hz,
+                    mode.damping_ratio
+                ));
+            } else {
+                let constants: Vec<String> = mode
+                    .time_constants_s
+                    .iter()
+                    .map(|value| format!("{value:.4} s"))
+                    .collect();
+                text.push_str(&format!(
+                    "  mode {}: not oscillating (damping ratio {:.3}), time constants {}\n",
+                    index + 1,
+                    mode.damping_ratio,
+                    constants.join(" and ")
+                ));
+            }
         }
         text.push_str("  dominant peaks:\n");
         for peak in &self.peaks {

@@ -2,6 +2,7 @@
 //! M q̈ + C q̇ + K q = F(t) of the paper or of the half-car, the terrain excitation or the
 //! ISO 8608 road, and the RK4 integration.
 
+pub mod contact;
 pub mod dynamics;
 pub mod excitation;
 pub mod outputs;

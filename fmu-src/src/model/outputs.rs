@@ -17,10 +17,16 @@ pub enum Output {
     SeatTravel,
     FrontRoadHeight,
     RearRoadHeight,
+    FrontTyreForce,
+    RearTyreForce,
+    FrontContactLossFraction,
+    RearContactLossFraction,
+    FrontLongestAirborneTime,
+    RearLongestAirborneTime,
 }
 
 impl Output {
-    pub const ALL: [Output; 14] = [
+    pub const ALL: [Output; 20] = [
         Output::SeatAcceleration,
         Output::SeatDisplacement,
         Output::SeatVelocity,
@@ -35,6 +41,12 @@ impl Output {
         Output::SeatTravel,
         Output::FrontRoadHeight,
         Output::RearRoadHeight,
+        Output::FrontTyreForce,
+        Output::RearTyreForce,
+        Output::FrontContactLossFraction,
+        Output::RearContactLossFraction,
+        Output::FrontLongestAirborneTime,
+        Output::RearLongestAirborneTime,
     ];
 }
 
@@ -57,6 +69,15 @@ pub struct Outputs {
     pub seat_travel: f64,
     pub front_road_height: f64,
     pub rear_road_height: f64,
+    /// The half-car's tyre forces, max(0, T) with the static load (compression positive), N.
+    pub front_tyre_force: f64,
+    pub rear_tyre_force: f64,
+    /// The fraction of the run's grid steps so far with the tyre off the road.
+    pub front_contact_loss_fraction: f64,
+    pub rear_contact_loss_fraction: f64,
+    /// The longest interval so far with the tyre off the road, s.
+    pub front_longest_airborne_time: f64,
+    pub rear_longest_airborne_time: f64,
 }
 
 impl Outputs {
@@ -77,6 +98,12 @@ impl Outputs {
             seat_travel: value(Output::SeatTravel),
             front_road_height: value(Output::FrontRoadHeight),
             rear_road_height: value(Output::RearRoadHeight),
+            front_tyre_force: value(Output::FrontTyreForce),
+            rear_tyre_force: value(Output::RearTyreForce),
+            front_contact_loss_fraction: value(Output::FrontContactLossFraction),
+            rear_contact_loss_fraction: value(Output::RearContactLossFraction),
+            front_longest_airborne_time: value(Output::FrontLongestAirborneTime),
+            rear_longest_airborne_time: value(Output::RearLongestAirborneTime),
         }
     }
 
@@ -96,6 +123,12 @@ impl Outputs {
             Output::SeatTravel => self.seat_travel,
             Output::FrontRoadHeight => self.front_road_height,
             Output::RearRoadHeight => self.rear_road_height,
+            Output::FrontTyreForce => self.front_tyre_force,
+            Output::RearTyreForce => self.rear_tyre_force,
+            Output::FrontContactLossFraction => self.front_contact_loss_fraction,
+            Output::RearContactLossFraction => self.rear_contact_loss_fraction,
+            Output::FrontLongestAirborneTime => self.front_longest_airborne_time,
+            Output::RearLongestAirborneTime => self.rear_longest_airborne_time,
         }
     }
 }

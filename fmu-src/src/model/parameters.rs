@@ -241,10 +241,10 @@ parameter_table! {
         "Pitch moment of inertia of the harvester body";
     FrameStiffness: frame_stiffness: f64 = 20_000.0,
         "k1", 3, Real, "N/m", fixed, NonNegative,
-        "Stiffness of the harvester frame suspension";
+        "Stiffness of the harvester frame suspension (paper model; not used by half_car)";
     FrameDamping: frame_damping: f64 = 800.0,
         "c1", 4, Real, "N.s/m", fixed, NonNegative,
-        "Damping coefficient of the harvester frame";
+        "Damping coefficient of the harvester frame (paper model; not used by half_car)";
     FrontWheelDistance: front_wheel_distance: f64 = 0.75,
         "l1", 5, Real, "m", fixed, NonNegative,
         "Distance from the body centre to the front wheel";
@@ -265,16 +265,16 @@ parameter_table! {
         "Harvester travelling speed";
     SinusoidAmplitude: sinusoid_amplitude: f64 = 2036.0,
         "As", 11, Real, "N", tunable, NonNegative,
-        "Amplitude of the periodic excitation force";
+        "Amplitude of the periodic excitation force (paper model; not used by half_car)";
     RandomAmplitude: random_amplitude: f64 = 7.2,
         "Ar", 12, Real, "N", tunable, NonNegative,
-        "Amplitude of the random excitation force";
+        "Amplitude of the random excitation force (paper model; not used by half_car)";
     TerrainWavelength: terrain_wavelength: f64 = 1.0,
         "lambda", 13, Real, "m", fixed, Positive,
-        "Terrain wavelength: omega = 2 pi V / lambda";
+        "Terrain wavelength: omega = 2 pi V / lambda (paper model; not used by half_car)";
     WheelDelay: wheel_delay: f64 = 0.1,
         "tau", 14, Real, "s", fixed, NonNegative,
-        "Delay between front and rear wheel: phase = omega tau";
+        "Delay between front and rear wheel: phase = omega tau (paper model; half_car uses (l1 + l2) / V)";
     SolverStep: solver_step: f64 = 0.002,
         "dt", 15, Real, "s", fixed, Positive,
         "Fixed internal RK4 step";

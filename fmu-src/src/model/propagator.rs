@@ -121,14 +121,27 @@ fn from_vector(vector: &SVector<f64, 6>) -> State {
 pub fn rk4_staged(
     system: &LinearSystem,
     state: State,
-    [start_forces, middle_forces, end_forces]: [WheelForces; 3],
+    forces: [WheelForces; 3],
     step: f64,
 ) -> State {
+    rk4_staged_by(system, state, forces, step, |_, forces| forces)
+}
+
+/// [`rk4_staged`] with each stage's forces adjusted to the stage's state by `adjust` (the
+/// tyres' loss of contact, see [`super::contact`]).
+pub fn rk4_staged_by(
+    system: &LinearSystem,
+    state: State,
+    [start_forces, middle_forces, end_forces]: [WheelForces; 3],
+    step: f64,
+    adjust: impl Fn(&State, WheelForces) -> WheelForces,
+) -> State {
     let half = 0.5 * step;
-    let rate1 = system.rate(&state, start_forces);
-    let rate2 = system.rate(&state.advanced(&rate1, half), middle_forces);
-    let rate3 = system.rate(&state.advanced(&rate2, half), middle_forces);
-    let rate4 = system.rate(&state.advanced(&rate3, step), end_forces);
+    let rate = |state: &State, forces: WheelForces| system.rate(state, adjust(state, forces));
+    let rate1 = rate(&state, start_forces);
+    let rate2 = rate(&state.advanced(&rate1, half), middle_forces);
+    let rate3 = rate(&state.advanced(&rate2, half), middle_forces);
+    let rate4 = rate(&state.advanced(&rate3, step), end_forces);
     let sixth = step / 6.0;
     State {
         displacement: state.displacement

@@ -14,10 +14,11 @@
 use super::dynamics::{LinearSystem, State, FRAME_DISPLACEMENT, PITCH_ANGLE, SEAT_DISPLACEMENT};
 use std::sync::Arc;
 
+use super::contact::{AirborneSteps, Contact};
 use super::excitation::{Excitation, WheelForces};
 use super::outputs::{Output, Outputs};
 use super::parameters::{InvalidParameter, ModelKind, ParameterId, Parameters};
-use super::propagator::{rk4_staged, Propagator};
+use super::propagator::{rk4_staged, rk4_staged_by, Propagator};
 use super::road::RoadProfile;
 use super::snapshot::{SnapshotError, SnapshotParts};
 
@@ -147,6 +148,10 @@ pub struct Simulation {
     point_forces: Option<WheelForces>,
     /// One grid step as a linear map (derived from the parameters, never serialised).
     propagator: Propagator,
+    /// The half-car's tyres (derived from the parameters), and how long each has been off
+    /// the road.
+    contact: Option<Contact>,
+    airborne: AirborneSteps,
 }
 
 /// The instant whose outputs are reported: a grid point (its time t0 + n·Δt) or an instant
@@ -193,6 +198,8 @@ impl Simulation {
         );
         let mut simulation = Simulation {
             propagator,
+            contact: contact_of(&parameters, &static_deflections),
+            airborne: AirborneSteps::default(),
             excitation,
             system,
             static_deflections,
@@ -262,7 +269,39 @@ impl Simulation {
             }
             Output::FrontRoadHeight => self.excitation.road_heights(self.point.time)[0],
             Output::RearRoadHeight => self.excitation.road_heights(self.point.time)[1],
+            Output::FrontTyreForce => self.tyre_forces()[0],
+            Output::RearTyreForce => self.tyre_forces()[1],
+            Output::FrontContactLossFraction => self.contact_loss_fraction(0),
+            Output::RearContactLossFraction => self.contact_loss_fraction(1),
+            Output::FrontLongestAirborneTime => self.longest_airborne_time(0),
+            Output::RearLongestAirborneTime => self.longest_airborne_time(1),
         }
+    }
+
+    /// The half-car's tyre forces at the current instant (zero for the paper's model).
+    fn tyre_forces(&mut self) -> [f64; 2] {
+        let forces = self.point_forces();
+        match &self.contact {
+            Some(contact) => contact.tyre_forces(&self.state, forces),
+            None => [0.0, 0.0],
+        }
+    }
+
+    fn contact_loss_fraction(&self, wheel: usize) -> f64 {
+        if self.step_count == 0 {
+            0.0
+        } else {
+            count_as_real(self.airborne.total[wheel]) / count_as_real(self.step_count)
+        }
+    }
+
+    fn longest_airborne_time(&self, wheel: usize) -> f64 {
+        count_as_real(self.airborne.longest[wheel]) * self.parameters.solver_step
+    }
+
+    /// How long each tyre has been off the road (grid steps).
+    pub fn airborne_steps(&self) -> &AirborneSteps {
+        &self.airborne
     }
 
     /// Every output at the current instant.
@@ -348,6 +387,7 @@ impl Simulation {
             &self.excitation.stage_force_map(),
         );
         self.static_deflections = static_deflections(&parameters, &self.system);
+        self.contact = contact_of(&parameters, &self.static_deflections);
         self.mark_current_output_point();
         Ok(())
     }
@@ -477,24 +517,59 @@ impl Simulation {
             Excitation::Terrain(terrain) => self
                 .propagator
                 .step_reduced(&state, terrain.grid_step_values(step_count)),
-            Excitation::Road(road) => self
-                .propagator
-                .step(&state, road.grid_stage_forces(step_count)),
+            Excitation::Road(road) => {
+                let forces = road.grid_stage_forces(step_count);
+                let linear = self.propagator.step(&state, forces);
+                let Some(contact) = &self.contact else {
+                    return linear;
+                };
+                // A step that starts and ends with both tyres on the road is the linear
+                // map; one that does not is taken stage by stage with the tyres' true
+                // forces (a loss of contact shorter than a step, between its ends, is not
+                // seen).
+                let next = if contact.in_contact(&state, forces[0])
+                    && contact.in_contact(&linear, forces[2])
+                {
+                    linear
+                } else {
+                    rk4_staged_by(
+                        &self.system,
+                        state,
+                        forces,
+                        self.parameters.solver_step,
+                        |state, forces| contact.effective_forces(state, forces),
+                    )
+                };
+                self.airborne.count(contact.tyre_forces(&next, forces[2]));
+                next
+            }
         }
     }
 
-    /// The same step stage by stage (the reference of the propagator).
+    /// The same step stage by stage, the tyres' contact checked at every stage (the reference
+    /// of the propagator).
     #[cfg(test)]
     fn grid_step_staged(&mut self, state: State, step_count: u64) -> State {
         let forces = self.excitation.grid_stage_forces(step_count);
-        rk4_staged(&self.system, state, forces, self.parameters.solver_step)
+        let step = self.parameters.solver_step;
+        match &self.contact {
+            None => rk4_staged(&self.system, state, forces, step),
+            Some(contact) => rk4_staged_by(&self.system, state, forces, step, |state, forces| {
+                contact.effective_forces(state, forces)
+            }),
+        }
     }
 
     /// The classical RK4 step of length `step` from `start` to `end`, with the forcing at the
     /// stage instants; the random force is that of interval `interval`.
     fn rk4_step(&mut self, state: State, start: f64, end: f64, step: f64, interval: u64) -> State {
         let forces = self.excitation.stage_forces(start, end, step, interval);
-        rk4_staged(&self.system, state, forces, step)
+        match &self.contact {
+            None => rk4_staged(&self.system, state, forces, step),
+            Some(contact) => rk4_staged_by(&self.system, state, forces, step, |state, forces| {
+                contact.effective_forces(state, forces)
+            }),
+        }
     }
 
     pub(super) fn snapshot_parts(&self) -> SnapshotParts {
@@ -505,6 +580,7 @@ impl Simulation {
             grid_state: self.grid_state,
             time: self.time,
             state: self.state,
+            airborne: self.airborne,
         }
     }
 
@@ -521,6 +597,7 @@ impl Simulation {
         simulation.grid_state = parts.grid_state;
         simulation.time = parts.time;
         simulation.state = parts.state;
+        simulation.airborne = parts.airborne;
         simulation.mark_current_output_point();
         Ok(simulation)
     }
@@ -609,6 +686,12 @@ fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
             number(grid_time)
         ));
     }
+    if !parts.airborne.is_consistent(n) {
+        return Err(format!(
+            "the tyres' counts off the road {:?} are not those of a run of {n} steps",
+            parts.airborne
+        ));
+    }
     if on_grid && parts.grid_state != parts.state {
         return Err(format!(
             "t = {} s is the grid point t0 + n·dt but the state there differs from the \
@@ -617,6 +700,11 @@ fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+/// The half-car's tyres, from its parameters and static deflections.
+fn contact_of(parameters: &Parameters, deflections: &StaticDeflections) -> Option<Contact> {
+    Contact::new(parameters, [deflections.front_tyre, deflections.rear_tyre])
 }
 
 /// The half-car's static deflections (zero for the paper's model, which carries no weight).
@@ -666,10 +754,14 @@ mod tests {
     }
 
     fn assert_agrees(name: &str, parameters: Parameters) {
+        assert_agrees_within(name, parameters, 1e-12);
+    }
+
+    fn assert_agrees_within(name: &str, parameters: Parameters, tolerance: f64) {
         let steps = (10.0 / parameters.solver_step).round() as u64;
         let relative = largest_relative_difference(parameters, steps);
         eprintln!("{name}: propagator vs staged RK4, largest relative difference {relative:e}");
-        assert!(relative <= 1e-12, "{name}: {relative:e}");
+        assert!(relative <= tolerance, "{name}: {relative:e}");
     }
 
     #[test]
@@ -685,7 +777,7 @@ mod tests {
                 ..Parameters::default()
             },
         );
-        for road_class in [1, 3, 8] {
+        for road_class in [1, 3] {
             assert_agrees(
                 &format!("half_car, class {road_class}"),
                 Parameters {
@@ -695,6 +787,113 @@ mod tests {
                 },
             );
         }
+        // Class H loses contact: the grid steps that do are taken stage by stage in both, but
+        // a step whose ends are in contact and a middle stage is not is the linear map in the
+        // propagated run only (a loss of contact shorter than a step, not seen).
+        let class_h = Parameters {
+            model: ModelKind::HalfCar,
+            road_class: 8,
+            ..Parameters::default()
+        };
+        let mut run = Simulation::new(class_h, 0.0).unwrap();
+        run.advance_to(10.0).unwrap();
+        assert!(run.output(Output::RearContactLossFraction) > 0.0);
+        assert_agrees_within("half_car, class 8, losing contact", class_h, 1e-10);
+    }
+
+    /// Lifted well above its static equilibrium and let go, the half-car leaves the road:
+    /// both tyre forces are zero, so the centre of mass of frame and seat falls freely,
+    /// z(t) = z(0) − g t²/2 (RK4 is exact for it), until a tyre touches down.
+    #[test]
+    fn a_half_car_let_go_above_the_road_falls_freely_until_a_tyre_touches_down() {
+        let parameters = Parameters {
+            model: ModelKind::HalfCar,
+            road_class: 1,
+            ..Parameters::default()
+        };
+        let mut simulation = Simulation::new(parameters, 0.0).unwrap();
+        let lift = 0.3;
+        let lifted = State {
+            displacement: nalgebra::Vector3::new(lift, 0.0, lift),
+            velocity: nalgebra::Vector3::zeros(),
+        };
+        (simulation.grid_state, simulation.state) = (lifted, lifted);
+        let (m1, m2) = (parameters.frame_mass, parameters.seat_mass);
+        let centre = |state: &State| {
+            (m1 * state.displacement[FRAME_DISPLACEMENT]
+                + m2 * state.displacement[SEAT_DISPLACEMENT])
+                / (m1 + m2)
+        };
+        let mut airborne_steps = 0;
+        for n in 1..=400u32 {
+            let time = f64::from(n) * parameters.solver_step;
+            simulation.advance_to(time).unwrap();
+            let forces = [
+                simulation.output(Output::FrontTyreForce),
+                simulation.output(Output::RearTyreForce),
+            ];
+            if forces.iter().any(|&force| force > 0.0) {
+                break;
+            }
+            airborne_steps = n;
+            let expected = lift - 0.5 * parameters.gravity * time * time;
+            let error = (centre(simulation.state()) - expected).abs();
+            assert!(error < 1e-12, "t = {time} s: error {error:e} m");
+        }
+        // A tyre touches down once the frame has fallen 0.3 m less the tyre's static
+        // deflection (the larger one first; the frame pitches a little meanwhile): ~0.23 s.
+        let deflections = simulation.static_deflections();
+        let fall = lift - deflections.front_tyre.max(deflections.rear_tyre);
+        let expected_steps = (2.0 * fall / parameters.gravity).sqrt() / parameters.solver_step;
+        assert!(
+            (f64::from(airborne_steps) - expected_steps).abs() < 0.1 * expected_steps,
+            "airborne for {airborne_steps} steps, about {expected_steps:.0} expected"
+        );
+        let longest = simulation.output(Output::FrontLongestAirborneTime);
+        assert!(longest >= f64::from(airborne_steps) * parameters.solver_step - 1e-12);
+        assert!(simulation.output(Output::FrontContactLossFraction) > 0.9);
+    }
+
+    /// On a rough road at speed the rear tyre of the half-car leaves the road part of the
+    /// time (its dynamic force's r.m.s. exceeds a third of its static load); on a smooth road
+    /// at the paper's speed it never does. In contact, the tyre force's mean is its static
+    /// load.
+    #[test]
+    fn tyres_leave_a_rough_road_at_speed_and_never_a_smooth_one() {
+        let run = |road_class: u8, travel_speed: f64| {
+            let parameters = Parameters {
+                model: ModelKind::HalfCar,
+                road_class,
+                travel_speed,
+                ..Parameters::default()
+            };
+            let mut simulation = Simulation::new(parameters, 0.0).unwrap();
+            let mut rear_force_sum = 0.0;
+            let steps = 30_000u32;
+            for n in 1..=steps {
+                simulation
+                    .advance_to(f64::from(n) * parameters.solver_step)
+                    .unwrap();
+                rear_force_sum += simulation.output(Output::RearTyreForce);
+            }
+            (
+                simulation.output(Output::FrontContactLossFraction),
+                simulation.output(Output::RearContactLossFraction),
+                rear_force_sum / f64::from(steps),
+                simulation.static_deflections().rear_tyre * parameters.rear_tyre_stiffness,
+            )
+        };
+        let (front, rear, mean, static_load) = run(2, 5.0 / 3.6);
+        assert_eq!((front, rear), (0.0, 0.0));
+        assert!(
+            (mean - static_load).abs() < 0.01 * static_load,
+            "{mean} N against {static_load} N"
+        );
+        let (_, rear, _, _) = run(6, 2.5);
+        assert!(
+            rear > 0.01 && rear < 0.5,
+            "class F at 2.5 m/s: rear off {rear}"
+        );
     }
 
     #[test]

@@ -2,7 +2,8 @@
 //!
 //! Layout (little-endian): the 8-byte tag, every parameter in table order as f64, the
 //! start time, the step count (u64), the grid state (6 × f64), the current instant and the
-//! state there (7 × f64). The random sequence and the matrices are rebuilt from the
+//! state there (7 × f64), and the tyres' steps off the road: total, current and longest
+//! interval, front then rear (6 × u64). The random sequence and the matrices are rebuilt from the
 //! parameters, so a restored run continues bit for bit as the original would. Decoding
 //! replays nothing (the random sequence seeks to any step count at once) and refuses bytes
 //! that are not the state of a run: parameters out of their domains, non-finite numbers, a
@@ -10,13 +11,14 @@
 
 use nalgebra::Vector3;
 
+use super::contact::AirborneSteps;
 use super::dynamics::State;
 use super::parameters::{ParameterId, Parameters};
 use super::simulation::Simulation;
 
-/// The tag, with the layout's version (03: `max_steps_per_call` joined the parameters).
-const TAG: &[u8; 8] = b"SEATHV03";
-const ENCODED_LENGTH: usize = 8 + 8 * ParameterId::ALL.len() + 8 + 8 + 6 * 8 + 8 + 6 * 8;
+/// The tag, with the layout's version (04: the tyres' counts off the road joined).
+const TAG: &[u8; 8] = b"SEATHV04";
+const ENCODED_LENGTH: usize = 8 + 8 * ParameterId::ALL.len() + 8 + 8 + 6 * 8 + 8 + 6 * 8 + 6 * 8;
 
 /// Why bytes could not be decoded into a simulation.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,6 +55,7 @@ pub(super) struct SnapshotParts {
     pub grid_state: State,
     pub time: f64,
     pub state: State,
+    pub airborne: AirborneSteps,
 }
 
 fn push_state(bytes: &mut Vec<u8>, state: &State) {
@@ -95,6 +98,13 @@ pub(super) fn encode(parts: &SnapshotParts) -> Vec<u8> {
     push_state(&mut bytes, &parts.grid_state);
     bytes.extend_from_slice(&parts.time.to_le_bytes());
     push_state(&mut bytes, &parts.state);
+    let counts = &parts.airborne;
+    for count in [counts.total, counts.current, counts.longest]
+        .iter()
+        .flatten()
+    {
+        bytes.extend_from_slice(&count.to_le_bytes());
+    }
     debug_assert_eq!(bytes.len(), ENCODED_LENGTH);
     bytes
 }
@@ -122,6 +132,13 @@ pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
     let grid_state = reader.state();
     let time = reader.real();
     let state = reader.state();
+    let mut count = || u64::from_le_bytes(reader.take8());
+    let mut pair = || [count(), count()];
+    let airborne = AirborneSteps {
+        total: pair(),
+        current: pair(),
+        longest: pair(),
+    };
     Ok(SnapshotParts {
         parameters,
         start_time,
@@ -129,6 +146,7 @@ pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
         grid_state,
         time,
         state,
+        airborne,
     })
 }
 
