@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{246dee31-ba71-5478-8e6e-9692b790ca8a}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{66af5d61-33ab-5abb-95d1-2b94e6f5da5c}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -71,6 +71,7 @@
   <VendorAnnotations>
     <Tool name="iso2631">
       <Rating variable="seat_acceleration" axis="z"/>
+      <Rating variable="seat_acceleration_x" axis="x"/>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>
@@ -221,6 +222,15 @@
     <ScalarVariable name="rear_longest_airborne_time" valueReference="48" description="Longest interval so far with the rear tyre off the road (half_car)" causality="output" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
+    <ScalarVariable name="Lc" valueReference="49" description="Tyre contact length: the road is averaged over it (enveloping; 0: none) (half_car)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hs" valueReference="50" description="Height of the seat above the frame&apos;s pitch axis, for the fore-aft axis (half_car)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat_acceleration_x" valueReference="51" description="Fore-aft seat acceleration from the frame&apos;s pitch, -hs theta1&apos;&apos; (half_car; 0 for the paper model)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -244,6 +254,7 @@
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
+      <Unknown index="52"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18"/>
@@ -269,6 +280,7 @@
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
+      <Unknown index="52"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

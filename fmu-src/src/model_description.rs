@@ -100,10 +100,14 @@ fn write_document(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
                     .create_element("Tool")
                     .with_attribute(("name", "iso2631"))
                     .write_inner_content(|writer| {
-                        writer
-                            .create_element("Rating")
-                            .with_attributes([("variable", "seat_acceleration"), ("axis", "z")])
-                            .write_empty()?;
+                        for (variable, axis) in
+                            [("seat_acceleration", "z"), ("seat_acceleration_x", "x")]
+                        {
+                            writer
+                                .create_element("Rating")
+                                .with_attributes([("variable", variable), ("axis", axis)])
+                                .write_empty()?;
+                        }
                         Ok(())
                     })?;
                 Ok(())

@@ -380,6 +380,13 @@ const OTHER_VARIABLES: &[(u32, Variable)] = &[
         "s",
         "Longest interval so far with the rear tyre off the road (half_car)",
     ),
+    output(
+        51,
+        Output::SeatAccelerationX,
+        "seat_acceleration_x",
+        "m/s2",
+        "Fore-aft seat acceleration from the frame's pitch, -hs theta1'' (half_car; 0 for the paper model)",
+    ),
     static_deflection(
         41,
         StaticId::Seat,

@@ -245,6 +245,11 @@ impl StreamedAxis {
 
     /// The assessment of the samples pushed, for a daily exposure of `exposure_hours`.
     pub fn finish(self, exposure_hours: f64) -> Result<Assessment, StreamedAssessError> {
+        assess_streamed(vec![self], exposure_hours)
+    }
+
+    /// The axis's summary.
+    fn summary(self) -> Result<(Axis, String, AxisSummary), StreamedAssessError> {
         if let Some((index, value)) = self.non_finite {
             return Err(Iso2631Error::NonFiniteSample { index, value }.into());
         }
@@ -269,11 +274,21 @@ impl StreamedAxis {
                 accumulator.finish()?
             }
         };
-        Ok(combine(
-            vec![(self.axis, self.source, summary)],
-            exposure_hours,
-        )?)
+        Ok((self.axis, self.source, summary))
     }
+}
+
+/// The assessment of several axes of one record, each rated as its samples arrived: the
+/// numbers of [`assess`] on the stored samples.
+pub fn assess_streamed(
+    axes: Vec<StreamedAxis>,
+    exposure_hours: f64,
+) -> Result<Assessment, StreamedAssessError> {
+    let summaries = axes
+        .into_iter()
+        .map(StreamedAxis::summary)
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(combine(summaries, exposure_hours)?)
 }
 
 /// The assessment built on the axes' summaries.

@@ -8,8 +8,10 @@
 //! - [`reproduce`]: study, GA, spectra and half-car into one typed [`report::Report`];
 //! - [`report`]: that report rendered to Markdown and to a self-contained HTML page.
 
+pub mod expected_design;
 pub mod model;
 pub mod published;
 pub mod report;
 pub mod reproduce;
+pub mod road_response;
 pub mod study;

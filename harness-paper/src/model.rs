@@ -39,6 +39,12 @@ pub struct HalfCarTerms {
     pub l2: f64,
     pub ls: f64,
     pub g: f64,
+    /// The seat's height above the pitch axis, m (the fore-aft axis).
+    pub hs: f64,
+    /// The tyres' contact length, m (the road's enveloping).
+    pub lc: f64,
+    /// The ISO 8608 road class, 1 (A) to 8 (H).
+    pub road_class: u8,
 }
 
 impl PaperModel {
@@ -61,6 +67,9 @@ impl PaperModel {
                 l2: value("l2")?,
                 ls: value("ls")?,
                 g: value("g")?,
+                hs: value("hs")?,
+                lc: value("Lc")?,
+                road_class: value("road_class")? as u8,
             })
         } else {
             None

@@ -164,7 +164,7 @@ fn the_half_car_pitch_stays_bounded() {
 #[test]
 fn the_generated_road_lies_in_its_iso_8608_class() {
     for road_class in [1u8, 3, 5, 8] {
-        let profile = RoadProfile::generate(7, road_class);
+        let profile = RoadProfile::generate(7, road_class, 0.0);
         let psd = welch_psd(profile.grid_heights(), 1.0 / ROAD_SPACING, 8192).unwrap();
         // Gd(n0) estimated from the PSD scaled back by (n/n0)² over 0.05–1 cycles/m.
         let estimates: Vec<f64> = psd

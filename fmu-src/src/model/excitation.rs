@@ -432,6 +432,31 @@ impl RoadExcitation {
         [start, middle, end]
     }
 
+    /// The tyres' stiffness forces kt·h on the road at t0, and their rates kt·V·h′: what the
+    /// static equilibrium on the road there, and its motion, balance.
+    pub fn start_forces(&self) -> (WheelForces, WheelForces) {
+        let front = 0.0;
+        let wheel = |wheel: usize, distance: f64| {
+            let (height, slope) = self.profile.evaluate(distance);
+            (
+                self.stiffness[wheel] * height,
+                self.stiffness[wheel] * self.speed * slope,
+            )
+        };
+        let (front_height, front_rate) = wheel(0, front);
+        let (rear_height, rear_rate) = wheel(1, front - self.wheelbase);
+        (
+            WheelForces {
+                front: front_height,
+                rear: rear_height,
+            },
+            WheelForces {
+                front: front_rate,
+                rear: rear_rate,
+            },
+        )
+    }
+
     /// Road heights under the front and the rear wheel, m.
     pub fn heights(&self, time: f64) -> [f64; 2] {
         let front = self.speed * (time - self.start_time);
@@ -473,14 +498,14 @@ impl Excitation {
         match parameters.model {
             ModelKind::Paper => Excitation::Terrain(TerrainExcitation::new(parameters, start_time)),
             ModelKind::HalfCar => {
+                let (seed, class, contact) = (
+                    parameters.seed,
+                    parameters.road_class,
+                    parameters.tyre_contact_length,
+                );
                 let profile = road
-                    .filter(|profile| profile.matches(parameters.seed, parameters.road_class))
-                    .unwrap_or_else(|| {
-                        Arc::new(RoadProfile::generate(
-                            parameters.seed,
-                            parameters.road_class,
-                        ))
-                    });
+                    .filter(|profile| profile.matches(seed, class, contact))
+                    .unwrap_or_else(|| Arc::new(RoadProfile::generate(seed, class, contact)));
                 Excitation::Road(RoadExcitation::new(parameters, start_time, profile))
             }
         }

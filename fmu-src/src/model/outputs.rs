@@ -23,10 +23,11 @@ pub enum Output {
     RearContactLossFraction,
     FrontLongestAirborneTime,
     RearLongestAirborneTime,
+    SeatAccelerationX,
 }
 
 impl Output {
-    pub const ALL: [Output; 20] = [
+    pub const ALL: [Output; 21] = [
         Output::SeatAcceleration,
         Output::SeatDisplacement,
         Output::SeatVelocity,
@@ -47,6 +48,7 @@ impl Output {
         Output::RearContactLossFraction,
         Output::FrontLongestAirborneTime,
         Output::RearLongestAirborneTime,
+        Output::SeatAccelerationX,
     ];
 }
 
@@ -78,6 +80,8 @@ pub struct Outputs {
     /// The longest interval so far with the tyre off the road, s.
     pub front_longest_airborne_time: f64,
     pub rear_longest_airborne_time: f64,
+    /// The half-car seat's fore-aft acceleration from the frame's pitch, −hs·θ̈1, m/s².
+    pub seat_acceleration_x: f64,
 }
 
 impl Outputs {
@@ -104,6 +108,7 @@ impl Outputs {
             rear_contact_loss_fraction: value(Output::RearContactLossFraction),
             front_longest_airborne_time: value(Output::FrontLongestAirborneTime),
             rear_longest_airborne_time: value(Output::RearLongestAirborneTime),
+            seat_acceleration_x: value(Output::SeatAccelerationX),
         }
     }
 
@@ -129,6 +134,7 @@ impl Outputs {
             Output::RearContactLossFraction => self.rear_contact_loss_fraction,
             Output::FrontLongestAirborneTime => self.front_longest_airborne_time,
             Output::RearLongestAirborneTime => self.rear_longest_airborne_time,
+            Output::SeatAccelerationX => self.seat_acceleration_x,
         }
     }
 }

@@ -308,6 +308,12 @@ parameter_table! {
     MaxStepsPerCall: max_steps_per_call: i32 = 10_000_000,
         "max_steps_per_call", 42, Integer, -, tunable, Integer { min: 1, max: i32::MAX },
         "Most internal steps one fmi2DoStep may take: a longer step is refused with fmi2Error";
+    TyreContactLength: tyre_contact_length: f64 = 0.25,
+        "Lc", 49, Real, "m", fixed, NonNegative,
+        "Tyre contact length: the road is averaged over it (enveloping; 0: none) (half_car)";
+    SeatHeight: seat_height: f64 = 1.0,
+        "hs", 50, Real, "m", fixed, Any,
+        "Height of the seat above the frame's pitch axis, for the fore-aft axis (half_car)";
 }
 
 impl fmt::Display for ParameterId {

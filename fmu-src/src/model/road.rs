@@ -1,15 +1,26 @@
 //! A random road profile of ISO 8608:2016 class A–H as a function of distance, for the
-//! half-car model.
+//! half-car model, as the tyre feels it.
 //!
-//! The displacement PSD is Gd(n) = Gd(n0)·(n/n0)^−2 with n0 = 0.1 cycles/m, over the standard's
-//! spatial frequencies 0.011 ≤ n ≤ 2.83 cycles/m; Gd(n0) is the geometric mean of the class
-//! (A: 16e-6 m³, each class four times the one before, H: 262144e-6 m³; ISO 8608 Table 1).
+//! The displacement PSD is Gd(n) = Gd(n0)·(n/n0)^−2 with n0 = 0.1 cycles/m; Gd(n0) is the
+//! geometric mean of the class (A: 16e-6 m³, each class four times the one before, H:
+//! 262144e-6 m³; ISO 8608 Table 1). The standard classifies roads over
+//! 0.011 ≤ n ≤ 2.83 cycles/m; the profile goes on, with the same law, to 10 cycles/m
+//! (wavelengths down to 0.1 m), because a tyre still transmits wavelengths shorter than
+//! 0.35 m, and the seat feels them (at 1.39 m/s, 2.83 cycles/m is 3.9 Hz, below Wk's 4–8 Hz
+//! peak). What the tyre does not transmit it filters by its contact patch (enveloping): the
+//! profile is averaged over the contact length Lc, the moving average that the International
+//! Roughness Index applies for a car tyre (250 mm; ASTM E1926, Sayers and Karamihas, *The
+//! Little Book of Profiling*, 1998). Its transfer is sin(π n Lc)/(π n Lc), applied to each
+//! line; Lc = 0 leaves the profile as synthesised.
+//!
 //! The profile is a sum of cosines at the lines n_k = k/L of a periodic road of length
-//! L = 65536 × 0.05 m = 3276.8 m, with amplitudes √(2·Gd(n_k)·Δn) and phases drawn from
-//! ChaCha20 (stream 1 of the seed, apart from the force sequence's stream 0). Heights and
-//! slopes are synthesised on the 0.05 m grid by inverse FFT and read between grid points by
-//! cubic Hermite interpolation, so the height is a smooth, deterministic function of distance:
-//! the rear wheel meets the front wheel's road a wheelbase later, whatever the master's steps.
+//! L = 131072 × 0.025 m = 3276.8 m, with amplitudes √(2·Gd(n_k)·Δn) and phases drawn from
+//! ChaCha20 (stream 1 of the seed, apart from the force sequence's stream 0), one per line in
+//! order, so the lines below 2.83 cycles/m have the phases they had on the shorter band.
+//! Heights and slopes are synthesised on the 0.025 m grid by inverse FFT and read between
+//! grid points by cubic Hermite interpolation, so the height is a smooth, deterministic
+//! function of distance: the rear wheel meets the front wheel's road a wheelbase later,
+//! whatever the master's steps.
 
 use rand_chacha::ChaCha20Rng;
 use rand_core::{Rng, SeedableRng};
@@ -17,13 +28,27 @@ use rustfft::num_complex::Complex64;
 use rustfft::FftPlanner;
 
 /// Points of the periodic grid.
-pub const ROAD_POINTS: usize = 1 << 16;
+pub const ROAD_POINTS: usize = 1 << 17;
 /// Grid spacing, m.
-pub const ROAD_SPACING: f64 = 0.05;
+pub const ROAD_SPACING: f64 = 0.025;
 /// Reference spatial frequency n0, cycles/m.
 pub const REFERENCE_SPATIAL_FREQUENCY: f64 = 0.1;
-/// The spatial frequencies ISO 8608 covers, cycles/m.
-pub const SPATIAL_FREQUENCY_RANGE: (f64, f64) = (0.011, 2.83);
+/// The spatial frequencies ISO 8608 classifies roads over, cycles/m.
+pub const CLASSIFICATION_RANGE: (f64, f64) = (0.011, 2.83);
+/// The spatial frequencies of the profile, cycles/m: the classification range, extended to
+/// the wavelengths a tyre still transmits.
+pub const SPATIAL_FREQUENCY_RANGE: (f64, f64) = (0.011, 10.0);
+
+/// The contact patch's averaging of a line of spatial frequency `frequency` (cycles/m) for a
+/// contact length `contact_length` (m): sin(π n Lc)/(π n Lc), 1 at Lc = 0.
+pub fn enveloping(frequency: f64, contact_length: f64) -> f64 {
+    let argument = std::f64::consts::PI * frequency * contact_length;
+    if argument == 0.0 {
+        1.0
+    } else {
+        argument.sin() / argument
+    }
+}
 
 /// Gd(n0) of a class, 1 (A) to 8 (H): the geometric mean of its range, m³.
 pub fn class_value(road_class: u8) -> f64 {
@@ -42,13 +67,14 @@ pub fn class_bounds(road_class: u8) -> (f64, f64) {
 pub struct RoadProfile {
     seed: i32,
     road_class: u8,
+    contact_length: f64,
     heights: Vec<f64>,
     slopes: Vec<f64>,
 }
 
 impl RoadProfile {
-    /// The profile of `seed` and `road_class` (1 to 8).
-    pub fn generate(seed: i32, road_class: u8) -> RoadProfile {
+    /// The profile of `seed` and `road_class` (1 to 8), enveloped over `contact_length` (m).
+    pub fn generate(seed: i32, road_class: u8, contact_length: f64) -> RoadProfile {
         let mut generator = ChaCha20Rng::seed_from_u64(i64::from(seed) as u64);
         generator.set_stream(1);
         let length = ROAD_POINTS as f64 * ROAD_SPACING;
@@ -73,7 +99,8 @@ impl RoadProfile {
                 continue;
             }
             let density = reference * (frequency / REFERENCE_SPATIAL_FREQUENCY).powi(-2);
-            let amplitude = (2.0 * density * line_spacing).sqrt();
+            let amplitude =
+                (2.0 * density * line_spacing).sqrt() * enveloping(frequency, contact_length);
             *height = Complex64::from_polar(amplitude, phase);
             *slope = *height * Complex64::new(0.0, 2.0 * std::f64::consts::PI * frequency);
         }
@@ -83,13 +110,16 @@ impl RoadProfile {
         RoadProfile {
             seed,
             road_class,
+            contact_length,
             heights: height_spectrum.iter().map(|value| value.re).collect(),
             slopes: slope_spectrum.iter().map(|value| value.re).collect(),
         }
     }
 
-    pub fn matches(&self, seed: i32, road_class: u8) -> bool {
-        self.seed == seed && self.road_class == road_class
+    pub fn matches(&self, seed: i32, road_class: u8, contact_length: f64) -> bool {
+        self.seed == seed
+            && self.road_class == road_class
+            && self.contact_length.to_bits() == contact_length.to_bits()
     }
 
     /// The period of the road, m.
@@ -133,14 +163,14 @@ mod tests {
 
     #[test]
     fn the_profile_is_reproducible_and_depends_on_seed_and_class() {
-        let first = RoadProfile::generate(1, 3);
-        assert_eq!(first, RoadProfile::generate(1, 3));
+        let first = RoadProfile::generate(1, 3, 0.0);
+        assert_eq!(first, RoadProfile::generate(1, 3, 0.0));
         assert_ne!(
             first.grid_heights(),
-            RoadProfile::generate(2, 3).grid_heights()
+            RoadProfile::generate(2, 3, 0.0).grid_heights()
         );
         // Class D is class C scaled by 2 in height (4 in PSD), with the same phases.
-        let class_d = RoadProfile::generate(1, 4);
+        let class_d = RoadProfile::generate(1, 4, 0.0);
         for (c, d) in first
             .grid_heights()
             .iter()
@@ -151,9 +181,43 @@ mod tests {
         }
     }
 
+    /// The enveloped road is the raw road with each line scaled by sin(π n Lc)/(π n Lc): its
+    /// spectrum divided by the raw one's, line by line, inside and beyond ISO 8608's band.
+    #[test]
+    fn the_contact_patch_scales_each_line_by_its_moving_average() {
+        let contact_length = 0.3;
+        let raw = RoadProfile::generate(9, 5, 0.0);
+        let enveloped = RoadProfile::generate(9, 5, contact_length);
+        let spectrum = |profile: &RoadProfile| {
+            let mut values: Vec<Complex64> = profile
+                .grid_heights()
+                .iter()
+                .map(|&height| Complex64::new(height, 0.0))
+                .collect();
+            FftPlanner::new()
+                .plan_fft_forward(ROAD_POINTS)
+                .process(&mut values);
+            values
+        };
+        let (raw, enveloped) = (spectrum(&raw), spectrum(&enveloped));
+        let length = ROAD_POINTS as f64 * ROAD_SPACING;
+        for frequency in [0.05, 1.0, 2.5, 3.0, 5.0, 9.5] {
+            let line = (frequency * length).round() as usize;
+            let ratio = enveloped[line] / raw[line];
+            let expected = enveloping(line as f64 / length, contact_length);
+            assert!(
+                (ratio.re - expected).abs() < 1e-9 && ratio.im.abs() < 1e-9,
+                "n = {frequency}: {ratio} against {expected}"
+            );
+        }
+        // Beyond 10 cycles/m there is nothing.
+        let line = (12.0 * length) as usize;
+        assert!(raw[line].norm() < 1e-12 * raw[(length) as usize].norm());
+    }
+
     #[test]
     fn interpolation_meets_the_grid_and_its_slope_is_the_derivative() {
-        let profile = RoadProfile::generate(4, 3);
+        let profile = RoadProfile::generate(4, 3, 0.3);
         for index in [0usize, 17, 40_000] {
             let (height, slope) = profile.evaluate(index as f64 * ROAD_SPACING);
             assert!((height - profile.heights[index]).abs() < 1e-15);

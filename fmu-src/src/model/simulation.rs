@@ -216,6 +216,8 @@ impl Simulation {
             },
             point_forces: None,
         };
+        let initial = simulation.initial_state();
+        (simulation.grid_state, simulation.state) = (initial, initial);
         simulation.mark_current_output_point();
         Ok(simulation)
     }
@@ -275,6 +277,11 @@ impl Simulation {
             Output::RearContactLossFraction => self.contact_loss_fraction(1),
             Output::FrontLongestAirborneTime => self.longest_airborne_time(0),
             Output::RearLongestAirborneTime => self.longest_airborne_time(1),
+            // A point hs above the pitch axis moves back by hs·θ1 when the nose rises.
+            Output::SeatAccelerationX => match self.parameters.model {
+                ModelKind::Paper => 0.0,
+                ModelKind::HalfCar => -self.parameters.seat_height * self.acceleration(PITCH_ANGLE),
+            },
         }
     }
 
@@ -343,12 +350,37 @@ impl Simulation {
         forces
     }
 
-    /// Whether the run is still where [`Simulation::new`] put it: at rest at its start time.
+    /// Whether the run is still where [`Simulation::new`] put it: at its start time in its
+    /// initial state (see [`Simulation::initial_state`]).
     pub fn is_at_rest_at_start(&self) -> bool {
+        let initial = self.initial_state();
         self.step_count == 0
             && self.time == self.start_time
-            && self.grid_state == State::default()
-            && self.state == State::default()
+            && self.grid_state == initial
+            && self.state == initial
+    }
+
+    /// Where a run starts: the paper's model at rest; the half-car in its static equilibrium
+    /// on the road heights under its wheels at t0, moving with it (the equilibrium's rate of
+    /// change as the wheels roll on), so that the road at t0 is not a step input.
+    pub fn initial_state(&self) -> State {
+        match &self.excitation {
+            Excitation::Terrain(_) => State::default(),
+            Excitation::Road(road) => {
+                let (heights, rates) = road.start_forces();
+                let solve = |forces: WheelForces| {
+                    self.system
+                        .stiffness
+                        .lu()
+                        .solve(&self.system.force_vector(forces))
+                        .unwrap_or_default()
+                };
+                State {
+                    displacement: solve(heights),
+                    velocity: solve(rates),
+                }
+            }
+        }
     }
 
     pub fn static_deflections(&self) -> &StaticDeflections {

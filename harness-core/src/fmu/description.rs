@@ -93,9 +93,9 @@ pub struct ModelInfo {
     pub default_step_size: Option<f64>,
     pub co_simulation: Option<Capabilities>,
     pub variables: Vec<VariableInfo>,
-    /// The output the FMU's author marks for an ISO 2631-1 rating, if any (see
-    /// [`rating_annotation`]).
-    pub rated_output: Option<RatedOutput>,
+    /// The outputs the FMU's author marks for an ISO 2631-1 rating, one per axis, in the
+    /// description's order (see [`rating_annotation`]).
+    pub rated_outputs: Vec<RatedOutput>,
 }
 
 /// The tool name of the vendor annotation that marks an output for an ISO 2631-1 rating.
@@ -176,9 +176,9 @@ impl ModelInfo {
             })
             .collect();
         let experiment = schema.default_experiment.as_ref();
-        let rated_output = rating_annotation(xml)?;
+        let rated_outputs = rating_annotation(xml)?;
         Ok(ModelInfo {
-            rated_output,
+            rated_outputs,
             fmi_version: schema.fmi_version.clone(),
             model_name: schema.model_name.clone(),
             guid: schema.guid.clone(),
@@ -211,12 +211,20 @@ impl ModelInfo {
         })
     }
 
-    /// The output to rate: `given`, else the one the FMU marks for rating (if any).
+    /// The output to rate: `given`, else the first the FMU marks for rating (if any).
     pub fn output_to_rate<'a>(&'a self, given: Option<&'a str>) -> Option<&'a str> {
         given.or(self
-            .rated_output
-            .as_ref()
+            .rated_outputs
+            .first()
             .map(|marked| marked.variable.as_str()))
+    }
+
+    /// The axis the FMU marks `name` as, if it marks it for rating.
+    pub fn marked_axis(&self, name: &str) -> Option<&str> {
+        self.rated_outputs
+            .iter()
+            .find(|marked| marked.variable == name)
+            .map(|marked| marked.axis.as_str())
     }
 
     pub fn variable(&self, name: &str) -> Option<&VariableInfo> {
@@ -338,23 +346,28 @@ pub fn enumeration_items(xml: &str) -> Result<HashMap<String, Vec<(String, i32)>
     Ok(types)
 }
 
-/// The output an FMU marks for an ISO 2631-1 rating, from its vendor annotation
+/// The outputs an FMU marks for an ISO 2631-1 rating, from its vendor annotation, one
+/// `Rating` per axis:
 ///
 /// ```xml
 /// <VendorAnnotations>
-///   <Tool name="iso2631"><Rating variable="NAME" axis="z"/></Tool>
+///   <Tool name="iso2631">
+///     <Rating variable="NAME" axis="z"/>
+///     <Rating variable="OTHER" axis="x"/>
+///   </Tool>
 /// </VendorAnnotations>
 /// ```
 ///
-/// `None` when the description has no such annotation.
-pub fn rating_annotation(xml: &str) -> Result<Option<RatedOutput>, String> {
+/// Empty when the description has no such annotation.
+pub fn rating_annotation(xml: &str) -> Result<Vec<RatedOutput>, String> {
+    let mut marked = Vec::new();
     let mut reader = Reader::from_str(xml);
     let mut in_vendor_annotations = false;
     let mut in_rating_tool = false;
     loop {
         match reader.read_event() {
             Err(error) => return Err(xml_error(&reader, &error)),
-            Ok(Event::Eof) => return Ok(None),
+            Ok(Event::Eof) => return Ok(marked),
             Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
                 let attribute = |key: &str| attribute(&element, key);
                 match element.name().as_ref() {
@@ -367,7 +380,7 @@ pub fn rating_annotation(xml: &str) -> Result<Option<RatedOutput>, String> {
                             "the iso2631 Rating annotation has no variable attribute".to_string(),
                         )?;
                         let axis = attribute("axis").unwrap_or_else(|| "z".to_string());
-                        return Ok(Some(RatedOutput { variable, axis }));
+                        marked.push(RatedOutput { variable, axis });
                     }
                     _ => {}
                 }

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness_core::assessment::StreamedAxis;
+use harness_core::assessment::{assess_streamed, StreamedAssessError, StreamedAxis};
 use harness_core::fmu::csv_output::TraceWriter;
 use harness_core::fmu::{Assignment, Experiment, Session};
 use harness_core::iso2631::{Axis, Weighting};
@@ -85,29 +85,37 @@ struct SimulationReport<'a> {
     warning: Option<String>,
 }
 
-/// The output to rate and its axis: the one asked for, else the FMU's mark.
-fn rated_output(
+/// The outputs to rate and their axes: the one asked for (its axis `--axis`, else the FMU's
+/// mark, else z), else every output the FMU marks, one per axis.
+fn rated_outputs(
     arguments: &SimulateArguments,
     info: &harness_core::fmu::ModelInfo,
-) -> Result<Option<(String, Axis)>> {
-    let Some(name) = info.output_to_rate(arguments.output.as_deref()) else {
-        return Ok(None);
+) -> Result<Vec<(String, Axis)>> {
+    let parse = |axis: &str| -> Result<Axis> {
+        axis.parse()
+            .with_context(|| format!("the FMU's rating annotation names the axis \"{axis}\""))
     };
-    let name = super::chosen_output(Some(name), info, "rate")?;
-    let marked = info.rated_output.as_ref();
-    let axis = match (arguments.axis, marked) {
-        (Some(axis), _) => axis,
-        (None, Some(marked)) if marked.variable == name => {
-            marked.axis.parse().with_context(|| {
-                format!(
-                    "the FMU's rating annotation names the axis \"{}\"",
-                    marked.axis
-                )
-            })?
+    if let Some(given) = arguments.output.as_deref() {
+        let name = super::chosen_output(Some(given), info, "rate")?;
+        let axis = match (arguments.axis, info.marked_axis(&name)) {
+            (Some(axis), _) => axis,
+            (None, Some(marked)) => parse(marked)?,
+            (None, None) => Axis::Z,
+        };
+        return Ok(vec![(name, axis)]);
+    }
+    let mut rated: Vec<(String, Axis)> = Vec::new();
+    for marked in &info.rated_outputs {
+        let name = super::chosen_output(Some(&marked.variable), info, "rate")?;
+        let axis = parse(&marked.axis)?;
+        if !rated.iter().any(|(_, other)| *other == axis) {
+            rated.push((name, axis));
         }
-        _ => Axis::Z,
-    };
-    Ok(Some((name, axis)))
+    }
+    if let (Some(axis), [(_, only)]) = (arguments.axis, rated.as_mut_slice()) {
+        *only = axis;
+    }
+    Ok(rated)
 }
 
 pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
@@ -126,44 +134,50 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         .or(fmu.info.default_step_size)
         .unwrap_or(0.002);
     let experiment = Experiment::new(arguments.start, stop, step)?;
-    let rated = rated_output(&arguments, &fmu.info)?;
+    let rated = rated_outputs(&arguments, &fmu.info)?;
     let mut recorded = arguments.record.clone();
-    match (&rated, &arguments.out) {
-        // Nothing is written: only the rated output is read from the FMU.
-        (Some((name, _)), None) => recorded = vec![name.clone()],
-        (Some((name, _)), Some(_)) if !recorded.is_empty() && !recorded.contains(name) => {
-            recorded.push(name.clone());
-        }
-        _ => {}
+    if arguments.out.is_none() {
+        // Nothing is written: only the rated outputs are read from the FMU.
+        recorded.clear();
     }
-    // The samples stream to the CSV as they are simulated; only the rated output, if any,
-    // is kept in memory.
+    if !(arguments.out.is_some() && recorded.is_empty()) {
+        for (name, _) in &rated {
+            if !recorded.contains(name) {
+                recorded.push(name.clone());
+            }
+        }
+    }
+    // The samples stream to the CSV as they are simulated; the rated outputs are assessed as
+    // they are simulated, in memory independent of the run's length. An error of the rating
+    // is reported after the run, which it does not stop.
     let mut session = Session::new(&fmu, &recorded)?;
     session.set_time_limit(arguments.timeout.map(std::time::Duration::from_secs_f64));
     let names = session.recorded_names().to_vec();
-    let rated_index = rated
-        .as_ref()
-        .and_then(|(name, _)| names.iter().position(|candidate| candidate == name));
-    // The rated output is assessed as it is simulated, in memory independent of the run's
-    // length; an error of the rating is reported after the run, which it does not stop.
-    let mut rating = match (&rated, rated_index) {
-        (Some((name, axis)), Some(_)) => Some(StreamedAxis::new(
-            *axis,
-            name,
-            arguments.weighting,
-            1.0 / step,
-            &arguments.evaluation.options(),
-        )),
-        _ => None,
-    };
+    let rated_indices: Vec<usize> = rated
+        .iter()
+        .filter_map(|(name, _)| names.iter().position(|candidate| candidate == name))
+        .collect();
+    let options = arguments.evaluation.options();
+    let mut rating: Option<Result<Vec<StreamedAxis>, StreamedAssessError>> =
+        (!rated.is_empty() && rated_indices.len() == rated.len()).then(|| {
+            rated
+                .iter()
+                .map(|(name, axis)| {
+                    StreamedAxis::new(*axis, name, arguments.weighting, 1.0 / step, &options)
+                })
+                .collect()
+        });
     let mut samples = 0usize;
     let mut last_time = arguments.start;
     let mut keep = |time: f64, values: &[f64]| {
         samples += 1;
         last_time = time;
-        if let (Some(Ok(axis)), Some(index)) = (&mut rating, rated_index) {
-            if let Err(error) = axis.push(values[index]) {
-                rating = Some(Err(error));
+        if let Some(Ok(axes)) = &mut rating {
+            for (axis, &index) in axes.iter_mut().zip(&rated_indices) {
+                if let Err(error) = axis.push(values[index]) {
+                    rating = Some(Err(error));
+                    return;
+                }
             }
         }
     };
@@ -201,20 +215,28 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             terminated_at
         }
     };
-    let (assessment, warning) = match (&rated, rating) {
-        (Some((name, _)), Some(rating)) => {
-            match rating
-                .map_err(anyhow::Error::from)
-                .and_then(|axis| rate(axis, samples, &arguments))
-            {
-                Ok(assessment) => (Some(assessment), None),
-                Err(error) => (
-                    None,
-                    Some(format!("{name} was not rated by ISO 2631-1: {error:#}")),
-                ),
-            }
-        }
-        _ => (None, None),
+    let rated_names = || {
+        rated
+            .iter()
+            .map(|(name, _)| name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let (assessment, warning) = match rating {
+        Some(rating) => match rating
+            .map_err(anyhow::Error::from)
+            .and_then(|axes| rate(axes, samples, &arguments))
+        {
+            Ok(assessment) => (Some(assessment), None),
+            Err(error) => (
+                None,
+                Some(format!(
+                    "{} was not rated by ISO 2631-1: {error:#}",
+                    rated_names()
+                )),
+            ),
+        },
+        None => (None, None),
     };
     if let Some(warning) = &warning {
         eprintln!("warning: {warning}");
@@ -229,7 +251,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             csv: arguments.out.as_ref().map(|out| out.display().to_string()),
             samples,
             terminated_at,
-            output: rated.as_ref().map(|(name, _)| name.as_str()),
+            output: rated.first().map(|(name, _)| name.as_str()),
             assessment,
             warning,
         });
@@ -283,12 +305,12 @@ fn run_isolated(path: &std::path::Path, arguments: &SimulateArguments) -> Result
 
 /// The ISO 2631-1 assessment of one recorded output.
 fn rate(
-    axis: StreamedAxis,
+    axes: Vec<StreamedAxis>,
     samples: usize,
     arguments: &SimulateArguments,
 ) -> Result<harness_core::assessment::Assessment> {
     if samples < 2 {
         bail!("the run recorded fewer than two samples");
     }
-    Ok(axis.finish(arguments.evaluation.hours)?)
+    Ok(assess_streamed(axes, arguments.evaluation.hours)?)
 }

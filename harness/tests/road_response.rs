@@ -1,0 +1,138 @@
+//! The half-car's expected response in the frequency domain (`harness_paper::road_response`)
+//! against the FMU's time-domain runs over many road samples.
+
+mod common;
+
+use std::collections::BTreeMap;
+
+use harness_core::assessment::{assess, AxisRecord};
+use harness_core::fmu::{open, Assignment, Experiment, Session};
+use harness_core::iso2631::{Axis, EvaluationOptions};
+use harness_paper::model::PaperModel;
+use harness_paper::road_response::road_response;
+
+/// The quadratic mean over `seeds` road samples of `seconds`-long runs of the FMU on
+/// `road_class` at `speed`: a_w of z (Wk) and x (Wd), and the largest fraction of the run a
+/// tyre spent off the road.
+fn time_domain(road_class: u8, speed: f64, seeds: i32, seconds: f64) -> ([f64; 2], f64) {
+    let fmu = open(common::packed_fmu()).unwrap();
+    let recorded = [
+        "seat_acceleration",
+        "seat_acceleration_x",
+        "front_contact_loss_fraction",
+        "rear_contact_loss_fraction",
+    ]
+    .map(String::from);
+    let mut session = Session::new(&fmu, &recorded).unwrap();
+    let experiment = Experiment::new(0.0, seconds, 0.002).unwrap();
+    let mut squares = [0.0; 2];
+    let mut contact_loss = 0.0f64;
+    for seed in 1..=seeds {
+        let settings = [
+            "model=half_car".to_string(),
+            format!("road_class={road_class}"),
+            format!("V={speed}"),
+            format!("seed={seed}"),
+        ];
+        let assignments: Vec<Assignment> = settings
+            .iter()
+            .map(|setting| Assignment::parse(&fmu.info, setting).unwrap())
+            .collect();
+        let trace = session.run(&assignments, &experiment).unwrap();
+        let records = [
+            (Axis::Z, "seat_acceleration"),
+            (Axis::X, "seat_acceleration_x"),
+        ]
+        .map(|(axis, name)| AxisRecord {
+            axis,
+            source: name.to_string(),
+            samples: trace.column(name).unwrap(),
+            weighting: None,
+        });
+        let assessment = assess(&records, 500.0, 8.0, &EvaluationOptions::default()).unwrap();
+        squares[0] += assessment.axes["z"].a_w.powi(2);
+        squares[1] += assessment.axes["x"].a_w.powi(2);
+        for name in ["front_contact_loss_fraction", "rear_contact_loss_fraction"] {
+            contact_loss = contact_loss.max(*trace.column(name).unwrap().last().unwrap());
+        }
+    }
+    (
+        squares.map(|sum| (sum / f64::from(seeds)).sqrt()),
+        contact_loss,
+    )
+}
+
+fn half_car(speed: f64) -> PaperModel {
+    let fmu = open(common::packed_fmu()).unwrap();
+    let values = BTreeMap::from([("model".to_string(), 2.0), ("V".to_string(), speed)]);
+    PaperModel::from_values(&fmu.info, &values).unwrap()
+}
+
+/// Table II's seat on class E at Table II's speed: the expected a_w (z, Wk) agrees with the
+/// quadratic mean of 20 runs of 60 s on different road samples within 3 %, and so does the
+/// fore-aft a_w (x, Wd) within 5 %.
+#[test]
+fn the_expected_seat_vibration_is_the_mean_of_many_road_samples() {
+    let speed = 5.0 / 3.6;
+    let expected = road_response(&half_car(speed), 5, speed).unwrap();
+    let ([z, x], contact_loss) = time_domain(5, speed, 20, 60.0);
+    eprintln!(
+        "class E at {speed:.3} m/s: a_wz expected {:.4}, 20 runs {z:.4}; a_wx expected {:.4}, \
+         20 runs {x:.4}; contact lost at most {contact_loss:.4} of a run, expected {:?}",
+        expected.a_w_z, expected.a_w_x, expected.contact_loss_probability
+    );
+    assert!(
+        (z / expected.a_w_z - 1.0).abs() < 0.03,
+        "a_wz: {z} against {}",
+        expected.a_w_z
+    );
+    assert!(
+        (x / expected.a_w_x - 1.0).abs() < 0.05,
+        "a_wx: {x} against {}",
+        expected.a_w_x
+    );
+}
+
+/// On expected values the half-car's seat design does not depend on a road sample: three GA
+/// seeds find the same k2 and c2 (within 1 %) and the same expected a_v (within 0.1 %).
+#[test]
+fn the_expected_value_design_is_the_same_from_three_ga_seeds() {
+    use harness_core::optimize::GaOptions;
+    use harness_paper::expected_design::{design_on_expected_values, DesignLimits};
+    let designs = design_on_expected_values(
+        &half_car(5.0 / 3.6),
+        5,
+        ["k2=2000:50000", "c2=500:20000"],
+        DesignLimits {
+            travel: 0.025,
+            sag: 0.05,
+        },
+        &GaOptions {
+            population_size: 20,
+            generations: 40,
+            ..GaOptions::default()
+        },
+        &[1, 2, 3],
+    )
+    .unwrap();
+    for design in &designs {
+        eprintln!(
+            "seed {}: k2 {:.1} N/m, c2 {:.1} N.s/m, a_v {:.4} m/s² (a_wz {:.4}), travel 3σ {:.4} m, sag {:.4} m",
+            design.seed,
+            design.k2,
+            design.c2,
+            design.response.vibration_total_value(),
+            design.response.a_w_z,
+            3.0 * design.response.seat_travel_rms,
+            design.sag
+        );
+    }
+    let first = &designs[0];
+    for design in &designs[1..] {
+        assert!((design.k2 / first.k2 - 1.0).abs() < 0.01, "{design:?}");
+        assert!((design.c2 / first.c2 - 1.0).abs() < 0.01, "{design:?}");
+        let ratio =
+            design.response.vibration_total_value() / first.response.vibration_total_value();
+        assert!((ratio - 1.0).abs() < 1e-3, "{design:?}");
+    }
+}
