@@ -136,3 +136,33 @@ fn the_expected_value_design_is_the_same_from_three_ga_seeds() {
         assert!((ratio - 1.0).abs() < 1e-3, "{design:?}");
     }
 }
+
+/// Three points of `harness guidance` (8 h a day, Table II's seat) against the FMU in the
+/// time domain: the A(8) of 12 runs of 60 s on different road samples (their quadratic mean)
+/// within 5 % of the guidance's expected A(8), at speeds near the class's action-value
+/// crossing.
+#[test]
+fn three_points_of_the_speed_guidance_hold_in_the_time_domain() {
+    use harness_paper::guidance::{guidance, GuidanceSettings};
+    for (road_class, speed) in [(3u8, 1.25), (4, 0.9), (5, 0.7)] {
+        let settings = GuidanceSettings {
+            hours: 8.0,
+            other_tasks: Vec::new(),
+            speeds: vec![speed],
+        };
+        let classes = guidance(&half_car(speed), &settings).unwrap();
+        let expected = classes[usize::from(road_class) - 1].points[0];
+        let ([z, x], contact_loss) = time_domain(road_class, speed, 12, 60.0);
+        let a8 = (1.4 * x).max(z);
+        eprintln!(
+            "class {road_class} at {speed} m/s: A(8) expected {:.4}, time domain {a8:.4} \
+             (a_wz {z:.4}, a_wx {x:.4}); contact lost at most {contact_loss}",
+            expected.a8
+        );
+        assert!(
+            (a8 / expected.a8 - 1.0).abs() < 0.05,
+            "class {road_class} at {speed} m/s: {a8} against {}",
+            expected.a8
+        );
+    }
+}

@@ -1,6 +1,7 @@
 //! The command line: one subcommand per module.
 
 mod assess;
+mod guidance;
 mod info;
 mod optimize;
 mod reproduce;
@@ -64,6 +65,7 @@ enum Command {
     Info(info::InfoArguments),
     Optimize(optimize::OptimizeArguments),
     Study(study::StudyArguments),
+    Guidance(guidance::GuidanceArguments),
     Spectrum(spectrum::SpectrumArguments),
     Reproduce(reproduce::ReproduceArguments),
     /// Answers designs for `optimize --isolate` (started by the harness, not by users).
@@ -79,6 +81,7 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
         Command::Info(arguments) => info::run(arguments, &limits),
         Command::Optimize(arguments) => optimize::run(arguments, &limits),
         Command::Study(arguments) => study::run(arguments, &limits),
+        Command::Guidance(arguments) => guidance::run(arguments, &limits),
         Command::Spectrum(arguments) => spectrum::run(arguments, &limits),
         Command::Reproduce(arguments) => reproduce::run(arguments, &limits),
         Command::Worker => Ok(harness_core::design::serve_designs(

@@ -1,0 +1,129 @@
+//! `harness guidance`: the highest travelling speed on each ISO 8608 road class that keeps
+//! the operator's daily exposure below the EU action and limit values, for a seat design.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use harness_core::fmu::{ArchiveLimits, Assignment, Value};
+use harness_paper::guidance::{csv, figure, guidance, markdown_table, GuidanceSettings, Task};
+use harness_paper::model::PaperModel;
+
+#[derive(Debug, Args)]
+#[command(
+    about = "Speed guidance: the highest speed per ISO 8608 class keeping A(8) below the EU action and limit values",
+    after_help = "Examples:\n  harness guidance\n  harness guidance --set k2=15690 --set c2=1223 --hours 6 --task 0.3:2\n  harness guidance --speeds 0.1:2:0.05 --out guidance --json\n\nThe half-car model's expected values (frequency domain) for the seat of the --set values \
+(Table II's by default). Writes guidance.md, guidance.csv, guidance.json and guidance.png/.svg \
+(A(8) against speed) into --out."
+)]
+pub struct GuidanceArguments {
+    /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
+    fmu: Option<PathBuf>,
+    /// A parameter of the half-car, NAME=VALUE (repeatable), e.g. k2=15690.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Hours a day of riding.
+    #[arg(long, default_value_t = 8.0)]
+    hours: f64,
+    /// Another task of the day: its dominant k·a_w (m/s²) and its hours, A_W:HOURS
+    /// (repeatable).
+    #[arg(long = "task", value_name = "A_W:HOURS")]
+    tasks: Vec<String>,
+    /// The speeds, MIN:MAX:STEP in m/s.
+    #[arg(long, default_value = "0.1:3:0.05", value_name = "MIN:MAX:STEP")]
+    speeds: String,
+    /// Folder for the table, the CSV, the JSON and the figure.
+    #[arg(long, default_value = "guidance", value_name = "DIR")]
+    out: PathBuf,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+fn numbers(text: &str, count: usize, what: &str) -> Result<Vec<f64>> {
+    let values = text
+        .split(':')
+        .map(|part| part.trim().parse::<f64>())
+        .collect::<Result<Vec<_>, _>>()
+        .ok()
+        .filter(|values| values.len() == count && values.iter().all(|value| value.is_finite()));
+    values.with_context(|| format!("{what} \"{text}\" is not {count} numbers separated by ':'"))
+}
+
+fn speeds(text: &str) -> Result<Vec<f64>> {
+    let values = numbers(text, 3, "--speeds")?;
+    let (low, high, step) = (values[0], values[1], values[2]);
+    if !(low > 0.0 && high >= low && step > 0.0) {
+        bail!("--speeds {text}: needs 0 < MIN ≤ MAX and STEP > 0");
+    }
+    let count = ((high - low) / step + 1e-9).floor() as usize + 1;
+    if count > 10_000 {
+        bail!("--speeds {text}: {count} speeds, more than 10 000");
+    }
+    Ok((0..count).map(|index| low + index as f64 * step).collect())
+}
+
+pub fn run(arguments: GuidanceArguments, limits: &ArchiveLimits) -> Result<()> {
+    let path = super::fmu_path(arguments.fmu)?;
+    let fmu = harness_core::fmu::describe(&path, limits)?;
+    let mut values = BTreeMap::from([("model".to_string(), 2.0)]);
+    for text in &arguments.set {
+        let assignment = Assignment::parse(&fmu, text)?;
+        let value = match assignment.value {
+            Value::Real(value) => value,
+            Value::Integer(value) => f64::from(value),
+            _ => bail!("--set {text}: guidance takes numeric parameters only"),
+        };
+        values.insert(assignment.name, value);
+    }
+    if values["model"] != 2.0 {
+        bail!("speed guidance is for the half-car model (model=half_car)");
+    }
+    let model = PaperModel::from_values(&fmu, &values)
+        .context("the FMU lacks the half-car's variables: guidance needs SeatHarvester")?;
+    let settings = GuidanceSettings {
+        hours: arguments.hours,
+        other_tasks: arguments
+            .tasks
+            .iter()
+            .map(|text| {
+                numbers(text, 2, "--task").map(|values| Task {
+                    a_w: values[0],
+                    hours: values[1],
+                })
+            })
+            .collect::<Result<_>>()?,
+        speeds: speeds(&arguments.speeds)?,
+    };
+    let classes = guidance(&model, &settings)?;
+    let table = markdown_table(&classes, &settings);
+    let report = serde_json::json!({ "settings": settings, "model": model, "classes": classes });
+    let mut files = harness_core::output::FileSet::new();
+    std::fs::create_dir_all(&arguments.out)
+        .with_context(|| format!("creating {}", arguments.out.display()))?;
+    files.add(&arguments.out.join("guidance.md"), table.as_bytes())?;
+    files.add(
+        &arguments.out.join("guidance.csv"),
+        csv(&classes).as_bytes(),
+    )?;
+    files.add(
+        &arguments.out.join("guidance.json"),
+        serde_json::to_string_pretty(&report)?.as_bytes(),
+    )?;
+    harness_core::plot::stage(
+        &figure(&classes, &settings),
+        &arguments.out.join("guidance"),
+        &mut files,
+    )?;
+    files.commit()?;
+    if arguments.json {
+        return super::print_json(&report);
+    }
+    print!("{table}");
+    println!(
+        "Wrote {0}/guidance.md, {0}/guidance.csv, {0}/guidance.json, {0}/guidance.png/.svg",
+        arguments.out.display()
+    );
+    Ok(())
+}
