@@ -12,7 +12,7 @@ use std::time::Duration;
 use crate::isolation::{Worker, WorkerCommand};
 use crate::objective::{
     check_design_variables, DesignEvaluator, FailedDesign, FailureLog, IsolatedDesignEvaluator,
-    ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint, WorkerAnswer,
+    ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint, RatedAxis, WorkerAnswer,
 };
 use crate::optimize::{
     parse_variable, with_threaded_evaluator, Evaluation, GaOptions, GenerationRecord,
@@ -33,8 +33,11 @@ pub struct OptimizeSettings {
     /// Stop after this many generations without improvement.
     pub stall: Option<usize>,
     pub objective: ObjectiveKind,
-    /// The acceleration output to minimise.
+    /// The acceleration output to minimise (`raw`, `wk`).
     pub output: String,
+    /// The outputs rated as seat axes by the `a8` and `av` objectives.
+    #[serde(default)]
+    pub axes: Vec<RatedAxis>,
     /// Limits on outputs' peak absolute values.
     pub constraints: Vec<PeakConstraint>,
     /// Other parameters set in every run, NAME=VALUE each.
@@ -207,9 +210,14 @@ impl OptimizeSettings {
             find_variable(&fmu.info, &constraint.output)
                 .map_err(|error| DesignError::Settings(format!("a constraint: {error}")))?;
         }
+        for rated in &self.axes {
+            find_variable(&fmu.info, &rated.output)
+                .map_err(|error| DesignError::Settings(format!("a rated axis: {error}")))?;
+        }
         Ok(ObjectiveSpec {
             output: self.output.clone(),
             kind: self.objective,
+            axes: self.axes.clone(),
             experiment: Experiment::new(0.0, self.stop, self.step)?,
             fixed,
             constraints: self.constraints.clone(),
@@ -359,13 +367,23 @@ pub fn describe(report: &OptimizeReport) -> String {
             first.reason
         ));
     }
+    let axes = || {
+        report
+            .objective
+            .axes
+            .iter()
+            .map(|rated| format!("{} ({})", rated.output, rated.axis))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let objective = match report.objective.kind {
+        ObjectiveKind::Raw => format!("unweighted r.m.s. of {}", report.objective.output),
+        ObjectiveKind::Wk => format!("Wk-weighted r.m.s. of {}", report.objective.output),
+        ObjectiveKind::A8 => format!("A(8), the largest k·a_w, of {}", axes()),
+        ObjectiveKind::Av => format!("vibration total value a_v of {}", axes()),
+    };
     text.push_str(&format!(
-        "Objective: {} r.m.s. of {} over {} s\n",
-        match report.objective.kind {
-            ObjectiveKind::Raw => "unweighted",
-            ObjectiveKind::Wk => "Wk-weighted",
-        },
-        report.objective.output,
+        "Objective: {objective} over {} s\n",
         report.objective.experiment.stop_time
     ));
     for (variable, value) in result.variables.iter().zip(&result.best_values) {

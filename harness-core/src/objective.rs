@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError, Session, Value, ValueType};
-use crate::iso2631::{Iso2631Error, Weighting, WeightingFilter};
+use crate::iso2631::{Axis, Iso2631Error, Weighting, WeightingFilter};
 use crate::optimize::{Evaluation, Variable};
 
 /// What is minimised.
@@ -16,6 +16,25 @@ pub enum ObjectiveKind {
     Raw,
     /// ISO 2631-1 Wk-weighted r.m.s. acceleration a_w (the vertical seat axis).
     Wk,
+    /// A(8) for 8 h a day over the rated axes: the largest k·a_w (Wd and k = 1.4 for x and y,
+    /// Wk and k = 1 for z), which sets the daily exposure of Directive 2002/44/EC.
+    A8,
+    /// The vibration total value a_v = √(Σ (k·a_w)²) over the rated axes, health factors.
+    Av,
+}
+
+impl ObjectiveKind {
+    /// Whether the objective rates several axes (the spec's `axes`) rather than one output.
+    pub fn is_multi_axis(self) -> bool {
+        matches!(self, ObjectiveKind::A8 | ObjectiveKind::Av)
+    }
+}
+
+/// An output rated as one seat axis by the multi-axis objectives.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, serde::Deserialize)]
+pub struct RatedAxis {
+    pub output: String,
+    pub axis: Axis,
 }
 
 /// A limit on the peak absolute value of a recorded output (a suspension's travel, say).
@@ -28,12 +47,14 @@ pub struct PeakConstraint {
 impl std::str::FromStr for ObjectiveKind {
     type Err = String;
 
-    /// `raw` or `wk`.
+    /// `raw`, `wk`, `a8` or `av`.
     fn from_str(text: &str) -> Result<Self, Self::Err> {
         match text.to_ascii_lowercase().as_str() {
             "raw" => Ok(ObjectiveKind::Raw),
             "wk" => Ok(ObjectiveKind::Wk),
-            _ => Err(format!("\"{text}\" is not an objective: raw or wk")),
+            "a8" => Ok(ObjectiveKind::A8),
+            "av" => Ok(ObjectiveKind::Av),
+            _ => Err(format!("\"{text}\" is not an objective: raw, wk, a8 or av")),
         }
     }
 }
@@ -68,6 +89,8 @@ impl std::str::FromStr for PeakConstraint {
 pub struct ObjectiveSpec {
     pub output: String,
     pub kind: ObjectiveKind,
+    /// The axes of [`ObjectiveKind::A8`] and [`ObjectiveKind::Av`] (unused otherwise).
+    pub axes: Vec<RatedAxis>,
     pub experiment: Experiment,
     /// Values set in every run besides the design variables (`--set`).
     #[serde(skip)]
@@ -148,6 +171,9 @@ pub struct DesignEvaluator<'a> {
     spec: &'a ObjectiveSpec,
     design_references: Vec<(String, u32)>,
     filter: Option<WeightingFilter>,
+    /// The multi-axis objectives' weighting and health factor per axis, the axes recorded
+    /// first in the spec's order.
+    axis_filters: Vec<(WeightingFilter, f64)>,
     assignments: Vec<Assignment>,
     /// The peak magnitude of each recorded output in the last run.
     peaks: Vec<f64>,
@@ -162,7 +188,17 @@ impl<'a> DesignEvaluator<'a> {
         spec: &'a ObjectiveSpec,
         variables: &[Variable],
     ) -> Result<Self, ObjectiveError> {
-        let mut recorded = vec![spec.output.clone()];
+        let mut recorded = if spec.kind.is_multi_axis() {
+            if spec.axes.is_empty() {
+                return Err(ObjectiveError::Variable {
+                    name: "objective".into(),
+                    reason: "a8 and av need the outputs to rate and their axes".into(),
+                });
+            }
+            spec.axes.iter().map(|rated| rated.output.clone()).collect()
+        } else {
+            vec![spec.output.clone()]
+        };
         for constraint in &spec.constraints {
             if !recorded.contains(&constraint.output) {
                 recorded.push(constraint.output.clone());
@@ -188,12 +224,23 @@ impl<'a> DesignEvaluator<'a> {
                 Ok((info.name.clone(), info.value_reference))
             })
             .collect::<Result<_, FmuError>>()?;
+        let rate = 1.0 / spec.experiment.step_size;
         let filter = match spec.kind {
-            ObjectiveKind::Raw => None,
-            ObjectiveKind::Wk => Some(WeightingFilter::new(
-                Weighting::Wk,
-                1.0 / spec.experiment.step_size,
-            )?),
+            ObjectiveKind::Wk => Some(WeightingFilter::new(Weighting::Wk, rate)?),
+            _ => None,
+        };
+        let axis_filters = if spec.kind.is_multi_axis() {
+            spec.axes
+                .iter()
+                .map(|rated| {
+                    Ok((
+                        WeightingFilter::new(rated.axis.seated_weighting(), rate)?,
+                        rated.axis.health_factor(),
+                    ))
+                })
+                .collect::<Result<Vec<_>, Iso2631Error>>()?
+        } else {
+            Vec::new()
         };
         Ok(DesignEvaluator {
             fmu,
@@ -202,6 +249,7 @@ impl<'a> DesignEvaluator<'a> {
             spec,
             design_references,
             filter,
+            axis_filters,
             assignments: Vec::new(),
             peaks: vec![0.0; recorded_count],
             constraint_columns,
@@ -233,28 +281,56 @@ impl<'a> DesignEvaluator<'a> {
         // sums run in the order of the samples, as `root_mean_square` and `peak_magnitude`
         // sum a stored trace, so the numbers are the same.
         let mut weighting = self.filter.as_ref().map(WeightingFilter::stream);
+        let mut axis_streams: Vec<_> = self
+            .axis_filters
+            .iter()
+            .map(|(filter, _)| filter.stream())
+            .collect();
+        let mut axis_squares = vec![0.0; axis_streams.len()];
         let mut squares = 0.0;
         let mut samples = 0usize;
         let peaks = &mut self.peaks;
         peaks.iter_mut().for_each(|peak| *peak = 0.0);
         self.session
             .run_with(&self.assignments, &self.spec.experiment, |_, values| {
-                // The objective's output is recorded first.
-                let value = match weighting.as_mut() {
-                    None => values[0],
-                    Some(stream) => stream.process(values[0]),
-                };
-                squares += value * value;
+                // The objective's output (or its axes' outputs) is recorded first.
+                if axis_streams.is_empty() {
+                    let value = match weighting.as_mut() {
+                        None => values[0],
+                        Some(stream) => stream.process(values[0]),
+                    };
+                    squares += value * value;
+                } else {
+                    for ((stream, sum), value) in
+                        axis_streams.iter_mut().zip(&mut axis_squares).zip(values)
+                    {
+                        let weighted = stream.process(*value);
+                        *sum += weighted * weighted;
+                    }
+                }
                 samples += 1;
                 for (peak, value) in peaks.iter_mut().zip(values) {
                     *peak = peak.max(value.abs());
                 }
                 Ok(())
             })?;
-        let objective = if samples == 0 {
-            0.0
-        } else {
-            (squares / samples as f64).sqrt()
+        let count = samples.max(1) as f64;
+        let factored: Vec<f64> = axis_squares
+            .iter()
+            .zip(&self.axis_filters)
+            .map(|(sum, (_, factor))| factor * (sum / count).sqrt())
+            .collect();
+        let objective = match self.spec.kind {
+            _ if samples == 0 => 0.0,
+            ObjectiveKind::A8 => factored
+                .iter()
+                .fold(0.0, |most: f64, &value| most.max(value)),
+            ObjectiveKind::Av => factored
+                .iter()
+                .map(|value| value * value)
+                .sum::<f64>()
+                .sqrt(),
+            ObjectiveKind::Raw | ObjectiveKind::Wk => (squares / samples as f64).sqrt(),
         };
         let violation = self
             .spec

@@ -9,6 +9,7 @@
 //! - [`report`]: that report rendered to Markdown and to a self-contained HTML page.
 
 pub mod expected_design;
+pub mod expected_section;
 pub mod guidance;
 pub mod model;
 pub mod published;

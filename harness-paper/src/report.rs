@@ -28,6 +28,7 @@ pub struct Report {
     pub ga: GaSection,
     pub spectra: Vec<SpectrumEntry>,
     pub half_car: HalfCarSection,
+    pub expected: crate::expected_section::ExpectedSection,
     pub flaws: FlawsSection,
 }
 

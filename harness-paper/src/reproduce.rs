@@ -58,6 +58,8 @@ pub enum ReproduceError {
     Spectral(#[from] SpectralError),
     #[error(transparent)]
     Plot(#[from] PlotError),
+    #[error(transparent)]
+    Expected(#[from] crate::expected_section::ExpectedSectionError),
     #[error("{0}")]
     Settings(String),
 }
@@ -83,6 +85,7 @@ fn table_three_settings(settings: &ReproduceSettings, seed: u64) -> OptimizeSett
         stall: None,
         objective: ObjectiveKind::Raw,
         output: "seat_acceleration".into(),
+        axes: Vec::new(),
         constraints: Vec::new(),
         set: Vec::new(),
         stop: 10.0,
@@ -269,6 +272,24 @@ pub fn reproduce(
     )?;
     let half_car_study = run_and_write_study(fmu, &road, &experiment, &out.join("study-half-car"))?;
 
+    progress.stage("half-car on expected values: seat design, tyres, speed guidance");
+    let expected = crate::expected_section::expected_section(
+        fmu,
+        HALF_CAR_ROAD_CLASS as u8,
+        [published::TABLE_III[1], published::TABLE_III[2]],
+        crate::expected_design::DesignLimits {
+            travel: HALF_CAR_TRAVEL_LIMIT,
+            sag: HALF_CAR_SAG_LIMIT,
+        },
+        &harness_core::optimize::GaOptions {
+            population_size: settings.population,
+            generations: settings.generations,
+            ..harness_core::optimize::GaOptions::default()
+        },
+        &settings.seeds,
+        out,
+    )?;
+
     progress.stage("pitch drift");
     let long = Experiment::new(0.0, 60.0, 0.002)?;
     let long_run = harness_core::fmu::simulate(fmu, &[], &long, &["pitch_angle".to_string()])?;
@@ -365,6 +386,7 @@ pub fn reproduce(
             paper_rank,
             spectrum: half_car_spectrum,
         },
+        expected,
         flaws: FlawsSection {
             baseline_pitch: baseline.final_pitch,
             paper_pitch: paper.final_pitch,

@@ -104,6 +104,13 @@ pub struct CaseResult {
     pub a_w: f64,
     /// Vibration dose value of the Wk-weighted seat acceleration, m/s^1.75.
     pub vdv: f64,
+    /// Wd-weighted r.m.s. fore-aft seat acceleration (the half-car; 0 for the paper's model,
+    /// which is vertical), m/s².
+    pub a_w_x: f64,
+    /// A(8) for 8 h a day of the run: the larger of 1.4·a_wx and a_wz, m/s².
+    pub a8: f64,
+    /// The fraction of the run each tyre spent off the road (front, rear; the half-car).
+    pub contact_loss: [f64; 2],
     pub peak_seat_displacement: f64,
     pub peak_frame_displacement: f64,
     /// Frame pitch at the end of the run, rad.
@@ -126,11 +133,14 @@ pub enum StudyError {
     Write { path: String, reason: String },
 }
 
-const RECORDED: [&str; 4] = [
+const RECORDED: [&str; 7] = [
     "seat_acceleration",
     "seat_displacement",
     "frame_displacement",
     "pitch_angle",
+    "seat_acceleration_x",
+    "front_contact_loss_fraction",
+    "rear_contact_loss_fraction",
 ];
 
 /// Runs every case on one FMU instance (reset between cases).
@@ -173,11 +183,24 @@ pub fn run_study(
             };
             let summary = evaluate_axis(&traces.seat_acceleration, sample_rate_hz, Weighting::Wk)
                 .map_err(iso_error)?;
+            let fore_aft = evaluate_axis(
+                &column("seat_acceleration_x"),
+                sample_rate_hz,
+                Weighting::Wd,
+            )
+            .map_err(iso_error)?;
+            let last = |name: &str| trace.column(name).and_then(|values| values.last().copied());
             Ok(CaseResult {
                 case: case.clone(),
                 rms: root_mean_square(&traces.seat_acceleration),
                 a_w: summary.a_w,
                 vdv: summary.vdv,
+                a_w_x: fore_aft.a_w,
+                a8: (1.4 * fore_aft.a_w).max(summary.a_w),
+                contact_loss: [
+                    last("front_contact_loss_fraction").unwrap_or_default(),
+                    last("rear_contact_loss_fraction").unwrap_or_default(),
+                ],
                 peak_seat_displacement: peak_magnitude(&traces.seat_displacement),
                 peak_frame_displacement: peak_magnitude(&traces.frame_displacement),
                 final_pitch: traces.pitch_angle.last().copied().unwrap_or_default(),
@@ -190,13 +213,24 @@ pub fn run_study(
 
 /// The study table as Markdown.
 pub fn markdown_table(results: &[CaseResult]) -> String {
+    // The fore-aft axis and the tyres exist in the half-car only.
+    let half_car = results.iter().any(|result| result.a_w_x > 0.0);
     let mut table = String::from(
-        "| case | unweighted RMS (m/s²) | a_w Wk (m/s²) | VDV (m/s^1.75) | peak seat displacement (m) | peak frame displacement (m) | pitch at end (rad) | comfort (Annex C, a_w) |\n\
-         |---|---|---|---|---|---|---|---|\n",
+        "| case | unweighted RMS (m/s²) | a_w Wk (m/s²) | VDV (m/s^1.75) | peak seat displacement (m) | peak frame displacement (m) | pitch at end (rad) | comfort (Annex C, a_w) |",
     );
+    if half_car {
+        table.push_str(
+            " a_w Wd, fore-aft (m/s²) | A(8), 8 h (m/s²) | tyres off the road (front, rear) |",
+        );
+    }
+    table.push_str("\n|---|---|---|---|---|---|---|---|");
+    if half_car {
+        table.push_str("---|---|---|");
+    }
+    table.push('\n');
     for result in results {
         table.push_str(&format!(
-            "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {} |\n",
+            "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {} |",
             result.case.name,
             result.rms,
             result.a_w,
@@ -206,6 +240,16 @@ pub fn markdown_table(results: &[CaseResult]) -> String {
             result.final_pitch,
             result.comfort
         ));
+        if half_car {
+            table.push_str(&format!(
+                " {:.4} | {:.4} | {:.2} %, {:.2} % |",
+                result.a_w_x,
+                result.a8,
+                100.0 * result.contact_loss[0],
+                100.0 * result.contact_loss[1]
+            ));
+        }
+        table.push('\n');
     }
     table
 }

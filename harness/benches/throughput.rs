@@ -83,6 +83,7 @@ fn main() {
     let spec = ObjectiveSpec {
         output: "seat_acceleration".into(),
         kind: ObjectiveKind::Raw,
+        axes: Vec::new(),
         experiment,
         fixed: Vec::new(),
         constraints: Vec::new(),

@@ -218,3 +218,106 @@ fn the_rear_wheel_meets_the_front_wheels_road_a_wheelbase_later() {
         );
     }
 }
+
+/// A run whose tyres leave the road says so: `harness simulate` passes on the FMU's warning,
+/// in its text and its JSON; a run that keeps contact has none.
+#[test]
+fn a_run_that_loses_tyre_contact_warns_and_one_that_keeps_it_does_not() {
+    let fmu = common::packed_fmu();
+    let run = |road_class: &str, speed: &str| {
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args(["simulate", fmu.to_str().unwrap(), "--stop", "20", "--json"])
+            .args([
+                "--set",
+                "model=half_car",
+                "--set",
+                &format!("road_class={road_class}"),
+            ])
+            .args(["--set", &format!("V={speed}")])
+            .output()
+            .unwrap();
+        assert!(output.status.success());
+        let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+        (String::from_utf8_lossy(&output.stderr).to_string(), report)
+    };
+    let (stderr, report) = run("G", "2");
+    assert!(stderr.contains("tyre left the road"), "{stderr}");
+    assert!(report["fmu_warnings"][0]
+        .as_str()
+        .unwrap()
+        .contains("contact_loss_fraction"));
+    let (stderr, report) = run("B", "1.39");
+    assert!(!stderr.contains("tyre left the road"), "{stderr}");
+    assert_eq!(report["fmu_warnings"].as_array().unwrap().len(), 0);
+}
+
+/// `optimize --objective av` minimises the vibration total value over the axes the FMU marks
+/// (x and z for the half-car): its best objective is the a_v `simulate` reports for the
+/// best design (within the mean removal that `simulate`'s rating adds: 1e-4).
+#[test]
+fn the_vibration_total_value_objective_is_what_simulate_reports() {
+    let fmu = common::packed_fmu();
+    let harness = |arguments: &[&str]| {
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args(arguments)
+            .output()
+            .unwrap();
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        serde_json::from_slice::<serde_json::Value>(&output.stdout).unwrap()
+    };
+    let fmu = fmu.to_str().unwrap();
+    let report = harness(&[
+        "optimize",
+        fmu,
+        "--var",
+        "k2=8000:20000",
+        "--var",
+        "c2=500:3000",
+        "--objective",
+        "av",
+        "--set",
+        "model=half_car",
+        "--set",
+        "road_class=E",
+        "--population",
+        "8",
+        "--generations",
+        "2",
+        "--no-check",
+        "--threads",
+        "1",
+        "--json",
+    ]);
+    let best = &report["result"]["best_by_name"];
+    let objective = report["result"]["best_objective"].as_f64().unwrap();
+    let k2 = format!("k2={}", best["k2"].as_f64().unwrap());
+    let c2 = format!("c2={}", best["c2"].as_f64().unwrap());
+    let simulated = harness(&[
+        "simulate",
+        fmu,
+        "--set",
+        "model=half_car",
+        "--set",
+        "road_class=E",
+        "--set",
+        &k2,
+        "--set",
+        &c2,
+        "--json",
+    ]);
+    let a_v = simulated["assessment"]["a_v_health"].as_f64().unwrap();
+    assert!(
+        (objective / a_v - 1.0).abs() < 1e-4,
+        "optimize's a_v {objective} against simulate's {a_v}"
+    );
+    assert!(
+        simulated["assessment"]["axes"]["x"]["a_w"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+}

@@ -395,7 +395,22 @@ impl Instance {
                 )));
             }
         }
+        let before = simulation.airborne_steps().total;
         simulation.advance_to(target)?;
+        let after = simulation.airborne_steps().total;
+        for (wheel, name) in ["front", "rear"].into_iter().enumerate() {
+            if before[wheel] == 0 && after[wheel] > 0 {
+                self.logger.log(
+                    Category::Warning,
+                    &format!(
+                        "the {name} tyre left the road before t = {} s: the half-car is \
+                         nonlinear from there, and an ISO 8608 road this rough at this speed \
+                         throws the machine (see {name}_contact_loss_fraction)",
+                        crate::model::simulation::number(target)
+                    ),
+                );
+            }
+        }
         Ok(())
     }
 

@@ -107,6 +107,7 @@ mod tests {
             times: vec![0.0, 0.5],
             columns: vec![vec![1.0, 2.0], vec![3.0, 4.5]],
             terminated_at: None,
+            warnings: Vec::new(),
         };
         let mut bytes = Vec::new();
         write_trace(&trace, &mut bytes).unwrap();
@@ -123,6 +124,7 @@ mod tests {
             times: vec![0.0, 0.5],
             columns: vec![vec![1.0, 2.0], vec![3.0, 4.0]],
             terminated_at: None,
+            warnings: Vec::new(),
         };
         let mut bytes = Vec::new();
         write_trace(&trace, &mut bytes).unwrap();

@@ -59,10 +59,16 @@ fn check(status: binding::fmi2Status) -> Result<(), Fault> {
     }
 }
 
+/// The most warnings a log book keeps between takes.
+const MAX_WARNINGS: usize = 20;
+
 /// What one instance's logger has received.
 pub(crate) struct LogBook {
     /// The last message logged with status Error or Fatal (or an unknown status).
     last_error: Mutex<Option<String>>,
+    /// The messages logged with status Warning since they were last taken, each once, at
+    /// most [`MAX_WARNINGS`] of them.
+    warnings: Mutex<Vec<String>>,
     /// Whether warnings and errors are also printed to standard error.
     echo: bool,
     /// Variable names by type letter (`r`, `i`, `b`, `s`) and value reference.
@@ -86,6 +92,7 @@ impl LogBook {
             .collect();
         LogBook {
             last_error: Mutex::new(None),
+            warnings: Mutex::new(Vec::new()),
             echo,
             names,
         }
@@ -121,6 +128,13 @@ impl LogBook {
                 instance_name.unwrap_or("(no instance name)"),
                 category.unwrap_or("(no category)")
             );
+        }
+        if status == binding::fmi2Status_fmi2Warning {
+            if let Ok(mut warnings) = self.warnings.lock() {
+                if warnings.len() < MAX_WARNINGS && !warnings.contains(&text) {
+                    warnings.push(text.clone());
+                }
+            }
         }
         if is_error {
             if let Ok(mut last) = self.last_error.lock() {
@@ -161,6 +175,13 @@ impl LogBook {
         }
         out.push_str(rest);
         out
+    }
+
+    fn take_warnings(&self) -> Vec<String> {
+        self.warnings
+            .lock()
+            .map(|mut warnings| std::mem::take(&mut *warnings))
+            .unwrap_or_default()
     }
 
     fn take_last_error(&self) -> Option<String> {
@@ -316,6 +337,11 @@ impl<'a> Instance<'a> {
     }
 
     /// The last error message the FMU logged, if any (taken: the next call starts afresh).
+    /// The warnings the FMU logged since they were last taken.
+    pub fn take_warnings(&self) -> Vec<String> {
+        self.book.take_warnings()
+    }
+
     pub fn take_last_error(&self) -> Option<String> {
         self.book.take_last_error()
     }
@@ -514,6 +540,7 @@ impl LogBook {
     fn empty() -> LogBook {
         LogBook {
             last_error: Mutex::new(None),
+            warnings: Mutex::new(Vec::new()),
             echo: false,
             names: HashMap::new(),
         }

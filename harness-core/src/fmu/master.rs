@@ -257,6 +257,8 @@ pub struct Trace {
     /// Set when the FMU ended the run early (Discard with `fmi2Terminated`): the time it
     /// reached.
     pub terminated_at: Option<f64>,
+    /// The warnings the FMU logged during the run, each once.
+    pub warnings: Vec<String>,
 }
 
 impl Trace {
@@ -368,6 +370,11 @@ impl<'a> Session<'a> {
     /// Ends each later run with [`FmuError::TimedOut`] once it has taken more than `limit`
     /// of wall-clock time (checked between communication steps: a call that never returns
     /// needs the child-process isolation of [`crate::isolation`]).
+    /// The warnings the FMU logged (status Warning) since they were last taken, each once.
+    pub fn take_warnings(&self) -> Vec<String> {
+        self.instance.take_warnings()
+    }
+
     pub fn set_time_limit(&mut self, limit: Option<std::time::Duration>) {
         self.time_limit = limit;
     }
@@ -485,6 +492,7 @@ impl<'a> Session<'a> {
             times,
             columns,
             terminated_at,
+            warnings: self.take_warnings(),
         })
     }
 
@@ -512,6 +520,8 @@ impl<'a> Session<'a> {
                 .map_err(|fault| self.failure("fmi2Reset", None, fault))?;
         }
         self.used = true;
+        // Warnings are those of this run.
+        self.take_warnings();
         for assignment in assignments {
             self.apply(assignment, None)?;
         }

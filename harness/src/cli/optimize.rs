@@ -50,7 +50,9 @@ pub struct DesignArguments {
     /// Stop after this many generations without improvement (default: never).
     #[arg(long, value_name = "GENERATIONS")]
     pub stall: Option<usize>,
-    /// Objective: unweighted r.m.s. (raw) or ISO 2631-1 Wk-weighted a_w (wk).
+    /// Objective: unweighted r.m.s. (raw) or ISO 2631-1 Wk-weighted a_w (wk) of one output,
+    /// or over the seat axes the FMU marks for rating (x and y with Wd and k = 1.4, z with
+    /// Wk): A(8)'s largest k·a_w (a8) or the vibration total value a_v (av).
     #[arg(long, default_value = "raw")]
     pub objective: ObjectiveKind,
     /// The acceleration output to minimise (default: the one the FMU marks for rating).
@@ -102,7 +104,37 @@ impl DesignArguments {
             self.variables.clone()
         };
         let output = super::chosen_output(self.output.as_deref(), &fmu.info, "minimise")?;
+        let axes = if self.objective.is_multi_axis() {
+            let axes = fmu
+                .info
+                .rated_outputs
+                .iter()
+                .map(|marked| {
+                    let axis = marked.axis.parse().map_err(|error| {
+                        anyhow::anyhow!(
+                            "the FMU marks {} as axis {}: {error}",
+                            marked.variable,
+                            marked.axis
+                        )
+                    })?;
+                    Ok(harness_core::objective::RatedAxis {
+                        output: marked.variable.clone(),
+                        axis,
+                    })
+                })
+                .collect::<Result<Vec<_>>>()?;
+            if axes.is_empty() {
+                anyhow::bail!(
+                    "--objective {:?} rates the seat axes the FMU marks for rating, and this FMU marks none",
+                    self.objective
+                );
+            }
+            axes
+        } else {
+            Vec::new()
+        };
         Ok(OptimizeSettings {
+            axes,
             variables,
             population: self.population,
             generations: self.generations,

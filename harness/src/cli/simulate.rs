@@ -83,6 +83,8 @@ struct SimulationReport<'a> {
     assessment: Option<harness_core::assessment::Assessment>,
     /// Why no rating was made, when an output was to be rated but could not be.
     warning: Option<String>,
+    /// What the FMU warned of during the run (status Warning), each once.
+    fmu_warnings: Vec<String>,
 }
 
 /// The outputs to rate and their axes: the one asked for (its axis `--axis`, else the FMU's
@@ -238,6 +240,10 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         },
         None => (None, None),
     };
+    let fmu_warnings = session.take_warnings();
+    for text in &fmu_warnings {
+        eprintln!("warning: the FMU reports: {text}");
+    }
     if let Some(warning) = &warning {
         eprintln!("warning: {warning}");
     }
@@ -254,6 +260,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             output: rated.first().map(|(name, _)| name.as_str()),
             assessment,
             warning,
+            fmu_warnings,
         });
     }
     println!(
