@@ -172,6 +172,9 @@ pub struct OptimizeReport {
     pub check: Option<SearchResult>,
     /// Whether the compass search found no design better than the GA's by more than 0.01 %.
     pub confirmed: Option<bool>,
+    /// What the FMU warned of in the best design's run, each once (not run again with
+    /// isolation: the FMU is then kept out of this process).
+    pub best_design_warnings: Vec<String>,
 }
 
 impl OptimizeSettings {
@@ -323,6 +326,16 @@ pub fn optimize(
         check.best_violation >= result.best_violation
             && check.best_objective >= result.best_objective * (1.0 - 1e-4)
     });
+    let best_design_warnings = match &isolation {
+        Some(_) => Vec::new(),
+        None => {
+            let mut evaluator = DesignEvaluator::new(fmu, &spec, &variables)?;
+            match evaluator.measure(&result.best_values) {
+                Ok(_) => evaluator.take_warnings(),
+                Err(_) => Vec::new(),
+            }
+        }
+    };
     let mut failed_designs = failure_log.into_inner().unwrap_or_default();
     // Workers finish in any order: sort, so the report is the same on every run.
     failed_designs.sort_by(|a, b| {
@@ -344,6 +357,7 @@ pub fn optimize(
         result,
         check,
         confirmed,
+        best_design_warnings,
     })
 }
 
@@ -359,6 +373,11 @@ pub fn describe(report: &OptimizeReport) -> String {
         report.wall_time_s,
         report.evaluations_per_second
     );
+    for warning in &report.best_design_warnings {
+        text.push_str(&format!(
+            "The best design's run: the FMU warns: {warning}\n"
+        ));
+    }
     if let Some(first) = report.failed_designs.first() {
         text.push_str(&format!(
             "{} designs failed to simulate and were scored infeasible; the first, {:?}: {}\n",

@@ -265,6 +265,11 @@ impl<'a> DesignEvaluator<'a> {
         self
     }
 
+    /// What the FMU warned of in the last design's run, each once.
+    pub fn take_warnings(&self) -> Vec<String> {
+        self.session.take_warnings()
+    }
+
     /// Simulates the design and measures it.
     pub fn measure(&mut self, values: &[f64]) -> Result<DesignMeasures, ObjectiveError> {
         self.assignments.clear();

@@ -111,6 +111,8 @@ pub struct CaseResult {
     pub a8: f64,
     /// The fraction of the run each tyre spent off the road (front, rear; the half-car).
     pub contact_loss: [f64; 2],
+    /// What the FMU warned of during the case's run, each once.
+    pub warnings: Vec<String>,
     pub peak_seat_displacement: f64,
     pub peak_frame_displacement: f64,
     /// Frame pitch at the end of the run, rad.
@@ -201,6 +203,7 @@ pub fn run_study(
                     last("front_contact_loss_fraction").unwrap_or_default(),
                     last("rear_contact_loss_fraction").unwrap_or_default(),
                 ],
+                warnings: trace.warnings.clone(),
                 peak_seat_displacement: peak_magnitude(&traces.seat_displacement),
                 peak_frame_displacement: peak_magnitude(&traces.frame_displacement),
                 final_pitch: traces.pitch_angle.last().copied().unwrap_or_default(),

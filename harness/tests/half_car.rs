@@ -249,6 +249,33 @@ fn a_run_that_loses_tyre_contact_warns_and_one_that_keeps_it_does_not() {
     let (stderr, report) = run("B", "1.39");
     assert!(!stderr.contains("tyre left the road"), "{stderr}");
     assert_eq!(report["fmu_warnings"].as_array().unwrap().len(), 0);
+    // `optimize` says so of its best design.
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["optimize", fmu.to_str().unwrap(), "--var", "k2=8000:20000"])
+        .args([
+            "--set",
+            "model=half_car",
+            "--set",
+            "road_class=G",
+            "--set",
+            "V=2",
+        ])
+        .args([
+            "--population",
+            "4",
+            "--generations",
+            "1",
+            "--no-check",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert!(report["best_design_warnings"][0]
+        .as_str()
+        .unwrap()
+        .contains("tyre left the road"));
 }
 
 /// `optimize --objective av` minimises the vibration total value over the axes the FMU marks

@@ -115,6 +115,9 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
             &experiment,
             std::slice::from_ref(&output),
         )?;
+        for text in &trace.warnings {
+            eprintln!("warning: the FMU reports: {text}");
+        }
         let samples = trace.column(&output).unwrap_or_default().to_vec();
         (
             samples,

@@ -52,6 +52,14 @@ pub fn run(arguments: StudyArguments, limits: &ArchiveLimits) -> Result<()> {
         })
         .collect::<Result<Vec<_>>>()?;
     let results = run_and_write_study(&fmu, &common, &experiment, &arguments.out)?;
+    for result in &results {
+        for text in &result.warnings {
+            eprintln!(
+                "warning: case \"{}\": the FMU reports: {text}",
+                result.case.name
+            );
+        }
+    }
     if arguments.json {
         return super::print_json(&results);
     }
