@@ -552,28 +552,17 @@ impl Simulation {
             Excitation::Road(road) => {
                 let forces = road.grid_stage_forces(step_count);
                 let linear = self.propagator.step(&state, forces);
-                let Some(contact) = &self.contact else {
-                    return linear;
-                };
-                // A step that starts and ends with both tyres on the road is the linear
-                // map; one that does not is taken stage by stage with the tyres' true
-                // forces (a loss of contact shorter than a step, between its ends, is not
-                // seen).
-                let next = if contact.in_contact(&state, forces[0])
-                    && contact.in_contact(&linear, forces[2])
-                {
-                    linear
-                } else {
-                    rk4_staged_by(
+                match &self.contact {
+                    None => linear,
+                    Some(contact) => with_contact(
                         &self.system,
-                        state,
+                        contact,
+                        &mut self.airborne,
+                        (state, linear),
                         forces,
                         self.parameters.solver_step,
-                        |state, forces| contact.effective_forces(state, forces),
-                    )
-                };
-                self.airborne.count(contact.tyre_forces(&next, forces[2]));
-                next
+                    ),
+                }
             }
         }
     }
@@ -732,6 +721,31 @@ fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+/// The grid step of the half-car from `state` whose linear map gives `linear`: that, when
+/// both tyres are on the road at the step's start and end; otherwise the step taken stage by
+/// stage with the tyres' true forces (a loss of contact shorter than a step, between its
+/// ends, is not seen). Counts the step's end off the road. Kept out of the paper model's
+/// step loop.
+#[inline(never)]
+fn with_contact(
+    system: &LinearSystem,
+    contact: &Contact,
+    airborne: &mut AirborneSteps,
+    (state, linear): (State, State),
+    forces: [WheelForces; 3],
+    step: f64,
+) -> State {
+    let next = if contact.in_contact(&state, forces[0]) && contact.in_contact(&linear, forces[2]) {
+        linear
+    } else {
+        rk4_staged_by(system, state, forces, step, |state, forces| {
+            contact.effective_forces(state, forces)
+        })
+    };
+    airborne.count(contact.tyre_forces(&next, forces[2]));
+    next
 }
 
 /// The half-car's tyres, from its parameters and static deflections.
