@@ -70,8 +70,10 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.002"/>
   <VendorAnnotations>
     <Tool name="iso2631">
-      <Rating variable="seat_acceleration" axis="z"/>
-      <Rating variable="seat_acceleration_x" axis="x"/>
+      <Ratings>
+        <Rating variable="seat_acceleration" axis="z"/>
+        <Rating variable="seat_acceleration_x" axis="x"/>
+      </Ratings>
     </Tool>
   </VendorAnnotations>
   <ModelVariables>

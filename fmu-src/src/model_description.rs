@@ -100,14 +100,21 @@ fn write_document(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
                     .create_element("Tool")
                     .with_attribute(("name", "iso2631"))
                     .write_inner_content(|writer| {
-                        for (variable, axis) in
-                            [("seat_acceleration", "z"), ("seat_acceleration_x", "x")]
-                        {
-                            writer
-                                .create_element("Rating")
-                                .with_attributes([("variable", variable), ("axis", axis)])
-                                .write_empty()?;
-                        }
+                        // FMI 2.0's schema allows one element in a Tool: the ratings
+                        // are wrapped in one.
+                        writer
+                            .create_element("Ratings")
+                            .write_inner_content(|writer| {
+                                for (variable, axis) in
+                                    [("seat_acceleration", "z"), ("seat_acceleration_x", "x")]
+                                {
+                                    writer
+                                        .create_element("Rating")
+                                        .with_attributes([("variable", variable), ("axis", axis)])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
                         Ok(())
                     })?;
                 Ok(())

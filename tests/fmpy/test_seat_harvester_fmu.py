@@ -106,10 +106,17 @@ def test_half_car_simulates_in_fmpy(fmu_path, road_class):
 
 
 def test_half_car_rougher_roads_shake_more(fmu_path):
-    rms = [math.sqrt(np.mean(simulate(fmu_path, model=2, road_class=c)["seat_acceleration"] ** 2)) for c in (2, 4, 6)]
-    # Each class step doubles the road's amplitude, and the model is linear.
+    runs = [simulate(fmu_path, model=2, road_class=c) for c in (2, 4, 6)]
+    rms = [math.sqrt(np.mean(run["seat_acceleration"] ** 2)) for run in runs]
+    lost = [max(run["front_contact_loss_fraction"][-1], run["rear_contact_loss_fraction"][-1]) for run in runs]
+    # Each class step doubles the road's amplitude, and while the tyres keep contact the
+    # model is linear.
+    assert lost[0] == 0 and lost[1] == 0
     assert rms[1] / rms[0] == pytest.approx(4.0, rel=1e-6)
-    assert rms[2] / rms[1] == pytest.approx(4.0, rel=1e-6)
+    # On class F the tyres leave the road at times: no longer linear, still rougher.
+    assert lost[2] > 0
+    assert rms[2] / rms[1] != pytest.approx(4.0, rel=1e-6)
+    assert rms[2] > 3 * rms[1]
 
 
 def test_model_description_declares_the_model_enumeration(fmu_path):

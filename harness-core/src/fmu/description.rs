@@ -346,14 +346,17 @@ pub fn enumeration_items(xml: &str) -> Result<HashMap<String, Vec<(String, i32)>
     Ok(types)
 }
 
-/// The outputs an FMU marks for an ISO 2631-1 rating, from its vendor annotation, one
-/// `Rating` per axis:
+/// The outputs an FMU marks for an ISO 2631-1 rating, from its vendor annotation: one
+/// `Rating` per axis, alone in the `Tool` or, for several (FMI 2.0's schema allows one
+/// element in a `Tool`), inside one `Ratings`:
 ///
 /// ```xml
 /// <VendorAnnotations>
 ///   <Tool name="iso2631">
-///     <Rating variable="NAME" axis="z"/>
-///     <Rating variable="OTHER" axis="x"/>
+///     <Ratings>
+///       <Rating variable="NAME" axis="z"/>
+///       <Rating variable="OTHER" axis="x"/>
+///     </Ratings>
 ///   </Tool>
 /// </VendorAnnotations>
 /// ```
@@ -429,5 +432,42 @@ pub fn fmi_version(xml: &str) -> Result<String, String> {
             }
             Ok(_) => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ratings_are_read_alone_or_wrapped_and_other_tools_are_ignored() {
+        let alone = r#"<fmiModelDescription><VendorAnnotations>
+            <Tool name="other"><Rating variable="not_this" axis="y"/></Tool>
+            <Tool name="iso2631"><Rating variable="a" axis="z"/></Tool>
+            </VendorAnnotations></fmiModelDescription>"#;
+        assert_eq!(
+            rating_annotation(alone).unwrap(),
+            vec![RatedOutput {
+                variable: "a".into(),
+                axis: "z".into()
+            }]
+        );
+        let wrapped = r#"<fmiModelDescription><VendorAnnotations>
+            <Tool name="iso2631"><Ratings><Rating variable="a"/>
+            <Rating variable="b" axis="x"/></Ratings></Tool>
+            </VendorAnnotations></fmiModelDescription>"#;
+        let found = rating_annotation(wrapped).unwrap();
+        assert_eq!(found.len(), 2);
+        assert_eq!(
+            (found[0].axis.as_str(), found[1].variable.as_str()),
+            ("z", "b")
+        );
+        assert!(rating_annotation("<fmiModelDescription/>")
+            .unwrap()
+            .is_empty());
+        assert!(rating_annotation(
+            r#"<fmiModelDescription><VendorAnnotations><Tool name="iso2631"><Rating axis="z"/></Tool></VendorAnnotations></fmiModelDescription>"#
+        )
+        .is_err());
     }
 }
