@@ -348,3 +348,50 @@ fn the_vibration_total_value_objective_is_what_simulate_reports() {
             > 0.0
     );
 }
+
+/// A half-car run starts in the static equilibrium on the road under its wheels, not on a
+/// flat road: at t0, K q = [F1 + F2, l1·F1 − l2·F2, 0] with Fi = kti·hi(t0), solved here
+/// from the harness's own matrices and the road heights the FMU reports.
+#[test]
+fn a_half_car_run_starts_in_equilibrium_on_the_road_under_its_wheels() {
+    for seed in ["seed=1", "seed=7"] {
+        let (trace, model) = half_car_run(
+            &["road_class=5", seed],
+            0.002,
+            &[
+                "front_road_height",
+                "rear_road_height",
+                "frame_displacement",
+                "pitch_angle",
+                "seat_displacement",
+            ],
+        );
+        let terms = model.half_car.unwrap();
+        let at_start = |name: &str| trace.column(name).unwrap()[0];
+        let (front, rear) = (
+            terms.kt1 * at_start("front_road_height"),
+            terms.kt2 * at_start("rear_road_height"),
+        );
+        assert!(front.abs() > 0.0 && rear.abs() > 0.0);
+        let (_, _, stiffness) = model.matrices();
+        let q = stiffness
+            .lu()
+            .solve(&nalgebra::Vector3::new(
+                front + rear,
+                terms.l1 * front - terms.l2 * rear,
+                0.0,
+            ))
+            .unwrap();
+        for (name, expected) in [
+            ("frame_displacement", q[0]),
+            ("pitch_angle", q[1]),
+            ("seat_displacement", q[2]),
+        ] {
+            let found = at_start(name);
+            assert!(
+                (found - expected).abs() <= 1e-9 * expected.abs().max(1e-6),
+                "{seed}: {name} {found} against {expected}"
+            );
+        }
+    }
+}
