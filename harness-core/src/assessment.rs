@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::record::{scan_csv, RecordError, RecordShape};
+use crate::record::{scan_csv_with, ReadOptions, RecordError, RecordShape};
 
 use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
@@ -94,14 +94,14 @@ pub enum AssessError {
 /// it sample by sample. The numbers are those of [`assess`] on the record read into memory.
 pub fn assess_csv(
     path: &std::path::Path,
-    time_column: &str,
+    read: &ReadOptions,
     axes: &[AxisColumn],
     exposure_hours: f64,
     options: &EvaluationOptions,
 ) -> Result<(Assessment, RecordShape), AssessError> {
     let columns: Vec<String> = axes.iter().map(|axis| axis.column.clone()).collect();
     let mut sums = vec![0.0; columns.len()];
-    let shape = scan_csv(path, time_column, &columns, |_, values| {
+    let shape = scan_csv_with(path, read, &columns, |_, values| {
         for (sum, value) in sums.iter_mut().zip(values) {
             *sum += value;
         }
@@ -128,7 +128,7 @@ pub fn assess_csv(
         .collect::<Result<Vec<_>, _>>()
         .map_err(evaluation)?;
     let mut failure = None;
-    scan_csv(path, time_column, &columns, |_, values| {
+    scan_csv_with(path, read, &columns, |_, values| {
         if failure.is_some() {
             return Ok(());
         }

@@ -25,6 +25,7 @@ pub mod optimize;
 pub mod output;
 pub mod plot;
 pub mod record;
+pub mod record_layout;
 pub mod signal;
 pub mod spectral;
 pub mod verification;

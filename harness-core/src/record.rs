@@ -1,7 +1,11 @@
-//! Acceleration records from CSV files (measured, or exported by fmpy or this harness):
-//! a time column and one to three acceleration columns, sampled at a fixed rate.
+//! Acceleration records from CSV files (measured and exported by a vibration meter, or
+//! written by fmpy or this harness): a time column (or a stated rate) and one to three
+//! acceleration columns, sampled at a fixed rate, in whatever layout and units the file uses
+//! ([`crate::record_layout`]), converted to seconds and m/s².
 
 use std::path::Path;
+
+use crate::record_layout;
 
 /// The largest magnitude a record may hold: the VDV sums fourth powers, which overflow
 /// beyond about 1e77; no acceleration, time or meter reading comes near this.
@@ -98,6 +102,48 @@ pub enum RecordError {
     },
     #[error("{0}")]
     Columns(String),
+    #[error(
+        "{path}, column \"{column}\": the unit \"{unit}\" is not one the import knows ({known}); \
+         give the column's unit with --unit if the file's is a spelling of one of them"
+    )]
+    UnknownUnit {
+        path: String,
+        column: String,
+        unit: String,
+        known: &'static str,
+    },
+    #[error("{path}, column \"{column}\": the file says \"{file}\", --unit says \"{given}\"")]
+    ConflictingUnit {
+        path: String,
+        column: String,
+        file: String,
+        given: String,
+    },
+    #[error("{path}: the sampling rate {rate} Hz is not a positive number")]
+    BadRate { path: String, rate: f64 },
+}
+
+/// How to read a record file beyond its layout, which is found from the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReadOptions {
+    /// The time column (its unit from the file, seconds if it gives none); not read when
+    /// `sample_rate_hz` is given.
+    pub time_column: String,
+    /// The sampling rate of a file with no usable time column, Hz.
+    pub sample_rate_hz: Option<f64>,
+    /// The unit of the acceleration columns whose file gives none (m/s² when `None`).
+    pub unit: Option<String>,
+}
+
+impl ReadOptions {
+    /// A time column, the units from the file.
+    pub fn time(time_column: &str) -> ReadOptions {
+        ReadOptions {
+            time_column: time_column.to_string(),
+            sample_rate_hz: None,
+            unit: None,
+        }
+    }
 }
 
 /// A record sampled at a fixed rate.
@@ -123,12 +169,21 @@ pub const MINIMUM_SAMPLES: usize = 16;
 /// Reads `time_column` and `columns` from a CSV file with a header line. Header names may be
 /// quoted (fmpy writes `"time","a"`); surrounding spaces are ignored.
 pub fn read_csv(path: &Path, time_column: &str, columns: &[String]) -> Result<Record, RecordError> {
+    read_csv_with(path, &ReadOptions::time(time_column), columns)
+}
+
+/// [`read_csv`] with [`ReadOptions`].
+pub fn read_csv_with(
+    path: &Path,
+    options: &ReadOptions,
+    columns: &[String],
+) -> Result<Record, RecordError> {
     let shown = path.display().to_string();
     let file = std::fs::File::open(path).map_err(|error| RecordError::Io {
         path: shown.clone(),
         reason: error.to_string(),
     })?;
-    parse_csv(file, &shown, time_column, columns)
+    parse_csv_with(file, &shown, options, columns)
 }
 
 /// [`read_csv`] on any reader; `path` is only used in messages.
@@ -138,9 +193,19 @@ pub fn parse_csv(
     time_column: &str,
     columns: &[String],
 ) -> Result<Record, RecordError> {
+    parse_csv_with(reader, path, &ReadOptions::time(time_column), columns)
+}
+
+/// [`parse_csv`] with [`ReadOptions`].
+pub fn parse_csv_with(
+    reader: impl std::io::Read,
+    path: &str,
+    options: &ReadOptions,
+    columns: &[String],
+) -> Result<Record, RecordError> {
     let mut times = Vec::new();
     let mut values = vec![Vec::new(); columns.len()];
-    let shape = scan(reader, path, time_column, columns, |time, row| {
+    let shape = scan(reader, path, options, columns, |time, row| {
         times.push(time);
         for (column, value) in values.iter_mut().zip(row) {
             column.push(*value);
@@ -180,30 +245,34 @@ pub fn scan_csv<E: From<RecordError>>(
     columns: &[String],
     row: impl FnMut(f64, &[f64]) -> Result<(), E>,
 ) -> Result<RecordShape, E> {
+    scan_csv_with(path, &ReadOptions::time(time_column), columns, row)
+}
+
+/// [`scan_csv`] with [`ReadOptions`].
+pub fn scan_csv_with<E: From<RecordError>>(
+    path: &Path,
+    options: &ReadOptions,
+    columns: &[String],
+    row: impl FnMut(f64, &[f64]) -> Result<(), E>,
+) -> Result<RecordShape, E> {
     let shown = path.display().to_string();
     let file = std::fs::File::open(path).map_err(|error| RecordError::Io {
         path: shown.clone(),
         reason: error.to_string(),
     })?;
-    scan(
-        std::io::BufReader::new(file),
-        &shown,
-        time_column,
-        columns,
-        row,
-    )
+    scan(std::io::BufReader::new(file), &shown, options, columns, row)
 }
 
 /// The checked pass over a record, with the caller's error type for `row_sink`.
 fn scan<E: From<RecordError>>(
     reader: impl std::io::Read,
     path: &str,
-    time_column: &str,
+    options: &ReadOptions,
     columns: &[String],
     mut row_sink: impl FnMut(f64, &[f64]) -> Result<(), E>,
 ) -> Result<RecordShape, E> {
     let mut failure = None;
-    let result = scan_rows(reader, path, time_column, columns, |time, values| {
+    let result = scan_rows(reader, path, options, columns, |time, values| {
         row_sink(time, values).map_err(|error| {
             failure = Some(error);
             // Stops the pass; the caller's error is returned instead.
@@ -220,11 +289,71 @@ fn scan<E: From<RecordError>>(
     }
 }
 
-/// The checked pass over a record: header, columns, then each row.
+/// The most bytes of a file's start read to find its layout.
+const LAYOUT_BYTES: usize = 4 << 20;
+
+/// The file's first lines (at most [`record_layout::LAYOUT_LINES`], within
+/// [`LAYOUT_BYTES`]), where each starts in the bytes read, those bytes, and the reader of the
+/// rest.
+fn first_lines(
+    reader: impl std::io::Read,
+    path: &str,
+) -> Result<(FileStart, impl std::io::Read), RecordError> {
+    use std::io::{BufRead, Read};
+    let mut reader = std::io::BufReader::new(reader);
+    let mut start = Vec::new();
+    let mut lines = Vec::new();
+    let mut offsets = Vec::new();
+    while lines.len() < record_layout::LAYOUT_LINES && start.len() < LAYOUT_BYTES {
+        let mut line = Vec::new();
+        let read = Read::take(&mut reader, (LAYOUT_BYTES - start.len()) as u64)
+            .read_until(b'\n', &mut line)
+            .map_err(|error| RecordError::Io {
+                path: path.to_string(),
+                reason: error.to_string(),
+            })?;
+        if read == 0 {
+            break;
+        }
+        offsets.push(start.len());
+        lines.push(
+            String::from_utf8_lossy(&line)
+                .trim_end_matches(['\r', '\n'])
+                .to_string(),
+        );
+        start.extend_from_slice(&line);
+    }
+    Ok((
+        FileStart {
+            lines,
+            offsets,
+            bytes: start,
+        },
+        reader,
+    ))
+}
+
+/// A file's first lines, where each starts, and the bytes they came from.
+struct FileStart {
+    lines: Vec<String>,
+    offsets: Vec<usize>,
+    bytes: Vec<u8>,
+}
+
+/// The number of decimals of a number as written (its resolution is 10^−decimals).
+fn decimals(text: &str) -> i32 {
+    let text = text.trim().trim_matches('"');
+    let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    mantissa
+        .rsplit_once(['.', ','])
+        .map_or(0, |(_, fraction)| fraction.len() as i32)
+}
+
+/// The checked pass over a record: layout, header, columns, then each row.
 fn scan_rows(
     reader: impl std::io::Read,
     path: &str,
-    time_column: &str,
+    options: &ReadOptions,
     columns: &[String],
     mut row_sink: impl FnMut(f64, &[f64]) -> Result<(), RecordError>,
 ) -> Result<RecordShape, RecordError> {
@@ -239,8 +368,41 @@ fn scan_rows(
             columns.len()
         )));
     }
+    if let Some(rate) = options.sample_rate_hz {
+        if !(rate > 0.0 && rate.is_finite()) {
+            return Err(RecordError::BadRate {
+                path: path.to_string(),
+                rate,
+            });
+        }
+    }
+    let time_column = options.time_column.as_str();
+    let (
+        FileStart {
+            lines,
+            offsets,
+            bytes: start,
+        },
+        rest,
+    ) = first_lines(reader, path)?;
+    if lines.iter().all(|line| line.trim().is_empty()) {
+        return Err(RecordError::NoHeader {
+            path: path.to_string(),
+        });
+    }
+    let mut wanted: Vec<&str> = columns.iter().map(String::as_str).collect();
+    if options.sample_rate_hz.is_none() {
+        wanted.push(time_column);
+    }
+    let layout = record_layout::detect(&lines, &wanted);
+    // The rows from the header on: the preamble's lines are not read as CSV.
+    let header_offset = offsets.get(layout.preamble_lines).copied().unwrap_or(0);
+    let mut from_header = std::io::Cursor::new(start);
+    from_header.set_position(header_offset as u64);
+    let reader = std::io::Read::chain(from_header, rest);
     let mut csv_reader = csv::ReaderBuilder::new()
         .has_headers(true)
+        .delimiter(layout.delimiter)
         .trim(csv::Trim::All)
         .flexible(true)
         .from_reader(reader);
@@ -248,16 +410,14 @@ fn scan_rows(
         path: path.to_string(),
         reason: error.to_string(),
     };
-    let headers = csv_reader.headers().map_err(io)?.clone();
-    if headers.is_empty() {
+    // The header is read as the CSV's; the units row under it is not data.
+    let records = csv_reader.records();
+    let names = &layout.names;
+    if names.is_empty() || names.iter().all(String::is_empty) {
         return Err(RecordError::NoHeader {
             path: path.to_string(),
         });
     }
-    let names: Vec<String> = headers
-        .iter()
-        .map(|name| name.trim_matches('"').to_string())
-        .collect();
     let index_of = |column: &str| {
         names
             .iter()
@@ -268,19 +428,64 @@ fn scan_rows(
                 available: names.join(", "),
             })
     };
-    let time_index = index_of(time_column)?;
+    let time_index = match options.sample_rate_hz {
+        Some(_) => None,
+        None => Some(index_of(time_column)?),
+    };
     let value_indices: Vec<usize> = columns
         .iter()
         .map(|column| index_of(column))
         .collect::<Result<_, _>>()?;
+    // Each column's factor to m/s² (seconds for the time).
+    let factors: Vec<f64> = value_indices
+        .iter()
+        .zip(columns)
+        .map(|(&index, column)| {
+            let file_unit = layout.units[index].as_deref();
+            let unit = match (file_unit, options.unit.as_deref()) {
+                (Some(file), Some(given))
+                    if record_layout::acceleration_factor(file)
+                        != record_layout::acceleration_factor(given) =>
+                {
+                    return Err(RecordError::ConflictingUnit {
+                        path: path.to_string(),
+                        column: column.clone(),
+                        file: file.to_string(),
+                        given: given.to_string(),
+                    })
+                }
+                (Some(unit), _) | (None, Some(unit)) => unit,
+                (None, None) => "m/s2",
+            };
+            record_layout::acceleration_factor(unit).ok_or_else(|| RecordError::UnknownUnit {
+                path: path.to_string(),
+                column: column.clone(),
+                unit: unit.to_string(),
+                known: record_layout::KNOWN_ACCELERATION_UNITS,
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let time_factor = match time_index.and_then(|index| layout.units[index].as_deref()) {
+        None => 1.0,
+        Some(unit) => record_layout::time_factor(unit).ok_or_else(|| RecordError::UnknownUnit {
+            path: path.to_string(),
+            column: time_column.to_string(),
+            unit: unit.to_string(),
+            known: "s, ms, us, min",
+        })?,
+    };
 
     let mut samples = 0usize;
     let mut first_time = 0.0;
     let mut previous_time: Option<f64> = None;
     let mut row_values = vec![0.0; columns.len()];
-    let mut expected_step: Option<f64> = None;
-    for row in csv_reader.records() {
+    let mut skip_units_row = layout.units_row;
+    let mut most_decimals = 0;
+    for row in records {
         let row = row.map_err(io)?;
+        if std::mem::take(&mut skip_units_row) {
+            continue;
+        }
         let line = row.position().map_or(0, |position| position.line());
         if row.len() != names.len() {
             return Err(RecordError::RaggedRow {
@@ -302,12 +507,15 @@ fn scan_rows(
         }
         let number = |index: usize, column: &str| -> Result<f64, RecordError> {
             let text = &row[index];
-            let value: f64 = text.parse().map_err(|_| RecordError::NotANumber {
-                path: path.to_string(),
-                line,
-                column: column.to_string(),
-                text: quoted_excerpt(text),
-            })?;
+            let value =
+                record_layout::parse_number(text, layout.decimal_comma).ok_or_else(|| {
+                    RecordError::NotANumber {
+                        path: path.to_string(),
+                        line,
+                        column: column.to_string(),
+                        text: quoted_excerpt(text),
+                    }
+                })?;
             if !value.is_finite() {
                 return Err(RecordError::NonFinite {
                     path: path.to_string(),
@@ -326,10 +534,24 @@ fn scan_rows(
             }
             Ok(value)
         };
-        let time = number(time_index, time_column)?;
-        if let Some(previous) = previous_time {
+        let time = match (time_index, options.sample_rate_hz) {
+            (Some(index), _) => number(index, time_column)? * time_factor,
+            (None, Some(rate)) => samples as f64 / rate,
+            (None, None) => 0.0,
+        };
+        if let (Some(previous), Some(index)) = (previous_time, time_index) {
+            // Time stamps are rounded to their printed decimals (the most any stamp shows:
+            // shortest-form printing drops trailing zeros): a step may be off the record's by
+            // that much (two steps of 0.977 ms printed as 0.001 s and 0.000 s).
+            most_decimals = most_decimals.max(decimals(&row[index]));
+            let resolution = 10f64.powi(-most_decimals) * time_factor;
             let step = time - previous;
-            if step <= 0.0 {
+            let expected = (previous - first_time) / (samples - 1).max(1) as f64;
+            let tolerance = (0.01 * expected).max(1.01 * resolution);
+            // Two stamps print the same only if the step is below their resolution (the
+            // step estimated from stamps so far is within a resolution over their count).
+            let smallest_step = expected - resolution / (samples - 1).max(1) as f64;
+            if step < 0.0 || (step == 0.0 && (samples == 1 || smallest_step >= resolution)) {
                 return Err(RecordError::TimeNotIncreasing {
                     path: path.to_string(),
                     line,
@@ -342,24 +564,28 @@ fn scan_rows(
                     },
                 });
             }
-            match expected_step {
-                None => expected_step = Some(step),
-                Some(expected) if (step - expected).abs() > 0.01 * expected => {
-                    return Err(RecordError::UnevenTime {
-                        path: path.to_string(),
-                        line,
-                        step,
-                        expected,
-                    })
-                }
-                Some(_) => {}
+            if samples > 1 && (step - expected).abs() > tolerance {
+                return Err(RecordError::UnevenTime {
+                    path: path.to_string(),
+                    line,
+                    step,
+                    expected,
+                });
             }
         }
-        for ((value, &index), column) in row_values.iter_mut().zip(&value_indices).zip(columns) {
-            *value = number(index, column)?;
+        for (((value, &index), column), factor) in row_values
+            .iter_mut()
+            .zip(&value_indices)
+            .zip(columns)
+            .zip(&factors)
+        {
+            *value = number(index, column)? * factor;
         }
         if previous_time.is_none() {
             first_time = time;
+            if let Some(index) = time_index {
+                most_decimals = decimals(&row[index]);
+            }
         }
         previous_time = Some(time);
         samples += 1;

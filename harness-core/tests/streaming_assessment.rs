@@ -62,7 +62,14 @@ fn a_streamed_assessment_equals_the_one_in_memory() {
                 weighting: None,
             })
             .collect();
-        let (streamed, shape) = assess_csv(&path, "time", &axis_columns, 6.0, &options).unwrap();
+        let (streamed, shape) = assess_csv(
+            &path,
+            &harness_core::record::ReadOptions::time("time"),
+            &axis_columns,
+            6.0,
+            &options,
+        )
+        .unwrap();
         assert_eq!(shape.samples, record.times.len());
         assert_eq!(
             shape.sample_rate_hz.to_bits(),

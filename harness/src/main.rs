@@ -23,15 +23,36 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let result = cli::run(arguments);
+    // Printing to a pipe whose reader has gone (`harness … | head`) panics in `print!`:
+    // that ends the run quietly, as a closed pipe ends any command-line tool, with the
+    // temporary folder removed.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !is_closed_pipe(info.payload()) {
+            default_hook(info);
+        }
+    }));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| cli::run(arguments)));
     drop(temporary);
     match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(error) => {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(error)) => {
             eprintln!("error: {error:#}");
             ExitCode::FAILURE
         }
+        Err(payload) if is_closed_pipe(payload.as_ref()) => ExitCode::SUCCESS,
+        Err(payload) => std::panic::resume_unwind(payload),
     }
+}
+
+/// Whether a panic is `print!`'s on a closed pipe.
+fn is_closed_pipe(payload: &(dyn std::any::Any + Send)) -> bool {
+    let message = payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
+        .unwrap_or_default();
+    message.contains("failed printing to stdout") && message.contains("Broken pipe")
 }
 
 /// Makes the run's temporary folder, points `TMPDIR` at it and removes it on an interrupt.

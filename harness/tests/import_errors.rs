@@ -246,3 +246,21 @@ fn more_threads_than_cores_are_capped_not_spawned() {
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
     assert_eq!(report["threads"].as_u64(), Some(cores as u64));
 }
+
+/// A command whose reader goes away (`harness info … | head -1`) ends quietly: no panic
+/// message, exit code 0.
+#[test]
+fn a_closed_pipe_ends_a_command_quietly() {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["info", common::packed_fmu().to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The reader goes before the command has unpacked the FMU and printed anything.
+    drop(child.stdout.take());
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{:?}: {stderr}", output.status);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}

@@ -13,17 +13,28 @@ use harness_core::iso2631::{Axis, Weighting};
     after_help = "Examples:\n  harness assess seat.csv --time-column t --columns ax,ay,az\n  \
                   harness assess run.csv --columns seat_acceleration --axes z --hours 6 --json\n\n\
                   The record must be sampled at a fixed rate, with a header line; one to three \
-                  acceleration columns in m/s2. Axes default to z for one column and x,y,z for three; \
+                  acceleration columns. The layout is found from the file: comma, semicolon or tab \
+                  delimited, a decimal comma, a metadata preamble before the header, a units row \
+                  under it; each column's unit from the header (X [g], az (m/s^2)) or the units row, \
+                  converted to m/s2 (a unit not known is refused; --unit for files that give none). Axes default to z for one column and x,y,z for three; \
                   each axis is weighted as ISO 2631-1 prescribes for a seated person (Wd for x and y, \
                   Wk for z) unless --weightings says otherwise."
 )]
 pub struct AssessArguments {
     /// The CSV file.
     csv: PathBuf,
-    /// The name of the time column (s).
+    /// The name of the time column (its unit from the file, else s).
     #[arg(long, default_value = "time")]
     time_column: String,
-    /// The acceleration columns, comma-separated (m/s2).
+    /// The sampling rate, Hz, for a file with no usable time column (the time column is then
+    /// not read).
+    #[arg(long, value_name = "HZ")]
+    rate: Option<f64>,
+    /// The unit of the acceleration columns whose file gives none: m/s2 (default), g, mg,
+    /// mm/s2, cm/s2, ft/s2, in/s2.
+    #[arg(long)]
+    unit: Option<String>,
+    /// The acceleration columns, comma-separated.
     #[arg(long, value_delimiter = ',', required = true, value_name = "NAMES")]
     columns: Vec<String>,
     /// The axis of each column, comma-separated (x, y, z).
@@ -74,7 +85,11 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
     let options = arguments.evaluation.options();
     let (assessment, shape) = assess_csv(
         &arguments.csv,
-        &arguments.time_column,
+        &harness_core::record::ReadOptions {
+            time_column: arguments.time_column.clone(),
+            sample_rate_hz: arguments.rate,
+            unit: arguments.unit.clone(),
+        },
         &columns,
         arguments.evaluation.hours,
         &options,

@@ -1,0 +1,230 @@
+//! The layout of a record file as vibration meters and spreadsheets write it, found from its
+//! first lines: the delimiter (comma, semicolon or tab), a decimal comma, a metadata preamble
+//! before the header, a units row under it, and each column's unit (from the header,
+//! `X [g]` or `X (m/s^2)`, or from the units row), with the factor to SI units.
+
+/// How many lines are looked at to find the layout.
+pub const LAYOUT_LINES: usize = 200;
+
+/// The layout of one file for the columns asked for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    pub delimiter: u8,
+    pub decimal_comma: bool,
+    /// Lines before the header (a meter's metadata).
+    pub preamble_lines: usize,
+    /// Whether the line under the header holds the units.
+    pub units_row: bool,
+    /// The header's names, without their units.
+    pub names: Vec<String>,
+    /// Each header field's unit, if the file gives one.
+    pub units: Vec<Option<String>>,
+}
+
+/// The factor that takes an acceleration in `unit` to m/s², or `None` for a unit not known.
+pub fn acceleration_factor(unit: &str) -> Option<f64> {
+    let unit: String = unit
+        .chars()
+        .filter(|character| !character.is_whitespace())
+        .collect::<String>()
+        .replace('²', "2")
+        .replace("^2", "2")
+        .replace("**2", "2")
+        .replace("s-2", "/s2")
+        .replace("/(s2)", "/s2")
+        .to_lowercase()
+        .replace("m/s/s", "m/s2");
+    match unit.as_str() {
+        "m/s2" => Some(1.0),
+        "mm/s2" => Some(1e-3),
+        "cm/s2" | "gal" => Some(1e-2),
+        "ft/s2" => Some(0.3048),
+        "in/s2" => Some(0.0254),
+        "g" | "gn" | "g0" => Some(STANDARD_GRAVITY),
+        "mg" => Some(1e-3 * STANDARD_GRAVITY),
+        _ => None,
+    }
+}
+
+/// The factor that takes a time in `unit` to seconds, or `None` for a unit not known.
+pub fn time_factor(unit: &str) -> Option<f64> {
+    match unit.trim().to_lowercase().as_str() {
+        "s" | "sec" | "second" | "seconds" => Some(1.0),
+        "ms" | "msec" => Some(1e-3),
+        "us" | "µs" | "μs" => Some(1e-6),
+        "min" => Some(60.0),
+        _ => None,
+    }
+}
+
+/// The units the import knows, for messages.
+pub const KNOWN_ACCELERATION_UNITS: &str =
+    "m/s², m/s^2, m/s2, mm/s², cm/s² (Gal), ft/s², in/s², g, mg";
+
+/// Standard gravity g_n (ISO 80000-3), m/s².
+pub const STANDARD_GRAVITY: f64 = 9.806_65;
+
+/// A header field split into its name and its unit: `X [g]`, `X (m/s^2)`, `X in g`? Only
+/// bracketed units are taken: `name [unit]` or `name (unit)`.
+pub fn split_unit(field: &str) -> (String, Option<String>) {
+    let field = field.trim().trim_matches('"').trim();
+    for (open, close) in [('[', ']'), ('(', ')')] {
+        if let (Some(start), true) = (field.rfind(open), field.ends_with(close)) {
+            let name = field[..start].trim();
+            let unit = field[start + 1..field.len() - 1].trim();
+            if !name.is_empty() && !unit.is_empty() {
+                return (name.to_string(), Some(unit.to_string()));
+            }
+        }
+    }
+    (field.to_string(), None)
+}
+
+/// Splits a line by `delimiter`, trimming each field and its quotes (enough for the layout;
+/// the rows themselves are read by the csv crate).
+fn fields(line: &str, delimiter: u8) -> Vec<String> {
+    line.split(char::from(delimiter))
+        .map(|field| field.trim().trim_matches('"').trim().to_string())
+        .collect()
+}
+
+/// Whether `text` reads as a number with the decimal comma (or point).
+pub fn parse_number(text: &str, decimal_comma: bool) -> Option<f64> {
+    let text = text.trim().trim_matches('"').trim();
+    if decimal_comma {
+        text.replace(',', ".").parse().ok()
+    } else {
+        text.parse().ok()
+    }
+}
+
+/// Whether a header field names `wanted`: the whole field or its name without the unit.
+pub fn names_column(field: &str, wanted: &str) -> bool {
+    let field = field.trim().trim_matches('"').trim();
+    field == wanted || split_unit(field).0 == wanted
+}
+
+/// The layout of a file whose first lines are `lines`, for the `wanted` columns (the time
+/// column among them unless the rate is given).
+pub fn detect(lines: &[String], wanted: &[&str]) -> Layout {
+    let last_data = lines
+        .iter()
+        .rev()
+        .find(|line| !line.trim().is_empty())
+        .cloned()
+        .unwrap_or_default();
+    // A semicolon or a tab in the data is the delimiter; otherwise a comma.
+    let delimiter = [b';', b'\t']
+        .into_iter()
+        .find(|&delimiter| last_data.contains(char::from(delimiter)))
+        .unwrap_or(b',');
+    let decimal_comma = delimiter != b','
+        && fields(&last_data, delimiter)
+            .iter()
+            .any(|field| field.contains(',') && !field.contains('.'));
+    let header_index = lines
+        .iter()
+        .position(|line| {
+            let fields = fields(line, delimiter);
+            !wanted.is_empty()
+                && wanted
+                    .iter()
+                    .all(|wanted| fields.iter().any(|field| names_column(field, wanted)))
+        })
+        .unwrap_or(0);
+    let header = lines.get(header_index).cloned().unwrap_or_default();
+    let split: Vec<(String, Option<String>)> = fields(&header, delimiter)
+        .iter()
+        .map(|field| split_unit(field))
+        .collect();
+    let mut names: Vec<String> = split.iter().map(|(name, _)| name.clone()).collect();
+    let mut units: Vec<Option<String>> = split.into_iter().map(|(_, unit)| unit).collect();
+    // The exact header text names a column too (`X [g]` asked for as such).
+    for (name, field) in names.iter_mut().zip(fields(&header, delimiter)) {
+        if wanted.contains(&field.as_str()) {
+            *name = field;
+        }
+    }
+    // A units row: the line under the header whose wanted fields are not numbers.
+    let next = lines
+        .get(header_index + 1)
+        .map(|line| fields(line, delimiter))
+        .unwrap_or_default();
+    let wanted_fields: Vec<&String> = names
+        .iter()
+        .zip(&next)
+        .filter(|(name, _)| wanted.contains(&name.as_str()))
+        .map(|(_, field)| field)
+        .collect();
+    let units_row = !wanted_fields.is_empty()
+        && wanted_fields
+            .iter()
+            .all(|field| parse_number(field, decimal_comma).is_none());
+    if units_row {
+        for (unit, field) in units.iter_mut().zip(&next) {
+            let field = field.trim_matches(|c| c == '[' || c == ']' || c == '(' || c == ')');
+            if unit.is_none() && !field.is_empty() {
+                *unit = Some(field.to_string());
+            }
+        }
+    }
+    Layout {
+        delimiter,
+        decimal_comma,
+        preamble_lines: header_index,
+        units_row,
+        names,
+        units,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lines(text: &str) -> Vec<String> {
+        text.lines().map(String::from).collect()
+    }
+
+    #[test]
+    fn a_meter_export_with_preamble_units_row_semicolons_and_decimal_commas() {
+        let text = "Device;HVM200\nSerial;12345\nDate;2026-03-04\n\nTime;X;Y;Z\ns;g;g;g\n0,000;0,01;0,02;1,00\n0,001;0,02;0,01;0,99\n";
+        let layout = detect(&lines(text), &["Time", "X", "Z"]);
+        assert_eq!(layout.delimiter, b';');
+        assert!(layout.decimal_comma);
+        assert_eq!(layout.preamble_lines, 4);
+        assert!(layout.units_row);
+        assert_eq!(layout.names, ["Time", "X", "Y", "Z"]);
+        assert_eq!(layout.units[1].as_deref(), Some("g"));
+        assert_eq!(layout.units[0].as_deref(), Some("s"));
+    }
+
+    #[test]
+    fn units_in_the_header_and_a_plain_csv() {
+        let layout = detect(&lines("t [ms],az (m/s^2)\n0,1.5\n1,1.4\n"), &["t", "az"]);
+        assert_eq!((layout.delimiter, layout.decimal_comma), (b',', false));
+        assert_eq!(layout.names, ["t", "az"]);
+        assert_eq!(layout.units, [Some("ms".into()), Some("m/s^2".into())]);
+        assert!(!layout.units_row);
+        let plain = detect(&lines("\"time\",\"a\"\n0,1\n"), &["time", "a"]);
+        assert_eq!(plain.names, ["time", "a"]);
+        assert_eq!(plain.units, [None, None]);
+    }
+
+    #[test]
+    fn unit_factors() {
+        for (unit, factor) in [
+            ("m/s²", 1.0),
+            ("m/s^2", 1.0),
+            ("m s-2", 1.0),
+            ("g", 9.80665),
+            ("mg", 9.80665e-3),
+            ("mm/s²", 1e-3),
+        ] {
+            assert_eq!(acceleration_factor(unit), Some(factor), "{unit}");
+        }
+        assert_eq!(acceleration_factor("furlongs"), None);
+        assert_eq!(time_factor("ms"), Some(1e-3));
+        assert_eq!(time_factor("hours?"), None);
+    }
+}
