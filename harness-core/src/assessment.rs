@@ -13,6 +13,7 @@ use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
     evaluate_axis_with, exposure_vdv, vector_sum, Axis, AxisAccumulator, AxisSummary,
     CautionZoneEquation, CautionZoneVerdict, EuVerdict, EvaluationOptions, Iso2631Error, Weighting,
+    EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8, REFERENCE_DURATION_H,
 };
 
 /// One axis to assess.
@@ -51,6 +52,24 @@ pub struct Assessment {
     /// Annex B health guidance caution zone (eq. B.1) for the dominant k·a_w and the hours;
     /// `None` for daily exposures outside Figure B.1's 10 min to 24 h.
     pub caution_zone: Option<CautionZoneVerdict>,
+    /// Per axis, keyed `x`, `y`, `z`: its health factor k, k·a_w and its partial A(8).
+    pub exposures: BTreeMap<String, AxisExposure>,
+    /// The daily exposure time at this level that reaches the EU action value (0.5 m/s²)
+    /// and the limit value (1.15 m/s²), h; `None` when the level is zero.
+    pub hours_to_action: Option<f64>,
+    pub hours_to_limit: Option<f64>,
+    /// Said when a weighting other than ISO 2631-1's for a seated person's health was
+    /// chosen: the Directive's values assume Wd (x, y) and Wk (z).
+    pub caveat: Option<String>,
+}
+
+/// One axis's share of the daily exposure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxisExposure {
+    pub k: f64,
+    pub k_a_w: f64,
+    /// k·a_w·√(T/8 h), m/s².
+    pub partial_a8: f64,
 }
 
 /// Evaluates every axis and what follows from them.
@@ -302,6 +321,26 @@ fn combine(
     let mut vdv = [0.0; 3];
     let mut duration_s = 0.0;
     let first_axis = summaries.first().map(|(axis, _, _)| *axis);
+    let mut exposures = BTreeMap::new();
+    let mut non_standard = Vec::new();
+    for (axis, _, summary) in &summaries {
+        let k = axis.health_factor();
+        exposures.insert(
+            axis.to_string(),
+            AxisExposure {
+                k,
+                k_a_w: k * summary.a_w,
+                partial_a8: daily_exposure(k * summary.a_w, exposure_hours)?,
+            },
+        );
+        if summary.weighting != axis.seated_weighting() {
+            non_standard.push(format!(
+                "{} for axis {axis} (ISO 2631-1: {})",
+                summary.weighting,
+                axis.seated_weighting()
+            ));
+        }
+    }
     for (axis, source, summary) in summaries {
         a_w[axis.index()] = summary.a_w;
         vdv[axis.index()] = summary.vdv;
@@ -320,6 +359,17 @@ fn combine(
         dominant_axis = first_axis.unwrap_or(Axis::Z);
     }
     let a8 = daily_exposure(dominant_a_w, exposure_hours)?;
+    let hours_to = |value: f64| {
+        (dominant_a_w > 0.0).then(|| REFERENCE_DURATION_H * (value / dominant_a_w).powi(2))
+    };
+    let caveat = (!non_standard.is_empty()).then(|| {
+        format!(
+            "non-standard weighting: {}; Directive 2002/44/EC's action and limit values and \
+             ISO 2631-1's health guidance assume Wd (x, y) and Wk (z), so the verdicts below are \
+             not theirs",
+            non_standard.join(", ")
+        )
+    });
     let vdv_exposure = exposure_vdv(dominant_vdv, duration_s, exposure_hours)?;
     Ok(Assessment {
         axes,
@@ -334,6 +384,10 @@ fn combine(
         vdv_exposure,
         vdv_verdict: eu_verdict_vdv(vdv_exposure)?,
         caution_zone: caution_zone(dominant_a_w, exposure_hours, CautionZoneEquation::B1).ok(),
+        exposures,
+        hours_to_action: hours_to(EU_ACTION_VALUE_A8),
+        hours_to_limit: hours_to(EU_LIMIT_VALUE_A8),
+        caveat,
     })
 }
 
@@ -346,6 +400,9 @@ impl Assessment {
     pub fn to_text(&self) -> String {
         let mut text = String::new();
         let _ = writeln!(text, "ISO 2631-1:1997 evaluation (seated person)");
+        if let Some(caveat) = &self.caveat {
+            let _ = writeln!(text, "  caveat: {caveat}");
+        }
         for (axis, summary) in &self.axes {
             let _ = writeln!(
                 text,
@@ -374,9 +431,21 @@ impl Assessment {
             );
             let _ = writeln!(
                 text,
-                "    crest factor              {:>10}",
-                optional(summary.crest_factor)
+                "    crest factor              {:>10}{}",
+                optional(summary.crest_factor),
+                if summary.crest_factor_exceeded {
+                    "  > 9: the r.m.s. method underestimates; use the additional methods (MTVV, VDV)"
+                } else {
+                    ""
+                }
             );
+            if let Some(exposure) = self.exposures.get(axis) {
+                let _ = writeln!(
+                    text,
+                    "    k·a_w (k = {})            {:10.4} m/s2, partial A(8) for {} h {:.4} m/s2",
+                    exposure.k, exposure.k_a_w, self.exposure_hours, exposure.partial_a8
+                );
+            }
             let _ = writeln!(
                 text,
                 "    MTVV/a_w                  {:>10}{}",
@@ -412,6 +481,18 @@ impl Assessment {
             text,
             "  daily exposure for {} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: action 0.5, limit 1.15)",
             self.exposure_hours, self.a8, self.dominant_axis, self.a8_verdict
+        );
+        let hours = |value: Option<f64>| match value {
+            None => "never".to_string(),
+            Some(hours) if hours > 24.0 => "more than 24 h".to_string(),
+            Some(hours) if hours < 1.0 => format!("{:.0} min", hours * 60.0),
+            Some(hours) => format!("{hours:.1} h"),
+        };
+        let _ = writeln!(
+            text,
+            "  at this level the action value is reached after {} a day, the limit value after {}",
+            hours(self.hours_to_action),
+            hours(self.hours_to_limit)
         );
         let _ = writeln!(
             text,

@@ -36,10 +36,13 @@ fn main() -> ExitCode {
     drop(temporary);
     match result {
         Ok(Ok(())) => ExitCode::SUCCESS,
-        Ok(Err(error)) => {
-            eprintln!("error: {error:#}");
-            ExitCode::FAILURE
-        }
+        Ok(Err(error)) => match error.downcast_ref::<cli::ExitWith>() {
+            Some(cli::ExitWith(code)) => ExitCode::from(*code),
+            None => {
+                eprintln!("error: {error:#}");
+                ExitCode::FAILURE
+            }
+        },
         Err(payload) if is_closed_pipe(payload.as_ref()) => ExitCode::SUCCESS,
         Err(payload) => std::panic::resume_unwind(payload),
     }

@@ -48,6 +48,11 @@ pub struct AssessArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Exit with 3 when the daily exposure is above an EU action value (A(8) 0.5 m/s² or
+    /// VDV 9.1 m/s^1.75) and 4 when above a limit value (1.15 m/s², 21 m/s^1.75), for batch
+    /// scripts (0 below both, 1 on an error).
+    #[arg(long)]
+    exit_code: bool,
 }
 
 pub fn run(arguments: AssessArguments) -> Result<()> {
@@ -95,15 +100,34 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
         &options,
     )?;
     if arguments.json {
-        return super::print_json(&assessment);
+        super::print_json(&assessment)?;
+    } else {
+        println!(
+            "{}: {} samples at {:.6} Hz ({:.3} s)",
+            arguments.csv.display(),
+            shape.samples,
+            shape.sample_rate_hz,
+            shape.duration_s()
+        );
+        print!("{}", assessment.to_text());
     }
-    println!(
-        "{}: {} samples at {:.6} Hz ({:.3} s)",
-        arguments.csv.display(),
-        shape.samples,
-        shape.sample_rate_hz,
-        shape.duration_s()
-    );
-    print!("{}", assessment.to_text());
-    Ok(())
+    match (arguments.exit_code, exceeded(&assessment)) {
+        (true, Some(code)) => Err(super::ExitWith(code).into()),
+        _ => Ok(()),
+    }
+}
+
+/// The exit code of `--exit-code` for an assessment: 4 above a limit value, 3 above an
+/// action value (A(8) or the exposure VDV), `None` below both.
+fn exceeded(assessment: &harness_core::assessment::Assessment) -> Option<u8> {
+    use harness_core::iso2631::{
+        EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV,
+    };
+    if assessment.a8 > EU_LIMIT_VALUE_A8 || assessment.vdv_exposure > EU_LIMIT_VALUE_VDV {
+        Some(4)
+    } else if assessment.a8 > EU_ACTION_VALUE_A8 || assessment.vdv_exposure > EU_ACTION_VALUE_VDV {
+        Some(3)
+    } else {
+        None
+    }
 }

@@ -73,6 +73,18 @@ enum Command {
     Worker,
 }
 
+/// A run that ends with this exit code and no error message (`assess --exit-code`).
+#[derive(Debug)]
+pub struct ExitWith(pub u8);
+
+impl std::fmt::Display for ExitWith {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(formatter, "exit code {}", self.0)
+    }
+}
+
+impl std::error::Error for ExitWith {}
+
 pub fn run(arguments: Arguments) -> anyhow::Result<()> {
     let limits = arguments.limits.limits();
     match arguments.command {
