@@ -207,10 +207,7 @@ fn seat_result(
         expected_a8: expected.a8(8.0),
         expected_travel_3_sigma: 3.0 * expected.seat_travel_rms,
         sag: table_two.m2 * table_two.half_car.map_or(0.0, |terms| terms.g) / k2,
-        expected_contact_loss: expected
-            .contact_loss_probability
-            .iter()
-            .fold(0.0, |most: f64, &value| most.max(value)),
+        expected_contact_loss: expected.largest_contact_loss(),
         run_a_w_x: assessment.axes["x"].a_w,
         run_a_w_z: assessment.axes["z"].a_w,
         run_a8: assessment.a8,

@@ -108,7 +108,7 @@ pub fn guidance(
             let points: Vec<SpeedPoint> = responses
                 .iter()
                 .map(|response| {
-                    let scaled = scaled(response, scale);
+                    let scaled = response.scaled(scale);
                     let ride_a8 = scaled.a8(settings.hours);
                     let ride_vdv = scaled.vdv(settings.hours);
                     SpeedPoint {
@@ -117,10 +117,7 @@ pub fn guidance(
                         a_w_z: scaled.a_w_z,
                         a8: (ride_a8 * ride_a8 + other_a8_square).sqrt(),
                         vdv: (ride_vdv.powi(4) + other_vdv_fourth).powf(0.25),
-                        contact_loss: scaled
-                            .contact_loss_probability
-                            .iter()
-                            .fold(0.0, |most: f64, &value| most.max(value)),
+                        contact_loss: scaled.largest_contact_loss(),
                     }
                 })
                 .collect();
@@ -171,28 +168,6 @@ fn check(settings: &GuidanceSettings) -> Result<(), GuidanceError> {
         return bad("the speeds must be positive and ascending".into());
     }
     Ok(())
-}
-
-/// The response of a road `scale` times rougher in height.
-fn scaled(response: &RoadResponse, scale: f64) -> RoadResponse {
-    let tyre_force_rms = response.tyre_force_rms.map(|rms| rms * scale);
-    let contact_loss_probability = std::array::from_fn(|wheel| {
-        let sigma = tyre_force_rms[wheel];
-        if sigma > 0.0 {
-            0.5 * libm::erfc(response.static_loads[wheel] / (sigma * std::f64::consts::SQRT_2))
-        } else {
-            0.0
-        }
-    });
-    RoadResponse {
-        rms_z: response.rms_z * scale,
-        a_w_z: response.a_w_z * scale,
-        a_w_x: response.a_w_x * scale,
-        seat_travel_rms: response.seat_travel_rms * scale,
-        tyre_force_rms,
-        contact_loss_probability,
-        ..*response
-    }
 }
 
 /// The highest speed up to which A(8) stays below `value`: the crossing interpolated between

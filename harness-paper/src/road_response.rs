@@ -84,11 +84,26 @@ impl RoadResponse {
             .fold(0.0, f64::max)
     }
 
-    /// Whether either tyre is expected off the road more than `fraction` of the time.
-    pub fn loses_contact(&self, fraction: f64) -> bool {
+    /// The larger tyre's expected fraction of the time off the road.
+    pub fn largest_contact_loss(&self) -> f64 {
         self.contact_loss_probability
             .iter()
-            .any(|&probability| probability > fraction)
+            .fold(0.0, |most: f64, &value| most.max(value))
+    }
+
+    /// The response to a road `scale` times rougher in height: the model is linear, so every
+    /// r.m.s. scales with it, and the tyres' probabilities of leaving the road follow.
+    pub fn scaled(&self, scale: f64) -> RoadResponse {
+        let tyre_force_rms = self.tyre_force_rms.map(|rms| rms * scale);
+        RoadResponse {
+            rms_z: self.rms_z * scale,
+            a_w_z: self.a_w_z * scale,
+            a_w_x: self.a_w_x * scale,
+            seat_travel_rms: self.seat_travel_rms * scale,
+            tyre_force_rms,
+            contact_loss_probability: contact_loss_probabilities(self.static_loads, tyre_force_rms),
+            ..*self
+        }
     }
 }
 
@@ -217,14 +232,7 @@ impl RoadSpectrum {
         }
         let [rms_z, a_w_z, a_w_x, front, rear, seat_travel_rms] = sums.map(f64::sqrt);
         let tyre_force_rms = [front, rear];
-        let contact_loss_probability: [f64; 2] = std::array::from_fn(|wheel| {
-            let sigma = tyre_force_rms[wheel];
-            if sigma > 0.0 {
-                0.5 * libm::erfc(car.static_loads[wheel] / (sigma * std::f64::consts::SQRT_2))
-            } else {
-                0.0
-            }
-        });
+        let contact_loss_probability = contact_loss_probabilities(car.static_loads, tyre_force_rms);
         Some(RoadResponse {
             road_class: self.road_class,
             speed: self.speed,
@@ -237,6 +245,19 @@ impl RoadSpectrum {
             seat_travel_rms,
         })
     }
+}
+
+/// The probability that each tyre's Gaussian force, about its static load with r.m.s.
+/// `force_rms`, is below zero: Φ(−S/σ).
+fn contact_loss_probabilities(static_loads: [f64; 2], force_rms: [f64; 2]) -> [f64; 2] {
+    std::array::from_fn(|wheel| {
+        let sigma = force_rms[wheel];
+        if sigma > 0.0 {
+            0.5 * libm::erfc(static_loads[wheel] / (sigma * std::f64::consts::SQRT_2))
+        } else {
+            0.0
+        }
+    })
 }
 
 /// The contact patch's moving average over `contact_length` at spatial frequency `n`.

@@ -572,19 +572,19 @@ impl Simulation {
     #[cfg(test)]
     fn grid_step_staged(&mut self, state: State, step_count: u64) -> State {
         let forces = self.excitation.grid_stage_forces(step_count);
-        let step = self.parameters.solver_step;
-        match &self.contact {
-            None => rk4_staged(&self.system, state, forces, step),
-            Some(contact) => rk4_staged_by(&self.system, state, forces, step, |state, forces| {
-                contact.effective_forces(state, forces)
-            }),
-        }
+        self.staged_step(state, forces, self.parameters.solver_step)
     }
 
     /// The classical RK4 step of length `step` from `start` to `end`, with the forcing at the
     /// stage instants; the random force is that of interval `interval`.
     fn rk4_step(&mut self, state: State, start: f64, end: f64, step: f64, interval: u64) -> State {
         let forces = self.excitation.stage_forces(start, end, step, interval);
+        self.staged_step(state, forces, step)
+    }
+
+    /// The RK4 step of length `step` stage by stage, the half-car's tyres' contact checked at
+    /// every stage.
+    fn staged_step(&self, state: State, forces: [WheelForces; 3], step: f64) -> State {
         match &self.contact {
             None => rk4_staged(&self.system, state, forces, step),
             Some(contact) => rk4_staged_by(&self.system, state, forces, step, |state, forces| {

@@ -73,6 +73,15 @@ enum Command {
     Worker,
 }
 
+/// Passes on what the FMU warned of during a run (of `case`, if the command runs several),
+/// one line each on standard error.
+pub fn print_fmu_warnings(warnings: &[String], case: Option<&str>) {
+    let case = case.map_or(String::new(), |name| format!("case \"{name}\": "));
+    for text in warnings {
+        eprintln!("warning: {case}the FMU reports: {text}");
+    }
+}
+
 /// A run that ends with this exit code and no error message (`assess --exit-code`).
 #[derive(Debug)]
 pub struct ExitWith(pub u8);

@@ -241,9 +241,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         None => (None, None),
     };
     let fmu_warnings = session.take_warnings();
-    for text in &fmu_warnings {
-        eprintln!("warning: the FMU reports: {text}");
-    }
+    super::print_fmu_warnings(&fmu_warnings, None);
     if let Some(warning) = &warning {
         eprintln!("warning: {warning}");
     }

@@ -115,9 +115,7 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
             &experiment,
             std::slice::from_ref(&output),
         )?;
-        for text in &trace.warnings {
-            eprintln!("warning: the FMU reports: {text}");
-        }
+        super::print_fmu_warnings(&trace.warnings, None);
         let samples = trace.column(&output).unwrap_or_default().to_vec();
         (
             samples,

@@ -53,12 +53,7 @@ pub fn run(arguments: StudyArguments, limits: &ArchiveLimits) -> Result<()> {
         .collect::<Result<Vec<_>>>()?;
     let results = run_and_write_study(&fmu, &common, &experiment, &arguments.out)?;
     for result in &results {
-        for text in &result.warnings {
-            eprintln!(
-                "warning: case \"{}\": the FMU reports: {text}",
-                result.case.name
-            );
-        }
+        super::print_fmu_warnings(&result.warnings, Some(&result.case.name));
     }
     if arguments.json {
         return super::print_json(&results);
