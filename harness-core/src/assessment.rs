@@ -7,7 +7,9 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::record::{scan_csv_with, ReadOptions, RecordError, RecordShape};
+use crate::record::{ReadOptions, RecordError, RecordShape};
+use crate::record_figures::{AxisFigureCollector, AxisFigures};
+use crate::record_source::RecordSource;
 
 use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
@@ -106,6 +108,11 @@ pub enum AssessError {
     Record(#[from] RecordError),
     #[error("{path}: {source}")]
     Evaluation { path: String, source: Iso2631Error },
+    #[error("{path}: the figures: {source}")]
+    Figures {
+        path: String,
+        source: crate::signal::SignalError,
+    },
 }
 
 /// [`assess`] of the columns of a CSV file, in constant memory: a first pass checks the
@@ -118,9 +125,36 @@ pub fn assess_csv(
     exposure_hours: f64,
     options: &EvaluationOptions,
 ) -> Result<(Assessment, RecordShape), AssessError> {
+    let source = RecordSource::Csv {
+        path: path.to_path_buf(),
+        options: read.clone(),
+    };
+    let assessed = assess_source(&source, axes, exposure_hours, options, false)?;
+    Ok((assessed.assessment, assessed.shape))
+}
+
+/// A record file's assessment, its shape and, when asked for, its figures' data.
+#[derive(Debug, Clone)]
+pub struct SourceAssessment {
+    pub assessment: Assessment,
+    pub shape: RecordShape,
+    /// Per axis, in the order given.
+    pub figures: Option<Vec<AxisFigures>>,
+}
+
+/// [`assess_csv`] of any record file (CSV or WAV), with the data of the figures collected in
+/// the same pass when `figures` is set.
+pub fn assess_source(
+    source: &RecordSource,
+    axes: &[AxisColumn],
+    exposure_hours: f64,
+    options: &EvaluationOptions,
+    figures: bool,
+) -> Result<SourceAssessment, AssessError> {
+    let path = source.path();
     let columns: Vec<String> = axes.iter().map(|axis| axis.column.clone()).collect();
     let mut sums = vec![0.0; columns.len()];
-    let shape = scan_csv_with(path, read, &columns, |_, values| {
+    let shape = source.scan(&columns, |_, values| {
         for (sum, value) in sums.iter_mut().zip(values) {
             *sum += value;
         }
@@ -130,30 +164,66 @@ pub fn assess_csv(
         path: path.display().to_string(),
         source,
     };
-    let mut accumulators = axes
+    let offsets: Vec<f64> = sums
         .iter()
-        .zip(&sums)
-        .map(|(axis, sum)| {
-            let weighting = axis
-                .weighting
-                .unwrap_or_else(|| axis.axis.seated_weighting());
-            let offset = if options.remove_mean {
+        .map(|sum| {
+            if options.remove_mean {
                 sum / shape.samples as f64
             } else {
                 0.0
-            };
+            }
+        })
+        .collect();
+    let weightings: Vec<Weighting> = axes
+        .iter()
+        .map(|axis| {
+            axis.weighting
+                .unwrap_or_else(|| axis.axis.seated_weighting())
+        })
+        .collect();
+    let mut accumulators = weightings
+        .iter()
+        .zip(&offsets)
+        .map(|(&weighting, &offset)| {
             AxisAccumulator::new(weighting, shape.sample_rate_hz, options, offset)
         })
         .collect::<Result<Vec<_>, _>>()
         .map_err(evaluation)?;
+    let mut collectors = if figures {
+        Some(
+            axes.iter()
+                .zip(&weightings)
+                .zip(&accumulators)
+                .map(|((axis, &weighting), accumulator)| {
+                    AxisFigureCollector::new(
+                        axis.axis,
+                        weighting,
+                        shape.sample_rate_hz,
+                        shape.first_time,
+                        shape.samples,
+                        accumulator.settling_samples(),
+                    )
+                })
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|error| AssessError::Figures {
+                    path: path.display().to_string(),
+                    source: error,
+                })?,
+        )
+    } else {
+        None
+    };
     let mut failure = None;
-    scan_csv_with(path, read, &columns, |_, values| {
+    source.scan(&columns, |_, values| {
         if failure.is_some() {
             return Ok(());
         }
-        for (accumulator, value) in accumulators.iter_mut().zip(values) {
+        for (index, (accumulator, value)) in accumulators.iter_mut().zip(values).enumerate() {
             if let Err(error) = accumulator.push(*value) {
                 failure.get_or_insert(error);
+            }
+            if let Some(collectors) = collectors.as_mut() {
+                collectors[index].push(*value - offsets[index], accumulator.latest());
             }
         }
         Ok::<(), RecordError>(())
@@ -167,16 +237,22 @@ pub fn assess_csv(
         .map(|(axis, accumulator)| {
             Ok((
                 axis.axis,
-                format!("column {}", axis.column),
+                source.describe(&axis.column),
                 accumulator.finish()?,
             ))
         })
         .collect::<Result<Vec<_>, Iso2631Error>>()
         .map_err(evaluation)?;
-    Ok((
-        combine(summaries, exposure_hours).map_err(evaluation)?,
+    Ok(SourceAssessment {
+        assessment: combine(summaries, exposure_hours).map_err(evaluation)?,
         shape,
-    ))
+        figures: collectors.map(|collectors| {
+            collectors
+                .into_iter()
+                .map(AxisFigureCollector::finish)
+                .collect()
+        }),
+    })
 }
 
 /// Why a [`StreamedAxis`] could not be assessed.
@@ -406,8 +482,11 @@ impl Assessment {
         for (axis, summary) in &self.axes {
             let _ = writeln!(
                 text,
-                "  axis {axis} ({}, {}, {:.1} s at {:.6} Hz)",
-                self.sources[axis], summary.weighting, summary.duration_s, summary.sample_rate_hz
+                "  axis {axis} ({}, {}, {} s at {} Hz)",
+                self.sources[axis],
+                summary.weighting,
+                crate::precision::significant(summary.duration_s, 6),
+                crate::precision::significant(summary.sample_rate_hz, 6)
             );
             let _ = writeln!(
                 text,
@@ -442,8 +521,11 @@ impl Assessment {
             if let Some(exposure) = self.exposures.get(axis) {
                 let _ = writeln!(
                     text,
-                    "    k·a_w (k = {})            {:10.4} m/s2, partial A(8) for {} h {:.4} m/s2",
-                    exposure.k, exposure.k_a_w, self.exposure_hours, exposure.partial_a8
+                    "    {:<26}{:10.4} m/s2, partial A(8) for {} h {:.4} m/s2",
+                    format!("k·a_w (k = {})", exposure.k),
+                    exposure.k_a_w,
+                    crate::precision::hours(self.exposure_hours),
+                    exposure.partial_a8
                 );
             }
             let _ = writeln!(
@@ -480,7 +562,7 @@ impl Assessment {
         let _ = writeln!(
             text,
             "  daily exposure for {} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: action 0.5, limit 1.15)",
-            self.exposure_hours, self.a8, self.dominant_axis, self.a8_verdict
+            crate::precision::hours(self.exposure_hours), self.a8, self.dominant_axis, self.a8_verdict
         );
         let hours = |value: Option<f64>| match value {
             None => "never".to_string(),

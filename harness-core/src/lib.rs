@@ -4,7 +4,8 @@
 //! its API as plain data.
 //!
 //! - [`fmu`]: importing an FMU (with the archive checks) and the master that steps it;
-//! - [`record`]: acceleration records from CSV files;
+//! - [`record`]: acceleration records from CSV files; [`wav_record`]: from WAV files;
+//!   [`record_source`]: either, read row by row;
 //! - [`iso2631`]: the ISO 2631-1 frequency weightings and evaluation quantities;
 //! - [`assessment`]: a one- to three-axis ISO 2631-1 assessment with its verdicts;
 //! - [`signal`]: filters, spectra, Welch PSDs and peaks; [`spectral`] puts them together;
@@ -15,7 +16,9 @@
 //! - [`isolation`]: untrusted FMUs run in child processes.
 
 pub mod assessment;
+pub mod daily_exposure;
 pub mod design;
+pub mod exposure_report;
 pub mod fmu;
 pub mod iso2631;
 pub mod isolation;
@@ -24,8 +27,12 @@ pub mod objective;
 pub mod optimize;
 pub mod output;
 pub mod plot;
+pub mod precision;
 pub mod record;
+pub mod record_figures;
 pub mod record_layout;
+pub mod record_source;
 pub mod signal;
 pub mod spectral;
 pub mod verification;
+pub mod wav_record;

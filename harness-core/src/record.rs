@@ -123,6 +123,10 @@ pub enum RecordError {
     BadRate { path: String, rate: f64 },
 }
 
+/// The time column asked for when none is named: the header's column called time, t, Zeit,
+/// temps, tiempo, tempo, tid or czas, in any case, with or without a unit.
+pub const DEFAULT_TIME_COLUMN: &str = "time";
+
 /// How to read a record file beyond its layout, which is found from the file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReadOptions {
@@ -376,7 +380,6 @@ fn scan_rows(
             });
         }
     }
-    let time_column = options.time_column.as_str();
     let (
         FileStart {
             lines,
@@ -391,6 +394,19 @@ fn scan_rows(
         });
     }
     let mut wanted: Vec<&str> = columns.iter().map(String::as_str).collect();
+    // The default time column is the header's time column, whatever its language or case.
+    let found_time_column = (options.time_column == DEFAULT_TIME_COLUMN
+        && options.sample_rate_hz.is_none())
+    .then(|| {
+        record_layout::detect(&lines, &wanted)
+            .names
+            .into_iter()
+            .find(|name| record_layout::is_time_name(name))
+    })
+    .flatten();
+    let time_column = found_time_column
+        .as_deref()
+        .unwrap_or(options.time_column.as_str());
     if options.sample_rate_hz.is_none() {
         wanted.push(time_column);
     }

@@ -98,6 +98,25 @@ pub fn parse_number(text: &str, decimal_comma: bool) -> Option<f64> {
     }
 }
 
+/// Names of a time column in the languages meters are sold in.
+const TIME_NAMES: [&str; 9] = [
+    "time",
+    "t",
+    "zeit",
+    "temps",
+    "tiempo",
+    "tempo",
+    "tid",
+    "czas",
+    "timestamp",
+];
+
+/// Whether a header's column name (without its unit) is a time column's.
+pub fn is_time_name(name: &str) -> bool {
+    let name = split_unit(name).0.to_lowercase();
+    TIME_NAMES.contains(&name.as_str())
+}
+
 /// Whether a header field names `wanted`: the whole field or its name without the unit.
 pub fn names_column(field: &str, wanted: &str) -> bool {
     let field = field.trim().trim_matches('"').trim();

@@ -184,3 +184,65 @@ fn an_unknown_or_conflicting_unit_is_refused() {
         .to_string();
     assert!(error.contains("the file says \"g\""), "{error}");
 }
+
+/// A WAV file as a meter exports it: three 16-bit channels (the tones on the third, noise-free
+/// silence elsewhere), the full scale stated as 2 g. Read with the calibration, its z axis has
+/// the frequency-domain a_w (16-bit quantisation is far below 1 %); float samples too.
+#[test]
+fn a_wav_export_with_its_calibration_gives_the_frequency_domain_a_w() {
+    use harness_core::assessment::assess_source;
+    use harness_core::record_source::RecordSource;
+    use harness_core::wav_record::WavOptions;
+    let expected = expected_a_w();
+    let folder = tempfile::tempdir().unwrap();
+    let full_scale_g = 2.0;
+    let full_scale = full_scale_g * harness_core::record_layout::STANDARD_GRAVITY;
+    for (name, format, bits) in [
+        ("int16.wav", hound::SampleFormat::Int, 16),
+        ("float32.wav", hound::SampleFormat::Float, 32),
+    ] {
+        let path = folder.path().join(name);
+        let spec = hound::WavSpec {
+            channels: 3,
+            sample_rate: 1000,
+            bits_per_sample: bits,
+            sample_format: format,
+        };
+        let mut writer = hound::WavWriter::create(&path, spec).unwrap();
+        for (_, value) in samples(1000.0) {
+            let fraction = value / full_scale;
+            for channel_value in [0.0, 0.0, fraction] {
+                match format {
+                    hound::SampleFormat::Int => writer
+                        .write_sample((channel_value * 32768.0).round() as i16)
+                        .unwrap(),
+                    hound::SampleFormat::Float => {
+                        writer.write_sample(channel_value as f32).unwrap()
+                    }
+                }
+            }
+        }
+        writer.finalize().unwrap();
+        let source = RecordSource::Wav {
+            path: path.clone(),
+            options: WavOptions {
+                calibration: vec![full_scale_g],
+                unit: Some("g".into()),
+            },
+        };
+        let axes = [AxisColumn {
+            axis: Axis::Z,
+            column: "3".into(),
+            weighting: None,
+        }];
+        let assessed =
+            assess_source(&source, &axes, 8.0, &EvaluationOptions::default(), false).unwrap();
+        let value = assessed.assessment.axes["z"].a_w;
+        assert_eq!(assessed.shape.samples, 60_000);
+        assert_eq!(assessed.assessment.sources["z"], "channel 3");
+        assert!(
+            (value / expected - 1.0).abs() < 0.01,
+            "{name}: {value} against {expected}"
+        );
+    }
+}

@@ -38,6 +38,16 @@ pub struct AxisAccumulator {
     window: Vec<f64>,
     window_sum: f64,
     mtvv: f64,
+    /// What the last sample pushed gave, when it was evaluated.
+    latest: Option<WeightedSample>,
+}
+
+/// One evaluated sample: its weighted value and, once a whole integration window has
+/// passed, the running r.m.s. ending with it (ISO 2631-1 eq. (2)), m/s².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WeightedSample {
+    pub weighted: f64,
+    pub running_rms: Option<f64>,
 }
 
 impl AxisAccumulator {
@@ -81,6 +91,7 @@ impl AxisAccumulator {
             window: vec![0.0; window],
             window_sum: 0.0,
             mtvv: 0.0,
+            latest: None,
         })
     }
 
@@ -97,6 +108,7 @@ impl AxisAccumulator {
             });
         }
         self.pushed += 1;
+        self.latest = None;
         let weighted = self.stream.process(sample - self.offset);
         if self.pushed <= self.skip {
             return Ok(());
@@ -124,6 +136,10 @@ impl AxisAccumulator {
         self.evaluated += 1;
         if end + 1 < length {
             self.window_sum += square;
+            self.latest = Some(WeightedSample {
+                weighted,
+                running_rms: None,
+            });
             return Ok(());
         }
         if end + 1 == length {
@@ -135,7 +151,22 @@ impl AxisAccumulator {
         }
         let running = (self.window_sum.max(0.0) / length as f64).sqrt();
         self.mtvv = self.mtvv.max(running);
+        self.latest = Some(WeightedSample {
+            weighted,
+            running_rms: Some(running),
+        });
         Ok(())
+    }
+
+    /// The weighted value and running r.m.s. of the last sample pushed, `None` while the
+    /// settling time lasts.
+    pub fn latest(&self) -> Option<WeightedSample> {
+        self.latest
+    }
+
+    /// The samples left out at the start (the settling time).
+    pub fn settling_samples(&self) -> usize {
+        self.skip
     }
 
     /// The summary of the samples pushed.

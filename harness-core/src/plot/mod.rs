@@ -32,6 +32,10 @@ pub struct Series {
     pub label: String,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
+    /// Drawn as bars instead of a line: point `i` as a filled bar over `bars[i]` (its lower
+    /// and upper x edges) from the bottom of the plotting area up to `y[i]` (one-third-octave
+    /// bands, say). `None`: a line.
+    pub bars: Option<Vec<(f64, f64)>>,
 }
 
 impl Series {
@@ -40,6 +44,20 @@ impl Series {
             label: label.into(),
             x,
             y,
+            bars: None,
+        }
+    }
+
+    /// Bars over the edges `bands` (lower, upper) with heights `y`; `x` is each band's centre.
+    pub fn bars(label: impl Into<String>, bands: Vec<(f64, f64)>, y: Vec<f64>) -> Self {
+        Series {
+            label: label.into(),
+            x: bands
+                .iter()
+                .map(|(lower, upper)| (lower * upper).sqrt())
+                .collect(),
+            y,
+            bars: Some(bands),
         }
     }
 }
@@ -174,6 +192,19 @@ pub fn stage(
     Ok(())
 }
 
+/// The figure drawn as the bytes of a PNG file (to embed in a page).
+pub fn png_bytes(figure: &Figure) -> Result<Vec<u8>, PlotError> {
+    validate(figure)?;
+    font::ensure_registered()?;
+    let rgb = render::render_rgb(figure)?;
+    encode_png(
+        Path::new("(embedded figure)"),
+        figure.width,
+        figure.height,
+        &rgb,
+    )
+}
+
 /// Checks everything that can be wrong with a figure before anything is drawn or written.
 pub fn validate(figure: &Figure) -> Result<(), PlotError> {
     if figure.charts.is_empty() {
@@ -202,7 +233,26 @@ pub fn validate(figure: &Figure) -> Result<(), PlotError> {
                     y_len: series.y.len(),
                 });
             }
-            for (axis, values) in [('x', &series.x), ('y', &series.y)] {
+            if let Some(bars) = series
+                .bars
+                .as_ref()
+                .filter(|bars| bars.len() != series.y.len())
+            {
+                return Err(PlotError::LengthMismatch {
+                    chart: c,
+                    series: s,
+                    label: series.label.clone(),
+                    x_len: bars.len(),
+                    y_len: series.y.len(),
+                });
+            }
+            let edges: Vec<f64> = series
+                .bars
+                .iter()
+                .flatten()
+                .flat_map(|(lower, upper)| [*lower, *upper])
+                .collect();
+            for (axis, values) in [('x', &series.x), ('y', &series.y), ('x', &edges)] {
                 if let Some((index, &value)) =
                     values.iter().enumerate().find(|(_, v)| !v.is_finite())
                 {

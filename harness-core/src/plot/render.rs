@@ -81,6 +81,16 @@ type Drawn<'a> = (usize, &'a Series, Vec<Vec<(f64, f64)>>);
 /// on a log axis).
 fn segments(series: &Series, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
+    if series.bars.is_some() {
+        // One segment per bar drawn.
+        return series
+            .x
+            .iter()
+            .zip(&series.y)
+            .filter(|(&px, &py)| x.holds(px) && y.holds(py))
+            .map(|(&px, &py)| vec![(px, py)])
+            .collect();
+    }
     let mut current = Vec::new();
     for (&px, &py) in series.x.iter().zip(&series.y) {
         if x.holds(px) && y.holds(py) {
@@ -103,13 +113,14 @@ pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), Pl
     let (mut y_min, mut y_max) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut any_point = false;
     for s in &chart.series {
-        for (&x, &y) in s.x.iter().zip(&s.y) {
+        for (index, (&x, &y)) in s.x.iter().zip(&s.y).enumerate() {
             any_point = true;
             if !on_x(x) || !on_y(y) {
                 continue;
             }
-            x_min = x_min.min(x);
-            x_max = x_max.max(x);
+            let (lower, upper) = s.bars.as_ref().map_or((x, x), |bars| bars[index]);
+            x_min = x_min.min(lower);
+            x_max = x_max.max(upper);
             y_min = y_min.min(y);
             y_max = y_max.max(y);
         }
@@ -379,8 +390,21 @@ where
     }
 
     let columns = ctx.plotting_area().dim_in_pixel().0 as usize;
-    for (i, _, segs) in &layout.drawn {
+    for (i, series, segs) in &layout.drawn {
         let colour = PALETTE[i % PALETTE.len()];
+        if let Some(bars) = &series.bars {
+            let rectangles = bars
+                .iter()
+                .zip(&series.y)
+                .filter(|((lower, upper), &value)| {
+                    x.holds(*lower) && x.holds(*upper) && y.holds(value)
+                })
+                .map(|((lower, upper), &value)| {
+                    Rectangle::new([(*lower, y.lo), (*upper, value)], colour.mix(0.85).filled())
+                });
+            ctx.draw_series(rectangles).map_err(draw_error)?;
+            continue;
+        }
         for seg in segs {
             if seg.len() == 1 {
                 ctx.draw_series(std::iter::once(Circle::new(seg[0], 2, colour.filled())))

@@ -27,6 +27,7 @@ mod peaks;
 pub(crate) mod sos;
 mod spectrum;
 mod statistics;
+mod third_octave;
 mod welch;
 mod window;
 mod zero_phase;
@@ -39,5 +40,8 @@ pub use peaks::{find_peaks, Peak, PeakOptions};
 pub use sos::SecondOrderSection;
 pub use spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 pub use statistics::{peak_magnitude, root_mean_square};
-pub use welch::{welch_psd, PowerSpectralDensity};
+pub use third_octave::{
+    band_pass_sections, third_octave_bands, ThirdOctaveAnalyser, ThirdOctaveBand, NOMINAL_BANDS_HZ,
+};
+pub use welch::{welch_psd, PowerSpectralDensity, WelchAccumulator};
 pub use window::Window;

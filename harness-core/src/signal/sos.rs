@@ -54,7 +54,7 @@ impl SecondOrderSection {
     }
 
     /// Filters one sample, updating the two-element direct-form-II-transposed `state`.
-    fn step(&self, input: f64, state: &mut [f64; 2]) -> f64 {
+    pub(crate) fn step(&self, input: f64, state: &mut [f64; 2]) -> f64 {
         let output = self.b[0] * input + state[0];
         state[0] = self.b[1] * input - self.a[1] * output + state[1];
         state[1] = self.b[2] * input - self.a[2] * output;

@@ -62,55 +62,108 @@ pub fn welch_psd(
             required: 2,
         });
     }
-    let segment_len = segment_len.min(samples.len());
-    let overlap = segment_len / 2;
-    let step = segment_len - overlap;
-    let segments = (samples.len() - overlap) / step;
+    let mut accumulator = WelchAccumulator::new(sample_rate_hz, segment_len.min(samples.len()))?;
+    for &sample in samples {
+        accumulator.push(sample)?;
+    }
+    accumulator.finish()
+}
 
-    let window = Window::Hann.coefficients(segment_len);
-    let window_power: f64 = window.iter().map(|w| w * w).sum();
-    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(segment_len);
-    let bins = segment_len / 2 + 1;
-    let mut accumulated = vec![0.0; bins];
-    let mut input = fft.make_input_vec();
-    let mut spectrum = fft.make_output_vec();
-    let mut scratch = fft.make_scratch_vec();
+/// [`welch_psd`] of samples that arrive one at a time, in memory of one segment: the same
+/// numbers, bit for bit, for the same segment length.
+pub struct WelchAccumulator {
+    sample_rate_hz: f64,
+    segment_len: usize,
+    step: usize,
+    window: Vec<f64>,
+    fft: std::sync::Arc<dyn realfft::RealToComplex<f64>>,
+    /// The samples of the segment being filled.
+    buffer: Vec<f64>,
+    accumulated: Vec<f64>,
+    input: Vec<f64>,
+    spectrum: Vec<num_complex::Complex64>,
+    scratch: Vec<num_complex::Complex64>,
+    segments: usize,
+}
 
-    for segment in 0..segments {
-        let start = segment * step;
-        let data = &samples[start..start + segment_len];
-        let mean = data.iter().sum::<f64>() / segment_len as f64;
-        for ((slot, x), w) in input.iter_mut().zip(data).zip(&window) {
-            *slot = (x - mean) * w;
+impl WelchAccumulator {
+    /// Errors on a bad sample rate or a segment length below 2.
+    pub fn new(sample_rate_hz: f64, segment_len: usize) -> Result<WelchAccumulator, SignalError> {
+        check_sample_rate(sample_rate_hz)?;
+        if segment_len < 2 {
+            return Err(SignalError::InvalidSegmentLength(segment_len));
         }
-        fft.process_with_scratch(&mut input, &mut spectrum, &mut scratch)
-            .map_err(|error| SignalError::Transform(error.to_string()))?;
-        for (sum, value) in accumulated.iter_mut().zip(&spectrum) {
-            *sum += value.norm_sqr();
-        }
+        let fft = RealFftPlanner::<f64>::new().plan_fft_forward(segment_len);
+        Ok(WelchAccumulator {
+            sample_rate_hz,
+            segment_len,
+            step: segment_len - segment_len / 2,
+            window: Window::Hann.coefficients(segment_len),
+            input: fft.make_input_vec(),
+            spectrum: fft.make_output_vec(),
+            scratch: fft.make_scratch_vec(),
+            fft,
+            buffer: Vec::with_capacity(segment_len),
+            accumulated: vec![0.0; segment_len / 2 + 1],
+            segments: 0,
+        })
     }
 
-    let scale = 1.0 / (sample_rate_hz * window_power * segments as f64);
-    let density = accumulated
-        .iter()
-        .enumerate()
-        .map(|(k, sum)| {
-            let one_sided = if k == 0 || 2 * k == segment_len {
-                1.0
-            } else {
-                2.0
-            };
-            one_sided * sum * scale
+    /// The next sample.
+    pub fn push(&mut self, sample: f64) -> Result<(), SignalError> {
+        self.buffer.push(sample);
+        if self.buffer.len() < self.segment_len {
+            return Ok(());
+        }
+        let mean = self.buffer.iter().sum::<f64>() / self.segment_len as f64;
+        for ((slot, x), w) in self.input.iter_mut().zip(&self.buffer).zip(&self.window) {
+            *slot = (x - mean) * w;
+        }
+        self.fft
+            .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
+            .map_err(|error| SignalError::Transform(error.to_string()))?;
+        for (sum, value) in self.accumulated.iter_mut().zip(&self.spectrum) {
+            *sum += value.norm_sqr();
+        }
+        self.segments += 1;
+        self.buffer.drain(..self.step);
+        Ok(())
+    }
+
+    /// The density of the whole segments pushed; errors when not one segment was filled.
+    pub fn finish(&self) -> Result<PowerSpectralDensity, SignalError> {
+        if self.segments == 0 {
+            return Err(SignalError::SignalTooShort {
+                len: self.buffer.len(),
+                required: self.segment_len,
+            });
+        }
+        let window_power: f64 = self.window.iter().map(|w| w * w).sum();
+        let scale = 1.0 / (self.sample_rate_hz * window_power * self.segments as f64);
+        let density = self
+            .accumulated
+            .iter()
+            .enumerate()
+            .map(|(k, sum)| {
+                let one_sided = if k == 0 || 2 * k == self.segment_len {
+                    1.0
+                } else {
+                    2.0
+                };
+                one_sided * sum * scale
+            })
+            .collect();
+        let resolution_hz = self.sample_rate_hz / self.segment_len as f64;
+        Ok(PowerSpectralDensity {
+            frequencies: (0..self.accumulated.len())
+                .map(|k| k as f64 * resolution_hz)
+                .collect(),
+            density,
+            resolution_hz,
+            segment_len: self.segment_len,
+            segments: self.segments,
         })
-        .collect();
-    let resolution_hz = sample_rate_hz / segment_len as f64;
-    Ok(PowerSpectralDensity {
-        frequencies: (0..bins).map(|k| k as f64 * resolution_hz).collect(),
-        density,
-        resolution_hz,
-        segment_len,
-        segments,
-    })
+    }
 }
 
 #[cfg(test)]

@@ -1,42 +1,69 @@
-//! `harness assess`: the ISO 2631-1 evaluation of a measured or exported CSV record.
+//! `harness assess`: the ISO 2631-1 evaluation of measured or exported records (CSV or WAV),
+//! one or many, or the tasks of a working day combined into its daily exposure.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness_core::assessment::{assess_csv, AxisColumn};
+use harness_core::assessment::{assess_source, Assessment, AxisColumn, SourceAssessment};
+use harness_core::daily_exposure::{combine_tasks, DailyExposureOfTasks, Task};
+use harness_core::exposure_report::{render_html, stage_figure_files, RecordSection};
 use harness_core::iso2631::{Axis, Weighting};
+use harness_core::output::FileSet;
+use harness_core::record::ReadOptions;
+use harness_core::record_source::RecordSource;
+use harness_core::wav_record::{is_wav, WavOptions};
+use serde::Serialize;
 
 #[derive(Debug, Args)]
 #[command(
-    about = "Rate a measured or exported acceleration record (CSV) by ISO 2631-1",
+    about = "Rate measured or exported acceleration records (CSV or WAV) by ISO 2631-1",
     after_help = "Examples:\n  harness assess seat.csv --time-column t --columns ax,ay,az\n  \
-                  harness assess run.csv --columns seat_acceleration --axes z --hours 6 --json\n\n\
-                  The record must be sampled at a fixed rate, with a header line; one to three \
-                  acceleration columns. The layout is found from the file: comma, semicolon or tab \
-                  delimited, a decimal comma, a metadata preamble before the header, a units row \
-                  under it; each column's unit from the header (X [g], az (m/s^2)) or the units row, \
-                  converted to m/s2 (a unit not known is refused; --unit for files that give none). Axes default to z for one column and x,y,z for three; \
-                  each axis is weighted as ISO 2631-1 prescribes for a seated person (Wd for x and y, \
-                  Wk for z) unless --weightings says otherwise."
+                  harness assess run.csv --columns seat_acceleration --axes z --hours 6 --json\n  \
+                  harness assess records/ --columns X,Y,Z --summary summary.csv\n  \
+                  harness assess meter.wav --calibration 98.07 --axes x,y,z --report day.html\n  \
+                  harness assess --columns X,Y,Z --task 'field=field.csv:5' --task 'road=road.csv:1.5' \
+                  --report day.html\n\n\
+                  A record must be sampled at a fixed rate; one to three acceleration columns. A CSV's \
+                  layout is found from the file: comma, semicolon or tab delimited, a decimal comma, a \
+                  metadata preamble before the header, a units row under it; each column's unit from \
+                  the header (X [g], az (m/s^2)) or the units row, converted to m/s2 (a unit not known \
+                  is refused; --unit for files that give none). A WAV file (.wav) has one channel per \
+                  axis (--columns 1,2,3, the default) and needs --calibration. Axes default to z for \
+                  one column and x,y,z for three; each axis is weighted as ISO 2631-1 prescribes for a \
+                  seated person (Wd for x and y, Wk for z) unless --weightings says otherwise.\n\n\
+                  Exit codes: 0 done; 1 an error (with many records: any record that could not be \
+                  read, after the others were assessed); with --exit-code, 3 above an EU action value \
+                  and 4 above a limit value (the highest over the records or the day)."
 )]
 pub struct AssessArguments {
-    /// The CSV file.
-    csv: PathBuf,
-    /// The name of the time column (its unit from the file, else s).
+    /// The records: CSV or WAV files, or folders (their .csv and .wav files, in name order).
+    records: Vec<PathBuf>,
+    /// A task of the working day, NAME=FILE:HOURS (repeat it): each record is assessed for
+    /// its hours and the tasks are combined into the daily A(8) and VDV.
+    #[arg(long = "task", value_name = "NAME=FILE:HOURS", value_parser = parse_task)]
+    tasks: Vec<TaskArgument>,
+    /// The name of the time column of a CSV (its unit from the file, else s); by default the
+    /// column called time, t, Zeit, temps, tiempo, tempo, tid or czas, in any case.
     #[arg(long, default_value = "time")]
     time_column: String,
-    /// The sampling rate, Hz, for a file with no usable time column (the time column is then
+    /// The sampling rate, Hz, for a CSV with no usable time column (the time column is then
     /// not read).
     #[arg(long, value_name = "HZ")]
     rate: Option<f64>,
-    /// The unit of the acceleration columns whose file gives none: m/s2 (default), g, mg,
-    /// mm/s2, cm/s2, ft/s2, in/s2.
+    /// The unit of the acceleration columns whose file gives none, and of --calibration:
+    /// m/s2 (default), g, mg, mm/s2, cm/s2, ft/s2, in/s2.
     #[arg(long)]
     unit: Option<String>,
-    /// The acceleration columns, comma-separated.
-    #[arg(long, value_delimiter = ',', required = true, value_name = "NAMES")]
+    /// The acceleration columns (CSV) or channels (WAV: 1, 2, 3), comma-separated; for a WAV
+    /// file, every channel when not given.
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
     columns: Vec<String>,
+    /// For WAV files: the acceleration at digital full scale (in --unit, m/s2 by default),
+    /// one for every channel or one per channel, comma-separated, as the meter's export
+    /// states it.
+    #[arg(long, value_delimiter = ',', value_name = "FULL_SCALE")]
+    calibration: Vec<f64>,
     /// The axis of each column, comma-separated (x, y, z).
     #[arg(long, value_delimiter = ',', value_name = "AXES")]
     axes: Vec<Axis>,
@@ -48,6 +75,17 @@ pub struct AssessArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Write a summary CSV, one row per record (or task), to this file.
+    #[arg(long, value_name = "FILE")]
+    summary: Option<PathBuf>,
+    /// Write the figures (time history with running r.m.s., one-third-octave bands,
+    /// spectra; PNG and SVG) and their data (CSV) to this folder (one sub-folder per record
+    /// when there are several).
+    #[arg(long, value_name = "FOLDER")]
+    plot: Option<PathBuf>,
+    /// Write the exposure report, a self-contained HTML page with the tables and figures.
+    #[arg(long, value_name = "FILE")]
+    report: Option<PathBuf>,
     /// Exit with 3 when the daily exposure is above an EU action value (A(8) 0.5 m/s² or
     /// VDV 9.1 m/s^1.75) and 4 when above a limit value (1.15 m/s², 21 m/s^1.75), for batch
     /// scripts (0 below both, 1 on an error).
@@ -55,8 +93,225 @@ pub struct AssessArguments {
     exit_code: bool,
 }
 
+#[derive(Debug, Clone)]
+struct TaskArgument {
+    name: String,
+    file: PathBuf,
+    hours: f64,
+}
+
+/// `NAME=FILE:HOURS`; the file may itself hold `:` or `=` (the name ends at the first `=`,
+/// the hours start after the last `:`).
+fn parse_task(text: &str) -> Result<TaskArgument, String> {
+    let usage =
+        || format!("\"{text}\" is not a task: write NAME=FILE:HOURS, e.g. field=field.csv:5");
+    let (name, rest) = text.split_once('=').ok_or_else(usage)?;
+    let (file, hours) = rest.rsplit_once(':').ok_or_else(usage)?;
+    let hours: f64 = hours
+        .trim()
+        .parse()
+        .map_err(|_| format!("task \"{name}\": \"{hours}\" is not a number of hours"))?;
+    if !(hours.is_finite() && hours > 0.0 && hours <= 24.0) {
+        return Err(format!(
+            "task \"{name}\": {hours} h is not a daily duration: it must lie in (0, 24] hours"
+        ));
+    }
+    if name.trim().is_empty() || file.trim().is_empty() {
+        return Err(usage());
+    }
+    Ok(TaskArgument {
+        name: name.trim().to_string(),
+        file: PathBuf::from(file.trim()),
+        hours,
+    })
+}
+
+/// One record to assess: its title and file, for its hours.
+struct Job {
+    title: String,
+    path: PathBuf,
+    hours: f64,
+}
+
+/// What became of one record.
+struct Outcome {
+    job: Job,
+    result: Result<SourceAssessment>,
+}
+
+/// The JSON of a run over several records or tasks.
+#[derive(Serialize)]
+struct ManyJson<'a> {
+    records: Vec<RecordJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    daily: Option<&'a DailyExposureOfTasks>,
+}
+
+#[derive(Serialize)]
+struct RecordJson<'a> {
+    name: &'a str,
+    file: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    assessment: Option<&'a Assessment>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    figures: Option<&'a [harness_core::record_figures::AxisFigures]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+}
+
+/// The .csv and .wav files of a folder, in name order; a file as it is.
+fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for path in paths {
+        if path.is_dir() {
+            let mut found: Vec<PathBuf> = std::fs::read_dir(path)
+                .with_context(|| format!("{}: cannot list the folder", path.display()))?
+                .filter_map(|entry| entry.ok().map(|entry| entry.path()))
+                .filter(|file| {
+                    file.is_file()
+                        && file
+                            .extension()
+                            .and_then(|extension| extension.to_str())
+                            .is_some_and(|extension| {
+                                extension.eq_ignore_ascii_case("csv")
+                                    || extension.eq_ignore_ascii_case("wav")
+                            })
+                })
+                .collect();
+            if found.is_empty() {
+                bail!("{}: the folder holds no .csv or .wav file", path.display());
+            }
+            found.sort();
+            files.extend(found);
+        } else {
+            files.push(path.clone());
+        }
+    }
+    Ok(files)
+}
+
 pub fn run(arguments: AssessArguments) -> Result<()> {
-    let axes = match (arguments.axes.len(), arguments.columns.len()) {
+    let jobs: Vec<Job> = match (arguments.records.is_empty(), arguments.tasks.is_empty()) {
+        (true, true) => {
+            bail!("no record given: name CSV or WAV files, a folder, or --task NAME=FILE:HOURS")
+        }
+        (false, false) => bail!(
+            "give records or --task, not both: with --task, every record of the day is a task"
+        ),
+        (false, true) => expand(&arguments.records)?
+            .into_iter()
+            .map(|path| Job {
+                title: path.display().to_string(),
+                path,
+                hours: arguments.evaluation.hours,
+            })
+            .collect(),
+        (true, false) => arguments
+            .tasks
+            .iter()
+            .map(|task| Job {
+                title: task.name.clone(),
+                path: task.file.clone(),
+                hours: task.hours,
+            })
+            .collect(),
+    };
+    let read = ReadOptions {
+        time_column: arguments.time_column.clone(),
+        sample_rate_hz: arguments.rate,
+        unit: arguments.unit.clone(),
+    };
+    let wav = WavOptions {
+        calibration: arguments.calibration.clone(),
+        unit: arguments.unit.clone(),
+    };
+    let figures = arguments.plot.is_some() || arguments.report.is_some();
+    let single = jobs.len() == 1 && arguments.tasks.is_empty();
+    let outcomes: Vec<Outcome> = jobs
+        .into_iter()
+        .map(|job| {
+            let result = assess_one(&arguments, &job, &read, &wav, figures);
+            Outcome { job, result }
+        })
+        .collect();
+    if single {
+        // One record: its error is the command's.
+        if let Some(Outcome {
+            result: Err(error), ..
+        }) = outcomes.first()
+        {
+            bail!("{error:#}");
+        }
+    }
+    let failures: Vec<&Outcome> = outcomes
+        .iter()
+        .filter(|outcome| outcome.result.is_err())
+        .collect();
+    let daily = if arguments.tasks.is_empty() {
+        None
+    } else {
+        if !failures.is_empty() {
+            let messages: Vec<String> = failures
+                .iter()
+                .map(|outcome| {
+                    format!(
+                        "task {}: {:#}",
+                        outcome.job.title,
+                        outcome.result.as_ref().err().unwrap()
+                    )
+                })
+                .collect();
+            bail!("the day cannot be combined:\n  {}", messages.join("\n  "));
+        }
+        let tasks: Vec<Task> = outcomes
+            .iter()
+            .filter_map(|outcome| {
+                outcome.result.as_ref().ok().map(|assessed| Task {
+                    name: outcome.job.title.clone(),
+                    source: outcome.job.path.display().to_string(),
+                    assessment: assessed.assessment.clone(),
+                })
+            })
+            .collect();
+        Some(combine_tasks(&tasks)?)
+    };
+    write_outputs(&arguments, &outcomes, daily.as_ref(), single)?;
+    print_results(&arguments, &outcomes, daily.as_ref(), single)?;
+    if !failures.is_empty() {
+        bail!(
+            "{} of {} records could not be assessed (each said why above)",
+            failures.len(),
+            outcomes.len()
+        );
+    }
+    let code = match &daily {
+        Some(daily) => exceeded(daily.a8, daily.vdv),
+        None => outcomes
+            .iter()
+            .filter_map(|outcome| outcome.result.as_ref().ok())
+            .filter_map(|assessed| {
+                exceeded(assessed.assessment.a8, assessed.assessment.vdv_exposure)
+            })
+            .max(),
+    };
+    match (arguments.exit_code, code) {
+        (true, Some(code)) => Err(super::ExitWith(code).into()),
+        _ => Ok(()),
+    }
+}
+
+/// The columns of a record, with their axes and weightings, checked against the options.
+fn axis_columns(arguments: &AssessArguments, path: &Path) -> Result<Vec<AxisColumn>> {
+    let columns: Vec<String> = if arguments.columns.is_empty() {
+        if !is_wav(path) {
+            bail!("--columns is required for a CSV record: name its acceleration columns");
+        }
+        let channels = harness_core::wav_record::channel_count(path)?;
+        (1..=channels).map(|channel| channel.to_string()).collect()
+    } else {
+        arguments.columns.clone()
+    };
+    let axes = match (arguments.axes.len(), columns.len()) {
         (0, 1) => vec![Axis::Z],
         (0, 3) => vec![Axis::X, Axis::Y, Axis::Z],
         (0, count) => {
@@ -70,64 +325,317 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             bail!("axis {axis} is given twice in --axes");
         }
     }
-    if !arguments.weightings.is_empty() && arguments.weightings.len() != arguments.columns.len() {
+    if !arguments.weightings.is_empty() && arguments.weightings.len() != columns.len() {
         bail!(
             "{} columns but {} weightings in --weightings",
-            arguments.columns.len(),
+            columns.len(),
             arguments.weightings.len()
         );
     }
-    // Read twice, in constant memory: a record of any length can be rated.
-    let columns: Vec<AxisColumn> = axes
+    Ok(axes
         .iter()
         .enumerate()
         .map(|(index, &axis)| AxisColumn {
             axis,
-            column: arguments.columns[index].clone(),
+            column: columns[index].clone(),
             weighting: arguments.weightings.get(index).copied(),
         })
-        .collect();
-    let options = arguments.evaluation.options();
-    let (assessment, shape) = assess_csv(
-        &arguments.csv,
-        &harness_core::record::ReadOptions {
-            time_column: arguments.time_column.clone(),
-            sample_rate_hz: arguments.rate,
-            unit: arguments.unit.clone(),
-        },
-        &columns,
-        arguments.evaluation.hours,
-        &options,
-    )?;
-    if arguments.json {
-        super::print_json(&assessment)?;
-    } else {
-        println!(
-            "{}: {} samples at {:.6} Hz ({:.3} s)",
-            arguments.csv.display(),
-            shape.samples,
-            shape.sample_rate_hz,
-            shape.duration_s()
-        );
-        print!("{}", assessment.to_text());
-    }
-    match (arguments.exit_code, exceeded(&assessment)) {
-        (true, Some(code)) => Err(super::ExitWith(code).into()),
-        _ => Ok(()),
-    }
+        .collect())
 }
 
-/// The exit code of `--exit-code` for an assessment: 4 above a limit value, 3 above an
-/// action value (A(8) or the exposure VDV), `None` below both.
-fn exceeded(assessment: &harness_core::assessment::Assessment) -> Option<u8> {
+fn assess_one(
+    arguments: &AssessArguments,
+    job: &Job,
+    read: &ReadOptions,
+    wav: &WavOptions,
+    figures: bool,
+) -> Result<SourceAssessment> {
+    let columns = axis_columns(arguments, &job.path)?;
+    let source = RecordSource::for_path(&job.path, read, wav);
+    // Read twice, in constant memory: a record of any length can be rated.
+    Ok(assess_source(
+        &source,
+        &columns,
+        job.hours,
+        &arguments.evaluation.options(),
+        figures,
+    )?)
+}
+
+/// The highest code of `--exit-code` for an A(8) and an exposure VDV.
+fn exceeded(a8: f64, vdv: f64) -> Option<u8> {
     use harness_core::iso2631::{
         EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV,
     };
-    if assessment.a8 > EU_LIMIT_VALUE_A8 || assessment.vdv_exposure > EU_LIMIT_VALUE_VDV {
+    if a8 > EU_LIMIT_VALUE_A8 || vdv > EU_LIMIT_VALUE_VDV {
         Some(4)
-    } else if assessment.a8 > EU_ACTION_VALUE_A8 || assessment.vdv_exposure > EU_ACTION_VALUE_VDV {
+    } else if a8 > EU_ACTION_VALUE_A8 || vdv > EU_ACTION_VALUE_VDV {
         Some(3)
     } else {
         None
+    }
+}
+
+/// A file-system-safe folder name for a record's figures.
+fn folder_name(title: &str) -> String {
+    let name = Path::new(title)
+        .file_stem()
+        .map(|stem| stem.to_string_lossy().to_string())
+        .unwrap_or_else(|| title.to_string());
+    name.chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// The summary CSV, the figures and the report, all written together, atomically.
+fn write_outputs(
+    arguments: &AssessArguments,
+    outcomes: &[Outcome],
+    daily: Option<&DailyExposureOfTasks>,
+    single: bool,
+) -> Result<()> {
+    let mut files = FileSet::new();
+    for path in arguments.summary.iter().chain(&arguments.report) {
+        if let Some(parent) = path.parent().filter(|parent| !parent.as_os_str().is_empty()) {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("{}: cannot create the folder", parent.display()))?;
+        }
+    }
+    if let Some(path) = &arguments.summary {
+        files.add(path, summary_csv(outcomes)?.as_bytes())?;
+    }
+    if let Some(folder) = &arguments.plot {
+        for outcome in outcomes {
+            let Ok(assessed) = &outcome.result else {
+                continue;
+            };
+            let Some(figures) = &assessed.figures else {
+                continue;
+            };
+            let target = if single {
+                folder.clone()
+            } else {
+                folder.join(folder_name(&outcome.job.title))
+            };
+            stage_figure_files(figures, &target, &mut files)?;
+        }
+    }
+    if let Some(path) = &arguments.report {
+        let sections: Vec<RecordSection> = outcomes
+            .iter()
+            .filter_map(|outcome| {
+                let assessed = outcome.result.as_ref().ok()?;
+                Some(RecordSection {
+                    title: if daily.is_some() {
+                        format!("Task {}", outcome.job.title)
+                    } else {
+                        outcome.job.title.clone()
+                    },
+                    source: outcome.job.path.display().to_string(),
+                    shape: assessed.shape,
+                    assessment: &assessed.assessment,
+                    figures: assessed.figures.as_deref(),
+                })
+            })
+            .collect();
+        let title = match daily {
+            Some(_) => "Whole-body vibration: daily exposure".to_string(),
+            None if single => format!("Whole-body vibration: {}", outcomes[0].job.title),
+            None => format!("Whole-body vibration: {} records", sections.len()),
+        };
+        files.add(path, render_html(&title, &sections, daily)?.as_bytes())?;
+    }
+    files.commit()?;
+    Ok(())
+}
+
+/// One row per record: what it is, its numbers, or why it could not be read.
+fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record([
+        "name",
+        "file",
+        "samples",
+        "sample_rate_hz",
+        "duration_s",
+        "hours",
+        "a_wx_m_s2",
+        "a_wy_m_s2",
+        "a_wz_m_s2",
+        "a_v_m_s2",
+        "a8_m_s2",
+        "a8_axis",
+        "a8_verdict",
+        "vdv_exposure_m_s1.75",
+        "vdv_verdict",
+        "mtvv_max_m_s2",
+        "crest_factor_above_9",
+        "caveat",
+        "error",
+    ])?;
+    for outcome in outcomes {
+        let name = outcome.job.title.clone();
+        let file = outcome.job.path.display().to_string();
+        match &outcome.result {
+            Err(error) => {
+                let mut row = vec![name, file];
+                row.extend(std::iter::repeat_n(String::new(), 16));
+                row.push(format!("{error:#}"));
+                writer.write_record(&row)?;
+            }
+            Ok(assessed) => {
+                let assessment = &assessed.assessment;
+                let a_w = |axis: &str| {
+                    assessment
+                        .axes
+                        .get(axis)
+                        .map_or(String::new(), |summary| summary.a_w.to_string())
+                };
+                let mtvv = assessment
+                    .axes
+                    .values()
+                    .map(|summary| summary.mtvv)
+                    .fold(0.0, f64::max);
+                let crest = assessment
+                    .axes
+                    .values()
+                    .any(|summary| summary.crest_factor_exceeded);
+                writer.write_record([
+                    name,
+                    file,
+                    assessed.shape.samples.to_string(),
+                    assessed.shape.sample_rate_hz.to_string(),
+                    (assessed.shape.samples as f64 / assessed.shape.sample_rate_hz).to_string(),
+                    assessment.exposure_hours.to_string(),
+                    a_w("x"),
+                    a_w("y"),
+                    a_w("z"),
+                    assessment.a_v_health.to_string(),
+                    assessment.a8.to_string(),
+                    assessment.dominant_axis.to_string(),
+                    assessment.a8_verdict.to_string(),
+                    assessment.vdv_exposure.to_string(),
+                    assessment.vdv_verdict.to_string(),
+                    mtvv.to_string(),
+                    crest.to_string(),
+                    assessment.caveat.clone().unwrap_or_default(),
+                    String::new(),
+                ])?;
+            }
+        }
+    }
+    Ok(String::from_utf8(writer.into_inner()?)?)
+}
+
+fn print_results(
+    arguments: &AssessArguments,
+    outcomes: &[Outcome],
+    daily: Option<&DailyExposureOfTasks>,
+    single: bool,
+) -> Result<()> {
+    if arguments.json {
+        if single {
+            let assessed = outcomes[0].result.as_ref().expect("checked above");
+            #[derive(Serialize)]
+            struct SingleJson<'a> {
+                #[serde(flatten)]
+                assessment: &'a Assessment,
+                #[serde(skip_serializing_if = "Option::is_none")]
+                figures: Option<&'a [harness_core::record_figures::AxisFigures]>,
+            }
+            return super::print_json(&SingleJson {
+                assessment: &assessed.assessment,
+                figures: assessed.figures.as_deref(),
+            });
+        }
+        let records = outcomes
+            .iter()
+            .map(|outcome| RecordJson {
+                name: &outcome.job.title,
+                file: outcome.job.path.display().to_string(),
+                assessment: outcome
+                    .result
+                    .as_ref()
+                    .ok()
+                    .map(|assessed| &assessed.assessment),
+                figures: outcome
+                    .result
+                    .as_ref()
+                    .ok()
+                    .and_then(|assessed| assessed.figures.as_deref()),
+                error: outcome
+                    .result
+                    .as_ref()
+                    .err()
+                    .map(|error| format!("{error:#}")),
+            })
+            .collect();
+        return super::print_json(&ManyJson { records, daily });
+    }
+    for outcome in outcomes {
+        match &outcome.result {
+            Ok(assessed) => {
+                let heading = if daily.is_some() {
+                    format!(
+                        "task {} ({} h): {}",
+                        outcome.job.title,
+                        harness_core::precision::hours(outcome.job.hours),
+                        outcome.job.path.display()
+                    )
+                } else {
+                    outcome.job.path.display().to_string()
+                };
+                println!(
+                    "{heading}: {} samples at {} Hz ({} s)",
+                    assessed.shape.samples,
+                    harness_core::precision::significant(assessed.shape.sample_rate_hz, 6),
+                    harness_core::precision::significant(
+                        assessed.shape.samples as f64 / assessed.shape.sample_rate_hz,
+                        6
+                    )
+                );
+                print!("{}", assessed.assessment.to_text());
+            }
+            Err(error) => eprintln!("error: {}: {error:#}", outcome.job.path.display()),
+        }
+        if outcomes.len() > 1 {
+            println!();
+        }
+    }
+    if let Some(daily) = daily {
+        print!("{}", daily.to_text());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tasks_are_name_file_hours() {
+        let task = parse_task("field work=C:/data/field.csv:5.5").unwrap();
+        assert_eq!(task.name, "field work");
+        assert_eq!(task.file, PathBuf::from("C:/data/field.csv"));
+        assert_eq!(task.hours, 5.5);
+        assert!(parse_task("field.csv:5")
+            .unwrap_err()
+            .contains("NAME=FILE:HOURS"));
+        assert!(parse_task("a=field.csv")
+            .unwrap_err()
+            .contains("NAME=FILE:HOURS"));
+        assert!(parse_task("a=field.csv:x")
+            .unwrap_err()
+            .contains("not a number"));
+        assert!(parse_task("a=field.csv:0").unwrap_err().contains("(0, 24]"));
+        assert!(parse_task("a=field.csv:25")
+            .unwrap_err()
+            .contains("(0, 24]"));
     }
 }

@@ -1,0 +1,285 @@
+//! A working day of several tasks, each measured by its own record and lasting its own
+//! hours, combined into one daily exposure.
+//!
+//! Per axis j (with its factor k: 1.4 for x and y, 1 for z, seated):
+//!
+//! - the partial exposure of task i is `A_ji(8) = k·a_wji·(T_i / 8 h)^½`, and the axis's
+//!   daily exposure `A_j(8) = (Σ_i A_ji(8)²)^½` (Directive 2002/44/EC Annex B; EN 14253
+//!   6.3);
+//! - the task's exposure dose is `VDV_ji = k·VDV_ji,measured·(T_i / T_ji,measured)^¼` and the
+//!   axis's daily dose `VDV_j = (Σ_i VDV_ji⁴)^¼` (ISO 2631-1 6.3.2, the fourth-power dose being
+//!   additive);
+//!
+//! and the day's A(8) and VDV are the highest over the axes. For ISO 2631-1 Annex B the
+//! energy-equivalent weighted acceleration of the day is `a_w,e = (Σ a_wi²·T_i / Σ T_i)^½`
+//! (eq. (B.3)), of the axis that sets A(8).
+
+use std::collections::BTreeMap;
+use std::fmt::Write;
+
+use serde::Serialize;
+
+use crate::assessment::Assessment;
+use crate::iso2631::{
+    caution_zone, eu_verdict_a8, eu_verdict_vdv, exposure_vdv, Axis, CautionZoneEquation,
+    CautionZoneVerdict, EuVerdict, Iso2631Error, EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8,
+    MAX_DAILY_EXPOSURE_H, REFERENCE_DURATION_H,
+};
+
+/// One task of the day: its name, where it was measured, and its assessment for its hours.
+#[derive(Debug, Clone)]
+pub struct Task {
+    pub name: String,
+    pub source: String,
+    pub assessment: Assessment,
+}
+
+/// A task's share of the day, per axis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TaskShare {
+    pub name: String,
+    pub source: String,
+    pub hours: f64,
+    /// `k·a_w·(T/8 h)^½` per axis, m/s².
+    pub partial_a8: BTreeMap<String, f64>,
+    /// `k·VDV·(T/T_measured)^¼` per axis, m/s^1.75.
+    pub vdv_exposure: BTreeMap<String, f64>,
+}
+
+/// The day's exposure from its tasks.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DailyExposureOfTasks {
+    pub tasks: Vec<TaskShare>,
+    pub exposure_hours: f64,
+    /// `(Σ_i A_ji(8)²)^½` per axis, m/s².
+    pub a8_per_axis: BTreeMap<String, f64>,
+    pub a8: f64,
+    pub a8_axis: Axis,
+    pub a8_verdict: EuVerdict,
+    /// `(Σ_i VDV_ji⁴)^¼` per axis, m/s^1.75.
+    pub vdv_per_axis: BTreeMap<String, f64>,
+    pub vdv: f64,
+    pub vdv_axis: Axis,
+    pub vdv_verdict: EuVerdict,
+    /// The energy-equivalent `k·a_w` of the day on the axis that sets A(8), m/s².
+    pub equivalent_k_a_w: f64,
+    /// Annex B for `equivalent_k_a_w` over the day's hours (eq. (B.1)); `None` outside
+    /// Figure B.1's 10 min to 24 h.
+    pub caution_zone: Option<CautionZoneVerdict>,
+    /// The extra hours a day at the day's equivalent level that reach the action and the
+    /// limit value (0 when the day is already above it; `None` when the level is zero).
+    pub hours_to_action: Option<f64>,
+    pub hours_to_limit: Option<f64>,
+    /// The tasks' caveats (non-standard weightings), if any.
+    pub caveats: Vec<String>,
+}
+
+/// Why the tasks could not be combined.
+#[derive(Debug, thiserror::Error)]
+pub enum DailyExposureError {
+    #[error("no task given")]
+    NoTasks,
+    #[error("the tasks last {hours} h in all, more than a day ({MAX_DAILY_EXPOSURE_H} h)")]
+    TooLong { hours: f64 },
+    #[error("task {name}: {source}")]
+    Evaluation { name: String, source: Iso2631Error },
+}
+
+/// Combines the tasks, each assessed for its own hours.
+pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposureError> {
+    if tasks.is_empty() {
+        return Err(DailyExposureError::NoTasks);
+    }
+    let exposure_hours: f64 = tasks
+        .iter()
+        .map(|task| task.assessment.exposure_hours)
+        .sum();
+    if exposure_hours > MAX_DAILY_EXPOSURE_H {
+        return Err(DailyExposureError::TooLong {
+            hours: exposure_hours,
+        });
+    }
+    let mut shares = Vec::with_capacity(tasks.len());
+    let mut a8_squares = [0.0; 3];
+    let mut vdv_fourth = [0.0; 3];
+    let mut energy = [0.0; 3];
+    for task in tasks {
+        let failed = |source| DailyExposureError::Evaluation {
+            name: task.name.clone(),
+            source,
+        };
+        let hours = task.assessment.exposure_hours;
+        let mut partial_a8 = BTreeMap::new();
+        let mut vdv_exposure = BTreeMap::new();
+        for axis in Axis::ALL {
+            let key = axis.to_string();
+            let (Some(summary), Some(exposure)) = (
+                task.assessment.axes.get(&key),
+                task.assessment.exposures.get(&key),
+            ) else {
+                continue;
+            };
+            let dose = exposure_vdv(exposure.k * summary.vdv, summary.duration_s, hours)
+                .map_err(failed)?;
+            a8_squares[axis.index()] += exposure.partial_a8.powi(2);
+            vdv_fourth[axis.index()] += dose.powi(4);
+            energy[axis.index()] += exposure.k_a_w.powi(2) * hours;
+            partial_a8.insert(key.clone(), exposure.partial_a8);
+            vdv_exposure.insert(key, dose);
+        }
+        shares.push(TaskShare {
+            name: task.name.clone(),
+            source: task.source.clone(),
+            hours,
+            partial_a8,
+            vdv_exposure,
+        });
+    }
+    let measured: Vec<Axis> = Axis::ALL
+        .into_iter()
+        .filter(|axis| {
+            tasks
+                .iter()
+                .any(|task| task.assessment.axes.contains_key(&axis.to_string()))
+        })
+        .collect();
+    // The highest, the first axis on a tie (as ISO 2631-1's dominant axis).
+    let highest = |values: &[f64; 3]| {
+        measured
+            .iter()
+            .map(|axis| (*axis, values[axis.index()]))
+            .fold(
+                None,
+                |best: Option<(Axis, f64)>, (axis, value)| match best {
+                    Some((_, top)) if top >= value => best,
+                    _ => Some((axis, value)),
+                },
+            )
+            .unwrap_or((Axis::Z, 0.0))
+    };
+    let a8_values = a8_squares.map(f64::sqrt);
+    let vdv_values = vdv_fourth.map(|sum| sum.powf(0.25));
+    let (a8_axis, a8) = highest(&a8_values);
+    let (vdv_axis, vdv) = highest(&vdv_values);
+    let per_axis = |values: [f64; 3]| -> BTreeMap<String, f64> {
+        measured
+            .iter()
+            .map(|axis| (axis.to_string(), values[axis.index()]))
+            .collect()
+    };
+    let equivalent_k_a_w = if exposure_hours > 0.0 {
+        (energy[a8_axis.index()] / exposure_hours).sqrt()
+    } else {
+        0.0
+    };
+    let combined = |source| DailyExposureError::Evaluation {
+        name: "the day".into(),
+        source,
+    };
+    // More hours at the day's equivalent level: A(8)² grows by k·a_w,e²·t/8.
+    let hours_to = |value: f64| {
+        (equivalent_k_a_w > 0.0).then(|| {
+            (REFERENCE_DURATION_H * (value.powi(2) - a8.powi(2)) / equivalent_k_a_w.powi(2))
+                .max(0.0)
+        })
+    };
+    Ok(DailyExposureOfTasks {
+        exposure_hours,
+        a8_per_axis: per_axis(a8_values),
+        a8,
+        a8_axis,
+        a8_verdict: eu_verdict_a8(a8).map_err(combined)?,
+        vdv_per_axis: per_axis(vdv_values),
+        vdv,
+        vdv_axis,
+        vdv_verdict: eu_verdict_vdv(vdv).map_err(combined)?,
+        equivalent_k_a_w,
+        caution_zone: caution_zone(equivalent_k_a_w, exposure_hours, CautionZoneEquation::B1).ok(),
+        hours_to_action: hours_to(EU_ACTION_VALUE_A8),
+        hours_to_limit: hours_to(EU_LIMIT_VALUE_A8),
+        caveats: tasks
+            .iter()
+            .filter_map(|task| {
+                task.assessment
+                    .caveat
+                    .as_ref()
+                    .map(|caveat| format!("task {}: {caveat}", task.name))
+            })
+            .collect(),
+        tasks: shares,
+    })
+}
+
+impl DailyExposureOfTasks {
+    pub fn to_text(&self) -> String {
+        let mut text = String::new();
+        let _ = writeln!(
+            text,
+            "Daily exposure of {} task(s), {} h in all (Directive 2002/44/EC, ISO 2631-1)",
+            self.tasks.len(),
+            crate::precision::hours(self.exposure_hours)
+        );
+        for caveat in &self.caveats {
+            let _ = writeln!(text, "  caveat: {caveat}");
+        }
+        let axes: Vec<&String> = self.a8_per_axis.keys().collect();
+        let header: String = axes
+            .iter()
+            .map(|axis| format!("  A_{axis}(8)   VDV_{axis}"))
+            .collect();
+        let _ = writeln!(text, "  {:<24} {:>6}{header}", "task", "hours");
+        for task in &self.tasks {
+            let values: String = axes
+                .iter()
+                .map(|axis| {
+                    format!(
+                        " {:>9.4} {:>7.3}",
+                        task.partial_a8.get(*axis).copied().unwrap_or(0.0),
+                        task.vdv_exposure.get(*axis).copied().unwrap_or(0.0)
+                    )
+                })
+                .collect();
+            let _ = writeln!(text, "  {:<24} {:>6.2}{values}", task.name, task.hours);
+        }
+        let totals: String = axes
+            .iter()
+            .map(|axis| {
+                format!(
+                    " {:>9.4} {:>7.3}",
+                    self.a8_per_axis[*axis], self.vdv_per_axis[*axis]
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            text,
+            "  {:<24} {:>6.2}{totals}",
+            "the day", self.exposure_hours
+        );
+        let _ = writeln!(
+            text,
+            "  A(8) = {:.4} m/s2 (axis {}): {} (action 0.5, limit 1.15)",
+            self.a8, self.a8_axis, self.a8_verdict
+        );
+        let _ = writeln!(
+            text,
+            "  VDV  = {:.3} m/s1.75 (axis {}): {} (action 9.1, limit 21)",
+            self.vdv, self.vdv_axis, self.vdv_verdict
+        );
+        let more = |hours: Option<f64>| match hours {
+            None => "never".to_string(),
+            Some(0.0) => "none (already reached)".to_string(),
+            Some(hours) => crate::precision::duration_h(hours),
+        };
+        let _ = writeln!(
+            text,
+            "  at the day's equivalent level (k·a_w {:.4} m/s2) the action value is reached after {} more, the limit value after {} more",
+            self.equivalent_k_a_w,
+            more(self.hours_to_action),
+            more(self.hours_to_limit)
+        );
+        if let Some(zone) = self.caution_zone {
+            let _ = writeln!(text, "  health guidance (Annex B, eq. B.1): {zone}");
+        }
+        text
+    }
+}

@@ -1,0 +1,415 @@
+//! The daily-exposure report as a self-contained HTML page, like a vibration meter's
+//! software prints: per record, each axis's values, the vibration total value, the daily
+//! exposure and its verdicts, and the figures (embedded as PNG); for a day of several tasks,
+//! their combination first. The figures and their data are also written as files.
+
+use std::path::Path;
+
+use base64::Engine as _;
+use serde::Serialize;
+
+use crate::assessment::Assessment;
+use crate::daily_exposure::DailyExposureOfTasks;
+use crate::iso2631::{exposure_vdv, EuVerdict};
+use crate::output::FileSet;
+use crate::plot::{Figure, PlotError};
+use crate::precision::{duration_h, hours, significant};
+use crate::record::RecordShape;
+use crate::record_figures::{
+    band_figure, figure_tables, spectrum_figure, time_history_figure, AxisFigures,
+};
+
+const TEMPLATE: &str = include_str!("../templates/exposure_report.html.j2");
+
+/// One assessed record in the report.
+pub struct RecordSection<'a> {
+    /// The task's name, or the record's file name.
+    pub title: String,
+    pub source: String,
+    pub shape: RecordShape,
+    pub assessment: &'a Assessment,
+    pub figures: Option<&'a [AxisFigures]>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    #[error("the report's template: {0}")]
+    Template(#[from] minijinja::Error),
+    #[error("a figure: {0}")]
+    Figure(#[from] PlotError),
+    #[error("{}: {source}", path.display())]
+    Write {
+        path: std::path::PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// The figures of a record, with their file stems and captions.
+pub fn record_figures(figures: &[AxisFigures]) -> Vec<(&'static str, String, Figure)> {
+    let mut all = vec![
+        (
+            "time_history",
+            "Weighted acceleration, its 1 s running r.m.s. and the MTVV".to_string(),
+            time_history_figure(figures),
+        ),
+        (
+            "bands",
+            "One-third-octave bands 0.5–80 Hz, unweighted and weighted".to_string(),
+            band_figure(figures),
+        ),
+    ];
+    if let Some(spectrum) = spectrum_figure(figures) {
+        all.push((
+            "spectrum",
+            "Power spectral density 0.5–80 Hz, unweighted and weighted".to_string(),
+            spectrum,
+        ));
+    }
+    all
+}
+
+/// Adds the figures of a record (PNG and SVG) and their data (CSV) to `files`, in `folder`.
+pub fn stage_figure_files(
+    figures: &[AxisFigures],
+    folder: &Path,
+    files: &mut FileSet,
+) -> Result<(), ReportError> {
+    for (stem, _, figure) in record_figures(figures) {
+        crate::plot::stage(&figure, &folder.join(stem), files)?;
+    }
+    for (name, table) in figure_tables(figures) {
+        let path = folder.join(name);
+        files
+            .add(&path, table.as_bytes())
+            .map_err(|error| ReportError::Write {
+                path: error.path,
+                source: error.source,
+            })?;
+    }
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct AxisColumnView {
+    name: String,
+}
+
+#[derive(Serialize)]
+struct RowView {
+    label: &'static str,
+    values: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct FigureView {
+    caption: String,
+    data: String,
+}
+
+#[derive(Serialize)]
+struct SectionView {
+    title: String,
+    source: String,
+    samples: usize,
+    rate: String,
+    duration: String,
+    hours: String,
+    caveat: Option<String>,
+    warnings: Vec<String>,
+    axes: Vec<AxisColumnView>,
+    rows: Vec<RowView>,
+    a_v_health: String,
+    a_v_comfort: String,
+    comfort: String,
+    a8: String,
+    dominant: String,
+    a8_verdict: String,
+    a8_class: &'static str,
+    vdv: String,
+    vdv_verdict: String,
+    vdv_class: &'static str,
+    to_action: String,
+    to_limit: String,
+    zone: String,
+    figures: Vec<FigureView>,
+}
+
+#[derive(Serialize)]
+struct TaskView {
+    name: String,
+    source: String,
+    hours: String,
+    values: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct DailyView {
+    task_count: usize,
+    hours: String,
+    caveats: Vec<String>,
+    axes: Vec<String>,
+    tasks: Vec<TaskView>,
+    totals: Vec<String>,
+    a8: String,
+    a8_axis: String,
+    a8_verdict: String,
+    a8_class: &'static str,
+    vdv: String,
+    vdv_axis: String,
+    vdv_verdict: String,
+    vdv_class: &'static str,
+    equivalent: String,
+    to_action: String,
+    to_limit: String,
+    zone: String,
+}
+
+fn verdict_class(verdict: EuVerdict) -> &'static str {
+    match verdict {
+        EuVerdict::BelowActionValue => "verdict-below",
+        EuVerdict::AboveActionValue => "verdict-action",
+        EuVerdict::AboveLimitValue => "verdict-limit",
+    }
+}
+
+fn value(number: f64) -> String {
+    significant(number, 4)
+}
+
+fn optional(number: Option<f64>) -> String {
+    number.map_or("–".into(), |number| significant(number, 3))
+}
+
+fn png_data(figure: &Figure) -> Result<String, ReportError> {
+    let png = crate::plot::png_bytes(figure)?;
+    Ok(format!(
+        "data:image/png;base64,{}",
+        base64::engine::general_purpose::STANDARD.encode(png)
+    ))
+}
+
+fn zone_text(zone: Option<crate::iso2631::CautionZoneVerdict>) -> String {
+    zone.map_or(
+        "not defined for this daily duration (Figure B.1 spans 10 min to 24 h)".into(),
+        |zone| zone.to_string(),
+    )
+}
+
+fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
+    let assessment = section.assessment;
+    let names: Vec<&String> = assessment.axes.keys().collect();
+    let per_axis = |value_of: &dyn Fn(&str) -> String| -> Vec<String> {
+        names.iter().map(|axis| value_of(axis)).collect()
+    };
+    let summary = |axis: &str| &assessment.axes[axis];
+    let exposure = |axis: &str| assessment.exposures[axis];
+    let mut warnings = Vec::new();
+    for axis in &names {
+        let summary = summary(axis);
+        if summary.crest_factor_exceeded {
+            warnings.push(format!(
+                "Axis {axis}: the crest factor is above 9: the r.m.s. method underestimates \
+                 shocks; ISO 2631-1 6.3 calls for the running r.m.s. (MTVV) and the fourth-power \
+                 vibration dose value (VDV), given below."
+            ));
+        } else if summary.mtvv_ratio_exceeded || summary.vdv_ratio_exceeded {
+            warnings.push(format!(
+                "Axis {axis}: MTVV/a_w above 1.5 or VDV/(a_w·T^¼) above 1.75: ISO 2631-1 6.3.3 \
+                 asks for the additional methods to be reported with the basic one."
+            ));
+        }
+    }
+    let day_vdv = |axis: &str| {
+        let summary = summary(axis);
+        exposure_vdv(
+            exposure(axis).k * summary.vdv,
+            summary.duration_s,
+            assessment.exposure_hours,
+        )
+        .map(value)
+        .unwrap_or_else(|_| "–".into())
+    };
+    let rows = vec![
+        RowView {
+            label: "source",
+            values: per_axis(&|axis| assessment.sources[axis].clone()),
+        },
+        RowView {
+            label: "frequency weighting",
+            values: per_axis(&|axis| summary(axis).weighting.to_string()),
+        },
+        RowView {
+            label: "unweighted r.m.s. (m/s²)",
+            values: per_axis(&|axis| value(summary(axis).rms)),
+        },
+        RowView {
+            label: "weighted r.m.s. a<sub>w</sub> (m/s²)",
+            values: per_axis(&|axis| value(summary(axis).a_w)),
+        },
+        RowView {
+            label: "factor k",
+            values: per_axis(&|axis| significant(exposure(axis).k, 3)),
+        },
+        RowView {
+            label: "k·a<sub>w</sub> (m/s²)",
+            values: per_axis(&|axis| value(exposure(axis).k_a_w)),
+        },
+        RowView {
+            label: "partial A(8) (m/s²)",
+            values: per_axis(&|axis| value(exposure(axis).partial_a8)),
+        },
+        RowView {
+            label: "MTVV, 1 s running r.m.s. (m/s²)",
+            values: per_axis(&|axis| value(summary(axis).mtvv)),
+        },
+        RowView {
+            label: "VDV of the record (m/s<sup>1.75</sup>)",
+            values: per_axis(&|axis| value(summary(axis).vdv)),
+        },
+        RowView {
+            label: "k·VDV for the day (m/s<sup>1.75</sup>)",
+            values: per_axis(&day_vdv),
+        },
+        RowView {
+            label: "weighted peak (m/s²)",
+            values: per_axis(&|axis| value(summary(axis).peak)),
+        },
+        RowView {
+            label: "crest factor (above 9: additional methods)",
+            values: per_axis(&|axis| optional(summary(axis).crest_factor)),
+        },
+        RowView {
+            label: "MTVV / a<sub>w</sub> (above 1.5: additional methods)",
+            values: per_axis(&|axis| optional(summary(axis).mtvv_ratio)),
+        },
+        RowView {
+            label: "VDV / (a<sub>w</sub>·T<sup>¼</sup>) (above 1.75: additional methods)",
+            values: per_axis(&|axis| optional(summary(axis).vdv_ratio)),
+        },
+    ];
+    let daily = |hours: Option<f64>| hours.map_or("never".into(), duration_h);
+    let figures = match section.figures {
+        None => Vec::new(),
+        Some(figures) => record_figures(figures)
+            .into_iter()
+            .map(|(_, caption, figure)| {
+                Ok(FigureView {
+                    caption,
+                    data: png_data(&figure)?,
+                })
+            })
+            .collect::<Result<Vec<_>, ReportError>>()?,
+    };
+    Ok(SectionView {
+        title: section.title.clone(),
+        source: section.source.clone(),
+        samples: section.shape.samples,
+        rate: significant(section.shape.sample_rate_hz, 6),
+        duration: significant(
+            section.shape.samples as f64 / section.shape.sample_rate_hz,
+            6,
+        ),
+        hours: hours(assessment.exposure_hours),
+        caveat: assessment.caveat.clone(),
+        warnings,
+        axes: names
+            .iter()
+            .map(|name| AxisColumnView {
+                name: name.to_string(),
+            })
+            .collect(),
+        rows,
+        a_v_health: value(assessment.a_v_health),
+        a_v_comfort: value(assessment.a_v_comfort),
+        comfort: assessment.comfort.clone(),
+        a8: value(assessment.a8),
+        dominant: assessment.dominant_axis.to_string(),
+        a8_verdict: assessment.a8_verdict.to_string(),
+        a8_class: verdict_class(assessment.a8_verdict),
+        vdv: value(assessment.vdv_exposure),
+        vdv_verdict: assessment.vdv_verdict.to_string(),
+        vdv_class: verdict_class(assessment.vdv_verdict),
+        to_action: daily(assessment.hours_to_action),
+        to_limit: daily(assessment.hours_to_limit),
+        zone: zone_text(assessment.caution_zone),
+        figures,
+    })
+}
+
+fn daily_view(daily: &DailyExposureOfTasks) -> DailyView {
+    let axes: Vec<String> = daily.a8_per_axis.keys().cloned().collect();
+    let more = |hours: Option<f64>| match hours {
+        None => "never".to_string(),
+        Some(0.0) => "none: already reached".to_string(),
+        Some(hours) => format!("{} more", duration_h(hours)),
+    };
+    DailyView {
+        task_count: daily.tasks.len(),
+        hours: hours(daily.exposure_hours),
+        caveats: daily.caveats.clone(),
+        tasks: daily
+            .tasks
+            .iter()
+            .map(|task| TaskView {
+                name: task.name.clone(),
+                source: task.source.clone(),
+                hours: hours(task.hours),
+                values: axes
+                    .iter()
+                    .flat_map(|axis| {
+                        [
+                            task.partial_a8.get(axis).map_or("–".into(), |v| value(*v)),
+                            task.vdv_exposure
+                                .get(axis)
+                                .map_or("–".into(), |v| value(*v)),
+                        ]
+                    })
+                    .collect(),
+            })
+            .collect(),
+        totals: axes
+            .iter()
+            .flat_map(|axis| {
+                [
+                    value(daily.a8_per_axis[axis]),
+                    value(daily.vdv_per_axis[axis]),
+                ]
+            })
+            .collect(),
+        axes,
+        a8: value(daily.a8),
+        a8_axis: daily.a8_axis.to_string(),
+        a8_verdict: daily.a8_verdict.to_string(),
+        a8_class: verdict_class(daily.a8_verdict),
+        vdv: value(daily.vdv),
+        vdv_axis: daily.vdv_axis.to_string(),
+        vdv_verdict: daily.vdv_verdict.to_string(),
+        vdv_class: verdict_class(daily.vdv_verdict),
+        equivalent: value(daily.equivalent_k_a_w),
+        to_action: more(daily.hours_to_action),
+        to_limit: more(daily.hours_to_limit),
+        zone: zone_text(daily.caution_zone),
+    }
+}
+
+/// The report as one self-contained HTML page.
+pub fn render_html(
+    title: &str,
+    sections: &[RecordSection],
+    daily: Option<&DailyExposureOfTasks>,
+) -> Result<String, ReportError> {
+    let mut environment = minijinja::Environment::new();
+    environment.add_template("exposure_report.html", TEMPLATE)?;
+    let sections = sections
+        .iter()
+        .map(section_view)
+        .collect::<Result<Vec<_>, _>>()?;
+    let page = environment
+        .get_template("exposure_report.html")?
+        .render(minijinja::context! {
+            title => title,
+            sections => sections,
+            daily => daily.map(daily_view),
+        })?;
+    Ok(page)
+}

@@ -1,0 +1,237 @@
+//! `harness assess` as a vibration meter's software, run as a user would on the example
+//! records of `examples/records` (made by `scripts/make_example_records.py`): every layout
+//! read, a folder of records with its summary CSV (a bad file reported in its row, the others
+//! assessed), a WAV export with its calibration, three tasks combined into the day, and the
+//! self-contained HTML report with its tables and figures.
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+fn records() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/records")
+}
+
+fn record(name: &str) -> String {
+    records().join(name).display().to_string()
+}
+
+fn assess(arguments: &[&str]) -> Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .arg("assess")
+        .args(arguments)
+        .output()
+        .unwrap()
+}
+
+fn json(output: &Output) -> serde_json::Value {
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).unwrap()
+}
+
+fn a_w(report: &serde_json::Value, axis: &str) -> f64 {
+    report["axes"][axis]["a_w"].as_f64().unwrap()
+}
+
+/// Each example is read at its rate and in m/s²: the script made every seat's z r.m.s.
+/// between 0.35 and 0.55 m/s² (read in g as if m/s², it would be 9.8 times lower).
+#[test]
+fn every_example_record_is_read_at_its_rate_and_in_m_per_s2() {
+    for (name, extra, rate) in [
+        ("field_semicolon.csv", vec![], 1000.0),
+        ("headland_preamble.csv", vec![], 1000.0),
+        ("road_in_g.csv", vec![], 1000.0),
+        ("rate_only.csv", vec!["--rate", "1000"], 1000.0),
+        ("milliseconds_1024hz.csv", vec![], 1024.0),
+    ] {
+        let columns = if name == "rate_only.csv" {
+            "ax,ay,az"
+        } else {
+            "X,Y,Z"
+        };
+        let path = record(name);
+        let mut arguments = vec![path.as_str(), "--columns", columns, "--json"];
+        arguments.extend(extra);
+        let report = json(&assess(&arguments));
+        let z = &report["axes"]["z"];
+        assert!(
+            (z["sample_rate_hz"].as_f64().unwrap() / rate - 1.0).abs() < 1e-6,
+            "{name}: {}",
+            z["sample_rate_hz"]
+        );
+        // x below z, as made.
+        let rms = z["rms"].as_f64().unwrap();
+        assert!((0.3..0.7).contains(&rms), "{name}: z r.m.s. {rms}");
+        assert!(a_w(&report, "x") < a_w(&report, "z"), "{name}");
+    }
+}
+
+#[test]
+fn a_wav_export_needs_its_calibration_and_then_reads_like_the_meter() {
+    let path = record("meter_4g.wav");
+    let refused = assess(&[&path]);
+    assert_eq!(refused.status.code(), Some(1));
+    let message = String::from_utf8_lossy(&refused.stderr);
+    assert!(message.contains("--calibration"), "{message}");
+    // Full scale 4 g, in g or in m/s²: the same numbers.
+    let in_g = json(&assess(&[
+        &path,
+        "--calibration",
+        "4",
+        "--unit",
+        "g",
+        "--json",
+    ]));
+    let in_si = json(&assess(&[&path, "--calibration", "39.2266", "--json"]));
+    for axis in ["x", "y", "z"] {
+        assert!((a_w(&in_g, axis) / a_w(&in_si, axis) - 1.0).abs() < 1e-9);
+    }
+    let rms = in_g["axes"]["z"]["rms"].as_f64().unwrap();
+    assert!((rms / 0.5 - 1.0).abs() < 0.01, "z r.m.s. {rms}, made 0.5");
+    assert_eq!(in_g["sources"]["x"], "channel 1");
+}
+
+#[test]
+fn a_folder_of_records_gives_one_summary_row_each_and_a_bad_file_its_error() {
+    let folder = tempfile::tempdir().unwrap();
+    for name in ["field_semicolon.csv", "road_in_g.csv"] {
+        std::fs::copy(records().join(name), folder.path().join(name)).unwrap();
+    }
+    std::fs::write(folder.path().join("broken.csv"), "time,X,Y,Z\n0,1,2\n").unwrap();
+    let summary = folder.path().join("out/summary.csv");
+    let output = assess(&[
+        folder.path().to_str().unwrap(),
+        "--columns",
+        "X,Y,Z",
+        "--summary",
+        summary.to_str().unwrap(),
+    ]);
+    // The bad file fails the run, after the others were assessed and the summary written.
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("broken.csv"), "{stderr}");
+    assert!(stderr.contains("1 of 3 records"), "{stderr}");
+    let mut reader = csv::Reader::from_path(&summary).unwrap();
+    let headers = reader.headers().unwrap().clone();
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 3);
+    let column = |name: &str| headers.iter().position(|header| header == name).unwrap();
+    assert!(rows[0][column("file")].ends_with("broken.csv"));
+    assert!(!rows[0][column("error")].is_empty());
+    assert!(rows[1][column("file")].ends_with("field_semicolon.csv"));
+    let a8: f64 = rows[1][column("a8_m_s2")].parse().unwrap();
+    // The summary's numbers are those of the record assessed alone.
+    let alone = json(&assess(&[
+        &record("field_semicolon.csv"),
+        "--columns",
+        "X,Y,Z",
+        "--json",
+    ]));
+    assert_eq!(a8, alone["a8"].as_f64().unwrap());
+    assert_eq!(&rows[2][column("crest_factor_above_9")], "true");
+}
+
+#[test]
+fn three_tasks_make_the_day_and_the_report_shows_it() {
+    let folder = tempfile::tempdir().unwrap();
+    let report = folder.path().join("day.html");
+    let plots = folder.path().join("figures");
+    let field = format!("field={}:5", record("field_semicolon.csv"));
+    let headland = format!("headland={}:1.5", record("headland_preamble.csv"));
+    let road = format!("road={}:1", record("road_in_g.csv"));
+    let arguments = [
+        "--columns",
+        "X,Y,Z",
+        "--task",
+        &field,
+        "--task",
+        &headland,
+        "--task",
+        &road,
+    ];
+    let mut with_json = arguments.to_vec();
+    with_json.push("--json");
+    let day = json(&assess(&with_json));
+    // The day's A(8) is the root-sum-square of the tasks' partial exposures, per axis.
+    let daily = &day["daily"];
+    for axis in ["x", "y", "z"] {
+        let sum: f64 = day["records"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|task| {
+                task["assessment"]["exposures"][axis]["partial_a8"]
+                    .as_f64()
+                    .unwrap()
+                    .powi(2)
+            })
+            .sum();
+        let combined = daily["a8_per_axis"][axis].as_f64().unwrap();
+        assert!((combined - sum.sqrt()).abs() < 1e-12, "axis {axis}");
+    }
+    assert_eq!(daily["exposure_hours"].as_f64().unwrap(), 7.5);
+    // The road's shocks carry the day's VDV above the action value: --exit-code says 3.
+    assert!(daily["vdv"].as_f64().unwrap() > 9.1);
+    let mut batch = arguments.to_vec();
+    batch.push("--exit-code");
+    assert_eq!(assess(&batch).status.code(), Some(3));
+
+    let mut with_report = arguments.to_vec();
+    with_report.extend([
+        "--report",
+        report.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    let output = assess(&with_report);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        text.contains("Daily exposure of 3 task(s), 7.5 h"),
+        "{text}"
+    );
+    let page = std::fs::read_to_string(&report).unwrap();
+    assert!(page.contains("Daily exposure of 3 tasks"));
+    assert!(page.contains("the day"));
+    assert!(page.contains("crest factor is above 9"));
+    // Three figures per task, embedded.
+    assert_eq!(page.matches("src=\"data:image/png;base64,").count(), 9);
+    for task in ["field", "headland", "road"] {
+        for file in [
+            "time_history.png",
+            "bands.svg",
+            "spectrum.csv",
+            "bands.csv",
+            "time_history.csv",
+        ] {
+            assert!(plots.join(task).join(file).is_file(), "{task}/{file}");
+        }
+    }
+    // The bands' data: 23 bands per axis, 0.5 to 80 Hz.
+    let bands = std::fs::read_to_string(plots.join("road/bands.csv")).unwrap();
+    assert_eq!(bands.lines().count(), 1 + 3 * 23);
+}
+
+#[test]
+fn task_and_record_arguments_are_checked() {
+    let refused = assess(&["--columns", "X", "--task", "field.csv:5"]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("NAME=FILE:HOURS"));
+    let both = assess(&[
+        &record("road_in_g.csv"),
+        "--columns",
+        "X,Y,Z",
+        "--task",
+        "a=b.csv:1",
+    ]);
+    assert!(String::from_utf8_lossy(&both.stderr).contains("not both"));
+    let none = assess(&["--columns", "X"]);
+    assert!(String::from_utf8_lossy(&none.stderr).contains("no record given"));
+}
