@@ -59,6 +59,25 @@ def axes(seed, rate, z_rms, shock_times=()):
     return x, y, z
 
 
+def seat_suspension(floor, rate, frequency=1.5, damping=0.3):
+    """The seat's response to the floor through a suspension of natural `frequency` and
+    `damping`: H(s) = (2ζωs + ω²)/(s² + 2ζωs + ω²), by the bilinear transform."""
+    omega = 2.0 * math.tan(math.pi * frequency / rate) * rate
+    c = 2.0 * rate
+    b = [2 * damping * omega * c + omega ** 2, 2 * omega ** 2, omega ** 2 - 2 * damping * omega * c]
+    a = [c * c + 2 * damping * omega * c + omega ** 2, 2 * omega ** 2 - 2 * c * c,
+         c * c - 2 * damping * omega * c + omega ** 2]
+    b = [value / a[0] for value in b]
+    a = [1.0, a[1] / a[0], a[2] / a[0]]
+    x1 = x2 = y1 = y2 = 0.0
+    seat = []
+    for x in floor:
+        y = b[0] * x + b[1] * x1 + b[2] * x2 - a[1] * y1 - a[2] * y2
+        x2, x1, y2, y1 = x1, x, y1, y
+        seat.append(y)
+    return seat
+
+
 def write(path, text):
     with open(path, "w", encoding="utf-8", newline="\n") as file:
         file.write(text)
@@ -114,6 +133,17 @@ def main():
     for n in range(int(SECONDS * rate)):
         lines.append(f"{1000.0 * n / rate:.3f},{x[n]:.5f},{y[n]:.5f},{z[n]:.5f}")
     write(os.path.join(folder, "milliseconds_1024hz.csv"), "\n".join(lines) + "\n")
+
+    # The floor under the seat and the seat, measured together (for SEAT %): the floor
+    # broadband up to 20 Hz, the seat through a 1.5 Hz suspension.
+    rng = random.Random(7)
+    floor = [a + b for a, b in zip(resonant_noise(rng, count, RATE, 3.0, 0.5, 0.8),
+                                   resonant_noise(rng, count, RATE, 12.0, 0.5, 0.3))]
+    seat = seat_suspension(floor, RATE)
+    lines = ["time,floor_z,seat_z"]
+    for n in range(count):
+        lines.append(f"{n / RATE:.3f},{floor[n]:.5f},{seat[n]:.5f}")
+    write(os.path.join(folder, "floor_and_seat.csv"), "\n".join(lines) + "\n")
 
     # A meter's WAV export: three 16-bit channels (x, y, z), full scale 4 g.
     x, y, z = axes(6, RATE, 0.5)

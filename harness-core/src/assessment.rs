@@ -262,6 +262,8 @@ pub enum StreamedAssessError {
     Evaluation(#[from] Iso2631Error),
     #[error("keeping the samples in a temporary file until their mean is known: {0}")]
     Spool(#[from] std::io::Error),
+    #[error("the figures: {0}")]
+    Figures(String),
 }
 
 /// One axis assessed from samples that arrive one at a time (a simulation's output), in
@@ -280,6 +282,9 @@ pub struct StreamedAxis {
     /// The first non-finite sample, by index, reported before anything else.
     non_finite: Option<(usize, f64)>,
     state: StreamState,
+    /// The figures' data, when asked for: the samples expected and the collector (made when
+    /// the mean is known).
+    figures: Option<(usize, Option<AxisFigureCollector>)>,
 }
 
 enum StreamState {
@@ -315,7 +320,35 @@ impl StreamedAxis {
             count: 0,
             non_finite: None,
             state,
+            figures: None,
         })
+    }
+
+    /// Also collects the data of the figures ([`crate::record_figures`]) for a record of
+    /// about `expected_samples` samples (which sets the time history's resolution).
+    pub fn with_figures(
+        mut self,
+        expected_samples: usize,
+    ) -> Result<StreamedAxis, StreamedAssessError> {
+        let collector = match self.state {
+            StreamState::Weighting(_) => Some(self.collector(expected_samples)?),
+            StreamState::Spooling(_) => None,
+        };
+        self.figures = Some((expected_samples, collector));
+        Ok(self)
+    }
+
+    fn collector(&self, samples: usize) -> Result<AxisFigureCollector, StreamedAssessError> {
+        let settling = (self.options.settling_s * self.sample_rate_hz).round() as usize;
+        AxisFigureCollector::new(
+            self.axis,
+            self.weighting,
+            self.sample_rate_hz,
+            0.0,
+            samples,
+            settling,
+        )
+        .map_err(|error| StreamedAssessError::Figures(error.to_string()))
     }
 
     /// The next sample.
@@ -329,6 +362,9 @@ impl StreamedAxis {
             StreamState::Weighting(accumulator) => {
                 if self.non_finite.is_none() {
                     accumulator.push(sample)?;
+                    if let Some((_, Some(collector))) = &mut self.figures {
+                        collector.push(sample, accumulator.latest());
+                    }
                 }
             }
             StreamState::Spooling(file) => {
@@ -343,11 +379,19 @@ impl StreamedAxis {
         assess_streamed(vec![self], exposure_hours)
     }
 
-    /// The axis's summary.
-    fn summary(self) -> Result<(Axis, String, AxisSummary), StreamedAssessError> {
+    /// The axis's summary, and its figures' data when asked for.
+    fn summary(
+        mut self,
+    ) -> Result<(Axis, String, AxisSummary, Option<AxisFigures>), StreamedAssessError> {
         if let Some((index, value)) = self.non_finite {
             return Err(Iso2631Error::NonFiniteSample { index, value }.into());
         }
+        let mut figures = self.figures.take();
+        if let (Some((_, collector @ None)), StreamState::Spooling(_)) = (&mut figures, &self.state)
+        {
+            *collector = Some(self.collector(self.count)?);
+        }
+        let mut collector = figures.and_then(|(_, collector)| collector);
         let summary = match self.state {
             StreamState::Weighting(accumulator) => accumulator.finish()?,
             StreamState::Spooling(file) => {
@@ -364,12 +408,21 @@ impl StreamedAxis {
                 let mut bytes = [0u8; 8];
                 for _ in 0..self.count {
                     std::io::Read::read_exact(&mut reader, &mut bytes)?;
-                    accumulator.push(f64::from_le_bytes(bytes))?;
+                    let sample = f64::from_le_bytes(bytes);
+                    accumulator.push(sample)?;
+                    if let Some(collector) = &mut collector {
+                        collector.push(sample - mean, accumulator.latest());
+                    }
                 }
                 accumulator.finish()?
             }
         };
-        Ok((self.axis, self.source, summary))
+        Ok((
+            self.axis,
+            self.source,
+            summary,
+            collector.map(AxisFigureCollector::finish),
+        ))
     }
 }
 
@@ -379,11 +432,24 @@ pub fn assess_streamed(
     axes: Vec<StreamedAxis>,
     exposure_hours: f64,
 ) -> Result<Assessment, StreamedAssessError> {
-    let summaries = axes
-        .into_iter()
-        .map(StreamedAxis::summary)
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(combine(summaries, exposure_hours)?)
+    Ok(assess_streamed_with_figures(axes, exposure_hours)?.0)
+}
+
+/// [`assess_streamed`], with the figures' data of the axes made [`StreamedAxis::with_figures`]
+/// (`None` when none was).
+pub fn assess_streamed_with_figures(
+    axes: Vec<StreamedAxis>,
+    exposure_hours: f64,
+) -> Result<(Assessment, Option<Vec<AxisFigures>>), StreamedAssessError> {
+    let mut summaries = Vec::with_capacity(axes.len());
+    let mut figures = Vec::new();
+    for axis in axes {
+        let (axis, source, summary, collected) = axis.summary()?;
+        summaries.push((axis, source, summary));
+        figures.extend(collected);
+    }
+    let figures = (!figures.is_empty()).then_some(figures);
+    Ok((combine(summaries, exposure_hours)?, figures))
 }
 
 /// The assessment built on the axes' summaries.
@@ -485,7 +551,7 @@ impl Assessment {
                 "  axis {axis} ({}, {}, {} s at {} Hz)",
                 self.sources[axis],
                 summary.weighting,
-                crate::precision::significant(summary.duration_s, 6),
+                crate::precision::significant(summary.duration_s, 4),
                 crate::precision::significant(summary.sample_rate_hz, 6)
             );
             let _ = writeln!(

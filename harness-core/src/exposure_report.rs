@@ -18,6 +18,7 @@ use crate::record::RecordShape;
 use crate::record_figures::{
     band_figure, figure_tables, spectrum_figure, time_history_figure, AxisFigures,
 };
+use crate::transmissibility::SeatTransmissibility;
 
 const TEMPLATE: &str = include_str!("../templates/exposure_report.html.j2");
 
@@ -29,6 +30,8 @@ pub struct RecordSection<'a> {
     pub shape: RecordShape,
     pub assessment: &'a Assessment,
     pub figures: Option<&'a [AxisFigures]>,
+    /// The seat's transmissibility over a floor record taken with it.
+    pub transmissibility: Option<&'a SeatTransmissibility>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -132,6 +135,8 @@ struct SectionView {
     to_limit: String,
     zone: String,
     figures: Vec<FigureView>,
+    /// Per axis: (axis, SEAT %).
+    seat: Vec<(String, String)>,
 }
 
 #[derive(Serialize)]
@@ -288,7 +293,7 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
         },
     ];
     let daily = |hours: Option<f64>| hours.map_or("never".into(), duration_h);
-    let figures = match section.figures {
+    let mut figures = match section.figures {
         None => Vec::new(),
         Some(figures) => record_figures(figures)
             .into_iter()
@@ -300,7 +305,26 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             })
             .collect::<Result<Vec<_>, ReportError>>()?,
     };
+    if let Some(transmissibility) = section.transmissibility {
+        let figure = transmissibility.figure();
+        if !figure.charts.is_empty() {
+            figures.push(FigureView {
+                caption: "Seat transmissibility over the floor (ISO 10326-1)".into(),
+                data: png_data(&figure)?,
+            });
+        }
+    }
     Ok(SectionView {
+        seat: section
+            .transmissibility
+            .map(|transmissibility| {
+                transmissibility
+                    .axes
+                    .iter()
+                    .map(|(axis, values)| (axis.clone(), format!("{:.1} %", values.seat_percent)))
+                    .collect()
+            })
+            .unwrap_or_default(),
         title: section.title.clone(),
         source: section.source.clone(),
         samples: section.shape.samples,

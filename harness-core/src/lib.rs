@@ -34,5 +34,6 @@ pub mod record_layout;
 pub mod record_source;
 pub mod signal;
 pub mod spectral;
+pub mod transmissibility;
 pub mod verification;
 pub mod wav_record;

@@ -24,9 +24,10 @@ const HISTORY_POINTS: usize = 1500;
 /// The frequency span of the spectra drawn, Hz.
 pub const SPECTRUM_SPAN_HZ: (f64, f64) = (0.5, 80.0);
 
-/// The Welch segment: about 10 s (a resolution of 0.1 Hz, for the 0.5 Hz band), at most a
-/// quarter of the record (seven averages), a power of two.
-fn segment_length(sample_rate_hz: f64, evaluated: usize) -> usize {
+/// The Welch segment for a record of `evaluated` samples: about 10 s (a resolution of
+/// 0.1 Hz, for the 0.5 Hz band), at most a quarter of the record (seven averages), a power of
+/// two.
+pub fn segment_length(sample_rate_hz: f64, evaluated: usize) -> usize {
     let wanted = (10.0 * sample_rate_hz).max(256.0) as usize;
     let most = (evaluated / 4).max(16);
     let length = wanted.min(most).max(16);

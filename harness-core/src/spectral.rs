@@ -89,12 +89,16 @@ pub struct SpectralReport {
     pub modes: Vec<Mode>,
     /// Peaks that nothing given explains.
     pub unexplained_peaks: usize,
-    #[serde(skip)]
+    /// The peaks were found in the Welch PSD (a broadband excitation: their `amplitude` is a
+    /// density, (m/s²)²/Hz), not in the FFT amplitude spectrum (m/s²).
+    pub broadband_peaks: bool,
+    /// The curves behind the figure: the FFT amplitude spectrum (m/s²) and the Welch PSDs
+    /// ((m/s²)²/Hz), low-passed and weighted.
     pub data: SpectralData,
 }
 
 /// The curves, for plotting.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct SpectralData {
     pub frequencies: Vec<f64>,
     pub amplitudes: Vec<f64>,
@@ -208,6 +212,7 @@ pub fn analyse(
         weighted_share_4_to_8_hz: weighted_psd.band_share(4.0, 8.0)?,
         forcing: explanations.forcing.clone(),
         modes: explanations.modes.clone(),
+        broadband_peaks: explanations.broadband,
         peaks,
         data: SpectralData {
             frequencies: spectrum.frequencies,
@@ -222,8 +227,10 @@ pub fn analyse(
 impl SpectralReport {
     pub fn to_text(&self) -> String {
         let mut text = format!(
-            "Spectrum: fourth-order Butterworth low-pass at {} Hz (zero phase), FFT resolution {:.4} Hz, Welch segments of {} samples\n",
-            self.options.cutoff_hz, self.frequency_resolution_hz, self.options.segment_length
+            "Spectrum: fourth-order Butterworth low-pass at {} Hz (zero phase), FFT resolution {} Hz, Welch segments of {} samples\n",
+            crate::precision::significant(self.options.cutoff_hz, 4),
+            crate::precision::significant(self.frequency_resolution_hz, 4),
+            self.options.segment_length
         );
         for forcing in &self.forcing {
             text.push_str(&format!(
@@ -256,10 +263,20 @@ impl SpectralReport {
         }
         text.push_str("  dominant peaks:\n");
         for peak in &self.peaks {
+            let unit = if self.broadband_peaks {
+                "(m/s²)²/Hz"
+            } else {
+                "m/s²"
+            };
             text.push_str(&format!(
-                "    {:8.3} Hz  amplitude {:.4e}  {}\n",
+                "    {:8.3} Hz  {} {} {unit}  {}\n",
                 peak.frequency_hz,
-                peak.amplitude,
+                if self.broadband_peaks {
+                    "PSD"
+                } else {
+                    "amplitude"
+                },
+                crate::precision::significant(peak.amplitude, 4),
                 peak.explanation.as_deref().unwrap_or("(not explained)")
             ));
         }
@@ -275,11 +292,12 @@ impl SpectralReport {
     /// The amplitude spectrum with the peaks marked, and the PSDs on a log scale; both over a
     /// log frequency axis (the DC bin is left out).
     pub fn figure(&self, title: &str) -> Figure {
-        let limit = (2.0 * self.options.cutoff_hz).min(self.sample_rate_hz / 2.0);
+        // ISO 2631-1's range for health, comfort and perception, 0.5 to 80 Hz.
+        let (low, high) = (0.5, 80.0f64.min(self.sample_rate_hz / 2.0));
         let clip = |x: &[f64], y: &[f64]| -> (Vec<f64>, Vec<f64>) {
             x.iter()
                 .zip(y)
-                .filter(|(x, _)| **x <= limit)
+                .filter(|(x, _)| (low..=high).contains(*x))
                 .map(|(x, y)| (*x, *y))
                 .unzip()
         };

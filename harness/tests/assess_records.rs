@@ -235,3 +235,58 @@ fn task_and_record_arguments_are_checked() {
     let none = assess(&["--columns", "X"]);
     assert!(String::from_utf8_lossy(&none.stderr).contains("no record given"));
 }
+
+/// The floor and the seat of `floor_and_seat.csv`, measured together: SEAT % is the ratio of
+/// the two a_w, and the transmissibility peaks where the script's suspension (1.5 Hz,
+/// damping 0.3: |H| = 1.98 at 1.38 Hz, analytically) does.
+#[test]
+fn a_floor_record_gives_the_seat_transmissibility() {
+    let pair = record("floor_and_seat.csv");
+    let report = json(&assess(&[
+        &pair,
+        "--columns",
+        "seat_z",
+        "--floor",
+        &pair,
+        "--floor-columns",
+        "floor_z",
+        "--json",
+    ]));
+    let seat = a_w(&report, "z");
+    let floor = a_w(
+        &json(&assess(&[&pair, "--columns", "floor_z", "--json"])),
+        "z",
+    );
+    let z = &report["transmissibility"]["axes"]["z"];
+    let percent = z["seat_percent"].as_f64().unwrap();
+    assert!((percent - 100.0 * seat / floor).abs() < 1e-9, "{percent}");
+    let frequencies: Vec<f64> = serde_json::from_value(z["frequency_hz"].clone()).unwrap();
+    let values: Vec<f64> = serde_json::from_value(z["transmissibility"].clone()).unwrap();
+    let (peak_frequency, peak) = frequencies
+        .iter()
+        .zip(&values)
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(f, v)| (*f, *v))
+        .unwrap();
+    // The analytic peak of (2ζωs + ω²)/(s² + 2ζωs + ω²) for ζ = 0.3, f = 1.5 Hz.
+    let analytic = |f: f64| {
+        let r = f / 1.5;
+        ((1.0 + (0.6 * r).powi(2)) / ((1.0 - r * r).powi(2) + (0.6 * r).powi(2))).sqrt()
+    };
+    let (best_f, best) = (1..400)
+        .map(|k| 0.5 + k as f64 * 0.005)
+        .map(|f| (f, analytic(f)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert!(
+        (peak / best - 1.0).abs() < 0.05,
+        "peak {peak} against {best}"
+    );
+    assert!(
+        (peak_frequency - best_f).abs() < 0.15,
+        "at {peak_frequency} Hz against {best_f}"
+    );
+    // With several seat records there is no one floor.
+    let refused = assess(&[&pair, &pair, "--columns", "seat_z", "--floor", &pair]);
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("one seat record"));
+}

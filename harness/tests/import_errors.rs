@@ -137,6 +137,12 @@ fn unknown_variables_and_out_of_range_values_are_refused() {
         unknown.contains("unknown variable \"K2\"") && unknown.contains("did you mean k2"),
         "{unknown}"
     );
+    // Only names close to what was typed: a typo finds its name, not a one-letter one it
+    // happens to contain.
+    let typo = Assignment::parse(&fmu.info, "seat_travl=1")
+        .unwrap_err()
+        .to_string();
+    assert!(typo.contains("did you mean seat_travel?"), "{typo}");
     let below = Assignment::parse(&fmu.info, "m2=-5")
         .unwrap_err()
         .to_string();

@@ -239,20 +239,28 @@ impl ModelInfo {
             .collect()
     }
 
-    /// The names closest to `name`, for "did you mean" hints.
+    /// The names closest to `name`, for "did you mean" hints: those within a quarter of its
+    /// length in edits (at least one for a name of two letters or more; none for one letter,
+    /// whose case alone may differ): a typo, a letter missing or swapped, case ignored, nearest
+    /// first; and those that hold it whole or that it holds (names of three letters or more).
     pub fn similar_names(&self, name: &str) -> Vec<&str> {
         let lower = name.to_lowercase();
-        self.variables
+        let length = lower.chars().count();
+        let allowed = if length < 2 { 0 } else { (length / 4).max(1) };
+        let mut scored: Vec<(usize, &str)> = self
+            .variables
             .iter()
-            .map(|variable| variable.name.as_str())
-            .filter(|candidate| {
-                let candidate_lower = candidate.to_lowercase();
-                candidate_lower.contains(&lower)
-                    || lower.contains(&candidate_lower)
-                    || candidate_lower == lower
+            .filter_map(|variable| {
+                let candidate = variable.name.to_lowercase();
+                let distance = strsim::damerau_levenshtein(&lower, &candidate);
+                let contained = candidate.chars().count() >= 3
+                    && lower.chars().count() >= 3
+                    && (candidate.contains(&lower) || lower.contains(&candidate));
+                (distance <= allowed || contained).then_some((distance, variable.name.as_str()))
             })
-            .take(5)
-            .collect()
+            .collect();
+        scored.sort_by_key(|(distance, _)| *distance);
+        scored.into_iter().map(|(_, name)| name).take(5).collect()
     }
 }
 

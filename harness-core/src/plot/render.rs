@@ -34,6 +34,8 @@ const DESC_SIZE: f64 = 15.0;
 const TICK_SIZE: f64 = 13.0;
 const LEGEND_SIZE: f64 = 13.0;
 const MARKER_SIZE: f64 = 12.0;
+/// Rows of marker labels at the top of a chart.
+const MARKER_ROWS: usize = 4;
 
 /// Legend layout: the length of the line sample, the padding inside the box, and the gap
 /// between the plotting area and the legend on its right.
@@ -419,15 +421,19 @@ where
         }
     }
 
-    // Marker labels on top, on a light box, staggered over three rows so neighbours stay legible.
+    // Marker labels on top, on a light box, each in the first row where it overlaps no
+    // label already placed (at most four rows; a label that finds no room is left out, its
+    // line stays).
     let (x_pixels, y_pixels) = ctx.plotting_area().get_pixel_range();
-    for (k, (m, label)) in markers.iter().enumerate() {
-        if label.is_empty() {
-            continue;
-        }
+    let mut placed: Vec<Vec<(i32, i32)>> = vec![Vec::new(); MARKER_ROWS];
+    let mut order: Vec<&&(f64, String)> = markers
+        .iter()
+        .filter(|(_, label)| !label.is_empty())
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (m, label) in order.into_iter().map(|marker| (&marker.0, &marker.1)) {
         let (tw, th) = text_size(label, MARKER_SIZE);
         let (px, _) = ctx.backend_coord(&(*m, y.hi));
-        let dy = 4 + (k % 3) as i32 * (th as i32 + 5);
         let right_side = px + 4 + tw as i32 + 2 < x_pixels.end;
         let (dx, anchor) = if right_side {
             (4, HPos::Left)
@@ -439,6 +445,15 @@ where
         } else {
             (dx - tw as i32 - 2, dx + 2)
         };
+        let span = (px + bx0 - 3, px + bx1 + 3);
+        let Some(row) = placed.iter().position(|row| {
+            row.iter()
+                .all(|(start, end)| span.1 <= *start || span.0 >= *end)
+        }) else {
+            continue;
+        };
+        placed[row].push(span);
+        let dy = 4 + row as i32 * (th as i32 + 5);
         let style = (FAMILY, MARKER_SIZE)
             .into_font()
             .color(&MARKER_COLOUR)

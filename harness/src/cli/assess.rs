@@ -12,6 +12,7 @@ use harness_core::iso2631::{Axis, Weighting};
 use harness_core::output::FileSet;
 use harness_core::record::ReadOptions;
 use harness_core::record_source::RecordSource;
+use harness_core::transmissibility::SeatTransmissibility;
 use harness_core::wav_record::{is_wav, WavOptions};
 use serde::Serialize;
 
@@ -86,6 +87,14 @@ pub struct AssessArguments {
     /// Write the exposure report, a self-contained HTML page with the tables and figures.
     #[arg(long, value_name = "FILE")]
     report: Option<PathBuf>,
+    /// A floor record taken with the seat record (same layout, rate and time): adds the seat
+    /// effective amplitude transmissibility (SEAT %, ISO 10326-1) and the transmissibility
+    /// spectrum. One seat record only.
+    #[arg(long, value_name = "FILE")]
+    floor: Option<PathBuf>,
+    /// The floor record's columns, when not those of --columns (same axes, in order).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    floor_columns: Vec<String>,
     /// Exit with 3 when the daily exposure is above an EU action value (A(8) 0.5 m/s² or
     /// VDV 9.1 m/s^1.75) and 4 when above a limit value (1.15 m/s², 21 m/s^1.75), for batch
     /// scripts (0 below both, 1 on an error).
@@ -225,12 +234,16 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
         calibration: arguments.calibration.clone(),
         unit: arguments.unit.clone(),
     };
-    let figures = arguments.plot.is_some() || arguments.report.is_some();
     let single = jobs.len() == 1 && arguments.tasks.is_empty();
+    if arguments.floor.is_some() && !single {
+        bail!("--floor goes with one seat record, not with several records or tasks");
+    }
+    let figures =
+        arguments.plot.is_some() || arguments.report.is_some() || arguments.floor.is_some();
     let outcomes: Vec<Outcome> = jobs
         .into_iter()
         .map(|job| {
-            let result = assess_one(&arguments, &job, &read, &wav, figures);
+            let result = assess_one(&arguments, &arguments.columns, &job, &read, &wav, figures);
             Outcome { job, result }
         })
         .collect();
@@ -243,6 +256,29 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             bail!("{error:#}");
         }
     }
+    let transmissibility = match &arguments.floor {
+        None => None,
+        Some(floor) => {
+            let floor_job = Job {
+                title: floor.display().to_string(),
+                path: floor.clone(),
+                hours: arguments.evaluation.hours,
+            };
+            let floor_columns = if arguments.floor_columns.is_empty() {
+                &arguments.columns
+            } else {
+                &arguments.floor_columns
+            };
+            let floor_assessed =
+                assess_one(&arguments, floor_columns, &floor_job, &read, &wav, true)
+                    .with_context(|| format!("the floor record {}", floor.display()))?;
+            let seat = outcomes[0].result.as_ref().expect("checked above");
+            Some(harness_core::transmissibility::seat_transmissibility(
+                seat,
+                &floor_assessed,
+            )?)
+        }
+    };
     let failures: Vec<&Outcome> = outcomes
         .iter()
         .filter(|outcome| outcome.result.is_err())
@@ -275,8 +311,20 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             .collect();
         Some(combine_tasks(&tasks)?)
     };
-    write_outputs(&arguments, &outcomes, daily.as_ref(), single)?;
-    print_results(&arguments, &outcomes, daily.as_ref(), single)?;
+    write_outputs(
+        &arguments,
+        &outcomes,
+        daily.as_ref(),
+        transmissibility.as_ref(),
+        single,
+    )?;
+    print_results(
+        &arguments,
+        &outcomes,
+        daily.as_ref(),
+        transmissibility.as_ref(),
+        single,
+    )?;
     if !failures.is_empty() {
         bail!(
             "{} of {} records could not be assessed (each said why above)",
@@ -301,15 +349,19 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
 }
 
 /// The columns of a record, with their axes and weightings, checked against the options.
-fn axis_columns(arguments: &AssessArguments, path: &Path) -> Result<Vec<AxisColumn>> {
-    let columns: Vec<String> = if arguments.columns.is_empty() {
+fn axis_columns(
+    arguments: &AssessArguments,
+    columns: &[String],
+    path: &Path,
+) -> Result<Vec<AxisColumn>> {
+    let columns: Vec<String> = if columns.is_empty() {
         if !is_wav(path) {
             bail!("--columns is required for a CSV record: name its acceleration columns");
         }
         let channels = harness_core::wav_record::channel_count(path)?;
         (1..=channels).map(|channel| channel.to_string()).collect()
     } else {
-        arguments.columns.clone()
+        columns.to_vec()
     };
     let axes = match (arguments.axes.len(), columns.len()) {
         (0, 1) => vec![Axis::Z],
@@ -345,12 +397,13 @@ fn axis_columns(arguments: &AssessArguments, path: &Path) -> Result<Vec<AxisColu
 
 fn assess_one(
     arguments: &AssessArguments,
+    columns: &[String],
     job: &Job,
     read: &ReadOptions,
     wav: &WavOptions,
     figures: bool,
 ) -> Result<SourceAssessment> {
-    let columns = axis_columns(arguments, &job.path)?;
+    let columns = axis_columns(arguments, columns, &job.path)?;
     let source = RecordSource::for_path(&job.path, read, wav);
     // Read twice, in constant memory: a record of any length can be rated.
     Ok(assess_source(
@@ -398,11 +451,15 @@ fn write_outputs(
     arguments: &AssessArguments,
     outcomes: &[Outcome],
     daily: Option<&DailyExposureOfTasks>,
+    transmissibility: Option<&SeatTransmissibility>,
     single: bool,
 ) -> Result<()> {
     let mut files = FileSet::new();
     for path in arguments.summary.iter().chain(&arguments.report) {
-        if let Some(parent) = path.parent().filter(|parent| !parent.as_os_str().is_empty()) {
+        if let Some(parent) = path
+            .parent()
+            .filter(|parent| !parent.as_os_str().is_empty())
+        {
             std::fs::create_dir_all(parent)
                 .with_context(|| format!("{}: cannot create the folder", parent.display()))?;
         }
@@ -425,6 +482,17 @@ fn write_outputs(
             };
             stage_figure_files(figures, &target, &mut files)?;
         }
+        if let Some(transmissibility) = transmissibility {
+            harness_core::plot::stage(
+                &transmissibility.figure(),
+                &folder.join("transmissibility"),
+                &mut files,
+            )?;
+            files.add(
+                &folder.join("transmissibility.json"),
+                serde_json::to_string_pretty(transmissibility)?.as_bytes(),
+            )?;
+        }
     }
     if let Some(path) = &arguments.report {
         let sections: Vec<RecordSection> = outcomes
@@ -441,6 +509,7 @@ fn write_outputs(
                     shape: assessed.shape,
                     assessment: &assessed.assessment,
                     figures: assessed.figures.as_deref(),
+                    transmissibility,
                 })
             })
             .collect();
@@ -537,6 +606,7 @@ fn print_results(
     arguments: &AssessArguments,
     outcomes: &[Outcome],
     daily: Option<&DailyExposureOfTasks>,
+    transmissibility: Option<&SeatTransmissibility>,
     single: bool,
 ) -> Result<()> {
     if arguments.json {
@@ -548,10 +618,13 @@ fn print_results(
                 assessment: &'a Assessment,
                 #[serde(skip_serializing_if = "Option::is_none")]
                 figures: Option<&'a [harness_core::record_figures::AxisFigures]>,
+                #[serde(skip_serializing_if = "Option::is_none")]
+                transmissibility: Option<&'a SeatTransmissibility>,
             }
             return super::print_json(&SingleJson {
                 assessment: &assessed.assessment,
                 figures: assessed.figures.as_deref(),
+                transmissibility,
             });
         }
         let records = outcomes
@@ -610,6 +683,9 @@ fn print_results(
     }
     if let Some(daily) = daily {
         print!("{}", daily.to_text());
+    }
+    if let Some(transmissibility) = transmissibility {
+        print!("{}", transmissibility.to_text());
     }
     Ok(())
 }

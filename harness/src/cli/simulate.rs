@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness_core::assessment::{assess_streamed, StreamedAssessError, StreamedAxis};
+use harness_core::assessment::{assess_streamed_with_figures, StreamedAssessError, StreamedAxis};
 use harness_core::fmu::csv_output::TraceWriter;
 use harness_core::fmu::{Assignment, Experiment, Session};
 use harness_core::iso2631::{Axis, Weighting};
@@ -59,6 +59,11 @@ pub struct SimulateArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Write the figures of the rated outputs (weighted time history with the running r.m.s.
+    /// and the MTVV, one-third-octave bands, spectra; PNG and SVG) and their data (CSV) to
+    /// this folder.
+    #[arg(long, value_name = "FOLDER")]
+    plot: Option<PathBuf>,
     /// Stop the run when it has taken this much wall-clock time, s.
     #[arg(long, value_name = "SECONDS", value_parser = super::positive_seconds)]
     timeout: Option<f64>,
@@ -165,7 +170,14 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             rated
                 .iter()
                 .map(|(name, axis)| {
-                    StreamedAxis::new(*axis, name, arguments.weighting, 1.0 / step, &options)
+                    let axis =
+                        StreamedAxis::new(*axis, name, arguments.weighting, 1.0 / step, &options)?;
+                    match arguments.plot {
+                        Some(_) => axis.with_figures(
+                            usize::try_from(experiment.steps() + 1).unwrap_or(usize::MAX),
+                        ),
+                        None => Ok(axis),
+                    }
                 })
                 .collect()
         });
@@ -229,7 +241,16 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             .map_err(anyhow::Error::from)
             .and_then(|axes| rate(axes, samples, &arguments))
         {
-            Ok(assessment) => (Some(assessment), None),
+            Ok((assessment, figures)) => {
+                if let (Some(folder), Some(figures)) = (&arguments.plot, figures) {
+                    let mut files = harness_core::output::FileSet::new();
+                    harness_core::exposure_report::stage_figure_files(
+                        &figures, folder, &mut files,
+                    )?;
+                    files.commit()?;
+                }
+                (Some(assessment), None)
+            }
             Err(error) => (
                 None,
                 Some(format!(
@@ -313,9 +334,15 @@ fn rate(
     axes: Vec<StreamedAxis>,
     samples: usize,
     arguments: &SimulateArguments,
-) -> Result<harness_core::assessment::Assessment> {
+) -> Result<(
+    harness_core::assessment::Assessment,
+    Option<Vec<harness_core::record_figures::AxisFigures>>,
+)> {
     if samples < 2 {
         bail!("the run recorded fewer than two samples");
     }
-    Ok(assess_streamed(axes, arguments.evaluation.hours)?)
+    Ok(assess_streamed_with_figures(
+        axes,
+        arguments.evaluation.hours,
+    )?)
 }

@@ -25,12 +25,25 @@ pub struct SpectrumArguments {
     /// Analyse this CSV record instead of simulating.
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
-    /// The CSV's time column.
-    #[arg(long, default_value = "time")]
+    /// The CSV's time column (by default the column called time, t, Zeit, temps, tiempo…,
+    /// in any case).
+    #[arg(long, default_value = harness_core::record::DEFAULT_TIME_COLUMN)]
     time_column: String,
+    /// The CSV's sampling rate, Hz, when it has no usable time column.
+    #[arg(long, value_name = "HZ")]
+    rate: Option<f64>,
+    /// The unit of the CSV's column when the file gives none (m/s2, g, mg, mm/s2, …).
+    #[arg(long)]
+    unit: Option<String>,
     /// The CSV's acceleration column.
     #[arg(long)]
     column: Option<String>,
+    /// The axis of the record (x, y or z): sets the weighting, Wd for x and y, Wk for z.
+    #[arg(long, default_value = "z")]
+    axis: harness_core::iso2631::Axis,
+    /// The weighting of the record, when not the axis's (wk, wd, wf, wc, we, wj, wb).
+    #[arg(long)]
+    weighting: Option<harness_core::iso2631::Weighting>,
     /// Set a parameter of the FMU: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
@@ -46,9 +59,11 @@ pub struct SpectrumArguments {
     /// Cut-off of the fourth-order Butterworth low-pass, Hz.
     #[arg(long, default_value_t = 30.0)]
     cutoff: f64,
-    /// Welch segment length, samples.
-    #[arg(long, default_value_t = 1024)]
-    segment: usize,
+    /// Welch segment length, samples (default: 1024 for a simulation, as the paper's
+    /// analysis; for a CSV record about 10 s, a resolution of 0.1 Hz, at most a quarter of
+    /// the record).
+    #[arg(long)]
+    segment: Option<usize>,
     /// Number of dominant peaks.
     #[arg(long, default_value_t = 6)]
     peaks: usize,
@@ -69,10 +84,13 @@ fn explanations(fmu: &harness_core::fmu::Fmu, assignments: &[Assignment]) -> Pea
 }
 
 pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
-    let options = SpectralOptions {
+    let mut options = SpectralOptions {
         cutoff_hz: arguments.cutoff,
-        segment_length: arguments.segment,
+        segment_length: arguments.segment.unwrap_or(1024),
         peaks: arguments.peaks,
+        weighting: arguments
+            .weighting
+            .unwrap_or_else(|| arguments.axis.seated_weighting()),
         ..SpectralOptions::default()
     };
     let (samples, sample_rate_hz, model, title) = if let Some(csv) = &arguments.csv {
@@ -80,9 +98,13 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
             .column
             .clone()
             .context("give the acceleration column with --column")?;
-        let record = harness_core::record::read_csv(
+        let record = harness_core::record::read_csv_with(
             csv,
-            &arguments.time_column,
+            &harness_core::record::ReadOptions {
+                time_column: arguments.time_column.clone(),
+                sample_rate_hz: arguments.rate,
+                unit: arguments.unit.clone(),
+            },
             std::slice::from_ref(&column),
         )?;
         let model = match &arguments.fmu {
@@ -124,6 +146,10 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
             output,
         )
     };
+    if arguments.segment.is_none() && arguments.csv.is_some() {
+        options.segment_length =
+            harness_core::record_figures::segment_length(sample_rate_hz, samples.len());
+    }
     let report = analyse(&samples, sample_rate_hz, &options, &model)?;
     write(&report, &title, arguments.out.as_deref())?;
     if arguments.json {
@@ -139,15 +165,17 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
     Ok(())
 }
 
-/// spectrum.json and spectrum.png/.svg into `out`, when given.
+/// spectrum.json and spectrum.png/.svg into `out`, when given, written together atomically.
 pub fn write(report: &SpectralReport, title: &str, out: Option<&std::path::Path>) -> Result<()> {
     if let Some(out) = out {
         std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-        std::fs::write(
-            out.join("spectrum.json"),
-            serde_json::to_string_pretty(report)?,
+        let mut files = harness_core::output::FileSet::new();
+        files.add(
+            &out.join("spectrum.json"),
+            serde_json::to_string_pretty(report)?.as_bytes(),
         )?;
-        harness_core::plot::save(&report.figure(title), &out.join("spectrum"))?;
+        harness_core::plot::stage(&report.figure(title), &out.join("spectrum"), &mut files)?;
+        files.commit()?;
     }
     Ok(())
 }
