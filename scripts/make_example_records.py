@@ -3,6 +3,9 @@
 meters and spreadsheets export, with only Python's standard library. The same seed gives the
 same files on every run.
 
+The three records of one working day (field work, headland turns, road transport, each with
+the columns X, Y, Z) are in the folder `day`.
+
 The signals are seat accelerations of a tractor-like ride: Gaussian noise through a resonance
 (z near 2.5 Hz, x and y near 1.2 and 1.8 Hz) plus a few decaying shocks on the road record.
 
@@ -86,7 +89,8 @@ def write(path, text):
 def main():
     folder = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "examples", "records")
-    os.makedirs(folder, exist_ok=True)
+    day = os.path.join(folder, "day")
+    os.makedirs(day, exist_ok=True)
     count = int(SECONDS * RATE)
 
     # Field work, as a European spreadsheet writes it: semicolons, decimal commas.
@@ -94,7 +98,7 @@ def main():
     lines = ["Zeit [s];X [m/s²];Y [m/s²];Z [m/s²]"]
     for n in range(count):
         lines.append(f"{n / RATE:.3f};{x[n]:.5f};{y[n]:.5f};{z[n]:.5f}".replace(".", ","))
-    write(os.path.join(folder, "field_semicolon.csv"), "\n".join(lines) + "\n")
+    write(os.path.join(day, "field_semicolon.csv"), "\n".join(lines) + "\n")
 
     # Headland turns, from a meter: a metadata preamble, a header and a units row.
     x, y, z = axes(2, RATE, 0.35)
@@ -110,14 +114,14 @@ def main():
     ]
     for n in range(count):
         lines.append(f"{n / RATE:.3f},{x[n]:.5f},{y[n]:.5f},{z[n]:.5f}")
-    write(os.path.join(folder, "headland_preamble.csv"), "\n".join(lines) + "\n")
+    write(os.path.join(day, "headland_preamble.csv"), "\n".join(lines) + "\n")
 
     # Road transport in g, with shocks: the crest factor is above 9.
     x, y, z = axes(3, RATE, 0.45, shock_times=(12.0, 31.5, 47.2))
     lines = ["time,X [g],Y [g],Z [g]"]
     for n in range(count):
         lines.append(f"{n / RATE:.3f},{x[n] / G:.6f},{y[n] / G:.6f},{z[n] / G:.6f}")
-    write(os.path.join(folder, "road_in_g.csv"), "\n".join(lines) + "\n")
+    write(os.path.join(day, "road_in_g.csv"), "\n".join(lines) + "\n")
 
     # No time column: read with --rate 1000.
     x, y, z = axes(4, RATE, 0.5)

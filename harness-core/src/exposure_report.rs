@@ -209,20 +209,32 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
     let summary = |axis: &str| &assessment.axes[axis];
     let exposure = |axis: &str| assessment.exposures[axis];
     let mut warnings = Vec::new();
-    for axis in &names {
-        let summary = summary(axis);
-        if summary.crest_factor_exceeded {
-            warnings.push(format!(
-                "Axis {axis}: the crest factor is above 9: the r.m.s. method underestimates \
-                 shocks; ISO 2631-1 6.3 calls for the running r.m.s. (MTVV) and the fourth-power \
-                 vibration dose value (VDV), given below."
-            ));
-        } else if summary.mtvv_ratio_exceeded || summary.vdv_ratio_exceeded {
-            warnings.push(format!(
-                "Axis {axis}: MTVV/a_w above 1.5 or VDV/(a_w·T^¼) above 1.75: ISO 2631-1 6.3.3 \
-                 asks for the additional methods to be reported with the basic one."
-            ));
-        }
+    let flagged = |flag: &dyn Fn(&crate::iso2631::AxisSummary) -> bool| -> Vec<String> {
+        names
+            .iter()
+            .filter(|axis| flag(summary(axis)))
+            .map(|axis| axis.to_string())
+            .collect()
+    };
+    let crest = flagged(&|summary| summary.crest_factor_exceeded);
+    if !crest.is_empty() {
+        warnings.push(format!(
+            "Axis {}: the crest factor is above 9: the r.m.s. method underestimates shocks; \
+             ISO 2631-1 6.3 calls for the running r.m.s. (MTVV) and the fourth-power vibration \
+             dose value (VDV), given below.",
+            crest.join(", ")
+        ));
+    }
+    let ratios = flagged(&|summary| {
+        !summary.crest_factor_exceeded
+            && (summary.mtvv_ratio_exceeded || summary.vdv_ratio_exceeded)
+    });
+    if !ratios.is_empty() {
+        warnings.push(format!(
+            "Axis {}: MTVV/a_w above 1.5 or VDV/(a_w·T^¼) above 1.75: ISO 2631-1 6.3.3 asks for \
+             the additional methods (MTVV, VDV) to be reported with the basic one.",
+            ratios.join(", ")
+        ));
     }
     let day_vdv = |axis: &str| {
         let summary = summary(axis);

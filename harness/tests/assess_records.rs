@@ -41,9 +41,9 @@ fn a_w(report: &serde_json::Value, axis: &str) -> f64 {
 #[test]
 fn every_example_record_is_read_at_its_rate_and_in_m_per_s2() {
     for (name, extra, rate) in [
-        ("field_semicolon.csv", vec![], 1000.0),
-        ("headland_preamble.csv", vec![], 1000.0),
-        ("road_in_g.csv", vec![], 1000.0),
+        ("day/field_semicolon.csv", vec![], 1000.0),
+        ("day/headland_preamble.csv", vec![], 1000.0),
+        ("day/road_in_g.csv", vec![], 1000.0),
         ("rate_only.csv", vec!["--rate", "1000"], 1000.0),
         ("milliseconds_1024hz.csv", vec![], 1024.0),
     ] {
@@ -98,7 +98,7 @@ fn a_wav_export_needs_its_calibration_and_then_reads_like_the_meter() {
 fn a_folder_of_records_gives_one_summary_row_each_and_a_bad_file_its_error() {
     let folder = tempfile::tempdir().unwrap();
     for name in ["field_semicolon.csv", "road_in_g.csv"] {
-        std::fs::copy(records().join(name), folder.path().join(name)).unwrap();
+        std::fs::copy(records().join("day").join(name), folder.path().join(name)).unwrap();
     }
     std::fs::write(folder.path().join("broken.csv"), "time,X,Y,Z\n0,1,2\n").unwrap();
     let summary = folder.path().join("out/summary.csv");
@@ -125,7 +125,7 @@ fn a_folder_of_records_gives_one_summary_row_each_and_a_bad_file_its_error() {
     let a8: f64 = rows[1][column("a8_m_s2")].parse().unwrap();
     // The summary's numbers are those of the record assessed alone.
     let alone = json(&assess(&[
-        &record("field_semicolon.csv"),
+        &record("day/field_semicolon.csv"),
         "--columns",
         "X,Y,Z",
         "--json",
@@ -139,9 +139,9 @@ fn three_tasks_make_the_day_and_the_report_shows_it() {
     let folder = tempfile::tempdir().unwrap();
     let report = folder.path().join("day.html");
     let plots = folder.path().join("figures");
-    let field = format!("field={}:5", record("field_semicolon.csv"));
-    let headland = format!("headland={}:1.5", record("headland_preamble.csv"));
-    let road = format!("road={}:1", record("road_in_g.csv"));
+    let field = format!("field={}:5", record("day/field_semicolon.csv"));
+    let headland = format!("headland={}:1.5", record("day/headland_preamble.csv"));
+    let road = format!("road={}:1", record("day/road_in_g.csv"));
     let arguments = [
         "--columns",
         "X,Y,Z",
@@ -225,7 +225,7 @@ fn task_and_record_arguments_are_checked() {
     assert_eq!(refused.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("NAME=FILE:HOURS"));
     let both = assess(&[
-        &record("road_in_g.csv"),
+        &record("day/road_in_g.csv"),
         "--columns",
         "X,Y,Z",
         "--task",

@@ -403,7 +403,8 @@ fn assess_one(
     wav: &WavOptions,
     figures: bool,
 ) -> Result<SourceAssessment> {
-    let columns = axis_columns(arguments, columns, &job.path)?;
+    let columns = axis_columns(arguments, columns, &job.path)
+        .with_context(|| job.path.display().to_string())?;
     let source = RecordSource::for_path(&job.path, read, wav);
     // Read twice, in constant memory: a record of any length can be rated.
     Ok(assess_source(
@@ -675,7 +676,8 @@ fn print_results(
                 );
                 print!("{}", assessed.assessment.to_text());
             }
-            Err(error) => eprintln!("error: {}: {error:#}", outcome.job.path.display()),
+            // The error names the file.
+            Err(error) => eprintln!("error: {error:#}"),
         }
         if outcomes.len() > 1 {
             println!();
