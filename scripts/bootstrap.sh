@@ -49,6 +49,21 @@ if ! have_libclang || ! have_clang_resource_headers; then
     fi
 fi
 
+# The win64 build and its tests: Debian's packaged Rust toolchain with the standard
+# library's source (rustup has only Linux targets here), MinGW-w64's linker and wine
+# (see xtask/src/windows.rs). Only what is missing; SEAT_LINUX_ONLY=1 skips them.
+if [ "${SEAT_LINUX_ONLY:-0}" != 1 ]; then
+    missing=()
+    for package in rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64; do
+        if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+            missing+=("$package")
+        fi
+    done
+    if [ "${#missing[@]}" -gt 0 ]; then
+        apt_install "${missing[@]}"
+    fi
+fi
+
 if [ ! -x .venv/bin/python ]; then
     echo "bootstrap: creating the Python virtual environment .venv"
     python3 -m venv .venv

@@ -2,10 +2,15 @@
 //!
 //! - `model-description`: writes the top-level `modelDescription.xml` from the variable table;
 //! - `variable-table`: prints the variable table as Markdown, for the README;
-//! - `pack`: builds the FMU library in release mode and packs `dist/<modelIdentifier>.fmu`
-//!   with a freshly generated model description (the committed file is not rewritten).
+//! - `pack [--linux-only]`: builds the FMU library in release mode for linux64 and, when the
+//!   cross toolchain is installed ([`windows`]), for win64, and packs both into
+//!   `dist/<modelIdentifier>.fmu` with a freshly generated model description (the committed
+//!   file is not rewritten); it says which platforms it packed;
+//! - `build-win64 [--panic-probe]`: the win64 library alone (with the test-only panic probe
+//!   when asked), for the tests; prints the DLL's path.
 
-use std::fs::File;
+mod windows;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -20,15 +25,31 @@ fn main() -> Result<()> {
     match task.as_str() {
         "model-description" => write_model_description(&root),
         "pack" => {
-            let fmu = pack(&root)?;
-            println!("{}", fmu.strip_prefix(&root).unwrap_or(&fmu).display());
+            let linux_only = std::env::args().skip(2).any(|argument| argument == "--linux-only");
+            let (fmu, platforms) = pack(&root, linux_only)?;
+            println!(
+                "{} ({})",
+                fmu.strip_prefix(&root).unwrap_or(&fmu).display(),
+                platforms.join(", ")
+            );
+            Ok(())
+        }
+        "build-win64" => {
+            let probe = std::env::args().skip(2).any(|argument| argument == "--panic-probe");
+            let toolchain = windows::toolchain().map_err(|missing| {
+                anyhow::anyhow!("the win64 build needs {missing}: scripts/bootstrap.sh installs them")
+            })?;
+            let dll = windows::build(&root, &toolchain, probe)?;
+            println!("{}", dll.strip_prefix(&root).unwrap_or(&dll).display());
             Ok(())
         }
         "variable-table" => {
             print!("{}", seat_harvester::variables::markdown_table());
             Ok(())
         }
-        _ => bail!("usage: cargo xtask <model-description|pack|variable-table>"),
+        _ => bail!(
+            "usage: cargo xtask <model-description | pack [--linux-only] | build-win64 [--panic-probe] | variable-table>"
+        ),
     }
 }
 
@@ -54,7 +75,8 @@ fn platform_folder() -> Result<&'static str> {
     }
 }
 
-fn pack(root: &Path) -> Result<PathBuf> {
+/// This machine's library, built in release mode.
+fn native_library(root: &Path) -> Result<Vec<u8>> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let status = Command::new(cargo)
         .current_dir(root)
@@ -72,8 +94,39 @@ fn pack(root: &Path) -> Result<PathBuf> {
         std::env::consts::DLL_SUFFIX
     );
     let library = target_dir.join("release").join(&library_name);
-    let binary =
-        std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?;
+    std::fs::read(&library).with_context(|| format!("reading {}", library.display()))
+}
+
+/// Packs the FMU; returns its path and the platforms in it.
+fn pack(root: &Path, linux_only: bool) -> Result<(PathBuf, Vec<String>)> {
+    let mut binaries = vec![(
+        format!(
+            "binaries/{}/{MODEL_IDENTIFIER}{}",
+            platform_folder()?,
+            std::env::consts::DLL_SUFFIX
+        ),
+        native_library(root)?,
+    )];
+    let mut platforms = vec![platform_folder()?.to_string()];
+    if linux_only {
+        platforms.push("win64 left out (--linux-only)".into());
+    } else {
+        match windows::toolchain() {
+            Ok(toolchain) => {
+                let dll = windows::build(root, &toolchain, false)?;
+                let bytes =
+                    std::fs::read(&dll).with_context(|| format!("reading {}", dll.display()))?;
+                binaries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), bytes));
+                platforms.push("win64".into());
+            }
+            Err(missing) => {
+                eprintln!(
+                    "xtask: win64 not packed: it needs {missing} (scripts/bootstrap.sh installs them)"
+                );
+                platforms.push("win64 not packed: cross toolchain missing".into());
+            }
+        }
+    }
     // The description is generated, not read from the committed file: the packed FMU always
     // matches the code, and a stale committed file is left for its test to find.
     let description = model_description::generate().into_bytes();
@@ -81,22 +134,30 @@ fn pack(root: &Path) -> Result<PathBuf> {
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist)?;
     let fmu_path = dist.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    let mut archive = zip::ZipWriter::new(
-        File::create(&fmu_path).with_context(|| format!("creating {}", fmu_path.display()))?,
-    );
+    // Written beside the old archive and moved over it: an interrupted pack leaves the
+    // previous FMU whole.
+    let mut file = tempfile::NamedTempFile::new_in(&dist)
+        .with_context(|| format!("creating a temporary file in {}", dist.display()))?;
+    let mut archive = zip::ZipWriter::new(file.as_file_mut());
     // A fixed timestamp keeps the archive the same for the same inputs.
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
     archive.start_file("modelDescription.xml", options)?;
     archive.write_all(&description)?;
-    let binary_entry = format!(
-        "binaries/{}/{MODEL_IDENTIFIER}{}",
-        platform_folder()?,
-        std::env::consts::DLL_SUFFIX
-    );
-    archive.start_file(binary_entry, options.unix_permissions(0o755))?;
-    archive.write_all(&binary)?;
+    for (entry, bytes) in &binaries {
+        archive.start_file(entry.as_str(), options.unix_permissions(0o755))?;
+        archive.write_all(bytes)?;
+    }
     archive.finish()?;
-    Ok(fmu_path)
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        file.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(0o644))?;
+    }
+    file.as_file().sync_all()?;
+    file.persist(&fmu_path)
+        .with_context(|| format!("writing {}", fmu_path.display()))?;
+    Ok((fmu_path, platforms))
 }

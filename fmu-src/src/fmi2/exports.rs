@@ -9,7 +9,7 @@
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use fmi_sys::fmi2::*;
+use super::types::*;
 
 use super::instance::{allowed, CallError, Instance, MachineState, SavedState};
 use super::logger::Logger;
@@ -165,6 +165,12 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                     .to_string_lossy()
                     .into_owned(),
             );
+        }
+        // Only in a build for the tests (feature `panic-probe`, never packed): a panic here
+        // shows that the unwinding of the toolchain is caught at the C boundary.
+        #[cfg(feature = "panic-probe")]
+        if names.iter().any(|name| name == "panic-probe") {
+            panic!("panic probe");
         }
         instance
             .logger
@@ -753,37 +759,71 @@ pub const EXPORTED_FUNCTIONS: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
-const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
-const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-const _: fmi2TerminateTYPE = Some(fmi2Terminate);
-const _: fmi2ResetTYPE = Some(fmi2Reset);
-const _: fmi2GetRealTYPE = Some(fmi2GetReal);
-const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-const _: fmi2GetStringTYPE = Some(fmi2GetString);
-const _: fmi2SetRealTYPE = Some(fmi2SetReal);
-const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-const _: fmi2SetStringTYPE = Some(fmi2SetString);
-const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-const _: fmi2DoStepTYPE = Some(fmi2DoStep);
-const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
-const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
-const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetVersionTYPE = Some(fmi2GetVersion);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+// fmi2Instantiate takes this crate's fmi2CallbackFunctions, a struct of its own whose
+// layout `types`'s test checks against fmi-sys's.
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2TerminateTYPE = Some(fmi2Terminate);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2ResetTYPE = Some(fmi2Reset);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetRealTYPE = Some(fmi2GetReal);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetStringTYPE = Some(fmi2GetString);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetRealTYPE = Some(fmi2SetReal);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetStringTYPE = Some(fmi2SetString);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2DoStepTYPE = Some(fmi2DoStep);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2CancelStepTYPE = Some(fmi2CancelStep);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetStatusTYPE = Some(fmi2GetStatus);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+#[cfg(test)]
+const _: fmi_sys::fmi2::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);

@@ -6,7 +6,7 @@
 
 use std::ffi::{c_char, CString};
 
-use fmi_sys::fmi2::{
+use super::types::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Error,
     fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };

@@ -136,13 +136,13 @@ pub struct TerrainExcitation {
 impl TerrainExcitation {
     pub fn new(parameters: &Parameters, start_time: f64) -> Self {
         let angular_frequency = parameters.angular_frequency();
-        let (phase_sine, phase_cosine) = (angular_frequency * parameters.wheel_delay).sin_cos();
+        let (phase_sine, phase_cosine) = sine_cosine(angular_frequency * parameters.wheel_delay);
         let solver_step = parameters.solver_step;
         TerrainExcitation {
             start_time,
             solver_step,
-            step_rotation: (angular_frequency * solver_step).sin_cos(),
-            half_step_rotation: (angular_frequency * (0.5 * solver_step)).sin_cos(),
+            step_rotation: sine_cosine(angular_frequency * solver_step),
+            half_step_rotation: sine_cosine(angular_frequency * (0.5 * solver_step)),
             last_grid_phase: None,
             angular_frequency,
             phase_sine,
@@ -167,13 +167,13 @@ impl TerrainExcitation {
     pub fn retune(&mut self, parameters: &Parameters) {
         self.angular_frequency = parameters.angular_frequency();
         (self.phase_sine, self.phase_cosine) =
-            (self.angular_frequency * parameters.wheel_delay).sin_cos();
+            sine_cosine(self.angular_frequency * parameters.wheel_delay);
         self.sinusoid_amplitude = parameters.sinusoid_amplitude;
         self.random_amplitude = parameters.random_amplitude;
         self.last_phase = None;
         self.last_rotation = None;
-        self.step_rotation = (self.angular_frequency * self.solver_step).sin_cos();
-        self.half_step_rotation = (self.angular_frequency * (0.5 * self.solver_step)).sin_cos();
+        self.step_rotation = sine_cosine(self.angular_frequency * self.solver_step);
+        self.half_step_rotation = sine_cosine(self.angular_frequency * (0.5 * self.solver_step));
         self.last_grid_phase = None;
     }
 
@@ -194,7 +194,7 @@ impl TerrainExcitation {
         }
         let anchor = interval - interval % PHASE_ANCHOR_INTERVAL;
         let anchor_time = self.start_time + count_as_real(anchor) * self.solver_step;
-        let mut phase = (self.angular_frequency * anchor_time).sin_cos();
+        let mut phase = sine_cosine(self.angular_frequency * anchor_time);
         for _ in anchor..interval {
             phase = rotate(phase, self.step_rotation);
         }
@@ -210,7 +210,7 @@ impl TerrainExcitation {
     }
 
     /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt to
-    /// t0 + (n + 1)·Δt (n = `interval`), without a `sin_cos`: the phases by rotation.
+    /// t0 + (n + 1)·Δt (n = `interval`), without a `sine_cosine`: the phases by rotation.
     #[inline]
     pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
         let start = self.grid_phase(interval);
@@ -263,7 +263,7 @@ impl TerrainExcitation {
         match self.last_phase {
             Some((bits, phase)) if bits == time.to_bits() => phase,
             _ => {
-                let phase = (self.angular_frequency * time).sin_cos();
+                let phase = sine_cosine(self.angular_frequency * time);
                 self.last_phase = Some((time.to_bits(), phase));
                 phase
             }
@@ -276,7 +276,7 @@ impl TerrainExcitation {
         match self.last_rotation {
             Some((bits, rotation)) if bits == increment.to_bits() => rotation,
             _ => {
-                let rotation = (self.angular_frequency * increment).sin_cos();
+                let rotation = sine_cosine(self.angular_frequency * increment);
                 self.last_rotation = Some((increment.to_bits(), rotation));
                 rotation
             }
@@ -611,6 +611,13 @@ pub fn interval_offset(delay: f64, step: f64) -> u64 {
         ratio.floor()
     };
     whole.max(0.0) as u64
+}
+
+/// `(sin x, cos x)`, the same to the last bit on every platform: the `libm` crate's
+/// functions, not the platform C library's (glibc's and MinGW's differ in the last bit for
+/// some arguments, and the FMU's traces must not).
+fn sine_cosine(x: f64) -> (f64, f64) {
+    libm::sincos(x)
 }
 
 #[cfg(test)]

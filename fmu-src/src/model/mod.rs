@@ -5,6 +5,7 @@
 pub mod contact;
 pub mod dynamics;
 pub mod excitation;
+mod inverse_fft;
 pub mod outputs;
 pub mod parameters;
 pub mod propagator;

@@ -22,10 +22,9 @@
 //! function of distance: the rear wheel meets the front wheel's road a wheelbase later,
 //! whatever the master's steps.
 
+use num_complex::Complex64;
 use rand_chacha::ChaCha20Rng;
 use rand_core::{Rng, SeedableRng};
-use rustfft::num_complex::Complex64;
-use rustfft::FftPlanner;
 
 /// Points of the periodic grid.
 pub const ROAD_POINTS: usize = 1 << 17;
@@ -46,7 +45,7 @@ pub fn enveloping(frequency: f64, contact_length: f64) -> f64 {
     if argument == 0.0 {
         1.0
     } else {
-        argument.sin() / argument
+        libm::sin(argument) / argument
     }
 }
 
@@ -101,12 +100,13 @@ impl RoadProfile {
             let density = reference * (frequency / REFERENCE_SPATIAL_FREQUENCY).powi(-2);
             let amplitude =
                 (2.0 * density * line_spacing).sqrt() * enveloping(frequency, contact_length);
-            *height = Complex64::from_polar(amplitude, phase);
+            // libm's sine and cosine, the same on every platform (see excitation.rs).
+            let (sine, cosine) = libm::sincos(phase);
+            *height = Complex64::new(amplitude * cosine, amplitude * sine);
             *slope = *height * Complex64::new(0.0, 2.0 * std::f64::consts::PI * frequency);
         }
-        let inverse = FftPlanner::new().plan_fft_inverse(ROAD_POINTS);
-        inverse.process(&mut height_spectrum);
-        inverse.process(&mut slope_spectrum);
+        super::inverse_fft::inverse_in_place(&mut height_spectrum);
+        super::inverse_fft::inverse_in_place(&mut slope_spectrum);
         RoadProfile {
             seed,
             road_class,
@@ -194,7 +194,7 @@ mod tests {
                 .iter()
                 .map(|&height| Complex64::new(height, 0.0))
                 .collect();
-            FftPlanner::new()
+            rustfft::FftPlanner::new()
                 .plan_fft_forward(ROAD_POINTS)
                 .process(&mut values);
             values

@@ -1,0 +1,231 @@
+//! The win64 DLL, tested here under wine (headless, no display):
+//!
+//! - it exports exactly the 34 `fmi2*` functions and imports only DLLs that Windows 7 ships;
+//! - `tests/win64/driver.c`, built with MinGW-w64, runs the lifecycle checks that matter to
+//!   importers (GUID, parameters, initialisation, 10 s of steps, outputs, FMU state
+//!   get/set/serialize/deserialize, reset, terminate, free, wrong-order calls refused) on the
+//!   DLL, and the same source built with gcc runs them on the linux64 library: the traces of
+//!   Table II, the paper's optimum and the half-car must be equal bit for bit;
+//! - in the probe build (feature `panic-probe`, never packed) a panic inside the DLL is
+//!   caught at the C boundary: the call returns fmi2Error and the process goes on.
+//!
+//! The DLLs come from `cargo xtask pack` and `cargo xtask build-win64 --panic-probe`
+//! (`scripts/test.sh` runs both). Without them the tests say so and pass, unless
+//! `SEAT_WIN64_TESTS=required` (set by `scripts/test.sh`), when a missing DLL fails them.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("WORKSPACE_ROOT"))
+}
+
+/// The DLL of the build, or `None` (after saying why) when it was not built and not required.
+fn dll(name: &str) -> Option<PathBuf> {
+    let path = root().join("target/win64").join(name);
+    if path.is_file() {
+        return Some(path);
+    }
+    if std::env::var("SEAT_WIN64_TESTS").as_deref() == Ok("required") {
+        panic!(
+            "{} is missing: scripts/test.sh builds it with cargo xtask",
+            path.display()
+        );
+    }
+    eprintln!(
+        "{} was not built: the win64 tests are skipped",
+        path.display()
+    );
+    None
+}
+
+/// The GUID of the committed model description.
+fn guid() -> String {
+    let description = std::fs::read_to_string(root().join("modelDescription.xml")).unwrap();
+    let start = description.find("guid=\"").unwrap() + 6;
+    let end = start + description[start..].find('"').unwrap();
+    description[start..end].to_string()
+}
+
+/// Compiles the driver with `compiler` into `output`.
+fn compile(compiler: &str, output: &Path, libraries: &[&str]) {
+    let status = Command::new(compiler)
+        .args(["-O2", "-Wall", "-Wextra", "-Werror", "-o"])
+        .arg(output)
+        .arg(root().join("tests/win64/driver.c"))
+        .args(libraries)
+        .status()
+        .unwrap_or_else(|error| panic!("running {compiler}: {error}"));
+    assert!(status.success(), "{compiler} could not build the driver");
+}
+
+/// wine's launcher: on the PATH, or in wine's library folder where Debian puts `wine64`.
+fn wine() -> PathBuf {
+    for candidate in ["/usr/lib/wine/wine64", "/usr/bin/wine64", "/usr/bin/wine"] {
+        if Path::new(candidate).is_file() {
+            return PathBuf::from(candidate);
+        }
+    }
+    panic!("wine is not installed: scripts/bootstrap.sh installs wine64");
+}
+
+/// Runs a Windows program under wine in a prefix of its own, with no display.
+fn run_under_wine(program: &Path, arguments: &[&str]) -> std::process::Output {
+    let prefix = root().join("target/win64/wine-prefix");
+    std::fs::create_dir_all(&prefix).unwrap();
+    Command::new(wine())
+        .arg(program)
+        .args(arguments)
+        .env("WINEPREFIX", &prefix)
+        .env("WINEDEBUG", "-all")
+        .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap()
+}
+
+/// The path of a file as wine's Windows programs see it (drive Z: is the root).
+fn windows_path(path: &Path) -> String {
+    format!("Z:{}", path.display()).replace('/', "\\")
+}
+
+#[test]
+fn the_dll_exports_the_34_functions_and_imports_only_windows_7_system_dlls() {
+    let Some(dll) = dll("seat_harvester.dll") else {
+        return;
+    };
+    let dump = Command::new("x86_64-w64-mingw32-objdump")
+        .arg("-p")
+        .arg(&dll)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&dump.stdout);
+    // The export name table: lines "[   n] name" after "[Ordinal/Name Pointer] Table".
+    let table = text
+        .split("[Ordinal/Name Pointer] Table")
+        .nth(1)
+        .expect("the DLL has an export table");
+    let exported: Vec<&str> = table
+        .lines()
+        .filter_map(|line| line.trim().strip_prefix('['))
+        .filter_map(|line| line.split(']').nth(1))
+        .map(str::trim)
+        .filter(|name| !name.is_empty())
+        .collect();
+    let fmi: Vec<&&str> = exported
+        .iter()
+        .filter(|name| name.starts_with("fmi2"))
+        .collect();
+    assert_eq!(fmi.len(), 34, "fmi2 exports: {fmi:?}");
+    assert_eq!(exported.len(), 34, "exports beyond the 34: {exported:?}");
+    let imports: Vec<String> = text
+        .lines()
+        .filter_map(|line| line.trim().strip_prefix("DLL Name:"))
+        .map(|name| name.trim().to_ascii_lowercase())
+        .collect();
+    assert!(!imports.is_empty());
+    // What Windows 7 has in System32 (and wine too); no MinGW runtime DLL.
+    let system = [
+        "kernel32.dll",
+        "ntdll.dll",
+        "advapi32.dll",
+        "userenv.dll",
+        "ws2_32.dll",
+        "msvcrt.dll",
+        "bcrypt.dll",
+        "api-ms-win-core-synch-l1-2-0.dll",
+    ];
+    for import in &imports {
+        assert!(
+            system.contains(&import.as_str()),
+            "the DLL imports {import}, not a system DLL of Windows 7 (all: {imports:?})"
+        );
+    }
+}
+
+/// The driver's output lines starting with `trace`, and its other lines.
+fn split_output(stdout: &[u8]) -> (Vec<String>, Vec<String>) {
+    let text = String::from_utf8_lossy(stdout);
+    text.lines()
+        .map(str::to_string)
+        .partition(|line| line.starts_with("trace "))
+}
+
+#[test]
+fn under_wine_the_dll_passes_the_lifecycle_checks_with_the_linux_traces_bit_for_bit() {
+    let Some(dll) = dll("seat_harvester.dll") else {
+        return;
+    };
+    let folder = root().join("target/win64/driver");
+    std::fs::create_dir_all(&folder).unwrap();
+    // linux64: the release library `cargo xtask pack` built.
+    let linux_library = root().join("target/release/libseat_harvester.so");
+    assert!(
+        linux_library.is_file(),
+        "cargo xtask pack builds {}",
+        linux_library.display()
+    );
+    let linux_driver = folder.join("driver-linux");
+    compile("gcc", &linux_driver, &["-ldl", "-lm"]);
+    let linux = Command::new(&linux_driver)
+        .arg(&linux_library)
+        .arg(guid())
+        .output()
+        .unwrap();
+    let (linux_traces, linux_checks) = split_output(&linux.stdout);
+    assert!(linux.status.success(), "linux64: {linux_checks:#?}");
+
+    let windows_driver = folder.join("driver.exe");
+    compile("x86_64-w64-mingw32-gcc", &windows_driver, &[]);
+    let windows = run_under_wine(&windows_driver, &[&windows_path(&dll), &guid()]);
+    let (windows_traces, windows_checks) = split_output(&windows.stdout);
+    assert!(
+        windows.status.success(),
+        "win64 under wine: {windows_checks:#?}\n{}",
+        String::from_utf8_lossy(&windows.stderr)
+    );
+    assert!(windows_checks
+        .iter()
+        .any(|line| line == "all checks passed"));
+    // The same checks passed, with the same r.m.s. values printed.
+    assert_eq!(windows_checks, linux_checks);
+    assert_eq!(windows_traces.len(), 3 * 5001);
+    let differing: Vec<(&String, &String)> = windows_traces
+        .iter()
+        .zip(&linux_traces)
+        .filter(|(windows, linux)| windows != linux)
+        .collect();
+    assert!(
+        differing.is_empty(),
+        "{} of {} trace values differ between win64 and linux64, the first: {:?}",
+        differing.len(),
+        windows_traces.len(),
+        differing.first()
+    );
+}
+
+#[test]
+fn under_wine_a_panic_inside_the_dll_does_not_cross_the_c_boundary() {
+    let Some(dll) = dll("seat_harvester-panic-probe.dll") else {
+        return;
+    };
+    let folder = root().join("target/win64/driver-probe");
+    std::fs::create_dir_all(&folder).unwrap();
+    let driver = folder.join("driver.exe");
+    compile("x86_64-w64-mingw32-gcc", &driver, &[]);
+    let output = run_under_wine(&driver, &[&windows_path(&dll), &guid(), "--panic-probe"]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{text}\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(
+        text.contains("ok a panic inside the library returns fmi2Error"),
+        "{text}"
+    );
+    assert!(
+        text.contains("ok the process goes on after the panic"),
+        "{text}"
+    );
+}
