@@ -319,9 +319,13 @@ fn first_lines(
         if read == 0 {
             break;
         }
+        // The byte order mark spreadsheets write at the start of a UTF-8 file is not text.
+        if start.is_empty() && line.starts_with(&[0xEF, 0xBB, 0xBF]) {
+            line.drain(..3);
+        }
         offsets.push(start.len());
         lines.push(
-            String::from_utf8_lossy(&line)
+            record_layout::decode_line(&line)
                 .trim_end_matches(['\r', '\n'])
                 .to_string(),
         );
@@ -348,8 +352,11 @@ struct FileStart {
 fn decimals(text: &str) -> i32 {
     let text = text.trim().trim_matches('"');
     let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    // The digits after the last separator (of the seconds, in a clock time); none when
+    // what follows it is not all digits (`14.09.2026 10:32:05`).
     mantissa
         .rsplit_once(['.', ','])
+        .filter(|(_, fraction)| fraction.bytes().all(|byte| byte.is_ascii_digit()))
         .map_or(0, |(_, fraction)| fraction.len() as i32)
 }
 
@@ -427,7 +434,7 @@ fn scan_rows(
         reason: error.to_string(),
     };
     // The header is read as the CSV's; the units row under it is not data.
-    let records = csv_reader.records();
+    let records = csv_reader.byte_records();
     let names = &layout.names;
     if names.is_empty() || names.iter().all(String::is_empty) {
         return Err(RecordError::NoHeader {
@@ -509,12 +516,13 @@ fn scan_rows(
                 line,
                 found: row.len(),
                 expected: names.len(),
-                hint: row.iter().find(|field| field.contains('\n')).map_or(
+                hint: row.iter().find(|field| field.contains(&b'\n')).map_or(
                     String::new(),
                     |field| {
+                        let field = record_layout::decode_line(field);
                         format!(
                             " (the field {} runs over {} lines: an unclosed quote?)",
-                            quoted_excerpt(field),
+                            quoted_excerpt(&field),
                             field.lines().count()
                         )
                     },
@@ -522,15 +530,20 @@ fn scan_rows(
             });
         }
         let number = |index: usize, column: &str| -> Result<f64, RecordError> {
-            let text = &row[index];
-            let value =
-                record_layout::parse_number(text, layout.decimal_comma).ok_or_else(|| {
-                    RecordError::NotANumber {
-                        path: path.to_string(),
-                        line,
-                        column: column.to_string(),
-                        text: quoted_excerpt(text),
-                    }
+            let text = record_layout::decode_line(&row[index]);
+            let text = text.as_ref();
+            let is_time = Some(index) == time_index;
+            let value = record_layout::parse_number(text, layout.decimal_comma)
+                .or_else(|| {
+                    is_time
+                        .then(|| record_layout::parse_clock_time(text))
+                        .flatten()
+                })
+                .ok_or_else(|| RecordError::NotANumber {
+                    path: path.to_string(),
+                    line,
+                    column: column.to_string(),
+                    text: quoted_excerpt(text),
                 })?;
             if !value.is_finite() {
                 return Err(RecordError::NonFinite {
@@ -559,7 +572,7 @@ fn scan_rows(
             // Time stamps are rounded to their printed decimals (the most any stamp shows:
             // shortest-form printing drops trailing zeros): a step may be off the record's by
             // that much (two steps of 0.977 ms printed as 0.001 s and 0.000 s).
-            most_decimals = most_decimals.max(decimals(&row[index]));
+            most_decimals = most_decimals.max(decimals(&record_layout::decode_line(&row[index])));
             let resolution = 10f64.powi(-most_decimals) * time_factor;
             let step = time - previous;
             let expected = (previous - first_time) / (samples - 1).max(1) as f64;
@@ -600,7 +613,7 @@ fn scan_rows(
         if previous_time.is_none() {
             first_time = time;
             if let Some(index) = time_index {
-                most_decimals = decimals(&row[index]);
+                most_decimals = decimals(&record_layout::decode_line(&row[index]));
             }
         }
         previous_time = Some(time);

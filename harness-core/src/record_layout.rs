@@ -99,7 +99,7 @@ pub fn parse_number(text: &str, decimal_comma: bool) -> Option<f64> {
 }
 
 /// Names of a time column in the languages meters are sold in.
-const TIME_NAMES: [&str; 9] = [
+const TIME_NAMES: [&str; 15] = [
     "time",
     "t",
     "zeit",
@@ -109,7 +109,73 @@ const TIME_NAMES: [&str; 9] = [
     "tid",
     "czas",
     "timestamp",
+    "date/time",
+    "datetime",
+    "date time",
+    "time stamp",
+    "zeitstempel",
+    "uhrzeit",
 ];
+
+/// A line or a field as text: UTF-8 when it is, else Windows-1252 (what Windows software
+/// writes as "ANSI": `m/s²` with ² as the byte 0xB2).
+pub fn decode_line(bytes: &[u8]) -> std::borrow::Cow<'_, str> {
+    match std::str::from_utf8(bytes) {
+        Ok(text) => std::borrow::Cow::Borrowed(text),
+        Err(_) => {
+            encoding_rs::WINDOWS_1252
+                .decode_without_bom_handling(bytes)
+                .0
+        }
+    }
+}
+
+/// A time stamp written as a clock time, `hh:mm:ss[.fff]`, optionally after a date
+/// (`2026-09-14 10:32:05.125`, `2026-09-14T10:32:05,125`, `14.09.2026 10:32:05`), as seconds
+/// since the day's start (plus the date's days since 1970 when there is one, so that a
+/// record that runs past midnight keeps rising). `None` when the text is not one.
+pub fn parse_clock_time(text: &str) -> Option<f64> {
+    let text = text.trim().trim_matches('"').trim();
+    let (date, clock) = match text.rsplit_once([' ', 'T']) {
+        Some((date, clock)) => (Some(date.trim()), clock),
+        None => (None, text),
+    };
+    let mut parts = clock.split(':');
+    let hours: u32 = parts.next()?.parse().ok()?;
+    let minutes: u32 = parts.next()?.parse().ok()?;
+    let seconds: f64 = parts.next()?.replace(',', ".").parse().ok()?;
+    if parts.next().is_some() || minutes > 59 || !(0.0..61.0).contains(&seconds) {
+        return None;
+    }
+    let days = match date {
+        None => 0,
+        Some(date) => days_since_1970(date)?,
+    };
+    Some(days as f64 * 86_400.0 + f64::from(hours) * 3600.0 + f64::from(minutes) * 60.0 + seconds)
+}
+
+/// The days from 1970-01-01 to a date written `YYYY-MM-DD`, `DD.MM.YYYY` or `YYYY/MM/DD`.
+fn days_since_1970(date: &str) -> Option<i64> {
+    let numbers: Vec<i64> = date
+        .split(['-', '.', '/'])
+        .map(|part| part.parse().ok())
+        .collect::<Option<_>>()?;
+    let [a, b, c] = numbers[..] else {
+        return None;
+    };
+    let (year, month, day) = if a > 31 { (a, b, c) } else { (c, b, a) };
+    if !(1..=12).contains(&month) || !(1..=31).contains(&day) {
+        return None;
+    }
+    // Days from the civil calendar (the days-from-civil algorithm of H. Hinnant).
+    let year = if month <= 2 { year - 1 } else { year };
+    let era = year.div_euclid(400);
+    let year_of_era = year - era * 400;
+    let shifted_month = (month + 9) % 12;
+    let day_of_year = (153 * shifted_month + 2) / 5 + day - 1;
+    let day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+    Some(era * 146_097 + day_of_era - 719_468)
+}
 
 /// Whether a header's column name (without its unit) is a time column's.
 pub fn is_time_name(name: &str) -> bool {
@@ -228,6 +294,27 @@ mod tests {
         let plain = detect(&lines("\"time\",\"a\"\n0,1\n"), &["time", "a"]);
         assert_eq!(plain.names, ["time", "a"]);
         assert_eq!(plain.units, [None, None]);
+    }
+
+    #[test]
+    fn clock_times_and_dates_are_seconds() {
+        assert_eq!(parse_clock_time("00:00:01.5"), Some(1.5));
+        assert_eq!(parse_clock_time("10:32:05,25"), Some(37_925.25));
+        assert_eq!(parse_clock_time("1970-01-02 00:00:00"), Some(86_400.0));
+        assert_eq!(
+            parse_clock_time("2026-09-14T00:00:00"),
+            parse_clock_time("14.09.2026 00:00:00")
+        );
+        // 2000-03-01 is day 11017 since 1970.
+        assert_eq!(
+            parse_clock_time("2000-03-01 00:00:00"),
+            Some(11_017.0 * 86_400.0)
+        );
+        assert_eq!(parse_clock_time("12.5"), None);
+        assert_eq!(parse_clock_time("10:61:00"), None);
+        assert!(is_time_name("Date/Time") && is_time_name("Zeitstempel [s]"));
+        assert_eq!(decode_line(b"m/s\xb2"), "m/s²");
+        assert_eq!(decode_line("m/s²".as_bytes()), "m/s²");
     }
 
     #[test]

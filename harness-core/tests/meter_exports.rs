@@ -246,3 +246,71 @@ fn a_wav_export_with_its_calibration_gives_the_frequency_domain_a_w() {
         );
     }
 }
+
+/// What Windows software and meters also write: a UTF-8 byte order mark (Excel's "CSV
+/// UTF-8"), "ANSI" (Windows-1252) text with the unit m/s² in a units row, clock-time stamps
+/// (`10:32:05.125`) and date-and-time stamps in a `Date/Time` column: each read as the plain
+/// file (within 1e-9) and so with the frequency-domain a_w.
+#[test]
+fn byte_order_marks_windows_1252_and_clock_times_are_read() {
+    let rows = samples(1000.0);
+    let plain: String = std::iter::once("time,az\n".to_string())
+        .chain(rows.iter().map(|(t, a)| format!("{t},{a}\n")))
+        .collect();
+    let reference = a_w(&plain, "az", &ReadOptions::time("time"));
+    assert!((reference / expected_a_w() - 1.0).abs() < 0.01);
+    let read = |bytes: Vec<u8>, column: &str| -> f64 {
+        let folder = tempfile::tempdir().unwrap();
+        let path = folder.path().join("record.csv");
+        std::fs::write(&path, bytes).unwrap();
+        let axes = [AxisColumn {
+            axis: Axis::Z,
+            column: column.into(),
+            weighting: None,
+        }];
+        let read = ReadOptions::time(harness_core::record::DEFAULT_TIME_COLUMN);
+        let (assessment, _) =
+            assess_csv(&path, &read, &axes, 8.0, &EvaluationOptions::default()).unwrap();
+        assessment.axes["z"].a_w
+    };
+    let same = |name: &str, value: f64| {
+        assert!(
+            (value / reference - 1.0).abs() < 1e-9,
+            "{name}: {value} against {reference}"
+        );
+    };
+    let mut bom = vec![0xEF, 0xBB, 0xBF];
+    bom.extend_from_slice(
+        plain
+            .replace("time,az", "Time;Z")
+            .replace(',', ";")
+            .as_bytes(),
+    );
+    same("byte order mark", read(bom, "Z"));
+    // "s;m/s²" in Windows-1252: ² is the single byte 0xB2.
+    let mut ansi = b"Time;Z\ns;m/s\xb2\n".to_vec();
+    for (t, a) in &rows {
+        ansi.extend_from_slice(format!("{t};{a}\n").replace('.', ",").as_bytes());
+    }
+    same("Windows-1252 units row", read(ansi, "Z"));
+    let clock = |t: f64| {
+        let t = 10.0 * 3600.0 + 32.0 * 60.0 + t;
+        format!(
+            "{:02}:{:02}:{:06.3}",
+            (t / 3600.0) as u32,
+            ((t % 3600.0) / 60.0) as u32,
+            t % 60.0
+        )
+    };
+    let clock_text: String = std::iter::once("Uhrzeit,az\n".to_string())
+        .chain(rows.iter().map(|(t, a)| format!("{},{a}\n", clock(*t))))
+        .collect();
+    same("clock times", read(clock_text.into_bytes(), "az"));
+    let dated: String = std::iter::once("Date/Time,az\n".to_string())
+        .chain(
+            rows.iter()
+                .map(|(t, a)| format!("2026-09-14 {},{a}\n", clock(*t))),
+        )
+        .collect();
+    same("date and time", read(dated.into_bytes(), "az"));
+}
