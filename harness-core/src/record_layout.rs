@@ -28,6 +28,9 @@ pub fn acceleration_factor(unit: &str) -> Option<f64> {
         .filter(|character| !character.is_whitespace())
         .collect::<String>()
         .replace('²', "2")
+        .replace('·', "")
+        .replace("⁻2", "-2")
+        .replace("^-2", "-2")
         .replace("^2", "2")
         .replace("**2", "2")
         .replace("s-2", "/s2")
@@ -326,6 +329,9 @@ mod tests {
             ("g", 9.80665),
             ("mg", 9.80665e-3),
             ("mm/s²", 1e-3),
+            ("m s^-2", 1.0),
+            ("m·s⁻²", 1.0),
+            ("m/s/s", 1.0),
         ] {
             assert_eq!(acceleration_factor(unit), Some(factor), "{unit}");
         }
