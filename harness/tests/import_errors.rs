@@ -270,3 +270,25 @@ fn a_closed_pipe_ends_a_command_quietly() {
     assert!(output.status.success(), "{:?}: {stderr}", output.status);
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
+
+/// `harness info` names the platforms the archive has a library for, from its directory.
+#[test]
+fn info_lists_the_platforms_of_the_archive() {
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["info", common::packed_fmu().to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let info: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let platforms: Vec<String> = serde_json::from_value(info["platforms"].clone()).unwrap();
+    assert!(platforms.contains(&"linux64".to_string()), "{platforms:?}");
+    if std::env::var("SEAT_WIN64_TESTS").as_deref() == Ok("required") {
+        assert_eq!(platforms, ["linux64", "win64"]);
+    }
+    // A folder with no binaries/ has none.
+    let folder = tempfile::tempdir().unwrap();
+    let platforms =
+        harness_core::fmu::binary_platforms(folder.path(), "SeatHarvester", &Default::default())
+            .unwrap();
+    assert!(platforms.is_empty());
+}

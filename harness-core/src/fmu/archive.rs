@@ -99,6 +99,51 @@ pub fn describe(path: &Path, limits: &ArchiveLimits) -> Result<ModelInfo, FmuErr
     model_info(path, &schema, &xml)
 }
 
+/// The platform folders of `binaries/` that hold the library `identifier` names
+/// (`linux64`, `win64`, ...), in name order, read from the archive's directory (or the
+/// folder) without unpacking anything.
+pub fn binary_platforms(
+    path: &Path,
+    identifier: &str,
+    limits: &ArchiveLimits,
+) -> Result<Vec<String>, FmuError> {
+    let names: Vec<String> = if path.is_dir() {
+        let binaries = path.join("binaries");
+        std::fs::read_dir(&binaries)
+            .map(|entries| {
+                entries
+                    .flatten()
+                    .flat_map(|platform| {
+                        let folder = platform.file_name().to_string_lossy().to_string();
+                        std::fs::read_dir(platform.path())
+                            .into_iter()
+                            .flatten()
+                            .flatten()
+                            .map(move |file| {
+                                format!("binaries/{folder}/{}", file.file_name().to_string_lossy())
+                            })
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
+    } else {
+        let archive = unpack::open_checked(path, limits)?;
+        archive.file_names().map(str::to_string).collect()
+    };
+    let mut platforms: Vec<String> = names
+        .iter()
+        .filter_map(|name| {
+            let rest = name.strip_prefix("binaries/")?;
+            let (platform, file) = rest.split_once('/')?;
+            let stem = file.rsplit_once('.').map_or(file, |(stem, _)| stem);
+            (stem == identifier && !platform.is_empty()).then(|| platform.to_string())
+        })
+        .collect();
+    platforms.sort();
+    platforms.dedup();
+    Ok(platforms)
+}
+
 /// Reads and parses the model description of an archive or folder.
 fn read_description(
     path: &Path,

@@ -12,7 +12,7 @@ mod library;
 pub mod master;
 pub mod unpack;
 
-pub use archive::{describe, open, open_with, Fmu};
+pub use archive::{binary_platforms, describe, open, open_with, Fmu};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
 pub use master::{

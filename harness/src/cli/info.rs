@@ -24,10 +24,26 @@ pub fn run(arguments: InfoArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
     // Only the model description is read: nothing is unpacked or loaded.
     let info = harness_core::fmu::describe(&path, limits)?;
+    let platforms = match &info.co_simulation {
+        Some(capabilities) => {
+            harness_core::fmu::binary_platforms(&path, &capabilities.model_identifier, limits)?
+        }
+        None => Vec::new(),
+    };
     if arguments.json {
-        return super::print_json(&info);
+        #[derive(serde::Serialize)]
+        struct InfoJson<'a> {
+            #[serde(flatten)]
+            info: &'a ModelInfo,
+            /// The platform folders of binaries/ that hold the Co-Simulation library.
+            platforms: &'a [String],
+        }
+        return super::print_json(&InfoJson {
+            info: &info,
+            platforms: &platforms,
+        });
     }
-    print!("{}", describe(&info));
+    print!("{}", describe(&info, &platforms));
     Ok(())
 }
 
@@ -35,7 +51,7 @@ fn or_dash<T: ToString>(value: Option<T>) -> String {
     value.map_or("-".to_string(), |value| value.to_string())
 }
 
-fn describe(info: &ModelInfo) -> String {
+fn describe(info: &ModelInfo, platforms: &[String]) -> String {
     let mut text = String::new();
     let mut line = |label: &str, value: String| text.push_str(&format!("  {label:<44} {value}\n"));
     line("FMI version", info.fmi_version.clone());
@@ -51,6 +67,14 @@ fn describe(info: &ModelInfo) -> String {
         line(
             "Co-Simulation model identifier",
             capabilities.model_identifier.clone(),
+        );
+        line(
+            "Platforms (binaries/)",
+            if platforms.is_empty() {
+                "none".to_string()
+            } else {
+                platforms.join(", ")
+            },
         );
         line(
             "canHandleVariableCommunicationStepSize",
