@@ -148,6 +148,17 @@ struct Outcome {
     result: Result<SourceAssessment>,
 }
 
+/// Everything a run found, for the files and the printout.
+#[derive(Clone, Copy)]
+struct Results<'a> {
+    outcomes: &'a [Outcome],
+    daily: Option<&'a DailyExposureOfTasks>,
+    transmissibility: Option<&'a SeatTransmissibility>,
+    /// One record (not tasks): its error is the command's, its figures go straight into
+    /// the --plot folder.
+    single: bool,
+}
+
 /// The JSON of a run over several records or tasks.
 #[derive(Serialize)]
 struct ManyJson<'a> {
@@ -311,20 +322,14 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             .collect();
         Some(combine_tasks(&tasks)?)
     };
-    write_outputs(
-        &arguments,
-        &outcomes,
-        daily.as_ref(),
-        transmissibility.as_ref(),
+    let results = Results {
+        outcomes: &outcomes,
+        daily: daily.as_ref(),
+        transmissibility: transmissibility.as_ref(),
         single,
-    )?;
-    print_results(
-        &arguments,
-        &outcomes,
-        daily.as_ref(),
-        transmissibility.as_ref(),
-        single,
-    )?;
+    };
+    write_outputs(&arguments, &results)?;
+    print_results(&arguments, &results)?;
     if !failures.is_empty() {
         bail!(
             "{} of {} records could not be assessed (each said why above)",
@@ -448,13 +453,13 @@ fn folder_name(title: &str) -> String {
 }
 
 /// The summary CSV, the figures and the report, all written together, atomically.
-fn write_outputs(
-    arguments: &AssessArguments,
-    outcomes: &[Outcome],
-    daily: Option<&DailyExposureOfTasks>,
-    transmissibility: Option<&SeatTransmissibility>,
-    single: bool,
-) -> Result<()> {
+fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
+    let Results {
+        outcomes,
+        daily,
+        transmissibility,
+        single,
+    } = *results;
     let mut files = FileSet::new();
     for path in arguments.summary.iter().chain(&arguments.report) {
         if let Some(parent) = path
@@ -603,13 +608,13 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
     Ok(String::from_utf8(writer.into_inner()?)?)
 }
 
-fn print_results(
-    arguments: &AssessArguments,
-    outcomes: &[Outcome],
-    daily: Option<&DailyExposureOfTasks>,
-    transmissibility: Option<&SeatTransmissibility>,
-    single: bool,
-) -> Result<()> {
+fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
+    let Results {
+        outcomes,
+        daily,
+        transmissibility,
+        single,
+    } = *results;
     if arguments.json {
         if single {
             let assessed = outcomes[0].result.as_ref().expect("checked above");
