@@ -72,6 +72,8 @@ pub struct AxisExposure {
     pub k_a_w: f64,
     /// k·a_w·√(T/8 h), m/s².
     pub partial_a8: f64,
+    /// The axis's dose for the day, k·VDV·(T/T_measured)^¼, m/s^1.75.
+    pub vdv_exposure: f64,
 }
 
 /// Evaluates every axis and what follows from them.
@@ -282,9 +284,16 @@ pub struct StreamedAxis {
     /// The first non-finite sample, by index, reported before anything else.
     non_finite: Option<(usize, f64)>,
     state: StreamState,
-    /// The figures' data, when asked for: the samples expected and the collector (made when
-    /// the mean is known).
-    figures: Option<(usize, Option<AxisFigureCollector>)>,
+    figures: FigureState,
+}
+
+/// Whether a [`StreamedAxis`] collects its figures' data.
+enum FigureState {
+    Off,
+    /// Asked for, with the samples are spooled: the collector is made when they are read
+    /// back, their mean and number known.
+    Pending,
+    Collecting(Box<AxisFigureCollector>),
 }
 
 enum StreamState {
@@ -320,7 +329,7 @@ impl StreamedAxis {
             count: 0,
             non_finite: None,
             state,
-            figures: None,
+            figures: FigureState::Off,
         })
     }
 
@@ -330,25 +339,13 @@ impl StreamedAxis {
         mut self,
         expected_samples: usize,
     ) -> Result<StreamedAxis, StreamedAssessError> {
-        let collector = match self.state {
-            StreamState::Weighting(_) => Some(self.collector(expected_samples)?),
-            StreamState::Spooling(_) => None,
+        self.figures = match &self.state {
+            StreamState::Weighting(accumulator) => FigureState::Collecting(Box::new(
+                figure_collector(self.axis, self.weighting, expected_samples, accumulator)?,
+            )),
+            StreamState::Spooling(_) => FigureState::Pending,
         };
-        self.figures = Some((expected_samples, collector));
         Ok(self)
-    }
-
-    fn collector(&self, samples: usize) -> Result<AxisFigureCollector, StreamedAssessError> {
-        let settling = (self.options.settling_s * self.sample_rate_hz).round() as usize;
-        AxisFigureCollector::new(
-            self.axis,
-            self.weighting,
-            self.sample_rate_hz,
-            0.0,
-            samples,
-            settling,
-        )
-        .map_err(|error| StreamedAssessError::Figures(error.to_string()))
     }
 
     /// The next sample.
@@ -362,7 +359,7 @@ impl StreamedAxis {
             StreamState::Weighting(accumulator) => {
                 if self.non_finite.is_none() {
                     accumulator.push(sample)?;
-                    if let Some((_, Some(collector))) = &mut self.figures {
+                    if let FigureState::Collecting(collector) = &mut self.figures {
                         collector.push(sample, accumulator.latest());
                     }
                 }
@@ -386,12 +383,12 @@ impl StreamedAxis {
         if let Some((index, value)) = self.non_finite {
             return Err(Iso2631Error::NonFiniteSample { index, value }.into());
         }
-        let mut figures = self.figures.take();
-        if let (Some((_, collector @ None)), StreamState::Spooling(_)) = (&mut figures, &self.state)
-        {
-            *collector = Some(self.collector(self.count)?);
-        }
-        let mut collector = figures.and_then(|(_, collector)| collector);
+        let figures = std::mem::replace(&mut self.figures, FigureState::Off);
+        let pending = matches!(figures, FigureState::Pending);
+        let mut collector = match figures {
+            FigureState::Collecting(collector) => Some(collector),
+            FigureState::Off | FigureState::Pending => None,
+        };
         let summary = match self.state {
             StreamState::Weighting(accumulator) => accumulator.finish()?,
             StreamState::Spooling(file) => {
@@ -402,6 +399,14 @@ impl StreamedAxis {
                 };
                 let mut accumulator =
                     AxisAccumulator::new(self.weighting, self.sample_rate_hz, &self.options, mean)?;
+                if pending {
+                    collector = Some(Box::new(figure_collector(
+                        self.axis,
+                        self.weighting,
+                        self.count,
+                        &accumulator,
+                    )?));
+                }
                 let mut file = file.into_inner().map_err(|error| error.into_error())?;
                 std::io::Seek::rewind(&mut file)?;
                 let mut reader = std::io::BufReader::new(file);
@@ -421,9 +426,28 @@ impl StreamedAxis {
             self.axis,
             self.source,
             summary,
-            collector.map(AxisFigureCollector::finish),
+            collector.map(|collector| collector.finish()),
         ))
     }
+}
+
+/// The figures' collector of a record of `samples` samples on `axis`, evaluated by
+/// `accumulator` (its rate and settling time are the collector's).
+fn figure_collector(
+    axis: Axis,
+    weighting: Weighting,
+    samples: usize,
+    accumulator: &AxisAccumulator,
+) -> Result<AxisFigureCollector, StreamedAssessError> {
+    AxisFigureCollector::new(
+        axis,
+        weighting,
+        accumulator.sample_rate_hz(),
+        0.0,
+        samples,
+        accumulator.settling_samples(),
+    )
+    .map_err(|error| StreamedAssessError::Figures(error.to_string()))
 }
 
 /// The assessment of several axes of one record, each rated as its samples arrived: the
@@ -473,6 +497,7 @@ fn combine(
                 k,
                 k_a_w: k * summary.a_w,
                 partial_a8: daily_exposure(k * summary.a_w, exposure_hours)?,
+                vdv_exposure: exposure_vdv(k * summary.vdv, summary.duration_s, exposure_hours)?,
             },
         );
         if summary.weighting != axis.seated_weighting() {
@@ -630,12 +655,7 @@ impl Assessment {
             "  daily exposure for {} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: action 0.5, limit 1.15)",
             crate::precision::hours(self.exposure_hours), self.a8, self.dominant_axis, self.a8_verdict
         );
-        let hours = |value: Option<f64>| match value {
-            None => "never".to_string(),
-            Some(hours) if hours > 24.0 => "more than 24 h".to_string(),
-            Some(hours) if hours < 1.0 => format!("{:.0} min", hours * 60.0),
-            Some(hours) => format!("{hours:.1} h"),
-        };
+        let hours = |value: Option<f64>| value.map_or("never".into(), crate::precision::duration_h);
         let _ = writeln!(
             text,
             "  at this level the action value is reached after {} a day, the limit value after {}",

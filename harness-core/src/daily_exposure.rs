@@ -21,7 +21,7 @@ use serde::Serialize;
 
 use crate::assessment::Assessment;
 use crate::iso2631::{
-    caution_zone, eu_verdict_a8, eu_verdict_vdv, exposure_vdv, Axis, CautionZoneEquation,
+    caution_zone, dominant_axis, eu_verdict_a8, eu_verdict_vdv, Axis, CautionZoneEquation,
     CautionZoneVerdict, EuVerdict, Iso2631Error, EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8,
     MAX_DAILY_EXPOSURE_H, REFERENCE_DURATION_H,
 };
@@ -104,28 +104,19 @@ pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposu
     let mut vdv_fourth = [0.0; 3];
     let mut energy = [0.0; 3];
     for task in tasks {
-        let failed = |source| DailyExposureError::Evaluation {
-            name: task.name.clone(),
-            source,
-        };
         let hours = task.assessment.exposure_hours;
         let mut partial_a8 = BTreeMap::new();
         let mut vdv_exposure = BTreeMap::new();
         for axis in Axis::ALL {
             let key = axis.to_string();
-            let (Some(summary), Some(exposure)) = (
-                task.assessment.axes.get(&key),
-                task.assessment.exposures.get(&key),
-            ) else {
+            let Some(exposure) = task.assessment.exposures.get(&key) else {
                 continue;
             };
-            let dose = exposure_vdv(exposure.k * summary.vdv, summary.duration_s, hours)
-                .map_err(failed)?;
             a8_squares[axis.index()] += exposure.partial_a8.powi(2);
-            vdv_fourth[axis.index()] += dose.powi(4);
+            vdv_fourth[axis.index()] += exposure.vdv_exposure.powi(4);
             energy[axis.index()] += exposure.k_a_w.powi(2) * hours;
             partial_a8.insert(key.clone(), exposure.partial_a8);
-            vdv_exposure.insert(key, dose);
+            vdv_exposure.insert(key, exposure.vdv_exposure);
         }
         shares.push(TaskShare {
             name: task.name.clone(),
@@ -143,24 +134,23 @@ pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposu
                 .any(|task| task.assessment.axes.contains_key(&axis.to_string()))
         })
         .collect();
-    // The highest, the first axis on a tie (as ISO 2631-1's dominant axis).
-    let highest = |values: &[f64; 3]| {
-        measured
-            .iter()
-            .map(|axis| (*axis, values[axis.index()]))
-            .fold(
-                None,
-                |best: Option<(Axis, f64)>, (axis, value)| match best {
-                    Some((_, top)) if top >= value => best,
-                    _ => Some((axis, value)),
-                },
-            )
-            .unwrap_or((Axis::Z, 0.0))
+    let combined = |source| DailyExposureError::Evaluation {
+        name: "the day".into(),
+        source,
+    };
+    // The highest, the first axis on a tie; when all are zero, the first axis measured
+    // (the factors are in the values already).
+    let highest = |values: [f64; 3]| -> Result<(Axis, f64), DailyExposureError> {
+        let (axis, value) = dominant_axis(values, [1.0; 3]).map_err(combined)?;
+        Ok(match (value, measured.first()) {
+            (0.0, Some(first)) => (*first, 0.0),
+            _ => (axis, value),
+        })
     };
     let a8_values = a8_squares.map(f64::sqrt);
     let vdv_values = vdv_fourth.map(|sum| sum.powf(0.25));
-    let (a8_axis, a8) = highest(&a8_values);
-    let (vdv_axis, vdv) = highest(&vdv_values);
+    let (a8_axis, a8) = highest(a8_values)?;
+    let (vdv_axis, vdv) = highest(vdv_values)?;
     let per_axis = |values: [f64; 3]| -> BTreeMap<String, f64> {
         measured
             .iter()
@@ -171,10 +161,6 @@ pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposu
         (energy[a8_axis.index()] / exposure_hours).sqrt()
     } else {
         0.0
-    };
-    let combined = |source| DailyExposureError::Evaluation {
-        name: "the day".into(),
-        source,
     };
     // More hours at the day's equivalent level: A(8)² grows by k·a_w,e²·t/8.
     let hours_to = |value: f64| {
@@ -208,6 +194,16 @@ pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposu
             .collect(),
         tasks: shares,
     })
+}
+
+/// The extra time a day of [`DailyExposureOfTasks::hours_to_action`] (or `_limit`) in words:
+/// "2.3 h", "none (already reached)", "never".
+pub fn extra_time_text(hours: Option<f64>) -> String {
+    match hours {
+        None => "never".to_string(),
+        Some(0.0) => "none (already reached)".to_string(),
+        Some(hours) => crate::precision::duration_h(hours),
+    }
 }
 
 impl DailyExposureOfTasks {
@@ -265,11 +261,7 @@ impl DailyExposureOfTasks {
             "  VDV  = {:.3} m/s1.75 (axis {}): {} (action 9.1, limit 21)",
             self.vdv, self.vdv_axis, self.vdv_verdict
         );
-        let more = |hours: Option<f64>| match hours {
-            None => "never".to_string(),
-            Some(0.0) => "none (already reached)".to_string(),
-            Some(hours) => crate::precision::duration_h(hours),
-        };
+        let more = extra_time_text;
         let _ = writeln!(
             text,
             "  at the day's equivalent level (k·a_w {:.4} m/s2) the action value is reached after {} more, the limit value after {} more",

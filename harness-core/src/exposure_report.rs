@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::assessment::Assessment;
 use crate::daily_exposure::DailyExposureOfTasks;
-use crate::iso2631::{exposure_vdv, EuVerdict};
+use crate::iso2631::EuVerdict;
 use crate::output::FileSet;
 use crate::plot::{Figure, PlotError};
 use crate::precision::{duration_h, hours, significant};
@@ -236,16 +236,6 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             ratios.join(", ")
         ));
     }
-    let day_vdv = |axis: &str| {
-        let summary = summary(axis);
-        exposure_vdv(
-            exposure(axis).k * summary.vdv,
-            summary.duration_s,
-            assessment.exposure_hours,
-        )
-        .map(value)
-        .unwrap_or_else(|_| "–".into())
-    };
     let rows = vec![
         RowView {
             label: "source",
@@ -285,7 +275,7 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
         },
         RowView {
             label: "k·VDV for the day (m/s<sup>1.75</sup>)",
-            values: per_axis(&day_vdv),
+            values: per_axis(&|axis| value(exposure(axis).vdv_exposure)),
         },
         RowView {
             label: "weighted peak (m/s²)",
@@ -375,9 +365,8 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
 fn daily_view(daily: &DailyExposureOfTasks) -> DailyView {
     let axes: Vec<String> = daily.a8_per_axis.keys().cloned().collect();
     let more = |hours: Option<f64>| match hours {
-        None => "never".to_string(),
-        Some(0.0) => "none: already reached".to_string(),
-        Some(hours) => format!("{} more", duration_h(hours)),
+        Some(hours) if hours > 0.0 => format!("{} more", duration_h(hours)),
+        other => crate::daily_exposure::extra_time_text(other),
     };
     DailyView {
         task_count: daily.tasks.len(),

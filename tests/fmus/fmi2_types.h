@@ -1,7 +1,8 @@
 /*
- * The FMI 2.0 types and the export macro that the C test FMUs of this folder share: own
- * declarations, ABI-compatible with the standard's fmi2TypesPlatform.h and
- * fmi2FunctionTypes.h, so that the test FMUs build with gcc alone.
+ * The FMI 2.0 types and the export macro that the C test FMUs of this folder share (and
+ * the types the win64 test driver, tests/win64/driver.c, uses): own declarations,
+ * ABI-compatible with the standard's fmi2TypesPlatform.h and fmi2FunctionTypes.h, so that
+ * they build with gcc (or MinGW-w64's) alone.
  */
 #ifndef TEST_FMUS_FMI2_TYPES_H
 #define TEST_FMUS_FMI2_TYPES_H

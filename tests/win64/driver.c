@@ -28,28 +28,11 @@ static Library open_library(const char *path) { return dlopen(path, RTLD_NOW | R
 static void *symbol(Library library, const char *name) { return dlsym(library, name); }
 #endif
 
-/* FMI 2.0 types and the functions used, as fmi2FunctionTypes.h declares them. */
-typedef void *fmi2Component;
-typedef void *fmi2ComponentEnvironment;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef double fmi2Real;
-typedef int fmi2Integer;
-typedef int fmi2Boolean;
-typedef const char *fmi2String;
-typedef char fmi2Byte;
-typedef int fmi2Status; /* fmi2OK 0, Warning 1, Discard 2, Error 3, Fatal 4, Pending 5 */
-typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String,
-                                   fmi2String, ...);
-typedef struct {
-    fmi2CallbackLogger logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
-    fmi2ComponentEnvironment componentEnvironment;
-} fmi2CallbackFunctions;
+/* The FMI 2.0 types, shared with the C test FMUs; the functions used, as
+ * fmi2FunctionTypes.h declares them. */
+#include "../fmus/fmi2_types.h"
 
-typedef fmi2Component (*Instantiate)(fmi2String, int, fmi2String, fmi2String,
+typedef fmi2Component (*Instantiate)(fmi2String, fmi2Type, fmi2String, fmi2String,
                                      const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
 typedef void (*FreeInstance)(fmi2Component);
 typedef fmi2Status (*SetupExperiment)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real,
@@ -116,7 +99,7 @@ static uint64_t bits(double value) {
 }
 
 static fmi2Component instantiate(const char *guid) {
-    return fmi.instantiate("driver", 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 0);
+    return fmi.instantiate("driver", fmi2CoSimulation, guid, NULL, &callbacks, 0, 0);
 }
 
 /* Sets the Real parameters (or none), initialises, and records the seat acceleration at every

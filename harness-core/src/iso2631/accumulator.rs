@@ -164,6 +164,11 @@ impl AxisAccumulator {
         self.latest
     }
 
+    /// The sample rate, Hz.
+    pub fn sample_rate_hz(&self) -> f64 {
+        self.sample_rate_hz
+    }
+
     /// The samples left out at the start (the settling time).
     pub fn settling_samples(&self) -> usize {
         self.skip

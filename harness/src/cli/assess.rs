@@ -8,7 +8,7 @@ use clap::Args;
 use harness_core::assessment::{assess_source, Assessment, AxisColumn, SourceAssessment};
 use harness_core::daily_exposure::{combine_tasks, DailyExposureOfTasks, Task};
 use harness_core::exposure_report::{render_html, stage_figure_files, RecordSection};
-use harness_core::iso2631::{Axis, Weighting};
+use harness_core::iso2631::{Axis, EuVerdict, Weighting};
 use harness_core::output::FileSet;
 use harness_core::record::ReadOptions;
 use harness_core::record_source::RecordSource;
@@ -338,12 +338,13 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
         );
     }
     let code = match &daily {
-        Some(daily) => exceeded(daily.a8, daily.vdv),
+        Some(daily) => exit_code(daily.a8_verdict.max(daily.vdv_verdict)),
         None => outcomes
             .iter()
             .filter_map(|outcome| outcome.result.as_ref().ok())
             .filter_map(|assessed| {
-                exceeded(assessed.assessment.a8, assessed.assessment.vdv_exposure)
+                let assessment = &assessed.assessment;
+                exit_code(assessment.a8_verdict.max(assessment.vdv_verdict))
             })
             .max(),
     };
@@ -421,17 +422,13 @@ fn assess_one(
     )?)
 }
 
-/// The highest code of `--exit-code` for an A(8) and an exposure VDV.
-fn exceeded(a8: f64, vdv: f64) -> Option<u8> {
-    use harness_core::iso2631::{
-        EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV,
-    };
-    if a8 > EU_LIMIT_VALUE_A8 || vdv > EU_LIMIT_VALUE_VDV {
-        Some(4)
-    } else if a8 > EU_ACTION_VALUE_A8 || vdv > EU_ACTION_VALUE_VDV {
-        Some(3)
-    } else {
-        None
+/// The code of `--exit-code` for the worse of the A(8) and VDV verdicts: 4 above a limit
+/// value, 3 above an action value, `None` below both.
+fn exit_code(verdict: EuVerdict) -> Option<u8> {
+    match verdict {
+        EuVerdict::AboveLimitValue => Some(4),
+        EuVerdict::AboveActionValue => Some(3),
+        EuVerdict::BelowActionValue => None,
     }
 }
 
