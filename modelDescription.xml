@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{66af5d61-33ab-5abb-95d1-2b94e6f5da5c}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{2dab55a8-96e6-511b-a7e6-b93b3d690031}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -233,30 +233,47 @@
     <ScalarVariable name="seat_acceleration_x" valueReference="51" description="Fore-aft seat acceleration from the frame&apos;s pitch, -hs theta1&apos;&apos; (half_car; 0 for the paper model)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="c2_min" valueReference="52" description="Lowest damping coefficient the seat damper can be set to: the lower bound of c2_command" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="100" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c2_max" valueReference="53" description="Highest damping coefficient the seat damper can be set to: the upper bound of c2_command" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="5000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c2_command" valueReference="54" description="Damping coefficient commanded to the seat damper (a semi-active controller&apos;s output), held over each communication step and bounded to [c2_min, c2_max]; until it is first set the damper has c2" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="400" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat_mount_velocity" valueReference="55" description="Velocity of the seat damper&apos;s lower end: the frame at the seat mounting, z1&apos; + ls theta1&apos; (half_car); the ground, 0 (paper model)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat_damper_force" valueReference="56" description="Force of the seat damper on the seat, -c (z2&apos; - seat_mount_velocity), with the coefficient in use" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="52"/>
+      <Unknown index="18" dependencies="55"/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies="55"/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies="55"/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="52" dependencies="55"/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies="55"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18"/>
@@ -283,6 +300,8 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="52"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,7 +17,7 @@ fn binding_ref() -> &'static Fmi2Binding {
 fn all_34_functions_are_exported() {
     // SAFETY: only symbol look-ups.
     let library = unsafe { libloading::Library::new(library_path()) }.unwrap();
-    for name in seat_harvester::fmi2::exports::EXPORTED_FUNCTIONS {
+    for name in seat_harvester::EXPORTED_FUNCTIONS {
         let symbol: Result<libloading::Symbol<unsafe extern "C" fn()>, _> =
             unsafe { library.get(name.as_bytes()) };
         assert!(symbol.is_ok(), "{name} is not exported");

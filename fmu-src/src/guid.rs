@@ -1,75 +1,32 @@
-//! The GUID of the model description, derived from the variable table: a name-based UUID
-//! (version 5) of a canonical text of the variables, so that the GUID changes whenever the
-//! interface does and stays the same while it does not.
+//! The GUID of the model description: the export layer's name-based UUID of the variable
+//! table, so that the GUID changes whenever the interface does and stays the same while it
+//! does not.
 
-use std::fmt::Write;
 use std::sync::OnceLock;
 
-use uuid::Uuid;
-
-use crate::variables::{Variable, VariableType, ENUMERATIONS, VARIABLES};
-
-/// The namespace of the name-based UUIDs: the GUID the FMU had while it was set by hand.
-const NAMESPACE: Uuid = Uuid::from_u128(0x5e2a7c1d_93b4_4f0e_a8d6_2c71f0b9e3a5);
+use crate::model_description::INFO;
 
 /// Identifies this model description; `fmi2Instantiate` refuses any other.
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid_of(&VARIABLES))
-}
-
-/// The GUID of a variable table (indexed by value reference), as `{xxxxxxxx-xxxx-...}`.
-pub fn guid_of(variables: &[Variable]) -> String {
-    Uuid::new_v5(&NAMESPACE, canonical_text(variables).as_bytes())
-        .braced()
-        .to_string()
-}
-
-/// One line per variable with what an importer relies on: value reference, name, causality,
-/// variability, type (with the items of an enumeration), unit, start and minimum. The
-/// descriptions are left out: they document the interface but are not part of it.
-fn canonical_text(variables: &[Variable]) -> String {
-    let mut text = String::new();
-    for (value_reference, variable) in variables.iter().enumerate() {
-        let optional = |value: Option<f64>| value.map_or(String::new(), |value| value.to_string());
-        // Writing to a String cannot fail.
-        let _ = writeln!(
-            text,
-            "{value_reference}\t{}\t{}\t{}\t{}\t{}\t{}\t{}",
-            variable.name,
-            variable.causality.as_str(),
-            variable.variability.as_str(),
-            type_text(variable.variable_type),
-            variable.unit.unwrap_or(""),
-            optional(variable.start()),
-            optional(variable.min()),
-        );
-    }
-    text
-}
-
-fn type_text(variable_type: VariableType) -> String {
-    match variable_type {
-        VariableType::Real => "Real".into(),
-        VariableType::Integer => "Integer".into(),
-        VariableType::Enumeration(declared) => {
-            let items = ENUMERATIONS
-                .iter()
-                .find(|(name, _, _)| *name == declared)
-                .map_or(&[][..], |(_, _, items)| items);
-            let items: Vec<String> = items
-                .iter()
-                .map(|(item, value, _)| format!("{item}={value}"))
-                .collect();
-            format!("Enumeration {declared}({})", items.join(","))
-        }
-    }
+    GUID.get_or_init(|| {
+        fmi2_export::guid::guid_of(INFO.guid_namespace, INFO.variables, INFO.enumerations)
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::variables::Variability;
+    use crate::variables::{Variability, VariableType, ENUMERATIONS};
+    use uuid::Uuid;
+
+    fn guid_of(variables: &[crate::variables::Variable]) -> String {
+        fmi2_export::guid::guid_of(
+            crate::model_description::INFO.guid_namespace,
+            variables,
+            ENUMERATIONS,
+        )
+    }
 
     #[test]
     fn the_guid_is_a_braced_version_5_uuid() {
@@ -84,9 +41,9 @@ mod tests {
 
     #[test]
     fn the_guid_changes_with_any_variable_entry_but_not_with_descriptions() {
-        let original = guid_of(&VARIABLES);
+        let original = guid_of(&crate::variables::VARIABLES);
         assert_eq!(original, guid());
-        let changes: [fn(&mut Variable); 4] = [
+        let changes: [fn(&mut crate::variables::Variable); 4] = [
             |variable| variable.name = "k2_renamed",
             |variable| variable.variability = Variability::Fixed,
             |variable| variable.unit = Some("kg"),
@@ -94,17 +51,17 @@ mod tests {
         ];
         let stiffness = crate::model::ParameterId::SeatStiffness.value_reference() as usize;
         for change in changes {
-            let mut variables = VARIABLES.to_vec();
+            let mut variables = crate::variables::VARIABLES.to_vec();
             change(&mut variables[stiffness]);
             assert_ne!(guid_of(&variables), original);
         }
-        let mut variables = VARIABLES.to_vec();
+        let mut variables = crate::variables::VARIABLES.to_vec();
         variables.swap(1, 2);
         assert_ne!(guid_of(&variables), original, "value references count");
-        variables = VARIABLES.to_vec();
+        variables = crate::variables::VARIABLES.to_vec();
         variables.pop();
         assert_ne!(guid_of(&variables), original, "a variable less counts");
-        variables = VARIABLES.to_vec();
+        variables = crate::variables::VARIABLES.to_vec();
         variables[stiffness].description = "Another description";
         assert_eq!(guid_of(&variables), original);
     }

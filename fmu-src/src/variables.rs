@@ -4,73 +4,16 @@
 
 use crate::model::{Output, ParameterId, Parameters, StaticDeflections};
 
-/// The FMI causality of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Independent,
-    Parameter,
-    CalculatedParameter,
-    Output,
-}
+use fmi2_export::variable::by_value_reference as row_of;
+pub use fmi2_export::variable::{Causality, Variability, VariableType};
+use fmi2_export::{Enumeration, Quantity as QuantityOfModel};
 
-impl Causality {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Independent => "independent",
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Output => "output",
-        }
-    }
-}
-
-/// The FMI variability of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Continuous,
-}
-
-impl Variability {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-
-/// The FMI type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VariableType {
-    Real,
-    Integer,
-    /// An Enumeration of the named type of [`ENUMERATIONS`] (read and written as Integer).
-    Enumeration(&'static str),
-}
-
-impl VariableType {
-    /// Whether a value of this type is read and written through `call_type` (fmi2GetReal is
-    /// Real; fmi2GetInteger serves Integer and Enumeration).
-    pub fn is_accessed_as(self, call_type: VariableType) -> bool {
-        match call_type {
-            VariableType::Real => self == VariableType::Real,
-            _ => matches!(self, VariableType::Integer | VariableType::Enumeration(_)),
-        }
-    }
-}
-
-/// One item of an enumeration type: name, value, description.
-pub type EnumerationItem = (&'static str, i32, &'static str);
-
-/// The enumeration types: name, description, items.
-pub const ENUMERATIONS: &[(&str, &str, &[EnumerationItem])] = &[
-    (
-        "Model",
-        "Which equations of motion run",
-        &[
+/// The enumeration types.
+pub const ENUMERATIONS: &[Enumeration] = &[
+    Enumeration {
+        name: "Model",
+        description: "Which equations of motion run",
+        items: &[
             (
                 "paper",
                 1,
@@ -82,11 +25,11 @@ pub const ENUMERATIONS: &[(&str, &str, &[EnumerationItem])] = &[
                 "Frame on front and rear tyres over an ISO 8608 road, seat suspended on the frame",
             ),
         ],
-    ),
-    (
-        "RoadClass",
-        "ISO 8608 road class (half_car)",
-        &[
+    },
+    Enumeration {
+        name: "RoadClass",
+        description: "ISO 8608 road class (half_car)",
+        items: &[
             ("A", 1, "Gd(n0) = 16e-6 m3"),
             ("B", 2, "Gd(n0) = 64e-6 m3"),
             ("C", 3, "Gd(n0) = 256e-6 m3"),
@@ -96,7 +39,7 @@ pub const ENUMERATIONS: &[(&str, &str, &[EnumerationItem])] = &[
             ("G", 7, "Gd(n0) = 65536e-6 m3"),
             ("H", 8, "Gd(n0) = 262144e-6 m3"),
         ],
-    ),
+    },
 ];
 
 /// The calculated parameters: the half-car's static deflections.
@@ -122,44 +65,54 @@ impl StaticId {
 pub enum Quantity {
     Time,
     Parameter(ParameterId),
+    /// The seat damper's coefficient command (`c2_command`).
+    DamperCommand,
     Output(Output),
     Static(StaticId),
 }
 
-/// One row of the variable table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Variable {
-    pub name: &'static str,
-    pub quantity: Quantity,
-    pub variable_type: VariableType,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// The unit, as declared in the model description's unit definitions.
-    pub unit: Option<&'static str>,
-    pub description: &'static str,
-}
-
-impl Variable {
-    /// The start value, for parameters (Table II and our documented choices).
-    pub fn start(&self) -> Option<f64> {
-        match self.quantity {
-            Quantity::Parameter(parameter) => Some(Parameters::default().get(parameter)),
+impl QuantityOfModel for Quantity {
+    /// The start value, for parameters (Table II and our documented choices) and the input
+    /// (c2's).
+    fn start(&self) -> Option<f64> {
+        match self {
+            Quantity::Parameter(parameter) => Some(Parameters::default().get(*parameter)),
+            Quantity::DamperCommand => Some(Parameters::default().seat_damping),
             Quantity::Time | Quantity::Output(_) | Quantity::Static(_) => None,
         }
     }
 
     /// The declared lower bound: zero for parameters that must not be negative.
-    pub fn min(&self) -> Option<f64> {
-        match self.quantity {
+    fn min(&self) -> Option<f64> {
+        match self {
             Quantity::Parameter(parameter) => match parameter.domain() {
                 crate::model::parameters::Domain::Any
                 | crate::model::parameters::Domain::Integer { .. } => None,
                 _ => Some(0.0),
             },
+            Quantity::DamperCommand => Some(0.0),
             _ => None,
         }
     }
+
+    /// The outputs that the damper command changes at once: the accelerations and the
+    /// damper's force (the displacements and velocities are states).
+    fn depends_on_inputs(&self) -> bool {
+        matches!(
+            self,
+            Quantity::Output(
+                Output::SeatAcceleration
+                    | Output::FrameAcceleration
+                    | Output::PitchAcceleration
+                    | Output::SeatAccelerationX
+                    | Output::SeatDamperForce
+            )
+        )
+    }
 }
+
+/// One row of the variable table.
+pub type Variable = fmi2_export::Variable<Quantity>;
 
 /// The row of a parameter, from its entry in the parameter table.
 const fn parameter(id: ParameterId) -> Variable {
@@ -387,6 +340,32 @@ const OTHER_VARIABLES: &[(u32, Variable)] = &[
         "m/s2",
         "Fore-aft seat acceleration from the frame's pitch, -hs theta1'' (half_car; 0 for the paper model)",
     ),
+    (
+        54,
+        Variable {
+            name: "c2_command",
+            quantity: Quantity::DamperCommand,
+            variable_type: VariableType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            unit: Some("N.s/m"),
+            description: "Damping coefficient commanded to the seat damper (a semi-active controller's output), held over each communication step and bounded to [c2_min, c2_max]; until it is first set the damper has c2",
+        },
+    ),
+    output(
+        55,
+        Output::SeatMountVelocity,
+        "seat_mount_velocity",
+        "m/s",
+        "Velocity of the seat damper's lower end: the frame at the seat mounting, z1' + ls theta1' (half_car); the ground, 0 (paper model)",
+    ),
+    output(
+        56,
+        Output::SeatDamperForce,
+        "seat_damper_force",
+        "N",
+        "Force of the seat damper on the seat, -c (z2' - seat_mount_velocity), with the coefficient in use",
+    ),
     static_deflection(
         41,
         StaticId::Seat,
@@ -439,42 +418,17 @@ const fn place(slots: &mut [Option<Variable>], value_reference: u32, variable: V
 
 /// The variable with this value reference.
 pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
-    VARIABLES.get(value_reference as usize)
+    row_of(&VARIABLES, value_reference)
 }
 
 /// The variable with this name.
 pub fn by_name(name: &str) -> Option<(u32, &'static Variable)> {
-    VARIABLES
-        .iter()
-        .enumerate()
-        .find(|(_, variable)| variable.name == name)
-        .map(|(index, variable)| (index as u32, variable))
+    fmi2_export::variable::by_name(&VARIABLES, name)
 }
 
 /// The variable table as Markdown, for the README (a test keeps the two equal).
 pub fn markdown_table() -> String {
-    let mut table = String::from(
-        "| value reference | name | type | causality | variability | unit | start | description |\n\
-         |---|---|---|---|---|---|---|---|\n",
-    );
-    for (value_reference, variable) in VARIABLES.iter().enumerate() {
-        let start = variable
-            .start()
-            .map_or(String::new(), |start| format!("{start}"));
-        let type_name = match variable.variable_type {
-            VariableType::Enumeration(name) => format!("Enumeration {name}"),
-            other => format!("{other:?}"),
-        };
-        table.push_str(&format!(
-            "| {value_reference} | `{}` | {type_name} | {} | {} | {} | {start} | {} |\n",
-            variable.name,
-            variable.causality.as_str(),
-            variable.variability.as_str(),
-            variable.unit.unwrap_or(""),
-            variable.description
-        ));
-    }
-    table
+    fmi2_export::variable::markdown_table(&VARIABLES)
 }
 
 #[cfg(test)]

@@ -24,10 +24,12 @@ pub enum Output {
     FrontLongestAirborneTime,
     RearLongestAirborneTime,
     SeatAccelerationX,
+    SeatMountVelocity,
+    SeatDamperForce,
 }
 
 impl Output {
-    pub const ALL: [Output; 21] = [
+    pub const ALL: [Output; 23] = [
         Output::SeatAcceleration,
         Output::SeatDisplacement,
         Output::SeatVelocity,
@@ -49,6 +51,8 @@ impl Output {
         Output::FrontLongestAirborneTime,
         Output::RearLongestAirborneTime,
         Output::SeatAccelerationX,
+        Output::SeatMountVelocity,
+        Output::SeatDamperForce,
     ];
 }
 
@@ -82,6 +86,11 @@ pub struct Outputs {
     pub rear_longest_airborne_time: f64,
     /// The half-car seat's fore-aft acceleration from the frame's pitch, −hs·θ̈1, m/s².
     pub seat_acceleration_x: f64,
+    /// The velocity of the seat damper's lower end: the ground for the paper's model (0),
+    /// the frame at the seat mounting, z1' + ls·θ1', for the half-car, m/s.
+    pub seat_mount_velocity: f64,
+    /// The seat damper's force on the seat, −c2·(z2' − the mounting's velocity), N.
+    pub seat_damper_force: f64,
 }
 
 impl Outputs {
@@ -109,6 +118,8 @@ impl Outputs {
             front_longest_airborne_time: value(Output::FrontLongestAirborneTime),
             rear_longest_airborne_time: value(Output::RearLongestAirborneTime),
             seat_acceleration_x: value(Output::SeatAccelerationX),
+            seat_mount_velocity: value(Output::SeatMountVelocity),
+            seat_damper_force: value(Output::SeatDamperForce),
         }
     }
 
@@ -135,6 +146,8 @@ impl Outputs {
             Output::FrontLongestAirborneTime => self.front_longest_airborne_time,
             Output::RearLongestAirborneTime => self.rear_longest_airborne_time,
             Output::SeatAccelerationX => self.seat_acceleration_x,
+            Output::SeatMountVelocity => self.seat_mount_velocity,
+            Output::SeatDamperForce => self.seat_damper_force,
         }
     }
 }

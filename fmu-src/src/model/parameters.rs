@@ -314,6 +314,12 @@ parameter_table! {
     SeatHeight: seat_height: f64 = 1.0,
         "hs", 50, Real, "m", fixed, Any,
         "Height of the seat above the frame's pitch axis, for the fore-aft axis (half_car)";
+    SeatDamperMinimum: seat_damper_minimum: f64 = 100.0,
+        "c2_min", 52, Real, "N.s/m", tunable, NonNegative,
+        "Lowest damping coefficient the seat damper can be set to: the lower bound of c2_command";
+    SeatDamperMaximum: seat_damper_maximum: f64 = 5000.0,
+        "c2_max", 53, Real, "N.s/m", tunable, NonNegative,
+        "Highest damping coefficient the seat damper can be set to: the upper bound of c2_command";
 }
 
 impl fmt::Display for ParameterId {

@@ -277,11 +277,29 @@ impl Simulation {
             Output::RearContactLossFraction => self.contact_loss_fraction(1),
             Output::FrontLongestAirborneTime => self.longest_airborne_time(0),
             Output::RearLongestAirborneTime => self.longest_airborne_time(1),
+            Output::SeatMountVelocity => self.seat_mount_velocity(),
+            Output::SeatDamperForce => {
+                -self.parameters.seat_damping
+                    * (velocity[SEAT_DISPLACEMENT] - self.seat_mount_velocity())
+            }
             // A point hs above the pitch axis moves back by hs·θ1 when the nose rises.
             Output::SeatAccelerationX => match self.parameters.model {
                 ModelKind::Paper => 0.0,
                 ModelKind::HalfCar => -self.parameters.seat_height * self.acceleration(PITCH_ANGLE),
             },
+        }
+    }
+
+    /// The velocity of the seat damper's lower end: the ground in the paper's model (the
+    /// seat sits on the ground through k2 and c2, eqs (7)–(8)), the frame at the seat's
+    /// mounting in the half-car.
+    fn seat_mount_velocity(&self) -> f64 {
+        let velocity = &self.state.velocity;
+        match self.parameters.model {
+            ModelKind::Paper => 0.0,
+            ModelKind::HalfCar => {
+                velocity[FRAME_DISPLACEMENT] + self.parameters.seat_position * velocity[PITCH_ANGLE]
+            }
         }
     }
 

@@ -6,12 +6,23 @@
 
 use std::ffi::{c_char, CString};
 
-use super::types::{
+use crate::types::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Error,
     fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
 
-use crate::model_description::LOG_CATEGORIES;
+/// The log categories every FMU of this layer declares and uses.
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+    (
+        "logStatusError",
+        "Errors: refused calls and values, failed steps",
+    ),
+    ("logStatusWarning", "Warnings"),
+    (
+        "logCalls",
+        "Every call of an fmi2 function (when debug logging is on)",
+    ),
+];
 
 /// The categories of [`LOG_CATEGORIES`], by index.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,6 +1,7 @@
-//! The 34 functions of FMI 2.0's `fmi2Functions.h` for Co-Simulation, exported under their
-//! plain names. Each converts its C arguments and runs its body through [`guarded`], which
-//! checks the instance pointer and the state, catches panics and logs errors.
+//! The 34 functions of FMI 2.0's `fmi2Functions.h` for Co-Simulation, generic over the
+//! [`Model`]; [`crate::export_fmi2!`] exports them under their plain names for one model.
+//! Each converts its C arguments and runs its body through [`guarded`], which checks the
+//! instance pointer and the state, catches panics and logs errors.
 
 #![allow(non_snake_case)]
 #![allow(non_upper_case_globals)]
@@ -9,12 +10,13 @@
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::types::*;
+use crate::types::*;
 
-use super::instance::{allowed, CallError, Instance, MachineState, SavedState};
-use super::logger::Logger;
-use crate::guid;
-use crate::variables::VariableType;
+use crate::instance::{Instance, SavedState};
+use crate::logger::Logger;
+use crate::machine::{allowed, CallError, MachineState};
+use crate::model::Model;
+use crate::variable::VariableType;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
@@ -23,16 +25,16 @@ const ERROR: fmi2Status = fmi2Status_fmi2Error;
 /// current state. A refused call changes nothing; an error from `body` (or a panic) is
 /// logged and puts the instance in the Error state, as FMI 2.0 prescribes.
 #[inline(always)]
-unsafe fn guarded(
+unsafe fn guarded<M: Model>(
     component: fmi2Component,
     function: &str,
     allowed_states: u8,
-    body: impl FnOnce(&mut Instance) -> Result<(), CallError>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<(), CallError>,
 ) -> fmi2Status {
     if component.is_null() {
         return ERROR;
     }
-    let instance_pointer = component as *mut Instance;
+    let instance_pointer = component as *mut Instance<M>;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: a non-null component is a pointer returned by fmi2Instantiate and not
         // yet freed; FMI forbids concurrent calls on one instance.
@@ -64,7 +66,7 @@ unsafe fn guarded(
 /// the two below, so that the calls that succeed carry none of their code.
 #[cold]
 #[inline(never)]
-fn refuse_in_state(instance: &Instance, function: &str) {
+fn refuse_in_state<M: Model>(instance: &Instance<M>, function: &str) {
     let message = format!(
         "{function} must not be called in state {}",
         instance.state.name()
@@ -75,7 +77,7 @@ fn refuse_in_state(instance: &Instance, function: &str) {
 /// A call that failed: logged, and the instance is in the Error state.
 #[cold]
 #[inline(never)]
-fn fail(instance: &mut Instance, function: &str, error: CallError) {
+fn fail<M: Model>(instance: &mut Instance<M>, function: &str, error: CallError) {
     instance.log_error(&format!("{function}: {}", error.0));
     instance.state = MachineState::Error;
 }
@@ -83,7 +85,7 @@ fn fail(instance: &mut Instance, function: &str, error: CallError) {
 /// A call that panicked: the instance is in the Error state, and says so.
 #[cold]
 #[inline(never)]
-unsafe fn recover_from_panic(instance_pointer: *mut Instance, function: &str) {
+unsafe fn recover_from_panic<M: Model>(instance_pointer: *mut Instance<M>, function: &str) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the pointer of the call that panicked (see `guarded`).
         let instance = unsafe { &mut *instance_pointer };
@@ -135,24 +137,21 @@ fn unsupported(what: &str) -> Result<(), CallError> {
 // ---------------------------------------------------------------------------------------
 // Inquire version numbers and platform
 
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetDebugLogging", allowed::ANY, |instance| {
+    guarded::<M>(c, "fmi2SetDebugLogging", allowed::ANY, |instance| {
         let pointers = slice(categories, nCategories, "categories")?;
         let mut names = Vec::with_capacity(pointers.len());
         for &pointer in pointers {
@@ -182,8 +181,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 // ---------------------------------------------------------------------------------------
 // Creation and destruction of instances
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Model>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -212,7 +210,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         );
         let refuse = |message: &str| {
             logger.log(
-                super::logger::Category::Error,
+                crate::logger::Category::Error,
                 &format!("fmi2Instantiate: {message}"),
             );
             std::ptr::null_mut()
@@ -228,34 +226,32 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // SAFETY: a NUL-terminated string from the importer.
         let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
-        let expected = guid();
+        let expected = M::guid();
         if given != expected {
             return refuse(&format!(
                 "GUID {given} does not match this FMU's {expected}: the model description and \
                  the binary differ"
             ));
         }
-        Box::into_raw(Box::new(Instance::new(logger))) as fmi2Component
+        Box::into_raw(Box::new(Instance::<M>::new(logger))) as fmi2Component
     })
     .unwrap_or(std::ptr::null_mut())
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
     let _ = catch_unwind(|| {
         // SAFETY: a pointer from fmi2Instantiate, freed once, as FMI requires.
-        drop(unsafe { Box::from_raw(c as *mut Instance) });
+        drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
     });
 }
 
 // ---------------------------------------------------------------------------------------
 // Enter and exit initialisation mode, terminate and reset
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
     _toleranceDefined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -263,7 +259,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    guarded(
+    guarded::<M>(
         c,
         "fmi2SetupExperiment",
         allowed::INSTANTIATED,
@@ -271,9 +267,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     )
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
         c,
         "fmi2EnterInitializationMode",
         allowed::INSTANTIATED,
@@ -284,27 +279,24 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
     )
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(
         c,
         "fmi2ExitInitializationMode",
         allowed::INITIALIZATION,
-        Instance::exit_initialization_mode,
+        Instance::<M>::exit_initialization_mode,
     )
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2Terminate", allowed::STEPPING, |instance| {
+pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2Terminate", allowed::STEPPING, |instance| {
         instance.terminate();
         Ok(())
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2Reset", allowed::ANY, |instance| {
+pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2Reset", allowed::ANY, |instance| {
         instance.reset();
         Ok(())
     })
@@ -313,28 +305,26 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------------------
 // Getting and setting variable values
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetReal", allowed::GET, |instance| {
+    guarded::<M>(c, "fmi2GetReal", allowed::GET, |instance| {
         let references = slice(vr, nvr, "vr")?;
         let values = slice_mut(value, nvr, "value")?;
         instance.get(references, VariableType::Real, values)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetInteger", allowed::GET, |instance| {
+    guarded::<M>(c, "fmi2GetInteger", allowed::GET, |instance| {
         let references = slice(vr, nvr, "vr")?;
         let values = slice_mut(value, nvr, "value")?;
         let mut reals = vec![0.0; nvr];
@@ -359,52 +349,48 @@ fn no_variables_of_type(
     }
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetBoolean", allowed::GET, |_| {
+    guarded::<M>(c, "fmi2GetBoolean", allowed::GET, |_| {
         no_variables_of_type(slice(vr, nvr, "vr")?, "Boolean")
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetString", allowed::GET, |_| {
+    guarded::<M>(c, "fmi2GetString", allowed::GET, |_| {
         no_variables_of_type(slice(vr, nvr, "vr")?, "String")
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetReal", allowed::SET, |instance| {
+    guarded::<M>(c, "fmi2SetReal", allowed::SET, |instance| {
         let references = slice(vr, nvr, "vr")?;
         let values = slice(value, nvr, "value")?;
         instance.set(references, VariableType::Real, values)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetInteger", allowed::SET, |instance| {
+    guarded::<M>(c, "fmi2SetInteger", allowed::SET, |instance| {
         let references = slice(vr, nvr, "vr")?;
         let values: Vec<f64> = slice(value, nvr, "value")?
             .iter()
@@ -414,26 +400,24 @@ pub unsafe extern "C" fn fmi2SetInteger(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *const fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetBoolean", allowed::SET, |_| {
+    guarded::<M>(c, "fmi2SetBoolean", allowed::SET, |_| {
         no_variables_of_type(slice(vr, nvr, "vr")?, "Boolean")
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetString", allowed::SET, |_| {
+    guarded::<M>(c, "fmi2SetString", allowed::SET, |_| {
         no_variables_of_type(slice(vr, nvr, "vr")?, "String")
     })
 }
@@ -441,12 +425,11 @@ pub unsafe extern "C" fn fmi2SetString(
 // ---------------------------------------------------------------------------------------
 // Getting and setting the FMU state
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetFMUstate", allowed::ANY, |instance| {
+    guarded::<M>(c, "fmi2GetFMUstate", allowed::ANY, |instance| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
@@ -457,39 +440,37 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
             if (*FMUstate).is_null() {
                 *FMUstate = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
             } else {
-                *(*FMUstate as *mut SavedState) = saved;
+                *(*FMUstate as *mut SavedState<M>) = saved;
             }
         }
         Ok(())
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2SetFMUstate", allowed::ANY, |instance| {
+pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    guarded::<M>(c, "fmi2SetFMUstate", allowed::ANY, |instance| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
         // SAFETY: a state allocated by fmi2GetFMUstate or fmi2DeSerializeFMUstate.
-        let saved = unsafe { &*(FMUstate as *const SavedState) };
+        let saved = unsafe { &*(FMUstate as *const SavedState<M>) };
         instance.restore(saved);
         Ok(())
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
         // SAFETY: the slot holds NULL or a state this FMU allocated; it is freed once.
         unsafe {
             if !(*FMUstate).is_null() {
-                drop(Box::from_raw(*FMUstate as *mut SavedState));
+                drop(Box::from_raw(*FMUstate as *mut SavedState<M>));
                 *FMUstate = std::ptr::null_mut();
             }
         }
@@ -497,22 +478,23 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
-unsafe fn saved_state<'a>(FMUstate: fmi2FMUstate) -> Result<&'a SavedState, CallError> {
+unsafe fn saved_state<'a, M: Model>(
+    FMUstate: fmi2FMUstate,
+) -> Result<&'a SavedState<M>, CallError> {
     if FMUstate.is_null() {
         return Err(CallError("FMUstate is NULL".into()));
     }
     // SAFETY: a state allocated by this FMU.
-    Ok(unsafe { &*(FMUstate as *const SavedState) })
+    Ok(unsafe { &*(FMUstate as *const SavedState<M>) })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
-        let bytes = saved_state(FMUstate)?.to_bytes();
+    guarded::<M>(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
+        let bytes = saved_state::<M>(FMUstate)?.to_bytes();
         if size.is_null() {
             return Err(CallError("size is NULL".into()));
         }
@@ -522,15 +504,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guarded(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
-        let bytes = saved_state(FMUstate)?.to_bytes();
+    guarded::<M>(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
+        let bytes = saved_state::<M>(FMUstate)?.to_bytes();
         if size < bytes.len() {
             return Err(CallError(format!(
                 "the buffer has {size} bytes; the state needs {} (see fmi2SerializedFMUstateSize)",
@@ -543,33 +524,31 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
         let bytes = slice(serializedState as *const u8, size, "serializedState")?;
-        let saved = SavedState::from_bytes(bytes)?;
+        let saved = SavedState::<M>::from_bytes(bytes)?;
         // SAFETY: the importer's output slot, as for fmi2GetFMUstate.
         unsafe {
             if (*FMUstate).is_null() {
                 *FMUstate = Box::into_raw(Box::new(saved)) as fmi2FMUstate;
             } else {
-                *(*FMUstate as *mut SavedState) = saved;
+                *(*FMUstate as *mut SavedState<M>) = saved;
             }
         }
         Ok(())
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     _nUnknown: usize,
@@ -578,7 +557,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetDirectionalDerivative", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2GetDirectionalDerivative", allowed::ANY, |_| {
         unsupported("fmi2GetDirectionalDerivative (providesDirectionalDerivative is false)")
     })
 }
@@ -586,49 +565,45 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 // ---------------------------------------------------------------------------------------
 // Co-Simulation
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
         unsupported(
             "fmi2SetRealInputDerivatives (the FMU has no inputs; canInterpolateInputs is false)",
         )
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetRealOutputDerivatives", allowed::ANY, |_| {
+    guarded::<M>(c, "fmi2GetRealOutputDerivatives", allowed::ANY, |_| {
         unsupported("fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder is 0)")
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2DoStep", allowed::STEPPING, |instance| {
+    guarded::<M>(c, "fmi2DoStep", allowed::STEPPING, |instance| {
         instance.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2CancelStep", allowed::ANY, |_| {
+pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
+    guarded::<M>(c, "fmi2CancelStep", allowed::ANY, |_| {
         unsupported("fmi2CancelStep (fmi2DoStep always completes before it returns)")
     })
 }
@@ -642,13 +617,12 @@ unsafe fn write_status<T>(slot: *mut T, value: T) -> Result<(), CallError> {
     Ok(())
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetStatus", allowed::STATUS, |_| match s {
+    guarded::<M>(c, "fmi2GetStatus", allowed::STATUS, |_| match s {
         fmi2StatusKind_fmi2DoStepStatus => write_status(value, OK),
         _ => Err(CallError(format!(
             "status kind {s} is not available from fmi2GetStatus"
@@ -656,13 +630,12 @@ pub unsafe extern "C" fn fmi2GetStatus(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(
+    guarded::<M>(
         c,
         "fmi2GetRealStatus",
         allowed::STATUS,
@@ -675,26 +648,24 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     )
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
+    guarded::<M>(c, "fmi2GetIntegerStatus", allowed::STATUS, |_| {
         Err(CallError(format!(
             "status kind {s} is not available from fmi2GetIntegerStatus"
         )))
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetBooleanStatus", allowed::STATUS, |_| match s {
+    guarded::<M>(c, "fmi2GetBooleanStatus", allowed::STATUS, |_| match s {
         // The FMU never ends a simulation by itself.
         fmi2StatusKind_fmi2Terminated => write_status(value, 0),
         _ => Err(CallError(format!(
@@ -703,23 +674,17 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetStringStatus", allowed::STATUS, |_| {
+    guarded::<M>(c, "fmi2GetStringStatus", allowed::STATUS, |_| {
         Err(CallError(format!(
             "status kind {s} is not available: fmi2DoStep never returns fmi2Pending"
         )))
     })
 }
-
-// ---------------------------------------------------------------------------------------
-// Each export against the header's function type: a signature drift is a compile error.
-
-const _: [(); 34] = [(); EXPORTED_FUNCTIONS.len()];
 
 /// The names of the exported functions, for the tests.
 pub const EXPORTED_FUNCTIONS: [&str; 34] = [
@@ -758,72 +723,3 @@ pub const EXPORTED_FUNCTIONS: [&str; 34] = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
-
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetVersionTYPE = Some(fmi2GetVersion);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-// fmi2Instantiate takes this crate's fmi2CallbackFunctions, a struct of its own whose
-// layout `types`'s test checks against fmi-sys's.
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2TerminateTYPE = Some(fmi2Terminate);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2ResetTYPE = Some(fmi2Reset);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetRealTYPE = Some(fmi2GetReal);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetStringTYPE = Some(fmi2GetString);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetRealTYPE = Some(fmi2SetReal);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetStringTYPE = Some(fmi2SetString);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2DoStepTYPE = Some(fmi2DoStep);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2CancelStepTYPE = Some(fmi2CancelStep);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetStatusTYPE = Some(fmi2GetStatus);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-#[cfg(test)]
-const _: fmi_sys::fmi2::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
