@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{2dab55a8-96e6-511b-a7e6-b93b3d690031}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{f0acdd84-ee0c-5ebc-95ff-dedc71884554}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -233,11 +233,11 @@
     <ScalarVariable name="seat_acceleration_x" valueReference="51" description="Fore-aft seat acceleration from the frame&apos;s pitch, -hs theta1&apos;&apos; (half_car; 0 for the paper model)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="c2_min" valueReference="52" description="Lowest damping coefficient the seat damper can be set to: the lower bound of c2_command" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="c2_min" valueReference="52" description="Lowest damping coefficient the seat damper can be set to, the lower bound of c2_command (default: the lowest c2 of the paper&apos;s study)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="100" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="c2_max" valueReference="53" description="Highest damping coefficient the seat damper can be set to: the upper bound of c2_command" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="5000" min="0"/>
+    <ScalarVariable name="c2_max" valueReference="53" description="Highest damping coefficient the seat damper can be set to, the upper bound of c2_command (default: Table III&apos;s upper bound of c2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="20000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="c2_command" valueReference="54" description="Damping coefficient commanded to the seat damper (a semi-active controller&apos;s output), held over each communication step and bounded to [c2_min, c2_max]; until it is first set the damper has c2" causality="input" variability="continuous">
       <Real unit="N.s/m" start="400" min="0"/>

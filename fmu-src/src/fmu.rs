@@ -233,9 +233,11 @@ impl Model for SeatFmu {
         let running = match bytes[0] {
             0 => false,
             1 => true,
-            other => return Err(CallError(format!(
+            other => {
+                return Err(CallError(format!(
                 "the flag for a running simulation of the serialized state is {other}, not 0 or 1"
-            ))),
+            )))
+            }
         };
         let has_simulation = match machine_state {
             MachineState::Instantiated | MachineState::InitializationMode => Some(false),
@@ -460,7 +462,7 @@ mod tests {
             let passive = run(None, model);
             assert_eq!(run(Some(400.0), model), passive);
             assert_ne!(run(Some(2000.0), model), passive);
-            assert_eq!(run(Some(9000.0), model), run(Some(5000.0), model));
+            assert_eq!(run(Some(30_000.0), model), run(Some(20_000.0), model));
             assert_eq!(run(Some(10.0), model), run(Some(100.0), model));
         }
     }

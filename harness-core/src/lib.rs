@@ -13,9 +13,11 @@
 //! - [`optimize`]: the genetic algorithm; [`verification`]: the compass search that checks
 //!   it; [`objective`]: an FMU output as the objective; [`design`]: the three together;
 //! - [`plot`]: figures as PNG and SVG; [`output`]: result files written atomically;
-//! - [`isolation`]: untrusted FMUs run in child processes.
+//! - [`isolation`]: untrusted FMUs run in child processes;
+//! - [`ssp`]: SSP 1.0 systems of FMUs; [`cosim`]: the master that runs them.
 
 pub mod assessment;
+pub mod cosim;
 pub mod daily_exposure;
 pub mod design;
 pub mod exposure_report;
@@ -34,6 +36,7 @@ pub mod record_layout;
 pub mod record_source;
 pub mod signal;
 pub mod spectral;
+pub mod ssp;
 pub mod transmissibility;
 pub mod verification;
 pub mod wav_record;

@@ -2,12 +2,13 @@
 //!
 //! - `model-description`: writes the top-level `modelDescription.xml` from the variable table;
 //! - `variable-table`: prints the variable table as Markdown, for the README;
-//! - `pack [--linux-only]`: builds the FMU library in release mode for linux64 and, when the
-//!   cross toolchain is installed ([`windows`]), for win64, and packs both into
-//!   `dist/<modelIdentifier>.fmu` with a freshly generated model description (the committed
-//!   file is not rewritten); it says which platforms it packed;
-//! - `build-win64 [--panic-probe]`: the win64 library alone (with the test-only panic probe
-//!   when asked), for the tests; prints the DLL's path.
+//! - `pack [--linux-only]`: builds each FMU's library ([`PRODUCTS`]: the seat model and the
+//!   seat controller) in release mode for linux64 and, when the cross toolchain is installed
+//!   ([`windows`]), for win64, and packs them into `dist/<modelIdentifier>.fmu` with a
+//!   freshly generated model description (the committed file is not rewritten); it says
+//!   which platforms it packed;
+//! - `build-win64 [--panic-probe]`: the win64 libraries alone (with the test-only panic
+//!   probe when asked), for the tests; prints the DLLs' paths.
 
 mod windows;
 
@@ -16,8 +17,35 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
-use seat_harvester::{model_description, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
+
+/// One FMU of the workspace.
+pub struct Product {
+    /// The cargo package.
+    pub package: &'static str,
+    /// The library's file stem.
+    pub library: &'static str,
+    pub model_identifier: &'static str,
+    /// The package's program that prints its model description. A program of its own,
+    /// because one binary cannot link two FMU crates: each exports the same `fmi2*` symbols.
+    pub description_program: &'static str,
+}
+
+/// The FMUs `pack` builds.
+pub const PRODUCTS: [Product; 2] = [
+    Product {
+        package: "seat-harvester-fmu",
+        library: "seat_harvester",
+        model_identifier: "SeatHarvester",
+        description_program: "seat-harvester-description",
+    },
+    Product {
+        package: "seat-controller-fmu",
+        library: "seat_controller",
+        model_identifier: "SeatController",
+        description_program: "seat-controller-description",
+    },
+];
 
 fn main() -> Result<()> {
     let task = std::env::args().nth(1).unwrap_or_default();
@@ -26,12 +54,29 @@ fn main() -> Result<()> {
         "model-description" => write_model_description(&root),
         "pack" => {
             let linux_only = std::env::args().skip(2).any(|argument| argument == "--linux-only");
-            let (fmu, platforms) = pack(&root, linux_only)?;
-            println!(
-                "{} ({})",
-                fmu.strip_prefix(&root).unwrap_or(&fmu).display(),
-                platforms.join(", ")
-            );
+            let toolchain = if linux_only {
+                Err("--linux-only".to_string())
+            } else {
+                windows::toolchain()
+            };
+            if let Err(missing) = &toolchain {
+                if !linux_only {
+                    eprintln!(
+                        "xtask: win64 not packed: it needs {missing} (scripts/bootstrap.sh installs them)"
+                    );
+                }
+            }
+            for product in &PRODUCTS {
+                let (fmu, platforms) = pack(&root, product, &toolchain)?;
+                println!(
+                    "{} ({})",
+                    fmu.strip_prefix(&root).unwrap_or(&fmu).display(),
+                    platforms.join(", ")
+                );
+            }
+            for system in pack_systems(&root)? {
+                println!("{}", system.strip_prefix(&root).unwrap_or(&system).display());
+            }
             Ok(())
         }
         "build-win64" => {
@@ -39,12 +84,23 @@ fn main() -> Result<()> {
             let toolchain = windows::toolchain().map_err(|missing| {
                 anyhow::anyhow!("the win64 build needs {missing}: scripts/bootstrap.sh installs them")
             })?;
-            let dll = windows::build(&root, &toolchain, probe)?;
-            println!("{}", dll.strip_prefix(&root).unwrap_or(&dll).display());
+            for product in &PRODUCTS {
+                let dll = windows::build(&root, &toolchain, product, probe)?;
+                println!("{}", dll.strip_prefix(&root).unwrap_or(&dll).display());
+            }
             Ok(())
         }
         "variable-table" => {
-            print!("{}", seat_harvester::variables::markdown_table());
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+            let status = Command::new(cargo)
+                .current_dir(&root)
+                .args(["run", "--quiet", "--release", "-p", "seat-harvester-fmu", "--bin"])
+                .args(["seat-harvester-description", "--", "--variable-table"])
+                .status()
+                .context("running cargo run")?;
+            if !status.success() {
+                bail!("seat-harvester-description failed");
+            }
             Ok(())
         }
         _ => bail!(
@@ -60,8 +116,34 @@ fn workspace_root() -> PathBuf {
 
 fn write_model_description(root: &Path) -> Result<()> {
     let path = root.join("modelDescription.xml");
-    std::fs::write(&path, model_description::generate())
-        .with_context(|| format!("writing {}", path.display()))
+    let description = model_description(root, &PRODUCTS[0])?;
+    std::fs::write(&path, description).with_context(|| format!("writing {}", path.display()))
+}
+
+/// The model description of `product`, as its program prints it.
+fn model_description(root: &Path, product: &Product) -> Result<Vec<u8>> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    let output = Command::new(cargo)
+        .current_dir(root)
+        .args([
+            "run",
+            "--quiet",
+            "--release",
+            "-p",
+            product.package,
+            "--bin",
+        ])
+        .arg(product.description_program)
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .context("running cargo run")?;
+    if !output.status.success() || output.stdout.is_empty() {
+        bail!(
+            "{} did not print a model description",
+            product.description_program
+        );
+    }
+    Ok(output.stdout)
 }
 
 /// The platform folder of FMI 2.0 for this machine.
@@ -75,65 +157,148 @@ fn platform_folder() -> Result<&'static str> {
     }
 }
 
-/// This machine's library, built in release mode.
-fn native_library(root: &Path) -> Result<Vec<u8>> {
+/// This machine's library of `product`, built in release mode.
+fn native_library(root: &Path, product: &Product) -> Result<Vec<u8>> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let status = Command::new(cargo)
         .current_dir(root)
-        .args(["build", "--release", "-p", "seat-harvester-fmu", "--lib"])
+        .args(["build", "--release", "-p", product.package, "--lib"])
         .status()
         .context("running cargo build")?;
     if !status.success() {
-        bail!("cargo build of the FMU library failed");
+        bail!("cargo build of {} failed", product.package);
     }
     let target_dir =
         std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
     let library_name = format!(
-        "{}seat_harvester{}",
+        "{}{}{}",
         std::env::consts::DLL_PREFIX,
+        product.library,
         std::env::consts::DLL_SUFFIX
     );
     let library = target_dir.join("release").join(&library_name);
     std::fs::read(&library).with_context(|| format!("reading {}", library.display()))
 }
 
-/// Packs the FMU; returns its path and the platforms in it.
-fn pack(root: &Path, linux_only: bool) -> Result<(PathBuf, Vec<String>)> {
+/// Packs each folder of `examples/systems/` into `examples/<folder>.ssp`: its files, and
+/// under `resources/` the FMUs of `dist/` its SSD names (`source="resources/X.fmu"`).
+fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
+    let systems = root.join("examples").join("systems");
+    let mut packed = Vec::new();
+    let mut folders: Vec<PathBuf> = std::fs::read_dir(&systems)
+        .with_context(|| format!("reading {}", systems.display()))?
+        .filter_map(|entry| entry.ok().map(|entry| entry.path()))
+        .filter(|path| path.join("SystemStructure.ssd").is_file())
+        .collect();
+    folders.sort();
+    for folder in folders {
+        let name = folder
+            .file_name()
+            .and_then(|name| name.to_str())
+            .context("a system folder's name is not UTF-8")?;
+        let mut entries: Vec<(String, Vec<u8>)> = Vec::new();
+        let mut files: Vec<PathBuf> = std::fs::read_dir(&folder)?
+            .filter_map(|entry| entry.ok().map(|entry| entry.path()))
+            .filter(|path| path.is_file())
+            .collect();
+        files.sort();
+        for file in files {
+            let entry = file
+                .file_name()
+                .and_then(|name| name.to_str())
+                .context("a file name is not UTF-8")?
+                .to_string();
+            entries.push((entry, std::fs::read(&file)?));
+        }
+        let ssd = std::fs::read_to_string(folder.join("SystemStructure.ssd"))?;
+        let mut sources: Vec<&str> = ssd
+            .split("source=\"resources/")
+            .skip(1)
+            .filter_map(|rest| rest.split('"').next())
+            .collect();
+        sources.sort_unstable();
+        sources.dedup();
+        for source in sources {
+            let fmu = root.join("dist").join(source);
+            let bytes = std::fs::read(&fmu).with_context(|| {
+                format!(
+                    "{} names resources/{source}, but {} is not there",
+                    name,
+                    fmu.display()
+                )
+            })?;
+            entries.push((format!("resources/{source}"), bytes));
+        }
+        let target = root.join("examples").join(format!("{name}.ssp"));
+        write_zip(&target, &entries, 0o644)?;
+        packed.push(target);
+    }
+    Ok(packed)
+}
+
+/// Writes a zip archive of `entries` to `target`, beside it first and then moved over it.
+fn write_zip(target: &Path, entries: &[(String, Vec<u8>)], entry_mode: u32) -> Result<()> {
+    let folder = target.parent().context("the archive has no folder")?;
+    let mut file = tempfile::NamedTempFile::new_in(folder)
+        .with_context(|| format!("creating a temporary file in {}", folder.display()))?;
+    let mut archive = zip::ZipWriter::new(file.as_file_mut());
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    for (entry, bytes) in entries {
+        archive.start_file(entry.as_str(), options.unix_permissions(entry_mode))?;
+        archive.write_all(bytes)?;
+    }
+    archive.finish()?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        file.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(0o644))?;
+    }
+    file.as_file().sync_all()?;
+    file.persist(target)
+        .with_context(|| format!("writing {}", target.display()))?;
+    Ok(())
+}
+
+/// Packs the FMU of `product` (win64 too when `toolchain` is there); returns its path and
+/// the platforms in it.
+fn pack(
+    root: &Path,
+    product: &Product,
+    toolchain: &std::result::Result<windows::Toolchain, String>,
+) -> Result<(PathBuf, Vec<String>)> {
+    let model_identifier = product.model_identifier;
     let mut binaries = vec![(
         format!(
-            "binaries/{}/{MODEL_IDENTIFIER}{}",
+            "binaries/{}/{model_identifier}{}",
             platform_folder()?,
             std::env::consts::DLL_SUFFIX
         ),
-        native_library(root)?,
+        native_library(root, product)?,
     )];
     let mut platforms = vec![platform_folder()?.to_string()];
-    if linux_only {
-        platforms.push("win64 left out (--linux-only)".into());
-    } else {
-        match windows::toolchain() {
-            Ok(toolchain) => {
-                let dll = windows::build(root, &toolchain, false)?;
-                let bytes =
-                    std::fs::read(&dll).with_context(|| format!("reading {}", dll.display()))?;
-                binaries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), bytes));
-                platforms.push("win64".into());
-            }
-            Err(missing) => {
-                eprintln!(
-                    "xtask: win64 not packed: it needs {missing} (scripts/bootstrap.sh installs them)"
-                );
-                platforms.push("win64 not packed: cross toolchain missing".into());
-            }
+    match toolchain {
+        Ok(toolchain) => {
+            let dll = windows::build(root, toolchain, product, false)?;
+            let bytes =
+                std::fs::read(&dll).with_context(|| format!("reading {}", dll.display()))?;
+            binaries.push((format!("binaries/win64/{model_identifier}.dll"), bytes));
+            platforms.push("win64".into());
         }
+        Err(reason) if reason == "--linux-only" => {
+            platforms.push("win64 left out (--linux-only)".into())
+        }
+        Err(_) => platforms.push("win64 not packed: cross toolchain missing".into()),
     }
     // The description is generated, not read from the committed file: the packed FMU always
     // matches the code, and a stale committed file is left for its test to find.
-    let description = model_description::generate().into_bytes();
+    let description = model_description(root, product)?;
 
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist)?;
-    let fmu_path = dist.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let fmu_path = dist.join(format!("{model_identifier}.fmu"));
     // Written beside the old archive and moved over it: an interrupted pack leaves the
     // previous FMU whole.
     let mut file = tempfile::NamedTempFile::new_in(&dist)

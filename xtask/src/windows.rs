@@ -79,9 +79,14 @@ pub fn toolchain() -> std::result::Result<Toolchain, String> {
     }
 }
 
-/// Builds the library for win64 (with the test-only `panic-probe` feature when asked) and
-/// returns the DLL's path.
-pub fn build(root: &Path, toolchain: &Toolchain, panic_probe: bool) -> Result<PathBuf> {
+/// Builds the library of `product` for win64 (with the test-only `panic-probe` feature when
+/// asked) and returns the DLL's path.
+pub fn build(
+    root: &Path,
+    toolchain: &Toolchain,
+    product: &crate::Product,
+    panic_probe: bool,
+) -> Result<PathBuf> {
     let target_dir = root.join("target").join("win64");
     let mut command = Command::new(&toolchain.cargo);
     command
@@ -91,7 +96,7 @@ pub fn build(root: &Path, toolchain: &Toolchain, panic_probe: bool) -> Result<Pa
             "--release",
             "--locked",
             "-p",
-            "seat-harvester-fmu",
+            product.package,
             "--lib",
             "--target",
             TARGET,
@@ -124,17 +129,17 @@ pub fn build(root: &Path, toolchain: &Toolchain, panic_probe: bool) -> Result<Pa
         .status()
         .with_context(|| format!("running {}", toolchain.cargo.display()))?;
     if !status.success() {
-        bail!("the win64 build of the FMU library failed");
+        bail!("the win64 build of {} failed", product.package);
     }
     let built = target_dir
         .join(TARGET)
         .join("release")
-        .join("seat_harvester.dll");
+        .join(format!("{}.dll", product.library));
     // Each build keeps its own copy: the probe build and the packed one share the folder.
     let kept = target_dir.join(if panic_probe {
-        "seat_harvester-panic-probe.dll"
+        format!("{}-panic-probe.dll", product.library)
     } else {
-        "seat_harvester.dll"
+        format!("{}.dll", product.library)
     });
     std::fs::copy(&built, &kept)
         .with_context(|| format!("copying {} to {}", built.display(), kept.display()))?;

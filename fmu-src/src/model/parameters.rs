@@ -316,10 +316,10 @@ parameter_table! {
         "Height of the seat above the frame's pitch axis, for the fore-aft axis (half_car)";
     SeatDamperMinimum: seat_damper_minimum: f64 = 100.0,
         "c2_min", 52, Real, "N.s/m", tunable, NonNegative,
-        "Lowest damping coefficient the seat damper can be set to: the lower bound of c2_command";
-    SeatDamperMaximum: seat_damper_maximum: f64 = 5000.0,
+        "Lowest damping coefficient the seat damper can be set to, the lower bound of c2_command (default: the lowest c2 of the paper's study)";
+    SeatDamperMaximum: seat_damper_maximum: f64 = 20_000.0,
         "c2_max", 53, Real, "N.s/m", tunable, NonNegative,
-        "Highest damping coefficient the seat damper can be set to: the upper bound of c2_command";
+        "Highest damping coefficient the seat damper can be set to, the upper bound of c2_command (default: Table III's upper bound of c2)";
 }
 
 impl fmt::Display for ParameterId {

@@ -96,6 +96,11 @@ pub struct ModelInfo {
     /// The outputs the FMU's author marks for an ISO 2631-1 rating, one per axis, in the
     /// description's order (see [`rating_annotation`]).
     pub rated_outputs: Vec<RatedOutput>,
+    /// For each output (by value reference), the value references its value depends on
+    /// directly (`ModelStructure/Outputs/Unknown/@dependencies`); `None` where the model
+    /// description does not say, which FMI 2.0 reads as "on every input".
+    #[serde(skip)]
+    pub output_dependencies: std::collections::BTreeMap<u32, Option<Vec<u32>>>,
 }
 
 /// The tool name of the vendor annotation that marks an output for an ISO 2631-1 rating.
@@ -120,7 +125,7 @@ impl ModelInfo {
                 schema.model_variables.variables.len()
             ));
         }
-        let variables = schema
+        let variables: Vec<VariableInfo> = schema
             .model_variables
             .variables
             .iter()
@@ -177,8 +182,10 @@ impl ModelInfo {
             .collect();
         let experiment = schema.default_experiment.as_ref();
         let rated_outputs = rating_annotation(xml)?;
+        let output_dependencies = output_dependencies(xml, &variables)?;
         Ok(ModelInfo {
             rated_outputs,
+            output_dependencies,
             fmi_version: schema.fmi_version.clone(),
             model_name: schema.model_name.clone(),
             guid: schema.guid.clone(),
@@ -399,6 +406,62 @@ pub fn rating_annotation(xml: &str) -> Result<Vec<RatedOutput>, String> {
             Ok(Event::End(element)) => match element.name().as_ref() {
                 "VendorAnnotations" => in_vendor_annotations = false,
                 "Tool" => in_rating_tool = false,
+                _ => {}
+            },
+            Ok(_) => {}
+        }
+    }
+}
+
+/// The direct dependencies of each output: `ModelStructure/Outputs/Unknown` elements, whose
+/// indices are 1-based positions in `ModelVariables`, mapped to value references.
+fn output_dependencies(
+    xml: &str,
+    variables: &[VariableInfo],
+) -> Result<std::collections::BTreeMap<u32, Option<Vec<u32>>>, String> {
+    let reference = |index: &str| -> Result<u32, String> {
+        index
+            .parse::<usize>()
+            .ok()
+            .and_then(|index| index.checked_sub(1))
+            .and_then(|position| variables.get(position))
+            .map(|variable| variable.value_reference)
+            .ok_or_else(|| {
+                format!("ModelStructure refers to variable index {index}, which does not exist")
+            })
+    };
+    let mut found = std::collections::BTreeMap::new();
+    let mut reader = Reader::from_str(xml);
+    let (mut in_structure, mut in_outputs) = (false, false);
+    loop {
+        match reader.read_event() {
+            Err(error) => return Err(xml_error(&reader, &error)),
+            Ok(Event::Eof) => return Ok(found),
+            Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
+                match element.name().as_ref() {
+                    "ModelStructure" => in_structure = true,
+                    "Outputs" if in_structure => in_outputs = true,
+                    "Unknown" if in_outputs => {
+                        let index = attribute(&element, "index")
+                            .ok_or("an Outputs Unknown has no index".to_string())?;
+                        let dependencies = match attribute(&element, "dependencies") {
+                            None => None,
+                            Some(list) => {
+                                Some(list.split_whitespace().map(reference).collect::<Result<
+                                    Vec<u32>,
+                                    String,
+                                >>(
+                                )?)
+                            }
+                        };
+                        found.insert(reference(&index)?, dependencies);
+                    }
+                    _ => {}
+                }
+            }
+            Ok(Event::End(element)) => match element.name().as_ref() {
+                "ModelStructure" => in_structure = false,
+                "Outputs" => in_outputs = false,
                 _ => {}
             },
             Ok(_) => {}

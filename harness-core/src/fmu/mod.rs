@@ -10,6 +10,7 @@ pub mod error;
 mod instance;
 mod library;
 pub mod master;
+pub mod participant;
 pub mod unpack;
 
 pub use archive::{binary_platforms, describe, open, open_with, Fmu};
@@ -18,4 +19,16 @@ pub use error::FmuError;
 pub use master::{
     find_variable, memory_limit, simulate, Assignment, Experiment, Session, Trace, Value,
 };
+pub use participant::Participant;
 pub use unpack::ArchiveLimits;
+
+/// Unpacks the zip archive `path` (an `.fmu` or an `.ssp`) into `destination`, with the
+/// entry checks and within the limits of an FMU archive.
+pub fn unpack_archive(
+    path: &std::path::Path,
+    destination: &std::path::Path,
+    limits: &ArchiveLimits,
+) -> Result<(), FmuError> {
+    let mut archive = unpack::open_checked(path, limits)?;
+    unpack::unpack(path, &mut archive, destination, limits)
+}

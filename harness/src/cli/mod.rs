@@ -1,6 +1,7 @@
 //! The command line: one subcommand per module.
 
 mod assess;
+mod cosim;
 mod guidance;
 mod info;
 mod optimize;
@@ -61,6 +62,7 @@ impl LimitArguments {
 #[derive(Debug, Subcommand)]
 enum Command {
     Simulate(simulate::SimulateArguments),
+    Cosim(cosim::CosimArguments),
     Assess(assess::AssessArguments),
     Info(info::InfoArguments),
     Optimize(optimize::OptimizeArguments),
@@ -98,6 +100,7 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
     let limits = arguments.limits.limits();
     match arguments.command {
         Command::Simulate(arguments) => simulate::run(arguments, &limits),
+        Command::Cosim(arguments) => cosim::run(arguments, &limits),
         Command::Assess(arguments) => assess::run(arguments),
         Command::Info(arguments) => info::run(arguments, &limits),
         Command::Optimize(arguments) => optimize::run(arguments, &limits),

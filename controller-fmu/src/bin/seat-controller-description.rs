@@ -1,0 +1,5 @@
+//! Prints the controller's `modelDescription.xml` (used by `cargo xtask pack`).
+
+fn main() {
+    print!("{}", seat_controller::model_description());
+}

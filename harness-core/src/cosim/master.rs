@@ -1,0 +1,359 @@
+//! Runs a [`System`] with a fixed communication step h.
+//!
+//! **Initialisation.** Each component gets its parameter values, `fmi2SetupExperiment`
+//! (the start and stop time) and `fmi2EnterInitializationMode`. Then the connected values
+//! are passed (every output read, then every input set) as many times as there are
+//! components, so that a chain of direct feedthroughs settles; then every component leaves
+//! initialisation mode, and the values are passed once more. This is libcosim's
+//! fixed-step initialisation.
+//!
+//! **Jacobi** (the default). At each communication point t_n every component steps from
+//! t_n to t_n + h with the inputs set from the outputs at t_n; then the values at t_n + h
+//! are recorded and passed. An output that feeds an input reaches it one step later. This
+//! is libcosim's fixed-step algorithm, and the step semantics of its traces.
+//!
+//! **Gauss–Seidel.** The components step one after the other, in the order of the SSD's
+//! elements (or the order given); before its step each component's inputs are set from the
+//! latest outputs: at t_n + h from the components that have stepped already, at t_n from
+//! the others. A chain of direct feedthroughs (an output that depends at once on an input,
+//! as the model structure declares) that closes on itself is an algebraic loop, which this
+//! scheme cannot order: it is refused before the run, naming the connections.
+//!
+//! Recorded values at t_n + h are read after every component has stepped and before the new
+//! inputs are set: an input's value is the one it had during the step.
+
+use crate::fmu::{Experiment, FmuError, Participant, ValueType};
+
+use super::system::{Endpoint, Link, System};
+
+/// The order of the components' steps within a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Algorithm {
+    Jacobi,
+    GaussSeidel,
+}
+
+/// How to run.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub experiment: Experiment,
+    pub algorithm: Algorithm,
+    /// The Gauss–Seidel order, as component indices (default: the SSD's).
+    pub order: Option<Vec<usize>>,
+}
+
+/// Why a run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum CosimError {
+    #[error("component \"{component}\": {error}")]
+    Component { component: String, error: FmuError },
+    #[error("{0}")]
+    Settings(String),
+    #[error("{0}")]
+    Sample(String),
+}
+
+/// What a run leaves besides its samples: the components' warnings, each once.
+#[derive(Debug, Clone, Default)]
+pub struct RunSummary {
+    pub warnings: Vec<String>,
+    pub samples: usize,
+}
+
+/// The master of one run.
+struct Run<'a> {
+    system: &'a System,
+    participants: Vec<Participant<'a>>,
+}
+
+impl<'a> Run<'a> {
+    fn fail(&self, component: usize) -> impl Fn(FmuError) -> CosimError + '_ {
+        move |error| CosimError::Component {
+            component: self.system.components[component].name.clone(),
+            error,
+        }
+    }
+
+    fn read(&mut self, endpoint: &Endpoint, time: f64) -> Result<f64, CosimError> {
+        let participant = &mut self.participants[endpoint.component];
+        let value = match endpoint.value_type {
+            ValueType::Real => participant.get_real(endpoint.value_reference, time),
+            ValueType::Integer | ValueType::Enumeration => participant
+                .get_integer(endpoint.value_reference, time)
+                .map(f64::from),
+            ValueType::Boolean | ValueType::String => Err(FmuError::Settings(format!(
+                "{} is not a number and cannot be read here",
+                endpoint.name
+            ))),
+        };
+        value.map_err(self.fail(endpoint.component))
+    }
+
+    fn write(&mut self, endpoint: &Endpoint, value: f64, time: f64) -> Result<(), CosimError> {
+        let participant = &mut self.participants[endpoint.component];
+        let result = match endpoint.value_type {
+            ValueType::Real => participant.set_real(endpoint.value_reference, value, time),
+            _ => participant.set_integer(endpoint.value_reference, value as i32, time),
+        };
+        result.map_err(self.fail(endpoint.component))
+    }
+
+    /// Passes the values of `links`: every output read first, then every input set.
+    fn pass(&mut self, links: &[&Link], time: f64) -> Result<(), CosimError> {
+        let mut values = Vec::with_capacity(links.len());
+        for link in links {
+            values.push(self.read(&link.from, time)?);
+        }
+        for (link, value) in links.iter().zip(values) {
+            self.write(&link.to, value, time)?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs the system, handing the time and the values of `recorded` at every communication
+/// point (the start included) to `sample`.
+pub fn run(
+    system: &System,
+    options: &Options,
+    recorded: &[Endpoint],
+    mut sample: impl FnMut(f64, &[f64]) -> Result<(), String>,
+) -> Result<RunSummary, CosimError> {
+    let order = step_order(system, options)?;
+    let mut participants = Vec::with_capacity(system.components.len());
+    for (index, component) in system.components.iter().enumerate() {
+        let participant = Participant::new(&component.fmu, &component.name).map_err(|error| {
+            CosimError::Component {
+                component: system.components[index].name.clone(),
+                error,
+            }
+        })?;
+        participants.push(participant);
+    }
+    let mut run = Run {
+        system,
+        participants,
+    };
+    let experiment = options.experiment;
+    let start = experiment.start_time;
+    for index in 0..system.components.len() {
+        for assignment in &system.components[index].assignments {
+            run.participants[index]
+                .apply(assignment, None)
+                .map_err(run.fail(index))?;
+        }
+        run.participants[index]
+            .setup_experiment(start, Some(experiment.stop_time))
+            .map_err(run.fail(index))?;
+        run.participants[index]
+            .enter_initialization_mode(start)
+            .map_err(run.fail(index))?;
+    }
+    let all_links: Vec<&Link> = system.links.iter().collect();
+    for _ in 0..system.components.len() {
+        run.pass(&all_links, start)?;
+    }
+    for index in 0..system.components.len() {
+        run.participants[index]
+            .exit_initialization_mode(start)
+            .map_err(run.fail(index))?;
+    }
+    let mut values = vec![0.0; recorded.len()];
+    let mut record = |run: &mut Run, time: f64, values: &mut Vec<f64>| -> Result<(), CosimError> {
+        for (slot, endpoint) in values.iter_mut().zip(recorded) {
+            *slot = run.read(endpoint, time)?;
+        }
+        sample(time, values).map_err(CosimError::Sample)
+    };
+    record(&mut run, start, &mut values)?;
+    run.pass(&all_links, start)?;
+    // The links into each component, for Gauss–Seidel.
+    let links_into: Vec<Vec<&Link>> = (0..system.components.len())
+        .map(|index| {
+            system
+                .links
+                .iter()
+                .filter(|link| link.to.component == index)
+                .collect()
+        })
+        .collect();
+    let steps = experiment.steps();
+    let mut time = start;
+    for step in 1..=steps {
+        let next = experiment.time(step);
+        match options.algorithm {
+            Algorithm::Jacobi => {
+                for index in 0..system.components.len() {
+                    run.participants[index]
+                        .do_step(time, next - time)
+                        .map_err(run.fail(index))?;
+                }
+            }
+            Algorithm::GaussSeidel => {
+                for &index in &order {
+                    run.pass(&links_into[index], time)?;
+                    run.participants[index]
+                        .do_step(time, next - time)
+                        .map_err(run.fail(index))?;
+                }
+            }
+        }
+        time = next;
+        record(&mut run, time, &mut values)?;
+        if options.algorithm == Algorithm::Jacobi {
+            run.pass(&all_links, time)?;
+        }
+    }
+    let mut warnings = Vec::new();
+    for index in 0..system.components.len() {
+        run.participants[index]
+            .terminate(time)
+            .map_err(run.fail(index))?;
+        for warning in run.participants[index].take_warnings() {
+            warnings.push(format!("{}: {warning}", system.components[index].name));
+        }
+    }
+    Ok(RunSummary {
+        warnings,
+        samples: usize::try_from(steps + 1).unwrap_or(usize::MAX),
+    })
+}
+
+/// The Gauss–Seidel order, checked for algebraic loops (the Jacobi scheme needs neither).
+fn step_order(system: &System, options: &Options) -> Result<Vec<usize>, CosimError> {
+    let count = system.components.len();
+    let order = options
+        .order
+        .clone()
+        .unwrap_or_else(|| (0..count).collect());
+    if options.algorithm == Algorithm::GaussSeidel {
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        if sorted != (0..count).collect::<Vec<_>>() {
+            return Err(CosimError::Settings(format!(
+                "the Gauss-Seidel order must name each of the components once: {}",
+                system.component_names().join(", ")
+            )));
+        }
+        if let Some(cycle) = algebraic_loop(system) {
+            return Err(CosimError::Settings(format!(
+                "the connections {} form an algebraic loop (each output depends directly on \
+                 the input before it, as the model descriptions declare): Gauss-Seidel cannot \
+                 order it; use the Jacobi scheme, which delays each connection by one step",
+                cycle.join(", ")
+            )));
+        }
+    }
+    Ok(order)
+}
+
+/// A cycle of direct feedthroughs through the connections, as the connections' elements,
+/// if there is one.
+fn algebraic_loop(system: &System) -> Option<Vec<String>> {
+    // From each connection to those it reaches directly: the connections leaving an output
+    // of its end component that depends at once on its end input.
+    let depends = |link: &Link, next: &Link| {
+        if next.from.component != link.to.component {
+            return false;
+        }
+        let info = &system.components[link.to.component].fmu.info;
+        match info.output_dependencies.get(&next.from.value_reference) {
+            Some(Some(list)) => list.contains(&link.to.value_reference),
+            // Not declared: FMI 2.0 reads it as a dependence on every input.
+            Some(None) | None => true,
+        }
+    };
+    let links = &system.links;
+    let successors: Vec<Vec<usize>> = links
+        .iter()
+        .map(|link| {
+            (0..links.len())
+                .filter(|&next| depends(link, &links[next]))
+                .collect()
+        })
+        .collect();
+    // Depth-first search with colours: 0 new, 1 on the path, 2 done.
+    let mut colour = vec![0u8; links.len()];
+    let mut path = Vec::new();
+    fn visit(
+        node: usize,
+        successors: &[Vec<usize>],
+        colour: &mut [u8],
+        path: &mut Vec<usize>,
+    ) -> Option<Vec<usize>> {
+        colour[node] = 1;
+        path.push(node);
+        for &next in &successors[node] {
+            if colour[next] == 1 {
+                let start = path.iter().position(|&on| on == next).unwrap_or(0);
+                return Some(path[start..].to_vec());
+            }
+            if colour[next] == 0 {
+                if let Some(cycle) = visit(next, successors, colour, path) {
+                    return Some(cycle);
+                }
+            }
+        }
+        path.pop();
+        colour[node] = 2;
+        None
+    }
+    for node in 0..links.len() {
+        if colour[node] == 0 {
+            if let Some(cycle) = visit(node, &successors, &mut colour, &mut path) {
+                return Some(
+                    cycle
+                        .into_iter()
+                        .map(|index| links[index].origin.clone())
+                        .collect(),
+                );
+            }
+        }
+    }
+    None
+}
+
+/// A run's samples in memory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recording {
+    /// `component.variable` of each column.
+    pub names: Vec<String>,
+    pub times: Vec<f64>,
+    pub columns: Vec<Vec<f64>>,
+    pub warnings: Vec<String>,
+}
+
+impl Recording {
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.names
+            .iter()
+            .position(|candidate| candidate == name)
+            .map(|index| self.columns[index].as_slice())
+    }
+}
+
+/// Runs the system and keeps the samples of `recorded` in memory.
+pub fn record(
+    system: &System,
+    options: &Options,
+    recorded: &[Endpoint],
+) -> Result<Recording, CosimError> {
+    let mut times = Vec::new();
+    let mut columns = vec![Vec::new(); recorded.len()];
+    let summary = run(system, options, recorded, |time, values| {
+        times.push(time);
+        for (column, value) in columns.iter_mut().zip(values) {
+            column.push(*value);
+        }
+        Ok(())
+    })?;
+    Ok(Recording {
+        names: recorded
+            .iter()
+            .map(|endpoint| endpoint.name.clone())
+            .collect(),
+        times,
+        columns,
+        warnings: summary.warnings,
+    })
+}

@@ -1,0 +1,284 @@
+//! A system ready to run: every component's FMU opened, its parameter values checked
+//! against its model description, every connection resolved to the two variables it joins
+//! and checked (an output to an input, of the same type, each input fed once). Each error
+//! names the SSD element it comes from.
+
+use std::path::Path;
+
+use crate::fmu::{self, ArchiveLimits, Assignment, Fmu, ValueType, VariableInfo};
+use crate::ssp::{self, Component, Package, SspError};
+
+/// One end of a connection.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Endpoint {
+    /// The component's index in [`System::components`].
+    pub component: usize,
+    pub value_reference: u32,
+    pub value_type: ValueType,
+    /// `component.variable`.
+    pub name: String,
+}
+
+/// A checked connection.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Link {
+    pub from: Endpoint,
+    pub to: Endpoint,
+    /// The `ssd:Connection` element.
+    pub origin: String,
+}
+
+/// A component with its FMU and its checked parameter values.
+#[derive(Debug)]
+pub struct LoadedComponent {
+    pub name: String,
+    pub fmu: Fmu,
+    pub assignments: Vec<Assignment>,
+}
+
+/// A system of FMUs, checked and ready to run.
+#[derive(Debug)]
+pub struct System {
+    pub package: Package,
+    pub components: Vec<LoadedComponent>,
+    pub links: Vec<Link>,
+}
+
+impl System {
+    /// The component called `name`.
+    pub fn component_index(&self, name: &str) -> Option<usize> {
+        self.components
+            .iter()
+            .position(|component| component.name == name)
+    }
+
+    /// `component.variable` as an endpoint (for recording), or why not.
+    pub fn endpoint(&self, qualified: &str) -> Result<Endpoint, String> {
+        let (component_name, variable_name) = qualified
+            .split_once('.')
+            .ok_or_else(|| format!("\"{qualified}\" is not of the form COMPONENT.VARIABLE"))?;
+        let component = self.component_index(component_name).ok_or_else(|| {
+            format!(
+                "the system has no component \"{component_name}\" (it has {})",
+                self.component_names().join(", ")
+            )
+        })?;
+        let info = &self.components[component].fmu.info;
+        let variable =
+            fmu::find_variable(info, variable_name).map_err(|error| error.to_string())?;
+        Ok(endpoint(component, component_name, variable))
+    }
+
+    /// Adds `COMPONENT.NAME=VALUE` to that component's parameter values, after those of
+    /// the SSD (so it wins), checked against its model description.
+    pub fn set(&mut self, text: &str) -> Result<(), String> {
+        let (target, value) = text
+            .split_once('=')
+            .ok_or_else(|| format!("\"{text}\" is not of the form COMPONENT.NAME=VALUE"))?;
+        let endpoint = self.endpoint(target.trim())?;
+        let component = &mut self.components[endpoint.component];
+        let name = target.trim().split_once('.').map_or("", |(_, name)| name);
+        let assignment = Assignment::new(&component.fmu.info, name, value.trim())
+            .map_err(|error| error.to_string())?;
+        component.assignments.push(assignment);
+        Ok(())
+    }
+
+    pub fn component_names(&self) -> Vec<&str> {
+        self.components
+            .iter()
+            .map(|component| component.name.as_str())
+            .collect()
+    }
+}
+
+fn endpoint(component: usize, component_name: &str, variable: &VariableInfo) -> Endpoint {
+    Endpoint {
+        component,
+        value_reference: variable.value_reference,
+        value_type: variable.value_type,
+        name: format!("{component_name}.{}", variable.name),
+    }
+}
+
+/// Opens the system at `path` (an `.ssp`, a folder or an `.ssd`) and checks it.
+pub fn load(path: &Path, limits: &ArchiveLimits) -> Result<System, SspError> {
+    let package = ssp::open(path, limits)?;
+    let ssd = path.display().to_string();
+    let error = |message: String| SspError {
+        file: ssd.clone(),
+        message,
+    };
+    let mut components = Vec::new();
+    for component in &package.structure.components {
+        let source = package.resolve(&component.source, &component.origin)?;
+        let fmu = fmu::open_with(&source, limits).map_err(|failure| {
+            error(format!(
+                "{}: its FMU cannot be used: {failure}",
+                component.origin
+            ))
+        })?;
+        check_connectors(component, &fmu, &error)?;
+        let mut assignments = Vec::new();
+        for parameter in &component.parameters {
+            let assignment =
+                Assignment::new(&fmu.info, &parameter.name, &parameter.value.text())
+                    .map_err(|failure| error(format!("{}: {failure}", parameter.origin)))?;
+            assignments.push(assignment);
+        }
+        components.push(LoadedComponent {
+            name: component.name.clone(),
+            fmu,
+            assignments,
+        });
+    }
+    let mut links: Vec<Link> = Vec::new();
+    for connection in &package.structure.connections {
+        let origin = &connection.origin;
+        let side = |element: &str, connector: &str, role: &str| -> Result<Endpoint, SspError> {
+            let index = package
+                .structure
+                .components
+                .iter()
+                .position(|component| component.name == element)
+                .ok_or_else(|| {
+                    error(format!(
+                        "{origin}: the system has no component \"{element}\""
+                    ))
+                })?;
+            let declared = &package.structure.components[index];
+            if !declared
+                .connectors
+                .iter()
+                .any(|known| known.name == connector)
+            {
+                return Err(error(format!(
+                    "{origin}: \"{connector}\" is not a connector of component \"{element}\" \
+                     (declare it in its ssd:Connectors)"
+                )));
+            }
+            let info = &components[index].fmu.info;
+            let variable = info.variable(connector).ok_or_else(|| {
+                error(format!(
+                    "{origin}: the FMU of \"{element}\" has no variable \"{connector}\""
+                ))
+            })?;
+            let allowed = match role {
+                "start" => matches!(
+                    variable.causality.as_str(),
+                    "output" | "calculatedParameter"
+                ),
+                _ => variable.causality == "input",
+            };
+            if !allowed {
+                return Err(error(format!(
+                    "{origin}: the connection's {role} \"{element}.{connector}\" is an {} \
+                     variable; a connection goes from an output to an input",
+                    variable.causality
+                )));
+            }
+            Ok(endpoint(index, element, variable))
+        };
+        let from = side(
+            &connection.start_element,
+            &connection.start_connector,
+            "start",
+        )?;
+        let to = side(&connection.end_element, &connection.end_connector, "end")?;
+        let numeric = |value_type: ValueType| match value_type {
+            ValueType::Real => Some(ValueType::Real),
+            ValueType::Integer | ValueType::Enumeration => Some(ValueType::Integer),
+            _ => None,
+        };
+        match (numeric(from.value_type), numeric(to.value_type)) {
+            (Some(start), Some(end)) if start == end => {}
+            (Some(_), Some(_)) => {
+                return Err(error(format!(
+                    "{origin}: {} is {:?} but {} is {:?}: a connection joins variables of one type",
+                    from.name, from.value_type, to.name, to.value_type
+                )))
+            }
+            _ => {
+                return Err(error(format!(
+                    "{origin}: only Real, Integer and Enumeration variables can be connected"
+                )))
+            }
+        }
+        if let Some(earlier) = links.iter().find(|link| link.to == to) {
+            return Err(error(format!(
+                "{origin}: the input {} is already fed by {}",
+                to.name, earlier.origin
+            )));
+        }
+        links.push(Link {
+            from,
+            to,
+            origin: origin.clone(),
+        });
+    }
+    Ok(System {
+        package,
+        components,
+        links,
+    })
+}
+
+/// Each declared connector names a variable of the FMU, of the declared type and a kind
+/// that matches its causality.
+fn check_connectors(
+    component: &Component,
+    fmu: &Fmu,
+    error: &dyn Fn(String) -> SspError,
+) -> Result<(), SspError> {
+    for connector in &component.connectors {
+        let variable = fmu.info.variable(&connector.name).ok_or_else(|| {
+            let similar = fmu.info.similar_names(&connector.name);
+            error(format!(
+                "{}: the FMU of component \"{}\" has no variable \"{}\"{}",
+                connector.origin,
+                component.name,
+                connector.name,
+                if similar.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (did you mean {}?)", similar.join(", "))
+                }
+            ))
+        })?;
+        let kind_matches = match connector.kind.as_str() {
+            "input" => variable.causality == "input",
+            "output" => variable.causality == "output",
+            "parameter" => variable.causality == "parameter",
+            "calculatedParameter" => variable.causality == "calculatedParameter",
+            "inout" => false,
+            other => {
+                return Err(error(format!(
+                    "{}: the connector kind \"{other}\" is not one of SSP 1.0's",
+                    connector.origin
+                )))
+            }
+        };
+        if !kind_matches {
+            return Err(error(format!(
+                "{}: the connector is declared {} but the FMU's variable is an {}",
+                connector.origin, connector.kind, variable.causality
+            )));
+        }
+        if let Some(declared) = &connector.type_name {
+            let actual = match variable.value_type {
+                ValueType::Real => "Real",
+                ValueType::Integer => "Integer",
+                ValueType::Boolean => "Boolean",
+                ValueType::String => "String",
+                ValueType::Enumeration => "Enumeration",
+            };
+            if declared != actual {
+                return Err(error(format!(
+                    "{}: the connector is declared {declared} but the FMU's variable is {actual}",
+                    connector.origin
+                )));
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,127 @@
+//! One FMU instance driven call by call, for a master of several FMUs (see
+//! [`crate::cosim`]): the caller decides the order of the calls; each failure is an
+//! [`FmuError`] naming the call, the time and the FMU's own message.
+
+use super::archive::Fmu;
+use super::error::FmuError;
+use super::instance::{Fault, Instance};
+use super::master::{Assignment, Value};
+
+/// An instance of `fmu` under the name the system gives it.
+pub struct Participant<'a> {
+    fmu: &'a Fmu,
+    instance: Instance<'a>,
+}
+
+impl<'a> Participant<'a> {
+    /// `fmi2Instantiate` as Co-Simulation, with `name` as the instance name.
+    pub fn new(fmu: &'a Fmu, name: &str) -> Result<Participant<'a>, FmuError> {
+        let instance = Instance::new(
+            &fmu.library.functions,
+            &fmu.info,
+            name,
+            &fmu.resource_location,
+            false,
+        )
+        .map_err(|failure| FmuError::call(&fmu.path, "fmi2Instantiate", None, failure.reason))?;
+        Ok(Participant { fmu, instance })
+    }
+
+    pub fn fmu(&self) -> &Fmu {
+        self.fmu
+    }
+
+    fn failure(&self, call: &'static str, time: Option<f64>, fault: Fault) -> FmuError {
+        let reason = match self.instance.take_last_error() {
+            Some(message) => format!("{fault}: {message}"),
+            None => format!("it returned {fault}"),
+        };
+        FmuError::call(&self.fmu.path, call, time, reason)
+    }
+
+    /// Sets a checked value.
+    pub fn apply(&mut self, assignment: &Assignment, time: Option<f64>) -> Result<(), FmuError> {
+        let reference = assignment.value_reference;
+        let result = match &assignment.value {
+            Value::Real(value) => self.instance.set_real(reference, *value),
+            Value::Integer(value) => self.instance.set_integer(reference, *value),
+            Value::Boolean(value) => self.instance.set_boolean(reference, *value),
+            Value::String(value) => {
+                let text =
+                    std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
+                        name: assignment.name.clone(),
+                        reason: "the text contains a NUL character".into(),
+                    })?;
+                self.instance.set_string(reference, &text)
+            }
+        };
+        result.map_err(|fault| self.failure("fmi2Set", time, fault))
+    }
+
+    pub fn set_real(&mut self, reference: u32, value: f64, time: f64) -> Result<(), FmuError> {
+        self.instance
+            .set_real(reference, value)
+            .map_err(|fault| self.failure("fmi2SetReal", Some(time), fault))
+    }
+
+    pub fn set_integer(&mut self, reference: u32, value: i32, time: f64) -> Result<(), FmuError> {
+        self.instance
+            .set_integer(reference, value)
+            .map_err(|fault| self.failure("fmi2SetInteger", Some(time), fault))
+    }
+
+    pub fn get_real(&mut self, reference: u32, time: f64) -> Result<f64, FmuError> {
+        let mut value = [0.0];
+        self.instance
+            .get_real(&[reference], &mut value)
+            .map_err(|fault| self.failure("fmi2GetReal", Some(time), fault))?;
+        Ok(value[0])
+    }
+
+    pub fn get_integer(&mut self, reference: u32, time: f64) -> Result<i32, FmuError> {
+        self.instance
+            .get_integer(reference)
+            .map_err(|fault| self.failure("fmi2GetInteger", Some(time), fault))
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
+        self.instance
+            .setup_experiment(start, stop)
+            .map_err(|fault| self.failure("fmi2SetupExperiment", Some(start), fault))
+    }
+
+    pub fn enter_initialization_mode(&mut self, time: f64) -> Result<(), FmuError> {
+        self.instance
+            .enter_initialization_mode()
+            .map_err(|fault| self.failure("fmi2EnterInitializationMode", Some(time), fault))
+    }
+
+    pub fn exit_initialization_mode(&mut self, time: f64) -> Result<(), FmuError> {
+        self.instance
+            .exit_initialization_mode()
+            .map_err(|fault| self.failure("fmi2ExitInitializationMode", Some(time), fault))
+    }
+
+    pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), FmuError> {
+        self.instance
+            .do_step(time, step)
+            .map_err(|fault| self.failure("fmi2DoStep", Some(time), fault))
+    }
+
+    pub fn terminate(&mut self, time: f64) -> Result<(), FmuError> {
+        self.instance
+            .terminate()
+            .map_err(|fault| self.failure("fmi2Terminate", Some(time), fault))
+    }
+
+    pub fn reset(&mut self) -> Result<(), FmuError> {
+        self.instance
+            .reset()
+            .map_err(|fault| self.failure("fmi2Reset", None, fault))
+    }
+
+    /// The warnings the FMU logged since they were last taken, each once.
+    pub fn take_warnings(&self) -> Vec<String> {
+        self.instance.take_warnings()
+    }
+}

@@ -1,0 +1,333 @@
+//! `harness cosim`: run a system of FMUs described in SSP 1.0, write the chosen signals as
+//! CSV, and rate the seat's acceleration by ISO 2631-1 as `simulate` does.
+
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use harness_core::assessment::{assess_streamed_with_figures, StreamedAxis};
+use harness_core::cosim::{self, Algorithm, Endpoint, Options};
+use harness_core::fmu::csv_output::TraceWriter;
+use harness_core::fmu::{ArchiveLimits, Experiment};
+use harness_core::iso2631::{Axis, Weighting};
+use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum AlgorithmName {
+    /// Every component steps from the values at the step's start (libcosim's scheme).
+    Jacobi,
+    /// The components step one after the other, each with the latest values.
+    GaussSeidel,
+}
+
+#[derive(Debug, Args)]
+#[command(
+    about = "Co-simulate a system of FMUs described in SSP 1.0 (.ssp, a folder or an .ssd), write signals as CSV, rate the seat by ISO 2631-1",
+    after_help = "Examples:\n  harness cosim examples/semi-active.ssp --stop 10\n  \
+                  harness cosim examples/semi-active.ssp --set controller.law=2 --out run.csv\n  \
+                  harness cosim examples/semi-active.ssp --algorithm gauss-seidel --record seat.seat_acceleration,controller.c2_command\n\n\
+                  The communication step is --step, else the SSD's osp:FixedStepAlgorithm \
+                  baseStepSize, else the smallest default step of the FMUs. The rated outputs \
+                  are those the FMUs mark (the iso2631 vendor annotation), or --output."
+)]
+pub struct CosimArguments {
+    /// The system: an .ssp archive, a folder holding SystemStructure.ssd, or an .ssd file.
+    system: PathBuf,
+    /// Set a component's parameter or input before initialisation, after the SSD's values:
+    /// COMPONENT.NAME=VALUE (repeatable).
+    #[arg(long = "set", value_name = "COMPONENT.NAME=VALUE")]
+    set: Vec<String>,
+    /// Start time, s (default: the SSD's default experiment, else 0).
+    #[arg(long, allow_negative_numbers = true)]
+    start: Option<f64>,
+    /// Stop time, s (default: the SSD's default experiment, else 10).
+    #[arg(long, allow_negative_numbers = true)]
+    stop: Option<f64>,
+    /// Communication step, s.
+    #[arg(long)]
+    step: Option<f64>,
+    /// The order of the steps within a communication step.
+    #[arg(long, value_enum, default_value_t = AlgorithmName::Jacobi)]
+    algorithm: AlgorithmName,
+    /// The Gauss-Seidel order of the components, comma-separated (default: the SSD's).
+    #[arg(long, value_delimiter = ',', value_name = "COMPONENTS")]
+    order: Vec<String>,
+    /// Signals to record, COMPONENT.VARIABLE, comma-separated (default: both ends of every
+    /// connection and the rated outputs).
+    #[arg(long, value_delimiter = ',', value_name = "SIGNALS")]
+    record: Vec<String>,
+    /// Write the recorded signals to this CSV file ("time" first).
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// The acceleration to rate, COMPONENT.VARIABLE (default: the ones the FMUs mark).
+    #[arg(long)]
+    output: Option<String>,
+    /// The axis of --output (default: the FMU's mark, else z).
+    #[arg(long)]
+    axis: Option<Axis>,
+    /// A frequency weighting other than the standard's for the axis.
+    #[arg(long)]
+    weighting: Option<Weighting>,
+    #[command(flatten)]
+    evaluation: super::EvaluationArguments,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct CosimReport {
+    system: String,
+    components: Vec<String>,
+    algorithm: Algorithm,
+    start: f64,
+    stop: f64,
+    step: f64,
+    set: Vec<String>,
+    csv: Option<String>,
+    samples: usize,
+    recorded: Vec<String>,
+    rated: Vec<String>,
+    assessment: Option<harness_core::assessment::Assessment>,
+    warning: Option<String>,
+    fmu_warnings: Vec<String>,
+}
+
+/// The signals to rate with their axes.
+fn rated_signals(
+    arguments: &CosimArguments,
+    system: &cosim::System,
+) -> Result<Vec<(Endpoint, Axis)>> {
+    if let Some(given) = &arguments.output {
+        let endpoint = system.endpoint(given).map_err(anyhow::Error::msg)?;
+        let info = &system.components[endpoint.component].fmu.info;
+        let variable = given.split_once('.').map_or("", |(_, name)| name);
+        let axis = match (arguments.axis, info.marked_axis(variable)) {
+            (Some(axis), _) => axis,
+            (None, Some(marked)) => marked.parse().context("the FMU's rating annotation")?,
+            (None, None) => Axis::Z,
+        };
+        return Ok(vec![(endpoint, axis)]);
+    }
+    let mut rated: Vec<(Endpoint, Axis)> = Vec::new();
+    for component in &system.components {
+        for marked in &component.fmu.info.rated_outputs {
+            let axis: Axis = marked
+                .axis
+                .parse()
+                .with_context(|| format!("the rating annotation of {}", component.name))?;
+            if rated.iter().any(|(_, other)| *other == axis) {
+                continue;
+            }
+            let endpoint = system
+                .endpoint(&format!("{}.{}", component.name, marked.variable))
+                .map_err(anyhow::Error::msg)?;
+            rated.push((endpoint, axis));
+        }
+    }
+    Ok(rated)
+}
+
+/// The options of a run of `system` from the arguments and the SSD's default experiment.
+fn options(arguments: &CosimArguments, system: &cosim::System) -> Result<Options> {
+    let defaults = system.package.structure.default_experiment;
+    let start = arguments.start.or(defaults.start_time).unwrap_or(0.0);
+    let stop = arguments.stop.or(defaults.stop_time).unwrap_or(10.0);
+    let step = match arguments.step.or(defaults.step_size) {
+        Some(step) => step,
+        None => system
+            .components
+            .iter()
+            .filter_map(|component| component.fmu.info.default_step_size)
+            .fold(None, |smallest: Option<f64>, step| {
+                Some(smallest.map_or(step, |smallest| smallest.min(step)))
+            })
+            .context(
+                "no communication step: give --step, or an osp:FixedStepAlgorithm baseStepSize \
+                 in the SSD's DefaultExperiment",
+            )?,
+    };
+    let order = if arguments.order.is_empty() {
+        None
+    } else {
+        Some(
+            arguments
+                .order
+                .iter()
+                .map(|name| {
+                    system.component_index(name).with_context(|| {
+                        format!(
+                            "--order names \"{name}\", which is not a component ({})",
+                            system.component_names().join(", ")
+                        )
+                    })
+                })
+                .collect::<Result<Vec<_>>>()?,
+        )
+    };
+    Ok(Options {
+        experiment: Experiment::new(start, stop, step)?,
+        algorithm: match arguments.algorithm {
+            AlgorithmName::Jacobi => Algorithm::Jacobi,
+            AlgorithmName::GaussSeidel => Algorithm::GaussSeidel,
+        },
+        order,
+    })
+}
+
+pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
+    let mut system = cosim::load(&arguments.system, limits)?;
+    for text in &arguments.set {
+        system
+            .set(text)
+            .map_err(|error| anyhow::anyhow!("--set {text}: {error}"))?;
+    }
+    let options = options(&arguments, &system)?;
+    let rated = rated_signals(&arguments, &system)?;
+    let mut recorded: Vec<Endpoint> = Vec::new();
+    let mut add = |endpoint: Endpoint| {
+        if !recorded.contains(&endpoint) {
+            recorded.push(endpoint);
+        }
+    };
+    if arguments.record.is_empty() {
+        for link in &system.links {
+            add(link.from.clone());
+            add(link.to.clone());
+        }
+    } else {
+        for name in &arguments.record {
+            add(system.endpoint(name).map_err(anyhow::Error::msg)?);
+        }
+    }
+    for (endpoint, _) in &rated {
+        add(endpoint.clone());
+    }
+    let rated_indices: Vec<usize> = rated
+        .iter()
+        .map(|(endpoint, _)| {
+            recorded
+                .iter()
+                .position(|candidate| candidate == endpoint)
+                .expect("every rated signal is recorded")
+        })
+        .collect();
+    let step = options.experiment.step_size;
+    let settings = arguments.evaluation.options();
+    let mut rating: Result<Vec<StreamedAxis>, String> = rated
+        .iter()
+        .map(|(endpoint, axis)| {
+            StreamedAxis::new(
+                *axis,
+                &endpoint.name,
+                arguments.weighting,
+                1.0 / step,
+                &settings,
+            )
+            .map_err(|error| error.to_string())
+        })
+        .collect();
+    let names: Vec<String> = recorded
+        .iter()
+        .map(|endpoint| endpoint.name.clone())
+        .collect();
+    let mut keep = |values: &[f64]| {
+        if let Ok(axes) = &mut rating {
+            for (axis, &index) in axes.iter_mut().zip(&rated_indices) {
+                if let Err(error) = axis.push(values[index]) {
+                    rating = Err(error.to_string());
+                    return;
+                }
+            }
+        }
+    };
+    let summary = match &arguments.out {
+        None => cosim::run(&system, &options, &recorded, |_, values| {
+            keep(values);
+            Ok(())
+        })?,
+        Some(out) => {
+            let mut outcome = None;
+            let written = harness_core::output::write_atomically_with(out, |writer| {
+                let mut csv = TraceWriter::new(writer, &names)?;
+                let result = cosim::run(&system, &options, &recorded, |time, values| {
+                    keep(values);
+                    csv.row(time, values).map_err(|error| error.to_string())
+                });
+                let failed = result.is_err();
+                outcome = Some(result);
+                if failed {
+                    return Err(std::io::Error::other("the co-simulation failed"));
+                }
+                csv.finish()
+            });
+            let summary = outcome.expect("the writer ran")?;
+            written.with_context(|| format!("writing {}", out.display()))?;
+            summary
+        }
+    };
+    let (assessment, warning) = if rated.is_empty() {
+        (None, None)
+    } else {
+        match rating.map_err(anyhow::Error::msg).and_then(|axes| {
+            if summary.samples < 2 {
+                bail!("the run recorded fewer than two samples");
+            }
+            Ok(assess_streamed_with_figures(axes, arguments.evaluation.hours)?.0)
+        }) {
+            Ok(assessment) => (Some(assessment), None),
+            Err(error) => (None, Some(format!("not rated by ISO 2631-1: {error:#}"))),
+        }
+    };
+    super::print_fmu_warnings(&summary.warnings, None);
+    if let Some(warning) = &warning {
+        eprintln!("warning: {warning}");
+    }
+    let experiment = options.experiment;
+    if arguments.json {
+        return super::print_json(&CosimReport {
+            system: arguments.system.display().to_string(),
+            components: system
+                .component_names()
+                .iter()
+                .map(|name| name.to_string())
+                .collect(),
+            algorithm: options.algorithm,
+            start: experiment.start_time,
+            stop: experiment.stop_time,
+            step,
+            set: arguments.set.clone(),
+            csv: arguments.out.as_ref().map(|out| out.display().to_string()),
+            samples: summary.samples,
+            recorded: names,
+            rated: rated
+                .iter()
+                .map(|(endpoint, _)| endpoint.name.clone())
+                .collect(),
+            assessment,
+            warning,
+            fmu_warnings: summary.warnings,
+        });
+    }
+    println!(
+        "Co-simulated {} ({}; {} connections) from {} s to {} s, communication step {} s, {} ({} samples)",
+        arguments.system.display(),
+        system.component_names().join(", "),
+        system.links.len(),
+        experiment.start_time,
+        experiment.stop_time,
+        step,
+        match options.algorithm {
+            Algorithm::Jacobi => "Jacobi",
+            Algorithm::GaussSeidel => "Gauss-Seidel",
+        },
+        summary.samples
+    );
+    if let Some(out) = &arguments.out {
+        println!("Wrote {} ({} columns)", out.display(), names.len() + 1);
+    }
+    if let Some(assessment) = assessment {
+        print!("{}", assessment.to_text());
+    }
+    Ok(())
+}
