@@ -15,40 +15,113 @@ pub fn workspace_root() -> PathBuf {
 
 /// The FMU's shared library, built in release mode once per test run (cargo makes this a
 /// no-op when it is up to date), so the tests always load the current code.
+/// Builds `package`'s library in release mode and returns its path.
+fn built_library(package: &str, library: &str) -> PathBuf {
+    let root = workspace_root();
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    let status = Command::new(cargo)
+        .current_dir(&root)
+        .args(["build", "--release", "--quiet", "-p", package, "--lib"])
+        .status()
+        .expect("running cargo build for the FMU library");
+    assert!(status.success(), "building {package} failed");
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
+    target.join("release").join(format!(
+        "{}{library}{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ))
+}
+
+/// The seat model's library (built once).
 pub fn library_path() -> &'static Path {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
-    PATH.get_or_init(|| {
-        let root = workspace_root();
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-        let status = Command::new(cargo)
-            .current_dir(&root)
-            .args([
-                "build",
-                "--release",
-                "--quiet",
-                "-p",
-                "seat-harvester-fmu",
-                "--lib",
-            ])
-            .status()
-            .expect("running cargo build for the FMU library");
-        assert!(status.success(), "building the FMU library failed");
-        let target =
-            std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from);
-        target.join("release").join(format!(
-            "{}seat_harvester{}",
-            std::env::consts::DLL_PREFIX,
-            std::env::consts::DLL_SUFFIX
-        ))
-    })
+    PATH.get_or_init(|| built_library("seat-harvester-fmu", "seat_harvester"))
 }
 
 /// The library's functions, loaded once.
 pub fn binding() -> &'static Fmi2Binding {
-    static BINDING: OnceLock<Fmi2Binding> = OnceLock::new();
-    BINDING.get_or_init(|| {
+    &seat().binding
+}
+
+/// An FMU library under test: its functions, its GUID and its variables' value references.
+pub struct FmuUnderTest {
+    pub binding: Fmi2Binding,
+    pub guid: String,
+    pub variables: Vec<(String, fmi2ValueReference)>,
+}
+
+impl FmuUnderTest {
+    pub fn reference(&self, name: &str) -> fmi2ValueReference {
+        self.variables
+            .iter()
+            .find(|(variable, _)| variable == name)
+            .map(|(_, reference)| *reference)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    }
+}
+
+/// The seat model.
+pub fn seat() -> &'static FmuUnderTest {
+    static FMU: OnceLock<FmuUnderTest> = OnceLock::new();
+    FMU.get_or_init(|| FmuUnderTest {
         // SAFETY: the library is our FMU, whose initialisers have no side effects.
-        unsafe { Fmi2Binding::new(library_path()) }.expect("loading the FMU library")
+        binding: unsafe { Fmi2Binding::new(library_path()) }.expect("loading the FMU library"),
+        guid: seat_harvester::guid().to_string(),
+        variables: seat_harvester::variables::VARIABLES
+            .iter()
+            .enumerate()
+            .map(|(index, variable)| (variable.name.to_string(), index as u32))
+            .collect(),
+    })
+}
+
+/// The seat controller. Its GUID and variables come from the model description its program
+/// prints: one test binary cannot link two FMU crates (each exports the fmi2 symbols).
+pub fn controller() -> &'static FmuUnderTest {
+    static FMU: OnceLock<FmuUnderTest> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let library = built_library("seat-controller-fmu", "seat_controller");
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+        let output = Command::new(cargo)
+            .current_dir(workspace_root())
+            .args([
+                "run",
+                "--release",
+                "--quiet",
+                "-p",
+                "seat-controller-fmu",
+                "--bin",
+            ])
+            .arg("seat-controller-description")
+            .output()
+            .expect("running the controller's description program");
+        assert!(output.status.success(), "the description program failed");
+        let xml = String::from_utf8(output.stdout).expect("UTF-8");
+        let attribute = |tag: &str, key: &str| -> String {
+            let start = tag.find(&format!(" {key}=\"")).expect(key) + key.len() + 3;
+            tag[start..start + tag[start..].find('"').unwrap()].to_string()
+        };
+        let root = &xml[xml.find("<fmiModelDescription").unwrap()..];
+        let guid = attribute(&root[..root.find('>').unwrap()], "guid");
+        let variables = xml
+            .split("<ScalarVariable")
+            .skip(1)
+            .map(|tag| {
+                let tag = &tag[..tag.find('>').unwrap()];
+                (
+                    attribute(tag, "name"),
+                    attribute(tag, "valueReference").parse().unwrap(),
+                )
+            })
+            .collect();
+        FmuUnderTest {
+            // SAFETY: as for the seat's library.
+            binding: unsafe { Fmi2Binding::new(&library) }.expect("loading the controller"),
+            guid,
+            variables,
+        }
     })
 }
 
@@ -121,6 +194,7 @@ pub fn callbacks() -> fmi2CallbackFunctions {
 pub struct Instance {
     pub name: String,
     pub component: fmi2Component,
+    pub fmu: &'static FmuUnderTest,
     _callbacks: Box<fmi2CallbackFunctions>,
 }
 
@@ -132,12 +206,27 @@ impl Instance {
     }
 
     pub fn try_new(name: &str, fmu_type: fmi2Type, guid: &str) -> Option<Instance> {
+        Self::try_new_of(seat(), name, fmu_type, guid)
+    }
+
+    /// An instance of `fmu`, co-simulation, with its own GUID.
+    pub fn of(fmu: &'static FmuUnderTest, name: &str) -> Instance {
+        Self::try_new_of(fmu, name, fmi2Type_fmi2CoSimulation, &fmu.guid)
+            .expect("fmi2Instantiate returned NULL")
+    }
+
+    pub fn try_new_of(
+        fmu: &'static FmuUnderTest,
+        name: &str,
+        fmu_type: fmi2Type,
+        guid: &str,
+    ) -> Option<Instance> {
         let callbacks = Box::new(callbacks());
         let instance_name = CString::new(name).unwrap();
         let guid = CString::new(guid).unwrap();
         // SAFETY: valid strings and callbacks that outlive the instance.
         let component = unsafe {
-            binding().fmi2Instantiate(
+            fmu.binding.fmi2Instantiate(
                 instance_name.as_ptr(),
                 fmu_type,
                 guid.as_ptr(),
@@ -150,20 +239,24 @@ impl Instance {
         (!component.is_null()).then(|| Instance {
             name: name.to_string(),
             component,
+            fmu,
             _callbacks: callbacks,
         })
     }
 
     /// The value reference of a variable.
     pub fn reference(name: &str) -> fmi2ValueReference {
-        seat_harvester::variables::by_name(name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
-            .0
+        seat().reference(name)
+    }
+
+    /// The value reference of `name` in this instance's FMU.
+    pub fn reference_of(&self, name: &str) -> fmi2ValueReference {
+        self.fmu.reference(name)
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
         unsafe {
-            binding().fmi2SetupExperiment(
+            self.fmu.binding.fmi2SetupExperiment(
                 self.component,
                 0,
                 0.0,
@@ -175,11 +268,11 @@ impl Instance {
     }
 
     pub fn enter_initialization(&self) -> fmi2Status {
-        unsafe { binding().fmi2EnterInitializationMode(self.component) }
+        unsafe { self.fmu.binding.fmi2EnterInitializationMode(self.component) }
     }
 
     pub fn exit_initialization(&self) -> fmi2Status {
-        unsafe { binding().fmi2ExitInitializationMode(self.component) }
+        unsafe { self.fmu.binding.fmi2ExitInitializationMode(self.component) }
     }
 
     /// Setup, enter and exit initialisation, asserting success.
@@ -190,7 +283,7 @@ impl Instance {
     }
 
     pub fn set_real(&self, names: &[&str], values: &[f64]) -> fmi2Status {
-        let references: Vec<_> = names.iter().map(|name| Self::reference(name)).collect();
+        let references: Vec<_> = names.iter().map(|name| self.reference_of(name)).collect();
         self.set_real_by_reference(&references, values)
     }
 
@@ -200,7 +293,7 @@ impl Instance {
         values: &[f64],
     ) -> fmi2Status {
         unsafe {
-            binding().fmi2SetReal(
+            self.fmu.binding.fmi2SetReal(
                 self.component,
                 references.as_ptr(),
                 references.len(),
@@ -210,9 +303,13 @@ impl Instance {
     }
 
     pub fn get_real(&self, name: &str) -> Result<f64, fmi2Status> {
-        let reference = Self::reference(name);
+        let reference = self.reference_of(name);
         let mut value = f64::NAN;
-        let status = unsafe { binding().fmi2GetReal(self.component, &reference, 1, &mut value) };
+        let status = unsafe {
+            self.fmu
+                .binding
+                .fmi2GetReal(self.component, &reference, 1, &mut value)
+        };
         if status == fmi2Status_fmi2OK {
             Ok(value)
         } else {
@@ -221,15 +318,15 @@ impl Instance {
     }
 
     pub fn do_step(&self, time: f64, step: f64) -> fmi2Status {
-        unsafe { binding().fmi2DoStep(self.component, time, step, 1) }
+        unsafe { self.fmu.binding.fmi2DoStep(self.component, time, step, 1) }
     }
 
     pub fn terminate(&self) -> fmi2Status {
-        unsafe { binding().fmi2Terminate(self.component) }
+        unsafe { self.fmu.binding.fmi2Terminate(self.component) }
     }
 
     pub fn reset(&self) -> fmi2Status {
-        unsafe { binding().fmi2Reset(self.component) }
+        unsafe { self.fmu.binding.fmi2Reset(self.component) }
     }
 
     /// The seat acceleration at every step of `step` from 0 to `stop`.
@@ -262,7 +359,7 @@ impl Instance {
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        unsafe { binding().fmi2FreeInstance(self.component) }
+        unsafe { self.fmu.binding.fmi2FreeInstance(self.component) }
     }
 }
 

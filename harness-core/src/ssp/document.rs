@@ -114,11 +114,7 @@ pub type ReadFile<'a> = dyn Fn(&str) -> Result<(std::path::PathBuf, String), Ssp
 
 /// Reads `text`, the SSD at `file`; `read` gives the text of a parameter file named
 /// relative to the SSD's folder.
-pub fn parse(
-    file: &Path,
-    text: &str,
-    read: &ReadFile,
-) -> Result<SystemStructure, SspError> {
+pub fn parse(file: &Path, text: &str, read: &ReadFile) -> Result<SystemStructure, SspError> {
     let error = |message: String| SspError::new(file, message);
     let root = tree::parse(text).map_err(error)?;
     let at = |element: &Element, message: &str| error(format!("{}: {message}", element.describe()));
@@ -295,11 +291,7 @@ fn fixed_step(element: &Element, file: &Path) -> Result<Option<f64>, SspError> {
     }
 }
 
-fn component(
-    element: &Element,
-    file: &Path,
-    read: &ReadFile,
-) -> Result<Component, SspError> {
+fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Component, SspError> {
     let at = |message: &str| SspError::new(file, format!("{}: {message}", element.describe()));
     let name = required(element, "name", file)?.to_string();
     let source = required(element, "source", file)?.to_string();
@@ -363,13 +355,15 @@ fn component(
                 binding.attribute("source"),
                 binding.child("ParameterValues"),
             ) {
-                (Some(_), Some(_)) => return Err(SspError::new(
-                    file,
-                    format!(
+                (Some(_), Some(_)) => {
+                    return Err(SspError::new(
+                        file,
+                        format!(
                         "{}: a binding has either a source or inline ssd:ParameterValues, not both",
                         binding.describe()
                     ),
-                )),
+                    ))
+                }
                 (Some(source), None) => {
                     let (path, text) = read(source)?;
                     let set =
