@@ -96,7 +96,8 @@ fn a_wrong_guid_and_model_exchange_are_refused_with_a_reason() {
 
 #[test]
 fn calls_in_the_wrong_state_are_refused_with_a_message() {
-    let cases: [(&str, fn(&Instance)); 4] = [
+    type Case<'a> = (&'a str, fn(&Instance));
+    let cases: [Case; 4] = [
         ("fmi2DoStep", |instance| {
             assert_eq!(instance.do_step(0.0, 0.002), ERROR)
         }),

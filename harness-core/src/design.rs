@@ -9,10 +9,12 @@ use serde::Serialize;
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
 use std::time::Duration;
 
+use crate::cosim::{self, System};
 use crate::isolation::{Worker, WorkerCommand};
 use crate::objective::{
-    check_design_variables, DesignEvaluator, FailedDesign, FailureLog, IsolatedDesignEvaluator,
-    ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint, RatedAxis, WorkerAnswer,
+    check_design_variable, check_design_variables, DesignEvaluator, FailedDesign, FailureLog,
+    IsolatedDesignEvaluator, ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint,
+    RatedAxis, WorkerAnswer,
 };
 use crate::optimize::{
     parse_variable, with_threaded_evaluator, Evaluation, GaOptions, GenerationRecord,
@@ -205,6 +207,38 @@ impl OptimizeSettings {
         }
     }
 
+    /// The spec for a system: every name is `COMPONENT.NAME`; `set` is applied by the
+    /// system's evaluator.
+    pub fn system_spec(&self, system: &System) -> Result<ObjectiveSpec, DesignError> {
+        let check = |name: &str, what: &str| {
+            system
+                .endpoint(name)
+                .map(|_| ())
+                .map_err(|reason| DesignError::Settings(format!("{what}: {reason}")))
+        };
+        check(&self.output, "the output to minimise")?;
+        for constraint in &self.constraints {
+            check(&constraint.output, "a constraint")?;
+        }
+        for rated in &self.axes {
+            check(&rated.output, "a rated axis")?;
+        }
+        for text in &self.set {
+            system
+                .setting(text)
+                .map_err(|reason| DesignError::Settings(format!("--set {text}: {reason}")))?;
+        }
+        Ok(ObjectiveSpec {
+            output: self.output.clone(),
+            kind: self.objective,
+            axes: self.axes.clone(),
+            experiment: Experiment::new(0.0, self.stop, self.step)?,
+            fixed: Vec::new(),
+            constraints: self.constraints.clone(),
+            time_limit_s: self.time_limit_s,
+        })
+    }
+
     pub fn spec(&self, fmu: &Fmu) -> Result<ObjectiveSpec, DesignError> {
         let fixed = Assignment::parse_all(&fmu.info, &self.set)?;
         find_variable(&fmu.info, &self.output)
@@ -254,14 +288,79 @@ fn worker_setup(fmu: &Fmu, settings: &OptimizeSettings) -> Result<String, Design
 }
 
 /// Runs the GA (and its check) as configured; `progress` is called after each generation.
+/// What is optimised: one FMU, or a system of FMUs run by a co-simulation master.
+#[derive(Clone, Copy)]
+pub enum Target<'a> {
+    Fmu(&'a Fmu),
+    System {
+        system: &'a System,
+        options: &'a cosim::Options,
+    },
+}
+
+/// The GA over `settings`' variables of `fmu`, checked by a compass search.
 pub fn optimize(
     fmu: &Fmu,
+    settings: &OptimizeSettings,
+    progress: impl FnMut(&GenerationRecord),
+) -> Result<OptimizeReport, DesignError> {
+    optimize_target(Target::Fmu(fmu), settings, progress)
+}
+
+/// The GA over a system's parameters: every name is `COMPONENT.NAME`, and `settings.set`
+/// holds further `COMPONENT.NAME=VALUE`s. Isolation in child processes is for single FMUs.
+pub fn optimize_system(
+    system: &System,
+    options: &cosim::Options,
+    settings: &OptimizeSettings,
+    progress: impl FnMut(&GenerationRecord),
+) -> Result<OptimizeReport, DesignError> {
+    if settings.isolation.is_some() {
+        return Err(DesignError::Settings(
+            "isolation in child processes is for single FMUs, not systems".into(),
+        ));
+    }
+    optimize_target(Target::System { system, options }, settings, progress)
+}
+
+fn optimize_target(
+    target: Target,
     settings: &OptimizeSettings,
     mut progress: impl FnMut(&GenerationRecord),
 ) -> Result<OptimizeReport, DesignError> {
     let variables = settings.variables()?;
-    check_design_variables(fmu, &variables)?;
-    let spec = settings.spec(fmu)?;
+    let spec = match target {
+        Target::Fmu(fmu) => {
+            check_design_variables(fmu, &variables)?;
+            settings.spec(fmu)?
+        }
+        Target::System { system, .. } => {
+            for variable in &variables {
+                let info = system.variable_info(variable.name()).map_err(|reason| {
+                    DesignError::Settings(format!("a design variable: {reason}"))
+                })?;
+                check_design_variable(info, variable)?;
+            }
+            settings.system_spec(system)?
+        }
+    };
+    let new_evaluator = || match target {
+        Target::Fmu(fmu) => DesignEvaluator::new(fmu, &spec, &variables),
+        Target::System { system, options } => DesignEvaluator::for_system(
+            system,
+            cosim::Options {
+                experiment: spec.experiment,
+                ..options.clone()
+            },
+            &spec,
+            &variables,
+            &settings.set,
+        ),
+    };
+    let path = match target {
+        Target::Fmu(fmu) => fmu.path.display().to_string(),
+        Target::System { system, .. } => system.package.path.display().to_string(),
+    };
     let genetic_algorithm = GeneticAlgorithm::new(variables.clone(), settings.options())
         .map_err(|error| DesignError::Settings(error.to_string()))?;
     // One FMU instance per thread: more threads than cores only cost memory.
@@ -279,7 +378,10 @@ pub fn optimize(
         None => None,
         Some(command) => Some((
             command,
-            worker_setup(fmu, settings)?,
+            match target {
+                Target::Fmu(fmu) => worker_setup(fmu, settings)?,
+                Target::System { .. } => unreachable!("refused by optimize_system"),
+            },
             isolated_answer_limit(settings),
         )),
     };
@@ -290,10 +392,7 @@ pub fn optimize(
     let result = match &isolation {
         None => with_threaded_evaluator(
             threads,
-            |_worker| {
-                DesignEvaluator::new(fmu, &spec, &variables)
-                    .map(|evaluator| evaluator.tolerating_failures(&failure_log))
-            },
+            |_worker| new_evaluator().map(|evaluator| evaluator.tolerating_failures(&failure_log)),
             |evaluator, values| evaluator.evaluate(values),
             |evaluator| genetic_algorithm.run_with_progress(evaluator, &mut progress),
         ),
@@ -313,8 +412,7 @@ pub fn optimize(
     let check = match (&isolation, settings.no_check) {
         (_, true) => None,
         (None, false) => {
-            let mut evaluator =
-                DesignEvaluator::new(fmu, &spec, &variables)?.tolerating_failures(&failure_log);
+            let mut evaluator = new_evaluator()?.tolerating_failures(&failure_log);
             Some(search(&mut |values| evaluator.evaluate(values))?)
         }
         (Some(isolation), false) => {
@@ -329,7 +427,7 @@ pub fn optimize(
     let best_design_warnings = match &isolation {
         Some(_) => Vec::new(),
         None => {
-            let mut evaluator = DesignEvaluator::new(fmu, &spec, &variables)?;
+            let mut evaluator = new_evaluator()?;
             match evaluator.measure(&result.best_values) {
                 Ok(_) => evaluator.take_warnings(),
                 Err(_) => Vec::new(),
@@ -348,7 +446,7 @@ pub fn optimize(
     });
     failed_designs.dedup();
     Ok(OptimizeReport {
-        fmu: fmu.path.display().to_string(),
+        fmu: path,
         failed_designs,
         objective: spec,
         threads,

@@ -4,9 +4,18 @@
 
 use serde::Serialize;
 
-use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError, Session, Value, ValueType};
+use crate::cosim::{self, Endpoint, Master, System};
+use crate::fmu::{
+    find_variable, Assignment, Experiment, Fmu, FmuError, Session, Value, ValueType, VariableInfo,
+};
 use crate::iso2631::{Axis, Iso2631Error, Weighting, WeightingFilter};
 use crate::optimize::{Evaluation, Variable};
+
+impl From<cosim::CosimError> for ObjectiveError {
+    fn from(error: cosim::CosimError) -> Self {
+        ObjectiveError::Cosim(Box::new(error))
+    }
+}
 
 /// What is minimised.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -107,6 +116,9 @@ pub enum ObjectiveError {
     Fmu(#[from] FmuError),
     #[error(transparent)]
     Iso2631(#[from] Iso2631Error),
+    /// A system's run failed (boxed: the error is large and rare).
+    #[error(transparent)]
+    Cosim(Box<cosim::CosimError>),
     #[error("design variable {name}: {reason}")]
     Variable { name: String, reason: String },
 }
@@ -123,32 +135,41 @@ pub struct DesignMeasures {
 /// contain the search range.
 pub fn check_design_variables(fmu: &Fmu, variables: &[Variable]) -> Result<(), ObjectiveError> {
     for variable in variables {
-        let info = find_variable(&fmu.info, variable.name())?;
-        let reason = if info.value_type != ValueType::Real {
-            Some(format!("it is {:?}, not Real", info.value_type))
-        } else if !info.is_settable() {
-            Some(format!("it is an {} and cannot be set", info.causality))
-        } else if info.min.is_some_and(|min| variable.lower() < min) {
-            Some(format!(
-                "the range starts below the declared minimum {}",
-                info.min.unwrap_or_default()
-            ))
-        } else if info.max.is_some_and(|max| variable.upper() > max) {
-            Some(format!(
-                "the range ends above the declared maximum {}",
-                info.max.unwrap_or_default()
-            ))
-        } else {
-            None
-        };
-        if let Some(reason) = reason {
-            return Err(ObjectiveError::Variable {
-                name: variable.name().to_string(),
-                reason,
-            });
-        }
+        check_design_variable(find_variable(&fmu.info, variable.name())?, variable)?;
     }
     Ok(())
+}
+
+/// Checks that `info`, the variable of `variable`, is a settable Real whose declared bounds
+/// contain the search range.
+pub fn check_design_variable(
+    info: &VariableInfo,
+    variable: &Variable,
+) -> Result<(), ObjectiveError> {
+    let reason = if info.value_type != ValueType::Real {
+        Some(format!("it is {:?}, not Real", info.value_type))
+    } else if !info.is_settable() {
+        Some(format!("it is an {} and cannot be set", info.causality))
+    } else if info.min.is_some_and(|min| variable.lower() < min) {
+        Some(format!(
+            "the range starts below the declared minimum {}",
+            info.min.unwrap_or_default()
+        ))
+    } else if info.max.is_some_and(|max| variable.upper() > max) {
+        Some(format!(
+            "the range ends above the declared maximum {}",
+            info.max.unwrap_or_default()
+        ))
+    } else {
+        None
+    };
+    match reason {
+        Some(reason) => Err(ObjectiveError::Variable {
+            name: variable.name().to_string(),
+            reason,
+        }),
+        None => Ok(()),
+    }
 }
 
 /// A design whose simulation failed: the GA scores it infeasible and goes on.
@@ -163,58 +184,82 @@ pub struct FailedDesign {
 /// Where the evaluators of one run collect their failed designs.
 pub type FailureLog = std::sync::Mutex<Vec<FailedDesign>>;
 
-/// One worker's evaluator: an FMU session reused for every design through `fmi2Reset`.
+/// What an evaluator runs: one FMU, or a system of FMUs (SSP), each reused for every design
+/// through `fmi2Reset`.
+enum Runner<'a> {
+    Fmu {
+        fmu: &'a Fmu,
+        session: Session<'a>,
+        /// The recorded outputs' names.
+        recorded: Vec<String>,
+        design_references: Vec<(String, u32)>,
+        assignments: Vec<Assignment>,
+    },
+    System {
+        system: &'a System,
+        master: Master<'a>,
+        options: cosim::Options,
+        recorded: Vec<Endpoint>,
+        /// Each design variable's component and value reference.
+        design: Vec<(usize, String, u32)>,
+        /// The spec's other values (`COMPONENT.NAME=VALUE`), then the design's.
+        overrides: Vec<(usize, Assignment)>,
+        fixed: usize,
+        warnings: Vec<String>,
+    },
+}
+
+/// One worker's evaluator: an FMU session (or a system's master) reused for every design.
 pub struct DesignEvaluator<'a> {
-    fmu: &'a Fmu,
-    session: Session<'a>,
-    recorded: Vec<String>,
+    runner: Runner<'a>,
     spec: &'a ObjectiveSpec,
-    design_references: Vec<(String, u32)>,
     filter: Option<WeightingFilter>,
-    /// The multi-axis objectives' weighting and health factor per axis, the axes recorded
-    /// first in the spec's order.
     axis_filters: Vec<(WeightingFilter, f64)>,
-    assignments: Vec<Assignment>,
-    /// The peak magnitude of each recorded output in the last run.
     peaks: Vec<f64>,
-    /// For each constraint of the spec, the position of its output in `recorded`.
     constraint_columns: Vec<usize>,
     failures: Option<&'a FailureLog>,
 }
 
+/// The outputs a spec records (the objective's, then the constraints'), and where each
+/// constraint's output is among them.
+fn recorded_outputs(spec: &ObjectiveSpec) -> Result<(Vec<String>, Vec<usize>), ObjectiveError> {
+    let mut recorded = if spec.kind.is_multi_axis() {
+        if spec.axes.is_empty() {
+            return Err(ObjectiveError::Variable {
+                name: "objective".into(),
+                reason: "a8 and av need the outputs to rate and their axes".into(),
+            });
+        }
+        spec.axes.iter().map(|rated| rated.output.clone()).collect()
+    } else {
+        vec![spec.output.clone()]
+    };
+    for constraint in &spec.constraints {
+        if !recorded.contains(&constraint.output) {
+            recorded.push(constraint.output.clone());
+        }
+    }
+    let constraint_columns = spec
+        .constraints
+        .iter()
+        .map(|constraint| {
+            recorded
+                .iter()
+                .position(|name| *name == constraint.output)
+                .unwrap_or(0)
+        })
+        .collect();
+    Ok((recorded, constraint_columns))
+}
+
 impl<'a> DesignEvaluator<'a> {
+    /// An evaluator of designs of `fmu`.
     pub fn new(
         fmu: &'a Fmu,
         spec: &'a ObjectiveSpec,
         variables: &[Variable],
     ) -> Result<Self, ObjectiveError> {
-        let mut recorded = if spec.kind.is_multi_axis() {
-            if spec.axes.is_empty() {
-                return Err(ObjectiveError::Variable {
-                    name: "objective".into(),
-                    reason: "a8 and av need the outputs to rate and their axes".into(),
-                });
-            }
-            spec.axes.iter().map(|rated| rated.output.clone()).collect()
-        } else {
-            vec![spec.output.clone()]
-        };
-        for constraint in &spec.constraints {
-            if !recorded.contains(&constraint.output) {
-                recorded.push(constraint.output.clone());
-            }
-        }
-        let recorded_count = recorded.len();
-        let constraint_columns = spec
-            .constraints
-            .iter()
-            .map(|constraint| {
-                recorded
-                    .iter()
-                    .position(|name| *name == constraint.output)
-                    .unwrap_or(0)
-            })
-            .collect();
+        let (recorded, constraint_columns) = recorded_outputs(spec)?;
         let mut session = Session::new(fmu, &recorded)?;
         session.set_time_limit(spec.time_limit_s.map(std::time::Duration::from_secs_f64));
         let design_references = variables
@@ -224,6 +269,71 @@ impl<'a> DesignEvaluator<'a> {
                 Ok((info.name.clone(), info.value_reference))
             })
             .collect::<Result<_, FmuError>>()?;
+        let count = recorded.len();
+        let runner = Runner::Fmu {
+            fmu,
+            session,
+            recorded,
+            design_references,
+            assignments: Vec::new(),
+        };
+        Self::with_runner(runner, spec, count, constraint_columns)
+    }
+
+    /// An evaluator of designs of a system of FMUs, run by `options`: every name (the
+    /// outputs, the variables, the spec's other values) is `COMPONENT.NAME`.
+    pub fn for_system(
+        system: &'a System,
+        options: cosim::Options,
+        spec: &'a ObjectiveSpec,
+        variables: &[Variable],
+        settings: &[String],
+    ) -> Result<Self, ObjectiveError> {
+        let (names, constraint_columns) = recorded_outputs(spec)?;
+        let system_error = |reason: String| ObjectiveError::Variable {
+            name: "system".into(),
+            reason,
+        };
+        let recorded = names
+            .iter()
+            .map(|name| system.endpoint(name).map_err(system_error))
+            .collect::<Result<Vec<_>, _>>()?;
+        let design = variables
+            .iter()
+            .map(|variable| {
+                let endpoint = system.endpoint(variable.name()).map_err(system_error)?;
+                let name = variable
+                    .name()
+                    .split_once('.')
+                    .map_or("", |(_, name)| name)
+                    .to_string();
+                Ok((endpoint.component, name, endpoint.value_reference))
+            })
+            .collect::<Result<Vec<_>, ObjectiveError>>()?;
+        let overrides = settings
+            .iter()
+            .map(|text| system.setting(text).map_err(system_error))
+            .collect::<Result<Vec<_>, _>>()?;
+        let count = recorded.len();
+        let runner = Runner::System {
+            system,
+            master: Master::new(system)?,
+            options,
+            recorded,
+            design,
+            fixed: overrides.len(),
+            overrides,
+            warnings: Vec::new(),
+        };
+        Self::with_runner(runner, spec, count, constraint_columns)
+    }
+
+    fn with_runner(
+        runner: Runner<'a>,
+        spec: &'a ObjectiveSpec,
+        recorded_count: usize,
+        constraint_columns: Vec<usize>,
+    ) -> Result<Self, ObjectiveError> {
         let rate = 1.0 / spec.experiment.step_size;
         let filter = match spec.kind {
             ObjectiveKind::Wk => Some(WeightingFilter::new(Weighting::Wk, rate)?),
@@ -243,48 +353,32 @@ impl<'a> DesignEvaluator<'a> {
             Vec::new()
         };
         Ok(DesignEvaluator {
-            fmu,
-            session,
-            recorded,
+            runner,
             spec,
-            design_references,
             filter,
             axis_filters,
-            assignments: Vec::new(),
             peaks: vec![0.0; recorded_count],
             constraint_columns,
             failures: None,
         })
     }
 
-    /// Makes [`DesignEvaluator::evaluate`] score a design whose simulation fails (an FMU
-    /// call returning Discard, Error or Fatal, or a non-finite objective) as infeasible and
-    /// note it in `log`, instead of stopping the run.
+    /// Failed simulations become infeasible designs, noted in `log`, instead of errors.
     pub fn tolerating_failures(mut self, log: &'a FailureLog) -> Self {
         self.failures = Some(log);
         self
     }
 
-    /// What the FMU warned of in the last design's run, each once.
-    pub fn take_warnings(&self) -> Vec<String> {
-        self.session.take_warnings()
+    /// What the FMUs warned of in the last run, each once.
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        match &mut self.runner {
+            Runner::Fmu { session, .. } => session.take_warnings(),
+            Runner::System { warnings, .. } => std::mem::take(warnings),
+        }
     }
 
-    /// Simulates the design and measures it.
+    /// Simulates the design `values` and measures its objective and constraint violation.
     pub fn measure(&mut self, values: &[f64]) -> Result<DesignMeasures, ObjectiveError> {
-        self.assignments.clear();
-        self.assignments.extend(self.spec.fixed.iter().cloned());
-        for ((name, value_reference), &value) in self.design_references.iter().zip(values) {
-            self.assignments.push(Assignment {
-                name: name.clone(),
-                value_reference: *value_reference,
-                value: Value::Real(value),
-            });
-        }
-        // Measured as the run goes, with nothing stored: the objective's r.m.s. (of the
-        // weighted output when the objective is Wk) and each recorded output's peak. The
-        // sums run in the order of the samples, as `root_mean_square` and `peak_magnitude`
-        // sum a stored trace, so the numbers are the same.
         let mut weighting = self.filter.as_ref().map(WeightingFilter::stream);
         let mut axis_streams: Vec<_> = self
             .axis_filters
@@ -296,29 +390,75 @@ impl<'a> DesignEvaluator<'a> {
         let mut samples = 0usize;
         let peaks = &mut self.peaks;
         peaks.iter_mut().for_each(|peak| *peak = 0.0);
-        self.session
-            .run_with(&self.assignments, &self.spec.experiment, |_, values| {
-                // The objective's output (or its axes' outputs) is recorded first.
-                if axis_streams.is_empty() {
-                    let value = match weighting.as_mut() {
-                        None => values[0],
-                        Some(stream) => stream.process(values[0]),
-                    };
-                    squares += value * value;
-                } else {
-                    for ((stream, sum), value) in
-                        axis_streams.iter_mut().zip(&mut axis_squares).zip(values)
-                    {
-                        let weighted = stream.process(*value);
-                        *sum += weighted * weighted;
-                    }
+        let mut consume = |values: &[f64]| {
+            if axis_streams.is_empty() {
+                let value = match weighting.as_mut() {
+                    None => values[0],
+                    Some(stream) => stream.process(values[0]),
+                };
+                squares += value * value;
+            } else {
+                for ((stream, sum), value) in
+                    axis_streams.iter_mut().zip(&mut axis_squares).zip(values)
+                {
+                    let weighted = stream.process(*value);
+                    *sum += weighted * weighted;
                 }
-                samples += 1;
-                for (peak, value) in peaks.iter_mut().zip(values) {
-                    *peak = peak.max(value.abs());
+            }
+            samples += 1;
+            for (peak, value) in peaks.iter_mut().zip(values) {
+                *peak = peak.max(value.abs());
+            }
+        };
+        match &mut self.runner {
+            Runner::Fmu {
+                session,
+                design_references,
+                assignments,
+                ..
+            } => {
+                assignments.clear();
+                assignments.extend(self.spec.fixed.iter().cloned());
+                for ((name, value_reference), &value) in design_references.iter().zip(values) {
+                    assignments.push(Assignment {
+                        name: name.clone(),
+                        value_reference: *value_reference,
+                        value: Value::Real(value),
+                    });
                 }
-                Ok(())
-            })?;
+                session.run_with(assignments, &self.spec.experiment, |_, values| {
+                    consume(values);
+                    Ok(())
+                })?;
+            }
+            Runner::System {
+                master,
+                options,
+                recorded,
+                design,
+                overrides,
+                fixed,
+                warnings,
+                ..
+            } => {
+                overrides.truncate(*fixed);
+                for ((component, name, value_reference), &value) in design.iter().zip(values) {
+                    overrides.push((
+                        *component,
+                        Assignment {
+                            name: name.clone(),
+                            value_reference: *value_reference,
+                            value: Value::Real(value),
+                        },
+                    ));
+                }
+                let summary = master.run(options, overrides, recorded, |_, values| {
+                    consume(values);
+                    Ok(())
+                })?;
+                *warnings = summary.warnings;
+            }
+        }
         let count = samples.max(1) as f64;
         let factored: Vec<f64> = axis_squares
             .iter()
@@ -366,6 +506,11 @@ impl<'a> DesignEvaluator<'a> {
             Err(ObjectiveError::Fmu(
                 error @ (FmuError::Call { .. } | FmuError::TimedOut { .. }),
             )) => error.to_string(),
+            Err(ObjectiveError::Cosim(error))
+                if matches!(*error, cosim::CosimError::Component { .. }) =>
+            {
+                error.to_string()
+            }
             Err(error) => return Err(error),
         };
         if let Ok(mut failures) = log.lock() {
@@ -374,13 +519,24 @@ impl<'a> DesignEvaluator<'a> {
                 reason,
             });
         }
-        if self.session.is_lost() {
-            self.session = Session::new(self.fmu, &self.recorded)?;
-            self.session.set_time_limit(
-                self.spec
-                    .time_limit_s
-                    .map(std::time::Duration::from_secs_f64),
-            );
+        match &mut self.runner {
+            Runner::Fmu {
+                fmu,
+                session,
+                recorded,
+                ..
+            } => {
+                if session.is_lost() {
+                    *session = Session::new(fmu, recorded)?;
+                    session.set_time_limit(
+                        self.spec
+                            .time_limit_s
+                            .map(std::time::Duration::from_secs_f64),
+                    );
+                }
+            }
+            // The components' instances may be in any state after a failure: new ones.
+            Runner::System { system, master, .. } => *master = Master::new(system)?,
         }
         Ok(Evaluation::new(f64::INFINITY, f64::INFINITY))
     }

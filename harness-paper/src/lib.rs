@@ -16,4 +16,5 @@ pub mod published;
 pub mod report;
 pub mod reproduce;
 pub mod road_response;
+pub mod semi_active;
 pub mod study;

@@ -29,6 +29,8 @@ pub struct Report {
     pub spectra: Vec<SpectrumEntry>,
     pub half_car: HalfCarSection,
     pub expected: crate::expected_section::ExpectedSection,
+    /// The semi-active seat, when the reproduction had its system.
+    pub semi_active: Option<crate::semi_active::SemiActiveSection>,
     pub flaws: FlawsSection,
 }
 

@@ -44,6 +44,9 @@ pub struct ReproduceSettings {
     pub generations: usize,
     /// Worker threads (0: one per core).
     pub threads: usize,
+    /// The semi-active seat's SSP system (`examples/semi-active.ssp`); without one the
+    /// report has no semi-active section.
+    pub semi_active_system: Option<PathBuf>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -60,6 +63,10 @@ pub enum ReproduceError {
     Plot(#[from] PlotError),
     #[error(transparent)]
     Expected(#[from] crate::expected_section::ExpectedSectionError),
+    #[error(transparent)]
+    SemiActive(#[from] crate::semi_active::SemiActiveError),
+    #[error(transparent)]
+    Ssp(#[from] harness_core::ssp::SspError),
     #[error("{0}")]
     Settings(String),
 }
@@ -290,6 +297,26 @@ pub fn reproduce(
         out,
     )?;
 
+    let semi_active = match &settings.semi_active_system {
+        None => None,
+        Some(path) => {
+            progress.stage("semi-active seat: the system");
+            let system = harness_core::cosim::load(path, &fmu.limits)?;
+            Some(crate::semi_active::semi_active_section(
+                fmu,
+                &system,
+                &crate::semi_active::SemiActiveSettings {
+                    population: settings.population,
+                    generations: settings.generations,
+                    seed: settings.seeds.first().copied().unwrap_or(1),
+                    threads: settings.threads,
+                },
+                out,
+                progress,
+            )?)
+        }
+    };
+
     progress.stage("pitch drift");
     let long = Experiment::new(0.0, 60.0, 0.002)?;
     let long_run = harness_core::fmu::simulate(fmu, &[], &long, &["pitch_angle".to_string()])?;
@@ -387,6 +414,7 @@ pub fn reproduce(
             spectrum: half_car_spectrum,
         },
         expected,
+        semi_active,
         flaws: FlawsSection {
             baseline_pitch: baseline.final_pitch,
             paper_pitch: paper.final_pitch,

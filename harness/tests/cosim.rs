@@ -41,9 +41,18 @@ fn the_example_runs_and_rates_the_seat() {
     packed_fmu();
     let (success, stdout, stderr) = harness(&["cosim", "examples/semi-active.ssp", "--stop", "10"]);
     assert!(success, "{stderr}");
-    assert!(stdout.contains("seat, controller; 3 connections"), "{stdout}");
-    assert!(stdout.contains("axis z (seat.seat_acceleration, Wk, 10 s at 500 Hz)"), "{stdout}");
-    assert!(stdout.contains("axis x (seat.seat_acceleration_x"), "{stdout}");
+    assert!(
+        stdout.contains("seat, controller; 3 connections"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("axis z (seat.seat_acceleration, Wk, 10 s at 500 Hz)"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("axis x (seat.seat_acceleration_x"),
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -63,7 +72,10 @@ fn a_folder_an_ssd_and_an_archive_are_the_same_system() {
         assert!(success, "{stderr}");
         std::fs::read_to_string(out).unwrap()
     };
-    let archive = run(&workspace_root().join("examples/semi-active.ssp"), "archive.csv");
+    let archive = run(
+        &workspace_root().join("examples/semi-active.ssp"),
+        "archive.csv",
+    );
     assert_eq!(run(&copy, "folder.csv"), archive);
     assert_eq!(run(&copy.join("SystemStructure.ssd"), "ssd.csv"), archive);
 }
@@ -91,84 +103,155 @@ fn jacobi_delays_each_connection_by_one_step_and_gauss_seidel_does_not() {
         let mut reader = csv::Reader::from_path(out).unwrap();
         let rows: Vec<Vec<f64>> = reader
             .records()
-            .map(|row| row.unwrap().iter().map(|value| value.parse().unwrap()).collect())
+            .map(|row| {
+                row.unwrap()
+                    .iter()
+                    .map(|value| value.parse().unwrap())
+                    .collect()
+            })
             .collect();
         rows
     };
     let jacobi = trace("jacobi");
     let gauss_seidel = trace("gauss-seidel");
     for k in 1..jacobi.len() {
-        assert_eq!(jacobi[k][2], jacobi[k - 1][1], "Jacobi: controller input at row {k}");
-        assert_eq!(jacobi[k][3], jacobi[k - 1][4], "Jacobi: seat input at row {k}");
-        assert_eq!(gauss_seidel[k][2], gauss_seidel[k][1], "Gauss-Seidel: same instant");
-        assert_eq!(gauss_seidel[k][3], gauss_seidel[k - 1][4], "Gauss-Seidel: seat input");
+        assert_eq!(
+            jacobi[k][2],
+            jacobi[k - 1][1],
+            "Jacobi: controller input at row {k}"
+        );
+        assert_eq!(
+            jacobi[k][3],
+            jacobi[k - 1][4],
+            "Jacobi: seat input at row {k}"
+        );
+        assert_eq!(
+            gauss_seidel[k][2], gauss_seidel[k][1],
+            "Gauss-Seidel: same instant"
+        );
+        assert_eq!(
+            gauss_seidel[k][3],
+            gauss_seidel[k - 1][4],
+            "Gauss-Seidel: seat input"
+        );
     }
     assert_ne!(jacobi, gauss_seidel);
 }
 
 #[test]
 fn broken_systems_are_refused_naming_the_element() {
-    let cases: [(&str, fn(String) -> String, &[&str]); 11] = [
+    /// What is broken, how, and what the message must say.
+    type Case<'a> = (&'a str, fn(String) -> String, &'a [&'a str]);
+    let cases: [Case; 11] = [
         (
             "an unknown variable, with a suggestion",
             |text| text.replace("name=\"seat_travel\" kind", "name=\"seat_travle\" kind"),
-            &["<ssd:Connector name=\"seat_travle\"", "has no variable", "seat_travel"],
+            &[
+                "<ssd:Connector name=\"seat_travle\"",
+                "has no variable",
+                "seat_travel",
+            ],
         ),
         (
             "a connector's type",
-            |text| text.replace(
-                "<ssd:Connector name=\"c2_command\" kind=\"input\"><ssc:Real/>",
-                "<ssd:Connector name=\"c2_command\" kind=\"input\"><ssc:Integer/>",
-            ),
-            &["<ssd:Connector name=\"c2_command\"", "declared Integer", "is Real"],
+            |text| {
+                text.replace(
+                    "<ssd:Connector name=\"c2_command\" kind=\"input\"><ssc:Real/>",
+                    "<ssd:Connector name=\"c2_command\" kind=\"input\"><ssc:Integer/>",
+                )
+            },
+            &[
+                "<ssd:Connector name=\"c2_command\"",
+                "declared Integer",
+                "is Real",
+            ],
         ),
         (
             "a connector's kind",
-            |text| text.replace(
-                "<ssd:Connector name=\"seat_velocity\" kind=\"output\">",
-                "<ssd:Connector name=\"seat_velocity\" kind=\"input\">",
-            ),
-            &["<ssd:Connector name=\"seat_velocity\"", "declared input", "an output"],
+            |text| {
+                text.replace(
+                    "<ssd:Connector name=\"seat_velocity\" kind=\"output\">",
+                    "<ssd:Connector name=\"seat_velocity\" kind=\"input\">",
+                )
+            },
+            &[
+                "<ssd:Connector name=\"seat_velocity\"",
+                "declared input",
+                "an output",
+            ],
         ),
         (
             "an input to an input",
-            |text| text.replace(
+            |text| {
+                text.replace(
                 "startElement=\"controller\" startConnector=\"c2_command\" endElement=\"seat\"",
                 "startElement=\"controller\" startConnector=\"seat_velocity\" endElement=\"seat\"",
-            ),
-            &["<ssd:Connection startElement=\"controller\"", "is an input variable", "from an output to an input"],
+            )
+            },
+            &[
+                "<ssd:Connection startElement=\"controller\"",
+                "is an input variable",
+                "from an output to an input",
+            ],
         ),
         (
             "an input fed twice",
-            |text| text.replace(
+            |text| {
+                text.replace(
                 "startConnector=\"seat_mount_velocity\" endElement=\"controller\" endConnector=\"mount_velocity\"",
                 "startConnector=\"seat_mount_velocity\" endElement=\"controller\" endConnector=\"seat_velocity\"",
-            ),
+            )
+            },
             &["the input controller.seat_velocity is already fed by"],
         ),
         (
             "an unknown component",
-            |text| text.replace("endElement=\"controller\" endConnector=\"mount_velocity\"", "endElement=\"control\" endConnector=\"mount_velocity\""),
+            |text| {
+                text.replace(
+                    "endElement=\"controller\" endConnector=\"mount_velocity\"",
+                    "endElement=\"control\" endConnector=\"mount_velocity\"",
+                )
+            },
             &["no component \"control\""],
         ),
         (
             "a bad parameter value",
-            |text| text.replace("<ssv:Real value=\"20000\" unit=\"N.s/m\"/></ssv:Parameter>\n                </ssv:Parameters>", "<ssv:Real value=\"-5\" unit=\"N.s/m\"/></ssv:Parameter>\n                </ssv:Parameters>"),
-            &["<ssv:Parameter name=\"c2_max\"", "c2_max", "below its minimum"],
+            |text| {
+                text.replace("<ssv:Real value=\"20000\" unit=\"N.s/m\"/></ssv:Parameter>\n                </ssv:Parameters>", "<ssv:Real value=\"-5\" unit=\"N.s/m\"/></ssv:Parameter>\n                </ssv:Parameters>")
+            },
+            &[
+                "<ssv:Parameter name=\"c2_max\"",
+                "c2_max",
+                "below its minimum",
+            ],
         ),
         (
             "an unknown enumeration item",
-            |text| text.replace("<ssv:Enumeration value=\"D\"/>", "<ssv:Enumeration value=\"Z\"/>"),
+            |text| {
+                text.replace(
+                    "<ssv:Enumeration value=\"D\"/>",
+                    "<ssv:Enumeration value=\"Z\"/>",
+                )
+            },
             &["<ssv:Parameter name=\"road_class\"", "\"Z\" is not one of"],
         ),
         (
             "a missing FMU",
             |text| text.replace("resources/SeatController.fmu", "resources/Nothing.fmu"),
-            &["<ssd:Component name=\"controller\"", "resources/Nothing.fmu", "does not exist"],
+            &[
+                "<ssd:Component name=\"controller\"",
+                "resources/Nothing.fmu",
+                "does not exist",
+            ],
         ),
         (
             "a connection to the system",
-            |text| text.replace("<ssd:Connection startElement=\"seat\" startConnector=\"seat_velocity\"", "<ssd:Connection startConnector=\"seat_velocity\""),
+            |text| {
+                text.replace(
+                    "<ssd:Connection startElement=\"seat\" startConnector=\"seat_velocity\"",
+                    "<ssd:Connection startConnector=\"seat_velocity\"",
+                )
+            },
             &["the system's own connectors"],
         ),
         (
@@ -201,7 +284,10 @@ fn an_algebraic_loop_is_refused_for_gauss_seidel_only() {
     });
     let stderr = refused(&path, &["--algorithm", "gauss-seidel"]);
     assert!(stderr.contains("algebraic loop"), "{stderr}");
-    assert!(stderr.contains("startConnector=\"seat_damper_force\""), "{stderr}");
+    assert!(
+        stderr.contains("startConnector=\"seat_damper_force\""),
+        "{stderr}"
+    );
     assert!(stderr.contains("startConnector=\"c2_command\""), "{stderr}");
     let (success, _, stderr) = harness(&["cosim", path.to_str().unwrap(), "--stop", "0.1"]);
     assert!(success, "{stderr}");
@@ -221,15 +307,21 @@ fn hostile_archives_are_refused() {
     write_zip(&empty, &[("readme.txt", b"nothing")]);
     assert!(refused(&empty, &[]).contains("no SystemStructure.ssd"));
     // An archive's components must be inside it.
-    let text = std::fs::read_to_string(workspace_root().join("examples/systems/semi-active/SystemStructure.ssd"))
-        .unwrap()
-        .replace("resources/SeatHarvester.fmu", "../SeatHarvester.fmu");
+    let text = std::fs::read_to_string(
+        workspace_root().join("examples/systems/semi-active/SystemStructure.ssd"),
+    )
+    .unwrap()
+    .replace("resources/SeatHarvester.fmu", "../SeatHarvester.fmu");
     let outside = folder.path().join("outside.ssp");
     let parameters =
-        std::fs::read(workspace_root().join("examples/systems/semi-active/controller.ssv")).unwrap();
+        std::fs::read(workspace_root().join("examples/systems/semi-active/controller.ssv"))
+            .unwrap();
     write_zip(
         &outside,
-        &[("SystemStructure.ssd", text.as_bytes()), ("controller.ssv", &parameters)],
+        &[
+            ("SystemStructure.ssd", text.as_bytes()),
+            ("controller.ssv", &parameters),
+        ],
     );
     let stderr = refused(&outside, &[]);
     assert!(stderr.contains("lies outside the archive"), "{stderr}");

@@ -22,7 +22,7 @@
 //! Recorded values at t_n + h are read after every component has stepped and before the new
 //! inputs are set: an input's value is the one it had during the step.
 
-use crate::fmu::{Experiment, FmuError, Participant, ValueType};
+use crate::fmu::{Assignment, Experiment, FmuError, Participant, ValueType};
 
 use super::system::{Endpoint, Link, System};
 
@@ -117,106 +117,152 @@ pub fn run(
     system: &System,
     options: &Options,
     recorded: &[Endpoint],
-    mut sample: impl FnMut(f64, &[f64]) -> Result<(), String>,
+    sample: impl FnMut(f64, &[f64]) -> Result<(), String>,
 ) -> Result<RunSummary, CosimError> {
-    let order = step_order(system, options)?;
-    let mut participants = Vec::with_capacity(system.components.len());
-    for (index, component) in system.components.iter().enumerate() {
-        let participant = Participant::new(&component.fmu, &component.name).map_err(|error| {
-            CosimError::Component {
-                component: system.components[index].name.clone(),
-                error,
-            }
-        })?;
-        participants.push(participant);
+    Master::new(system)?.run(options, &[], recorded, sample)
+}
+
+/// The master of a system, with one instance per component, reused from run to run (through
+/// `fmi2Reset`), as the optimiser runs the same system many times.
+pub struct Master<'a> {
+    run: Run<'a>,
+    used: bool,
+}
+
+impl<'a> Master<'a> {
+    /// Instantiates every component.
+    pub fn new(system: &'a System) -> Result<Master<'a>, CosimError> {
+        let mut participants = Vec::with_capacity(system.components.len());
+        for component in &system.components {
+            let participant =
+                Participant::new(&component.fmu, &component.name).map_err(|error| {
+                    CosimError::Component {
+                        component: component.name.clone(),
+                        error,
+                    }
+                })?;
+            participants.push(participant);
+        }
+        Ok(Master {
+            run: Run {
+                system,
+                participants,
+            },
+            used: false,
+        })
     }
-    let mut run = Run {
-        system,
-        participants,
-    };
-    let experiment = options.experiment;
-    let start = experiment.start_time;
-    for index in 0..system.components.len() {
-        for assignment in &system.components[index].assignments {
+
+    /// One run: the system's parameter values, then `overrides` (component index and
+    /// value), initialisation and the steps, handing the values of `recorded` at every
+    /// communication point to `sample`.
+    pub fn run(
+        &mut self,
+        options: &Options,
+        overrides: &[(usize, Assignment)],
+        recorded: &[Endpoint],
+        mut sample: impl FnMut(f64, &[f64]) -> Result<(), String>,
+    ) -> Result<RunSummary, CosimError> {
+        let run = &mut self.run;
+        let system = run.system;
+        let order = step_order(system, options)?;
+        if self.used {
+            for index in 0..system.components.len() {
+                run.participants[index].reset().map_err(run.fail(index))?;
+            }
+        }
+        self.used = true;
+        let experiment = options.experiment;
+        let start = experiment.start_time;
+        for index in 0..system.components.len() {
+            // Warnings are those of this run.
+            run.participants[index].take_warnings();
+            let own = system.components[index].assignments.iter();
+            let extra = overrides
+                .iter()
+                .filter(|(component, _)| *component == index)
+                .map(|(_, assignment)| assignment);
+            for assignment in own.chain(extra) {
+                run.participants[index]
+                    .apply(assignment, None)
+                    .map_err(run.fail(index))?;
+            }
             run.participants[index]
-                .apply(assignment, None)
+                .setup_experiment(start, Some(experiment.stop_time))
+                .map_err(run.fail(index))?;
+            run.participants[index]
+                .enter_initialization_mode(start)
                 .map_err(run.fail(index))?;
         }
-        run.participants[index]
-            .setup_experiment(start, Some(experiment.stop_time))
-            .map_err(run.fail(index))?;
-        run.participants[index]
-            .enter_initialization_mode(start)
-            .map_err(run.fail(index))?;
-    }
-    let all_links: Vec<&Link> = system.links.iter().collect();
-    for _ in 0..system.components.len() {
+        let all_links: Vec<&Link> = system.links.iter().collect();
+        for _ in 0..system.components.len() {
+            run.pass(&all_links, start)?;
+        }
+        for index in 0..system.components.len() {
+            run.participants[index]
+                .exit_initialization_mode(start)
+                .map_err(run.fail(index))?;
+        }
+        let mut values = vec![0.0; recorded.len()];
+        let mut record =
+            |run: &mut Run, time: f64, values: &mut Vec<f64>| -> Result<(), CosimError> {
+                for (slot, endpoint) in values.iter_mut().zip(recorded) {
+                    *slot = run.read(endpoint, time)?;
+                }
+                sample(time, values).map_err(CosimError::Sample)
+            };
+        record(run, start, &mut values)?;
         run.pass(&all_links, start)?;
-    }
-    for index in 0..system.components.len() {
-        run.participants[index]
-            .exit_initialization_mode(start)
-            .map_err(run.fail(index))?;
-    }
-    let mut values = vec![0.0; recorded.len()];
-    let mut record = |run: &mut Run, time: f64, values: &mut Vec<f64>| -> Result<(), CosimError> {
-        for (slot, endpoint) in values.iter_mut().zip(recorded) {
-            *slot = run.read(endpoint, time)?;
+        // The links into each component, for Gauss–Seidel.
+        let links_into: Vec<Vec<&Link>> = (0..system.components.len())
+            .map(|index| {
+                system
+                    .links
+                    .iter()
+                    .filter(|link| link.to.component == index)
+                    .collect()
+            })
+            .collect();
+        let steps = experiment.steps();
+        let mut time = start;
+        for step in 1..=steps {
+            let next = experiment.time(step);
+            match options.algorithm {
+                Algorithm::Jacobi => {
+                    for index in 0..system.components.len() {
+                        run.participants[index]
+                            .do_step(time, next - time)
+                            .map_err(run.fail(index))?;
+                    }
+                }
+                Algorithm::GaussSeidel => {
+                    for &index in &order {
+                        run.pass(&links_into[index], time)?;
+                        run.participants[index]
+                            .do_step(time, next - time)
+                            .map_err(run.fail(index))?;
+                    }
+                }
+            }
+            time = next;
+            record(run, time, &mut values)?;
+            if options.algorithm == Algorithm::Jacobi {
+                run.pass(&all_links, time)?;
+            }
         }
-        sample(time, values).map_err(CosimError::Sample)
-    };
-    record(&mut run, start, &mut values)?;
-    run.pass(&all_links, start)?;
-    // The links into each component, for Gauss–Seidel.
-    let links_into: Vec<Vec<&Link>> = (0..system.components.len())
-        .map(|index| {
-            system
-                .links
-                .iter()
-                .filter(|link| link.to.component == index)
-                .collect()
+        let mut warnings = Vec::new();
+        for index in 0..system.components.len() {
+            run.participants[index]
+                .terminate(time)
+                .map_err(run.fail(index))?;
+            for warning in run.participants[index].take_warnings() {
+                warnings.push(format!("{}: {warning}", system.components[index].name));
+            }
+        }
+        Ok(RunSummary {
+            warnings,
+            samples: usize::try_from(steps + 1).unwrap_or(usize::MAX),
         })
-        .collect();
-    let steps = experiment.steps();
-    let mut time = start;
-    for step in 1..=steps {
-        let next = experiment.time(step);
-        match options.algorithm {
-            Algorithm::Jacobi => {
-                for index in 0..system.components.len() {
-                    run.participants[index]
-                        .do_step(time, next - time)
-                        .map_err(run.fail(index))?;
-                }
-            }
-            Algorithm::GaussSeidel => {
-                for &index in &order {
-                    run.pass(&links_into[index], time)?;
-                    run.participants[index]
-                        .do_step(time, next - time)
-                        .map_err(run.fail(index))?;
-                }
-            }
-        }
-        time = next;
-        record(&mut run, time, &mut values)?;
-        if options.algorithm == Algorithm::Jacobi {
-            run.pass(&all_links, time)?;
-        }
     }
-    let mut warnings = Vec::new();
-    for index in 0..system.components.len() {
-        run.participants[index]
-            .terminate(time)
-            .map_err(run.fail(index))?;
-        for warning in run.participants[index].take_warnings() {
-            warnings.push(format!("{}: {warning}", system.components[index].name));
-        }
-    }
-    Ok(RunSummary {
-        warnings,
-        samples: usize::try_from(steps + 1).unwrap_or(usize::MAX),
-    })
 }
 
 /// The Gauss–Seidel order, checked for algebraic loops (the Jacobi scheme needs neither).

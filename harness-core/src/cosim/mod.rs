@@ -5,5 +5,5 @@
 pub mod master;
 pub mod system;
 
-pub use master::{record, run, Algorithm, CosimError, Options, Recording, RunSummary};
+pub use master::{record, run, Algorithm, CosimError, Master, Options, Recording, RunSummary};
 pub use system::{load, Endpoint, Link, LoadedComponent, System};

@@ -72,16 +72,30 @@ impl System {
     /// Adds `COMPONENT.NAME=VALUE` to that component's parameter values, after those of
     /// the SSD (so it wins), checked against its model description.
     pub fn set(&mut self, text: &str) -> Result<(), String> {
+        let (component, assignment) = self.setting(text)?;
+        self.components[component].assignments.push(assignment);
+        Ok(())
+    }
+
+    /// `COMPONENT.NAME=VALUE` as the component's index and its checked value.
+    pub fn setting(&self, text: &str) -> Result<(usize, Assignment), String> {
         let (target, value) = text
             .split_once('=')
             .ok_or_else(|| format!("\"{text}\" is not of the form COMPONENT.NAME=VALUE"))?;
         let endpoint = self.endpoint(target.trim())?;
-        let component = &mut self.components[endpoint.component];
+        let component = &self.components[endpoint.component];
         let name = target.trim().split_once('.').map_or("", |(_, name)| name);
         let assignment = Assignment::new(&component.fmu.info, name, value.trim())
             .map_err(|error| error.to_string())?;
-        component.assignments.push(assignment);
-        Ok(())
+        Ok((endpoint.component, assignment))
+    }
+
+    /// The model description's entry of `component.variable`.
+    pub fn variable_info(&self, qualified: &str) -> Result<&VariableInfo, String> {
+        let endpoint = self.endpoint(qualified)?;
+        let info = &self.components[endpoint.component].fmu.info;
+        let name = qualified.split_once('.').map_or("", |(_, name)| name);
+        fmu::find_variable(info, name).map_err(|error| error.to_string())
     }
 
     pub fn component_names(&self) -> Vec<&str> {

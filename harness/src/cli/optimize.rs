@@ -4,7 +4,7 @@
 use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::Args;
 use harness_core::design::{describe, optimize, write_outputs, OptimizeSettings};
 use harness_core::objective::{ObjectiveKind, PeakConstraint};
@@ -18,7 +18,9 @@ use harness_core::objective::{ObjectiveKind, PeakConstraint};
                   harness optimize --objective wk --constraint seat_displacement<=0.02 --json"
 )]
 pub struct OptimizeArguments {
-    /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
+    /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu), or a system
+    /// of FMUs in SSP 1.0 (.ssp, .ssd, or a folder with SystemStructure.ssd), whose names
+    /// are then COMPONENT.NAME.
     fmu: Option<PathBuf>,
     #[command(flatten)]
     settings: DesignArguments,
@@ -172,16 +174,115 @@ pub fn progress_bar(generations: usize) -> indicatif::ProgressBar {
     bar
 }
 
+/// Whether `path` is an SSP system rather than an FMU.
+pub fn is_system(path: &std::path::Path) -> bool {
+    let extension = path
+        .extension()
+        .and_then(|extension| extension.to_str())
+        .map(str::to_ascii_lowercase);
+    matches!(extension.as_deref(), Some("ssp" | "ssd"))
+        || path.join(harness_core::ssp::SYSTEM_STRUCTURE).is_file()
+}
+
+impl DesignArguments {
+    /// The settings for a system: the variables must be given; the output to minimise and
+    /// the rated axes are those the components' FMUs mark, as COMPONENT.NAME.
+    fn system_settings(&self, system: &harness_core::cosim::System) -> Result<OptimizeSettings> {
+        if self.variables.is_empty() {
+            anyhow::bail!("give the design variables with --var COMPONENT.NAME=LOW:HIGH");
+        }
+        let mut axes: Vec<harness_core::objective::RatedAxis> = Vec::new();
+        for component in &system.components {
+            for marked in &component.fmu.info.rated_outputs {
+                let axis: harness_core::iso2631::Axis = marked.axis.parse().map_err(|error| {
+                    anyhow::anyhow!(
+                        "{} marks {} as axis {}: {error}",
+                        component.name,
+                        marked.variable,
+                        marked.axis
+                    )
+                })?;
+                if !axes.iter().any(|rated| rated.axis == axis) {
+                    axes.push(harness_core::objective::RatedAxis {
+                        output: format!("{}.{}", component.name, marked.variable),
+                        axis,
+                    });
+                }
+            }
+        }
+        let output = match &self.output {
+            Some(output) => output.clone(),
+            None => axes
+                .iter()
+                .find(|rated| rated.axis == harness_core::iso2631::Axis::Z)
+                .or(axes.first())
+                .map(|rated| rated.output.clone())
+                .context("no component marks an output for rating: give --output COMPONENT.NAME")?,
+        };
+        if self.objective.is_multi_axis() && axes.is_empty() {
+            anyhow::bail!(
+                "--objective {:?} rates the marked seat axes, and no component marks one",
+                self.objective
+            );
+        }
+        if self.isolate {
+            anyhow::bail!("--isolate is for single FMUs, not systems");
+        }
+        Ok(OptimizeSettings {
+            axes: if self.objective.is_multi_axis() {
+                axes
+            } else {
+                Vec::new()
+            },
+            variables: self.variables.clone(),
+            population: self.population,
+            generations: self.generations,
+            seed: self.seed,
+            stall: self.stall,
+            objective: self.objective,
+            output,
+            constraints: self.constraints.clone(),
+            set: self.set.clone(),
+            stop: self.stop,
+            step: self.step,
+            threads: self.threads,
+            no_check: self.no_check,
+            time_limit_s: Some(self.timeout),
+            isolation: None,
+        })
+    }
+}
+
 pub fn run(arguments: OptimizeArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
-    let fmu = harness_core::fmu::open_with(&path, limits)?;
-    let settings = arguments.settings.settings(&fmu)?;
-    let bar = progress_bar(settings.generations);
-    let report = optimize(&fmu, &settings, |record| {
-        bar.set_position(record.generation as u64 + 1);
-        bar.set_message(format!("{:.6}", record.best_objective));
-    })?;
-    bar.finish_and_clear();
+    let bar_for = |generations: usize| progress_bar(generations);
+    let report = if is_system(&path) {
+        let system = harness_core::cosim::load(&path, limits)?;
+        let settings = arguments.settings.system_settings(&system)?;
+        let options = harness_core::cosim::Options {
+            experiment: harness_core::fmu::Experiment::new(0.0, settings.stop, settings.step)?,
+            algorithm: harness_core::cosim::Algorithm::Jacobi,
+            order: None,
+        };
+        let bar = bar_for(settings.generations);
+        let report =
+            harness_core::design::optimize_system(&system, &options, &settings, |record| {
+                bar.set_position(record.generation as u64 + 1);
+                bar.set_message(format!("{:.6}", record.best_objective));
+            })?;
+        bar.finish_and_clear();
+        report
+    } else {
+        let fmu = harness_core::fmu::open_with(&path, limits)?;
+        let settings = arguments.settings.settings(&fmu)?;
+        let bar = bar_for(settings.generations);
+        let report = optimize(&fmu, &settings, |record| {
+            bar.set_position(record.generation as u64 + 1);
+            bar.set_message(format!("{:.6}", record.best_objective));
+        })?;
+        bar.finish_and_clear();
+        report
+    };
     if let Some(out) = &arguments.out {
         write_outputs(&report, out)?;
     }

@@ -35,9 +35,37 @@ pub struct ReproduceArguments {
     /// Worker threads (0: one per core).
     #[arg(long, default_value_t = 0)]
     threads: usize,
+    /// The semi-active seat's SSP system (default: examples/semi-active.ssp, which
+    /// `cargo xtask pack` builds).
+    #[arg(long, value_name = "SYSTEM")]
+    semi_active: Option<PathBuf>,
+    /// Leave out the semi-active seat's section.
+    #[arg(long, conflicts_with = "semi_active")]
+    no_semi_active: bool,
     /// Print the report's data as JSON (the files are written all the same).
     #[arg(long)]
     json: bool,
+}
+
+/// The semi-active system: the one given, else `examples/semi-active.ssp` here or in the
+/// workspace the executable sits in.
+fn semi_active_system(given: Option<PathBuf>) -> Result<PathBuf> {
+    if let Some(path) = given {
+        return Ok(path);
+    }
+    let relative = std::path::Path::new("examples").join("semi-active.ssp");
+    let beside_executable = std::env::current_exe()
+        .ok()
+        .and_then(|executable| Some(executable.parent()?.parent()?.parent()?.join(&relative)));
+    std::iter::once(relative.clone())
+        .chain(beside_executable)
+        .find(|candidate| candidate.is_file())
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "{} was not found: build it with `cargo xtask pack`, give --semi-active SYSTEM, or leave the section out with --no-semi-active",
+                relative.display()
+            )
+        })
 }
 
 /// Stages on standard error, a progress bar for each GA run.
@@ -75,6 +103,11 @@ pub fn run(arguments: ReproduceArguments, limits: &ArchiveLimits) -> Result<()> 
         population: arguments.population,
         generations: arguments.generations,
         threads: arguments.threads,
+        semi_active_system: if arguments.no_semi_active {
+            None
+        } else {
+            Some(semi_active_system(arguments.semi_active.clone())?)
+        },
     };
     let report = reproduce(&fmu, &settings, &mut Terminal { bar: None })?;
     let out = &arguments.out;
