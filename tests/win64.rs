@@ -90,10 +90,16 @@ fn windows_path(path: &Path) -> String {
 }
 
 #[test]
-fn the_dll_exports_the_34_functions_and_imports_only_windows_7_system_dlls() {
-    let Some(dll) = dll("seat_harvester.dll") else {
-        return;
-    };
+fn the_dlls_export_the_34_functions_and_import_only_windows_7_system_dlls() {
+    for name in ["seat_harvester.dll", "seat_controller.dll"] {
+        let Some(dll) = dll(name) else {
+            return;
+        };
+        check_exports_and_imports(&dll);
+    }
+}
+
+fn check_exports_and_imports(dll: &Path) {
     let dump = Command::new("x86_64-w64-mingw32-objdump")
         .arg("-p")
         .arg(&dll)

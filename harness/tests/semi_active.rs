@@ -58,7 +58,10 @@ fn a_controller_held_at_one_coefficient_is_the_passive_seat() {
         column(&system, "seat.seat_acceleration"),
         column(&alone, "seat_acceleration")
     );
-    assert_eq!(column(&system, "seat.seat_travel"), column(&alone, "seat_travel"));
+    assert_eq!(
+        column(&system, "seat.seat_travel"),
+        column(&alone, "seat_travel")
+    );
 }
 
 #[test]
@@ -104,10 +107,7 @@ fn optimize_on_a_system_says_what_is_wrong() {
             vec!["--var", "controller.law=1:3"],
             "it is Integer, not Real",
         ),
-        (
-            vec!["--var", "controller.c2_command=0:1"],
-            "cannot be set",
-        ),
+        (vec!["--var", "controller.c2_command=0:1"], "cannot be set"),
     ] {
         let mut all = vec!["optimize", "examples/semi-active.ssp", "--generations", "1"];
         all.extend(arguments);
@@ -146,7 +146,11 @@ fn the_report_has_the_semi_active_section() {
         "| semi-active, groundhook, continuous",
         "| semi-active, hybrid, continuous",
     ] {
-        assert_eq!(markdown.matches(design).count(), 2, "{design} in both tables");
+        assert_eq!(
+            markdown.matches(design).count(),
+            2,
+            "{design} in both tables"
+        );
     }
     assert!(markdown.contains("Karnopp, M. J. Crosby and R. A. Harwood"));
     assert!(markdown.contains("Goncalves and M. Ahmadian"));
