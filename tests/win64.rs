@@ -102,7 +102,7 @@ fn the_dlls_export_the_34_functions_and_import_only_windows_7_system_dlls() {
 fn check_exports_and_imports(dll: &Path) {
     let dump = Command::new("x86_64-w64-mingw32-objdump")
         .arg("-p")
-        .arg(&dll)
+        .arg(dll)
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&dump.stdout);
