@@ -17,49 +17,12 @@ fn instance(name: &str) -> Instance {
 #[test]
 fn all_34_functions_are_exported() {
     let library = unsafe { libloading::Library::new(controller_library_path()) }.unwrap();
-    for name in EXPORTED {
+    for name in seat_harvester::EXPORTED_FUNCTIONS {
         let symbol: Result<libloading::Symbol<unsafe extern "C" fn()>, _> =
             unsafe { library.get(name.as_bytes()) };
         assert!(symbol.is_ok(), "{name} is not exported");
     }
 }
-
-const EXPORTED: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
 
 fn controller_library_path() -> std::path::PathBuf {
     let root = workspace_root();

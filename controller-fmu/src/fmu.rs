@@ -277,11 +277,7 @@ impl Model for SeatController {
             0 if time_value.to_bits() == 0 => None,
             _ => return Err(CallError("the serialized state's time is malformed".into())),
         };
-        let running = match machine_state {
-            MachineState::Instantiated | MachineState::InitializationMode => Some(false),
-            MachineState::StepComplete | MachineState::Terminated => Some(true),
-            MachineState::Error => None,
-        };
+        let running = machine_state.has_run();
         if running.is_some_and(|running| running != time.is_some()) {
             return Err(CallError(format!(
                 "a serialized state in {} {} a time",
@@ -314,15 +310,9 @@ impl Model for SeatController {
 mod tests {
     use super::*;
     use fmi2_export::{Instance, SavedState, VariableType};
-    use std::ffi::CString;
 
     fn instance() -> Instance<SeatController> {
-        Instance::new(Logger::new(
-            None,
-            std::ptr::null_mut(),
-            CString::new("test").unwrap(),
-            false,
-        ))
+        Instance::new(Logger::without_callback("test"))
     }
 
     fn reference(name: &str) -> u32 {

@@ -76,6 +76,13 @@ impl Logger {
         }
     }
 
+    /// A logger with no importer behind it, which drops every message (for tests and
+    /// tools that drive a model without an importer).
+    pub fn without_callback(instance_name: &str) -> Self {
+        let name = CString::new(instance_name.replace('\0', " ")).unwrap_or_default();
+        Logger::new(None, std::ptr::null_mut(), name, false)
+    }
+
     pub fn instance_name(&self) -> &CString {
         &self.instance_name
     }

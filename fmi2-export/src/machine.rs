@@ -23,6 +23,16 @@ impl MachineState {
         }
     }
 
+    /// Whether a model in this state has been initialised (a running simulation): `None`
+    /// for the Error state, which may come before or after.
+    pub fn has_run(self) -> Option<bool> {
+        match self {
+            MachineState::Instantiated | MachineState::InitializationMode => Some(false),
+            MachineState::StepComplete | MachineState::Terminated => Some(true),
+            MachineState::Error => None,
+        }
+    }
+
     pub fn bit(self) -> u8 {
         1 << (self as u8)
     }

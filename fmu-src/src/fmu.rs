@@ -239,11 +239,7 @@ impl Model for SeatFmu {
             )))
             }
         };
-        let has_simulation = match machine_state {
-            MachineState::Instantiated | MachineState::InitializationMode => Some(false),
-            MachineState::StepComplete | MachineState::Terminated => Some(true),
-            MachineState::Error => None,
-        };
+        let has_simulation = machine_state.has_run();
         if has_simulation.is_some_and(|expected| expected != running) {
             return Err(CallError(format!(
                 "a serialized state in {} {} a running simulation",
@@ -362,15 +358,9 @@ mod tests {
     use crate::model::Output;
     use crate::variables::{self, VariableType};
     use fmi2_export::{Instance, SavedState};
-    use std::ffi::CString;
 
     fn instance() -> Instance<SeatFmu> {
-        Instance::new(Logger::new(
-            None,
-            std::ptr::null_mut(),
-            CString::new("test").unwrap(),
-            false,
-        ))
+        Instance::new(Logger::without_callback("test"))
     }
 
     fn reference(name: &str) -> u32 {

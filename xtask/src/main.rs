@@ -196,7 +196,7 @@ fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
             .file_name()
             .and_then(|name| name.to_str())
             .context("a system folder's name is not UTF-8")?;
-        let mut entries: Vec<(String, Vec<u8>)> = Vec::new();
+        let mut entries: Vec<ZipEntry> = Vec::new();
         let mut files: Vec<PathBuf> = std::fs::read_dir(&folder)?
             .filter_map(|entry| entry.ok().map(|entry| entry.path()))
             .filter(|path| path.is_file())
@@ -208,7 +208,7 @@ fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
                 .and_then(|name| name.to_str())
                 .context("a file name is not UTF-8")?
                 .to_string();
-            entries.push((entry, std::fs::read(&file)?));
+            entries.push((entry, std::fs::read(&file)?, None));
         }
         let ssd = std::fs::read_to_string(folder.join("SystemStructure.ssd"))?;
         let mut sources: Vec<&str> = ssd
@@ -227,17 +227,22 @@ fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
                     fmu.display()
                 )
             })?;
-            entries.push((format!("resources/{source}"), bytes));
+            entries.push((format!("resources/{source}"), bytes, None));
         }
         let target = root.join("examples").join(format!("{name}.ssp"));
-        write_zip(&target, &entries, 0o644)?;
+        write_zip(&target, &entries)?;
         packed.push(target);
     }
     Ok(packed)
 }
 
-/// Writes a zip archive of `entries` to `target`, beside it first and then moved over it.
-fn write_zip(target: &Path, entries: &[(String, Vec<u8>)], entry_mode: u32) -> Result<()> {
+/// An archive entry: its name, its bytes, and its Unix mode when it is not the default.
+type ZipEntry = (String, Vec<u8>, Option<u32>);
+
+/// Writes a zip archive of `entries` to `target`, beside it first and then moved over it:
+/// an interrupted pack leaves the previous archive whole. A fixed timestamp keeps the
+/// archive the same for the same inputs.
+fn write_zip(target: &Path, entries: &[ZipEntry]) -> Result<()> {
     let folder = target.parent().context("the archive has no folder")?;
     let mut file = tempfile::NamedTempFile::new_in(folder)
         .with_context(|| format!("creating a temporary file in {}", folder.display()))?;
@@ -245,8 +250,12 @@ fn write_zip(target: &Path, entries: &[(String, Vec<u8>)], entry_mode: u32) -> R
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
-    for (entry, bytes) in entries {
-        archive.start_file(entry.as_str(), options.unix_permissions(entry_mode))?;
+    for (entry, bytes, mode) in entries {
+        let entry_options = match mode {
+            Some(mode) => options.unix_permissions(*mode),
+            None => options,
+        };
+        archive.start_file(entry.as_str(), entry_options)?;
         archive.write_all(bytes)?;
     }
     archive.finish()?;
@@ -299,30 +308,12 @@ fn pack(
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist)?;
     let fmu_path = dist.join(format!("{model_identifier}.fmu"));
-    // Written beside the old archive and moved over it: an interrupted pack leaves the
-    // previous FMU whole.
-    let mut file = tempfile::NamedTempFile::new_in(&dist)
-        .with_context(|| format!("creating a temporary file in {}", dist.display()))?;
-    let mut archive = zip::ZipWriter::new(file.as_file_mut());
-    // A fixed timestamp keeps the archive the same for the same inputs.
-    let options = SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    archive.start_file("modelDescription.xml", options)?;
-    archive.write_all(&description)?;
-    for (entry, bytes) in &binaries {
-        archive.start_file(entry.as_str(), options.unix_permissions(0o755))?;
-        archive.write_all(bytes)?;
-    }
-    archive.finish()?;
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        file.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644))?;
-    }
-    file.as_file().sync_all()?;
-    file.persist(&fmu_path)
-        .with_context(|| format!("writing {}", fmu_path.display()))?;
+    let mut entries = vec![("modelDescription.xml".to_string(), description, None)];
+    entries.extend(
+        binaries
+            .into_iter()
+            .map(|(entry, bytes)| (entry, bytes, Some(0o755))),
+    );
+    write_zip(&fmu_path, &entries)?;
     Ok((fmu_path, platforms))
 }

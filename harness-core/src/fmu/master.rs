@@ -8,6 +8,27 @@ use super::description::{ModelInfo, ValueType, VariableInfo};
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
 
+/// Sets a checked value on `instance`: the FMU's answer, or an error before the call (a
+/// String with a NUL).
+pub(super) fn set_value(
+    instance: &mut Instance<'_>,
+    assignment: &Assignment,
+) -> Result<Result<(), Fault>, FmuError> {
+    let reference = assignment.value_reference;
+    Ok(match &assignment.value {
+        Value::Real(value) => instance.set_real(reference, *value),
+        Value::Integer(value) => instance.set_integer(reference, *value),
+        Value::Boolean(value) => instance.set_boolean(reference, *value),
+        Value::String(value) => {
+            let text = std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
+                name: assignment.name.clone(),
+                reason: "the text contains a NUL character".into(),
+            })?;
+            instance.set_string(reference, &text)
+        }
+    })
+}
+
 /// A value to set, type-checked against the model description.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
@@ -403,21 +424,8 @@ impl<'a> Session<'a> {
     }
 
     fn apply(&mut self, assignment: &Assignment, time: Option<f64>) -> Result<(), FmuError> {
-        let reference = assignment.value_reference;
-        let result = match &assignment.value {
-            Value::Real(value) => self.instance.set_real(reference, *value),
-            Value::Integer(value) => self.instance.set_integer(reference, *value),
-            Value::Boolean(value) => self.instance.set_boolean(reference, *value),
-            Value::String(value) => {
-                let text =
-                    std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
-                        name: assignment.name.clone(),
-                        reason: "the text contains a NUL character".into(),
-                    })?;
-                self.instance.set_string(reference, &text)
-            }
-        };
-        result.map_err(|fault| self.failure("fmi2Set", time, fault))
+        set_value(&mut self.instance, assignment)?
+            .map_err(|fault| self.failure("fmi2Set", time, fault))
     }
 
     /// Reads every recorded variable: all reals in one `fmi2GetReal`, others one by one.

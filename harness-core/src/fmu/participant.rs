@@ -5,7 +5,7 @@
 use super::archive::Fmu;
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
-use super::master::{Assignment, Value};
+use super::master::{set_value, Assignment};
 
 /// An instance of `fmu` under the name the system gives it.
 pub struct Participant<'a> {
@@ -41,21 +41,8 @@ impl<'a> Participant<'a> {
 
     /// Sets a checked value.
     pub fn apply(&mut self, assignment: &Assignment, time: Option<f64>) -> Result<(), FmuError> {
-        let reference = assignment.value_reference;
-        let result = match &assignment.value {
-            Value::Real(value) => self.instance.set_real(reference, *value),
-            Value::Integer(value) => self.instance.set_integer(reference, *value),
-            Value::Boolean(value) => self.instance.set_boolean(reference, *value),
-            Value::String(value) => {
-                let text =
-                    std::ffi::CString::new(value.as_str()).map_err(|_| FmuError::BadValue {
-                        name: assignment.name.clone(),
-                        reason: "the text contains a NUL character".into(),
-                    })?;
-                self.instance.set_string(reference, &text)
-            }
-        };
-        result.map_err(|fault| self.failure("fmi2Set", time, fault))
+        set_value(&mut self.instance, assignment)?
+            .map_err(|fault| self.failure("fmi2Set", time, fault))
     }
 
     pub fn set_real(&mut self, reference: u32, value: f64, time: f64) -> Result<(), FmuError> {

@@ -125,18 +125,24 @@ pub fn fmu_path(given: Option<std::path::PathBuf>) -> anyhow::Result<std::path::
         return Ok(path);
     }
     let relative = std::path::Path::new("dist").join(DEFAULT_FMU);
+    default_file(
+        &relative,
+        "build it with `cargo xtask pack` or pass the path of an .fmu",
+    )
+    .map_err(|missing| anyhow::anyhow!("no FMU given and {missing}"))
+}
+
+/// A file of this project the commands use by default: `relative` to the working folder, or
+/// to the workspace the `harness` executable sits in (`target/<profile>/`); else an error
+/// that says what to do (`hint`).
+pub fn default_file(relative: &std::path::Path, hint: &str) -> anyhow::Result<std::path::PathBuf> {
     let beside_executable = std::env::current_exe()
         .ok()
-        .and_then(|executable| Some(executable.parent()?.parent()?.parent()?.join(&relative)));
-    std::iter::once(relative.clone())
+        .and_then(|executable| Some(executable.parent()?.parent()?.parent()?.join(relative)));
+    std::iter::once(relative.to_path_buf())
         .chain(beside_executable)
         .find(|candidate| candidate.is_file())
-        .ok_or_else(|| {
-            anyhow::anyhow!(
-                "no FMU given and {} was not found: build it with `cargo xtask pack` or pass the path of an .fmu",
-                relative.display()
-            )
-        })
+        .ok_or_else(|| anyhow::anyhow!("{} was not found: {hint}", relative.display()))
 }
 
 /// The output a command works on: `given`, else the one the FMU marks for rating; it must

@@ -135,28 +135,12 @@ impl DesignArguments {
         } else {
             Vec::new()
         };
-        Ok(OptimizeSettings {
-            axes,
-            variables,
-            population: self.population,
-            generations: self.generations,
-            seed: self.seed,
-            stall: self.stall,
-            objective: self.objective,
-            output,
-            constraints: self.constraints.clone(),
-            set: self.set.clone(),
-            stop: self.stop,
-            step: self.step,
-            threads: self.threads,
-            no_check: self.no_check,
-            time_limit_s: Some(self.timeout),
-            isolation: if self.isolate {
-                Some(super::worker_command()?)
-            } else {
-                None
-            },
-        })
+        let isolation = if self.isolate {
+            Some(super::worker_command()?)
+        } else {
+            None
+        };
+        Ok(self.with(variables, output, axes, isolation))
     }
 }
 
@@ -228,13 +212,25 @@ impl DesignArguments {
         if self.isolate {
             anyhow::bail!("--isolate is for single FMUs, not systems");
         }
-        Ok(OptimizeSettings {
-            axes: if self.objective.is_multi_axis() {
-                axes
-            } else {
-                Vec::new()
-            },
-            variables: self.variables.clone(),
+        let axes = if self.objective.is_multi_axis() {
+            axes
+        } else {
+            Vec::new()
+        };
+        Ok(self.with(self.variables.clone(), output, axes, None))
+    }
+
+    /// The settings with these arguments' GA options, constraints and run.
+    fn with(
+        &self,
+        variables: Vec<String>,
+        output: String,
+        axes: Vec<harness_core::objective::RatedAxis>,
+        isolation: Option<harness_core::isolation::WorkerCommand>,
+    ) -> OptimizeSettings {
+        OptimizeSettings {
+            axes,
+            variables,
             population: self.population,
             generations: self.generations,
             seed: self.seed,
@@ -248,8 +244,8 @@ impl DesignArguments {
             threads: self.threads,
             no_check: self.no_check,
             time_limit_s: Some(self.timeout),
-            isolation: None,
-        })
+            isolation,
+        }
     }
 }
 

@@ -53,19 +53,10 @@ fn semi_active_system(given: Option<PathBuf>) -> Result<PathBuf> {
     if let Some(path) = given {
         return Ok(path);
     }
-    let relative = std::path::Path::new("examples").join("semi-active.ssp");
-    let beside_executable = std::env::current_exe()
-        .ok()
-        .and_then(|executable| Some(executable.parent()?.parent()?.parent()?.join(&relative)));
-    std::iter::once(relative.clone())
-        .chain(beside_executable)
-        .find(|candidate| candidate.is_file())
-        .ok_or_else(|| {
-            anyhow::anyhow!(
-                "{} was not found: build it with `cargo xtask pack`, give --semi-active SYSTEM, or leave the section out with --no-semi-active",
-                relative.display()
-            )
-        })
+    super::default_file(
+        &std::path::Path::new("examples").join("semi-active.ssp"),
+        "build it with `cargo xtask pack`, give --semi-active SYSTEM, or leave the section out with --no-semi-active",
+    )
 }
 
 /// Stages on standard error, a progress bar for each GA run.
