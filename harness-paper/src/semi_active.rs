@@ -120,6 +120,8 @@ pub struct SemiActiveSection {
     /// The table at the design condition, and a_w,z over every condition (Markdown).
     pub design_table: String,
     pub conditions_table: String,
+    /// a_w,x, A(8) and the damper force over every condition (Markdown).
+    pub exposure_table: String,
     /// One sentence per control law: whether and by how much it beats the best passive
     /// seat at the design condition and over the conditions.
     pub verdicts: Vec<String>,
@@ -476,6 +478,7 @@ pub fn semi_active_section(
     Ok(SemiActiveSection {
         design_table: design_table(&designs, &design_road, design_speed),
         conditions_table: conditions_table(&designs),
+        exposure_table: exposure_table(&designs),
         verdicts: verdicts(&designs, &design_road, design_speed),
         a8_spread_percent: 100.0 * (highest - lowest) / lowest,
         table_two_sag,
@@ -541,6 +544,26 @@ fn design_table(designs: &[DesignResult], road: &str, speed: f64) -> String {
 
 /// a_w,z and the peak travel of every design on every road and speed.
 fn conditions_table(designs: &[DesignResult]) -> String {
+    table_over_conditions(designs, &|result| {
+        format!("{:.3} ({:.0} mm)", result.a_w_z, 1000.0 * result.travel)
+    })
+}
+
+/// a_w,x, A(8) and the damper force's r.m.s. of every design on every road and speed.
+fn exposure_table(designs: &[DesignResult]) -> String {
+    table_over_conditions(designs, &|result| {
+        format!(
+            "{:.3} / {:.3} / {:.0} N",
+            result.a_w_x, result.a8, result.damper_force_rms
+        )
+    })
+}
+
+/// One row per design, one column per road and speed, each cell `cell` of the result.
+fn table_over_conditions(
+    designs: &[DesignResult],
+    cell: &dyn Fn(&ConditionResult) -> String,
+) -> String {
     let conditions: Vec<(String, f64)> = SPEEDS_KMH
         .iter()
         .flat_map(|&speed| {
@@ -560,11 +583,7 @@ fn conditions_table(designs: &[DesignResult]) -> String {
         table.push_str(&format!("| {} |", design.name));
         for (road, speed) in &conditions {
             match design.at(road, *speed) {
-                Some(result) => table.push_str(&format!(
-                    " {:.3} ({:.0} mm) |",
-                    result.a_w_z,
-                    1000.0 * result.travel
-                )),
+                Some(result) => table.push_str(&format!(" {} |", cell(result))),
                 None => table.push_str(" — |"),
             }
         }

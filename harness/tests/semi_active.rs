@@ -148,8 +148,8 @@ fn the_report_has_the_semi_active_section() {
     ] {
         assert_eq!(
             markdown.matches(design).count(),
-            2,
-            "{design} in both tables"
+            3,
+            "{design} in the three tables"
         );
     }
     assert!(markdown.contains("Karnopp, M. J. Crosby and R. A. Harwood"));
