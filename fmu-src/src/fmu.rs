@@ -90,11 +90,14 @@ impl Model for SeatFmu {
         let damper_command = self.damper_command;
         let Some(simulation) = &mut self.simulation else {
             // Before initialisation ends: outputs of the system at rest, as set up so far.
+            // Its road profile is kept: a master reads the outputs several times while it
+            // initialises a system, and the profile takes longer to make than the rest.
             let mut at_rest = Simulation::with_road(
                 effective(parameters, damper_command),
                 experiment.start_time,
                 self.road.clone(),
             )?;
+            self.road = at_rest.road_profile().or(self.road.take());
             read(&parameters, damper_command, &mut at_rest, variables, values);
             return Ok(());
         };

@@ -154,8 +154,20 @@ fn read_description(
             path: path.to_path_buf(),
         });
     }
+    let is_system = || FmuError::IsSystem {
+        path: path.to_path_buf(),
+    };
+    if path
+        .extension()
+        .is_some_and(|extension| extension.eq_ignore_ascii_case("ssd"))
+    {
+        return Err(is_system());
+    }
     let xml = if path.is_dir() {
         if !path.join(unpack::MODEL_DESCRIPTION).is_file() {
+            if path.join("SystemStructure.ssd").is_file() {
+                return Err(is_system());
+            }
             return Err(FmuError::NoModelDescription {
                 path: path.to_path_buf(),
             });
@@ -163,6 +175,11 @@ fn read_description(
         unpack::read_description_file(path, limits)?
     } else {
         let mut archive = unpack::open_checked(path, limits)?;
+        if archive.index_for_name(unpack::MODEL_DESCRIPTION).is_none()
+            && archive.index_for_name("SystemStructure.ssd").is_some()
+        {
+            return Err(is_system());
+        }
         unpack::read_description(path, &mut archive, limits)?
     };
     let schema = parse(path, &xml)?;

@@ -10,6 +10,8 @@ pub enum FmuError {
     NotAZip { path: PathBuf, reason: String },
     #[error("{path}: the archive has no modelDescription.xml at its root")]
     NoModelDescription { path: PathBuf },
+    #[error("{path}: this is a system of FMUs in SSP (it has a SystemStructure.ssd), not an FMU: run it with `harness cosim`")]
+    IsSystem { path: PathBuf },
     #[error("{path}: archive entry \"{entry}\" would be written outside the unpacking folder ({reason}); refusing to unpack")]
     UnsafeEntry {
         path: PathBuf,
