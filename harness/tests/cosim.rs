@@ -294,6 +294,19 @@ fn an_algebraic_loop_is_refused_for_gauss_seidel_only() {
 }
 
 #[test]
+fn a_system_given_where_an_fmu_is_expected_says_to_use_cosim() {
+    packed_fmu();
+    for command in [
+        ["simulate", "examples/semi-active.ssp"],
+        ["info", "examples/systems/semi-active"],
+    ] {
+        let (success, _, stderr) = harness(&command);
+        assert!(!success);
+        assert!(stderr.contains("run it with `harness cosim`"), "{stderr}");
+    }
+}
+
+#[test]
 fn hostile_archives_are_refused() {
     let folder = tempfile::tempdir().unwrap();
     let not_zip = folder.path().join("not-a-zip.ssp");
