@@ -574,7 +574,7 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2SetRealInputDerivatives", allowed::ANY, |_| {
         unsupported(
-            "fmi2SetRealInputDerivatives (the FMU has no inputs; canInterpolateInputs is false)",
+            "fmi2SetRealInputDerivatives (canInterpolateInputs is false: inputs are held over each step)",
         )
     })
 }
