@@ -342,12 +342,16 @@ pub fn band_figure(axes: &[AxisFigures]) -> Figure {
 }
 
 /// The power spectral densities, unweighted and weighted, on log axes from 0.5 to 80 Hz.
-/// `None` when no axis has a spectrum.
+/// `None` when no axis has a spectrum. An axis whose record is zero throughout (the paper
+/// model's fore-aft seat axis) has nothing to draw on a log axis and is left out.
 pub fn spectrum_figure(axes: &[AxisFigures]) -> Option<Figure> {
     let charts: Vec<Chart> = axes
         .iter()
         .filter_map(|figures| {
             let spectrum = figures.spectrum.as_ref()?;
+            if !spectrum.unweighted.iter().any(|&value| value > 0.0) {
+                return None;
+            }
             Some(Chart {
                 title: format!(
                     "Axis {}: power spectral density (Welch, {:.3} Hz resolution, {} averages)",

@@ -340,3 +340,30 @@ fn hostile_archives_are_refused() {
     assert!(stderr.contains("lies outside the archive"), "{stderr}");
     assert!(stderr.contains("<ssd:Component name=\"seat\""), "{stderr}");
 }
+
+/// `--plot` draws the rated signals' figures as `simulate --plot` does; on the paper model,
+/// whose fore-aft axis is zero throughout, `simulate --plot` leaves that axis's spectrum out
+/// instead of failing.
+#[test]
+fn plot_draws_the_figures_of_the_rated_signals() {
+    packed_fmu();
+    let folder = tempfile::tempdir().unwrap();
+    for (name, command) in [
+        ("system", vec!["cosim", "examples/semi-active.ssp"]),
+        ("paper", vec!["simulate"]),
+    ] {
+        let out = folder.path().join(name);
+        let mut arguments = command.clone();
+        arguments.extend(["--stop", "10", "--plot", out.to_str().unwrap()]);
+        let (success, _, stderr) = harness(&arguments);
+        assert!(success, "{name}: {stderr}");
+        for file in [
+            "time_history.png",
+            "bands.png",
+            "spectrum.png",
+            "spectrum.csv",
+        ] {
+            assert!(out.join(file).is_file(), "{name}: {file}");
+        }
+    }
+}

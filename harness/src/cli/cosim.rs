@@ -70,6 +70,11 @@ pub struct CosimArguments {
     weighting: Option<Weighting>,
     #[command(flatten)]
     evaluation: super::EvaluationArguments,
+    /// Write the figures of the rated signals (weighted time history with the running r.m.s.
+    /// and the MTVV, one-third-octave bands, spectra; PNG and SVG) and their data (CSV) to
+    /// this folder, as `simulate --plot` does.
+    #[arg(long, value_name = "FOLDER")]
+    plot: Option<PathBuf>,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
@@ -214,19 +219,24 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
         .collect();
     let step = options.experiment.step_size;
     let settings = arguments.evaluation.options();
+    let samples = usize::try_from(options.experiment.steps() + 1).unwrap_or(usize::MAX);
     let mut rating: Result<Vec<StreamedAxis>, String> = rated
         .iter()
         .map(|(endpoint, axis)| {
-            StreamedAxis::new(
+            let axis = StreamedAxis::new(
                 *axis,
                 &endpoint.name,
                 arguments.weighting,
                 1.0 / step,
                 &settings,
-            )
-            .map_err(|error| error.to_string())
+            )?;
+            match arguments.plot {
+                Some(_) => axis.with_figures(samples),
+                None => Ok(axis),
+            }
         })
-        .collect();
+        .collect::<Result<_, harness_core::assessment::StreamedAssessError>>()
+        .map_err(|error| error.to_string());
     let names: Vec<String> = recorded
         .iter()
         .map(|endpoint| endpoint.name.clone())
@@ -273,9 +283,21 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
             if summary.samples < 2 {
                 bail!("the run recorded fewer than two samples");
             }
-            Ok(assess_streamed_with_figures(axes, arguments.evaluation.hours)?.0)
+            Ok(assess_streamed_with_figures(
+                axes,
+                arguments.evaluation.hours,
+            )?)
         }) {
-            Ok(assessment) => (Some(assessment), None),
+            Ok((assessment, figures)) => {
+                if let (Some(folder), Some(figures)) = (&arguments.plot, figures) {
+                    let mut files = harness_core::output::FileSet::new();
+                    harness_core::exposure_report::stage_figure_files(
+                        &figures, folder, &mut files,
+                    )?;
+                    files.commit()?;
+                }
+                (Some(assessment), None)
+            }
             Err(error) => (None, Some(format!("not rated by ISO 2631-1: {error:#}"))),
         }
     };
