@@ -7,6 +7,9 @@ use fmi2_export::{
     ModelInfo, Unit,
 };
 
+use fmi2_export::instance::HEADER_LENGTH;
+use fmi2_export::state_bytes::{optional_real_at, push_optional_real, real_at};
+
 use crate::laws::{Law, Settings, Switching};
 use crate::variables::{Parameter, Quantity, Variable, VARIABLES};
 
@@ -243,8 +246,7 @@ impl Model for SeatController {
         {
             bytes.extend_from_slice(&value.to_le_bytes());
         }
-        bytes.push(u8::from(self.time.is_some()));
-        bytes.extend_from_slice(&self.time.unwrap_or(0.0).to_le_bytes());
+        push_optional_real(&mut bytes, self.time);
         bytes
     }
 
@@ -256,13 +258,11 @@ impl Model for SeatController {
         if bytes.len() != ENCODED_LENGTH {
             return Err(CallError(format!(
                 "a serialized state of this FMU has {} bytes, not {}",
-                ENCODED_LENGTH + 26,
-                bytes.len() + 26
+                ENCODED_LENGTH + HEADER_LENGTH,
+                bytes.len() + HEADER_LENGTH
             )));
         }
-        let real = |index: usize| {
-            f64::from_le_bytes(bytes[8 * index..8 * index + 8].try_into().expect("8 bytes"))
-        };
+        let real = |index: usize| real_at(bytes, 8 * index);
         let mut parameters = [0.0; 7];
         for (index, slot) in parameters.iter_mut().enumerate() {
             *slot = real(index);
@@ -271,12 +271,8 @@ impl Model for SeatController {
             .map_err(|reason| CallError(format!("the serialized state is invalid: {reason}")))?;
         let seat_velocity = finite_velocity("the serialized seat_velocity", real(7))?;
         let mount_velocity = finite_velocity("the serialized mount_velocity", real(8))?;
-        let time_value = f64::from_le_bytes(bytes[73..81].try_into().expect("8 bytes"));
-        let time = match bytes[72] {
-            1 => Some(time_value),
-            0 if time_value.to_bits() == 0 => None,
-            _ => return Err(CallError("the serialized state's time is malformed".into())),
-        };
+        let time = optional_real_at(bytes, 72)
+            .map_err(|_| CallError("the serialized state's time is malformed".into()))?;
         let running = machine_state.has_run();
         if running.is_some_and(|running| running != time.is_some()) {
             return Err(CallError(format!(
@@ -389,8 +385,9 @@ mod tests {
         let restored = SavedState::<SeatController>::from_bytes(&bytes).unwrap();
         assert_eq!(restored.to_bytes(), bytes);
         let mut tampered = bytes.clone();
-        // The law, first of the model's bytes after the 26 of the layer's header.
-        tampered[26..34].copy_from_slice(&7.0f64.to_le_bytes());
+        // The law, first of the model's bytes after the layer's header.
+        let law = fmi2_export::instance::HEADER_LENGTH;
+        tampered[law..law + 8].copy_from_slice(&7.0f64.to_le_bytes());
         assert!(SavedState::<SeatController>::from_bytes(&tampered).is_err());
         assert!(SavedState::<SeatController>::from_bytes(&bytes[..bytes.len() - 1]).is_err());
     }

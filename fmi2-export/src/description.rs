@@ -207,23 +207,16 @@ fn write_variables<Q: Quantity>(
                     if let Some(unit) = variable.unit {
                         type_element = type_element.with_attribute(("unit", unit));
                     }
-                    if let Some(start) = variable.start() {
-                        type_element = type_element.with_attribute((
-                            "start",
-                            format_number(start, variable.variable_type).as_str(),
-                        ));
-                    }
-                    if let Some(min) = variable.min() {
-                        type_element = type_element.with_attribute((
-                            "min",
-                            format_number(min, variable.variable_type).as_str(),
-                        ));
-                    }
-                    if let Some(max) = variable.max() {
-                        type_element = type_element.with_attribute((
-                            "max",
-                            format_number(max, variable.variable_type).as_str(),
-                        ));
+                    let numbers = [
+                        ("start", variable.start()),
+                        ("min", variable.min()),
+                        ("max", variable.max()),
+                    ];
+                    for (key, value) in numbers {
+                        if let Some(value) = value {
+                            let text = format_number(value, variable.variable_type);
+                            type_element = type_element.with_attribute((key, text.as_str()));
+                        }
                     }
                     type_element.write_empty()?;
                     Ok(())

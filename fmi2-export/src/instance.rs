@@ -4,6 +4,7 @@
 use crate::logger::{Category, Logger};
 use crate::machine::{CallError, Experiment, MachineState};
 use crate::model::Model;
+use crate::state_bytes::{optional_real_at, push_optional_real, real_at, OptionalRealError};
 use crate::variable::{self, Causality, Variability, Variable, VariableType};
 
 /// What `fmi2GetFMUstate` saves and `fmi2SetFMUstate` restores.
@@ -14,8 +15,9 @@ pub struct SavedState<M> {
     model: M,
 }
 
-/// The tag, the machine state, the start time, the stop-time flag and the stop time.
-const HEADER: usize = 8 + 1 + 8 + 1 + 8;
+/// The layer's bytes before the model's: the tag, the machine state, the start time, the
+/// stop-time flag and the stop time.
+pub const HEADER_LENGTH: usize = 8 + 1 + 8 + 1 + 8;
 
 impl<M: Model> SavedState<M> {
     /// Bytes: the model's tag, the machine state, the experiment, then the model's bytes.
@@ -23,8 +25,7 @@ impl<M: Model> SavedState<M> {
         let mut bytes = M::STATE_TAG.to_vec();
         bytes.push(self.machine_state as u8);
         bytes.extend_from_slice(&self.experiment.start_time.to_le_bytes());
-        bytes.push(u8::from(self.experiment.stop_time.is_some()));
-        bytes.extend_from_slice(&self.experiment.stop_time.unwrap_or(0.0).to_le_bytes());
+        push_optional_real(&mut bytes, self.experiment.stop_time);
         bytes.extend_from_slice(&self.model.to_bytes());
         bytes
     }
@@ -33,40 +34,30 @@ impl<M: Model> SavedState<M> {
     /// written it: the model's tag, a known machine state, a flag of 0 or 1, an experiment
     /// that `fmi2SetupExperiment` accepts, and model bytes the model accepts for them.
     pub fn from_bytes(bytes: &[u8]) -> Result<SavedState<M>, CallError> {
-        if bytes.len() < HEADER || bytes[..8] != M::STATE_TAG {
+        if bytes.len() < HEADER_LENGTH || bytes[..8] != M::STATE_TAG {
             return Err(CallError(
                 "the bytes are not a serialized state of this FMU".into(),
             ));
         }
-        let real = |offset: usize| {
-            f64::from_le_bytes(bytes[offset..offset + 8].try_into().expect("8 bytes"))
-        };
         let machine_state = MachineState::from_index(bytes[8]).ok_or_else(|| {
             CallError(format!(
                 "unknown machine state {} in the serialized state",
                 bytes[8]
             ))
         })?;
-        let start_time = real(9);
-        let stop_time = match bytes[17] {
-            1 => Some(real(18)),
-            0 if real(18).to_bits() == 0 => None,
-            0 => {
-                return Err(CallError(format!(
-                    "the serialized state has no stop time but {} in its place",
-                    real(18)
-                )))
-            }
-            other => {
-                return Err(CallError(format!(
-                    "the flag stopTimeDefined of the serialized state is {other}, not 0 or 1"
-                )))
-            }
-        };
+        let start_time = real_at(bytes, 9);
+        let stop_time = optional_real_at(bytes, 17).map_err(|error| match error {
+            OptionalRealError::ValueWithoutFlag(value) => CallError(format!(
+                "the serialized state has no stop time but {value} in its place"
+            )),
+            OptionalRealError::Flag(flag) => CallError(format!(
+                "the flag stopTimeDefined of the serialized state is {flag}, not 0 or 1"
+            )),
+        })?;
         let experiment = Experiment::new(start_time, stop_time).map_err(|error| {
             CallError(format!("the serialized experiment is invalid: {}", error.0))
         })?;
-        let model = M::from_bytes(&bytes[HEADER..], machine_state, &experiment)?;
+        let model = M::from_bytes(&bytes[HEADER_LENGTH..], machine_state, &experiment)?;
         Ok(SavedState {
             machine_state,
             experiment,

@@ -12,6 +12,7 @@
 //! - [`machine`]: the state machine and the calls each state allows;
 //! - [`variable`]: the variable table;
 //! - [`instance`]: one instance, its checks of every call, and the FMU-state framing;
+//!   [`state_bytes`]: the pieces of a serialized state;
 //! - [`functions`]: the 34 functions, generic over the model;
 //! - [`description`] and [`guid`](mod@guid): the model description and its GUID.
 
@@ -23,6 +24,7 @@ pub mod instance;
 pub mod logger;
 pub mod machine;
 pub mod model;
+pub mod state_bytes;
 pub mod types;
 pub mod variable;
 

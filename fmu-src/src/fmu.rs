@@ -4,6 +4,7 @@
 
 use std::sync::Arc;
 
+use fmi2_export::state_bytes::{optional_real_at, push_optional_real, real_at};
 use fmi2_export::{
     CallError, Category, CheckedVariables, Experiment, Logger, MachineState, Model, ModelInfo,
 };
@@ -211,8 +212,7 @@ impl Model for SeatFmu {
                 .unwrap_or_default(),
         };
         bytes.extend_from_slice(&simulation_bytes);
-        bytes.push(u8::from(self.damper_command.is_some()));
-        bytes.extend_from_slice(&self.damper_command.unwrap_or(0.0).to_le_bytes());
+        push_optional_real(&mut bytes, self.damper_command);
         bytes.extend_from_slice(&self.parameters.seat_damping.to_le_bytes());
         bytes
     }
@@ -252,20 +252,11 @@ impl Model for SeatFmu {
         }
         let (simulation_bytes, tail) = bytes[1..].split_at(bytes.len() - 1 - TAIL);
         let simulation = Simulation::from_bytes(simulation_bytes)?;
-        let real = |offset: usize| {
-            f64::from_le_bytes(tail[offset..offset + 8].try_into().expect("8 bytes"))
-        };
-        let damper_command = match tail[0] {
-            1 => Some(real(1)),
-            0 if real(1).to_bits() == 0 => None,
-            _ => {
-                return Err(CallError(
-                    "the damper command of the serialized state is malformed".into(),
-                ))
-            }
-        };
+        let damper_command = optional_real_at(tail, 0).map_err(|_| {
+            CallError("the damper command of the serialized state is malformed".into())
+        })?;
         let mut parameters = *simulation.parameters();
-        parameters.set(ParameterId::SeatDamping, real(9))?;
+        parameters.set(ParameterId::SeatDamping, real_at(tail, 9))?;
         if damper_command.is_some_and(|command| !(command.is_finite() && command >= 0.0)) {
             return Err(CallError(
                 "the damper command of the serialized state is not a finite coefficient of at \

@@ -306,22 +306,7 @@ fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Componen
     let mut connectors = Vec::new();
     if let Some(list) = element.child("Connectors") {
         for connector in list.children_named("Connector") {
-            let type_name = connector
-                .children
-                .iter()
-                .map(|child| child.name.as_str())
-                .find(|name| {
-                    [
-                        "Real",
-                        "Integer",
-                        "Boolean",
-                        "String",
-                        "Enumeration",
-                        "Binary",
-                    ]
-                    .contains(name)
-                })
-                .map(str::to_string);
+            let type_name = typed_child(connector).map(|child| child.name.clone());
             connectors.push(Connector {
                 name: required(connector, "name", file)?.to_string(),
                 kind: required(connector, "kind", file)?.to_string(),
@@ -400,6 +385,23 @@ fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Componen
     })
 }
 
+/// The first child of `element` that names a type (`ssc:Real` of a connector, `ssv:Real` of
+/// a parameter, …).
+fn typed_child(element: &Element) -> Option<&Element> {
+    const TYPES: [&str; 6] = [
+        "Real",
+        "Integer",
+        "Boolean",
+        "String",
+        "Enumeration",
+        "Binary",
+    ];
+    element
+        .children
+        .iter()
+        .find(|child| TYPES.contains(&child.name.as_str()))
+}
+
 /// The values of an `ssv:ParameterSet`.
 fn parameter_set(
     set: &Element,
@@ -420,26 +422,12 @@ fn parameter_set(
     };
     for parameter in list.children_named("Parameter") {
         let name = required(parameter, "name", file)?.to_string();
-        let typed = parameter
-            .children
-            .iter()
-            .find(|child| {
-                [
-                    "Real",
-                    "Integer",
-                    "Boolean",
-                    "String",
-                    "Enumeration",
-                    "Binary",
-                ]
-                .contains(&child.name.as_str())
-            })
-            .ok_or_else(|| {
-                at(
-                    parameter,
-                    "it has no typed value (ssv:Real, ssv:Integer, …)".into(),
-                )
-            })?;
+        let typed = typed_child(parameter).ok_or_else(|| {
+            at(
+                parameter,
+                "it has no typed value (ssv:Real, ssv:Integer, …)".into(),
+            )
+        })?;
         let text = required(typed, "value", file)?;
         let bad = |what: &str| at(typed, format!("\"{text}\" is not {what}"));
         let value = match typed.name.as_str() {
