@@ -3,40 +3,36 @@
 //! to rate, the modes and forcing frequencies that explain a spectrum's peaks) enters through
 //! its API as plain data.
 //!
-//! - [`fmu`]: importing an FMU (with the archive checks) and the master that steps it;
-//! - [`record`]: acceleration records from CSV files; [`wav_record`]: from WAV files;
-//!   [`record_source`]: either, read row by row;
+//! The modules, from the ground up (each uses only those above it in this list):
+//!
+//! - [`number_format`]: numbers written at the precision they carry;
+//! - [`atomic_files`]: result files written beside their place and moved over it, one or a
+//!   set together;
+//! - [`plot`]: figures as PNG and SVG;
+//! - [`signal`]: filters, spectra, Welch PSDs, one-third-octave bands and peaks;
 //! - [`iso2631`]: the ISO 2631-1 frequency weightings and evaluation quantities;
-//! - [`assessment`]: a one- to three-axis ISO 2631-1 assessment with its verdicts;
-//! - [`signal`]: filters, spectra, Welch PSDs and peaks; [`spectral`] puts them together;
-//! - [`modal`]: the modes of a linear second-order system M q'' + C q' + K q = f;
-//! - [`optimize`]: the genetic algorithm; [`verification`]: the compass search that checks
-//!   it; [`objective`]: an FMU output as the objective; [`design`]: the three together;
-//! - [`plot`]: figures as PNG and SVG; [`output`]: result files written atomically;
-//! - [`isolation`]: untrusted FMUs run in child processes;
-//! - [`ssp`]: SSP 1.0 systems of FMUs; [`cosim`]: the master that runs them.
+//! - [`analysis`]: the spectral analysis that explains a spectrum's peaks by the forcing
+//!   or the modes, and the modes of a linear second-order system M q'' + C q' + K q = f;
+//! - [`record`]: acceleration records from CSV files and WAV exports, read row by row;
+//! - [`assess`]: a one- to three-axis ISO 2631-1 assessment of records with its verdicts, a
+//!   day of tasks, the seat's transmissibility, the figures and the HTML report;
+//! - [`fmu`]: importing an FMU (with the archive checks), its instances, the session that
+//!   runs one FMU and the run loop every master shares;
+//! - [`cosim`]: SSP 1.0 systems of FMUs and the master that runs them;
+//! - [`simulation`]: one interface to an FMU and to a system (the [`simulation::Simulation`]
+//!   trait), and the child processes that run untrusted FMUs ([`simulation::sandbox`]);
+//! - [`optimize`]: the genetic algorithm, an output of a simulation as its objective, the
+//!   compass search that checks it, and a design run from start to end.
 
-pub mod assessment;
+pub mod analysis;
+pub mod assess;
+pub mod atomic_files;
 pub mod cosim;
-pub mod daily_exposure;
-pub mod design;
-pub mod exposure_report;
 pub mod fmu;
 pub mod iso2631;
-pub mod isolation;
-pub mod modal;
-pub mod objective;
+pub mod number_format;
 pub mod optimize;
-pub mod output;
 pub mod plot;
-pub mod precision;
 pub mod record;
-pub mod record_figures;
-pub mod record_layout;
-pub mod record_source;
 pub mod signal;
-pub mod spectral;
-pub mod ssp;
-pub mod transmissibility;
-pub mod verification;
-pub mod wav_record;
+pub mod simulation;

@@ -5,11 +5,11 @@
 //! VDV⁴ = ∫(A|W| sin ωt)⁴ dt = (3/8)·(A|W|)⁴·T; per axis, A_j(8) = (Σ_i (k a_wji)²·T_i/8 h)^½
 //! and VDV_j = (Σ_i k⁴·VDV_ji⁴·T_i/T_measured)^¼; the day's values are the highest over the axes.
 
-use harness_core::assessment::{assess_source, AxisColumn};
-use harness_core::daily_exposure::{combine_tasks, Task};
+use harness_core::assess::assessment::{assess_source, AxisColumn};
+use harness_core::assess::daily_exposure::{combine_tasks, Task};
 use harness_core::iso2631::{analog_response, Axis, EuVerdict, EvaluationOptions, Weighting};
+use harness_core::record::source::RecordSource;
 use harness_core::record::ReadOptions;
-use harness_core::record_source::RecordSource;
 use std::f64::consts::PI;
 
 /// One task: its z and x sines (frequency, amplitude) and its hours.

@@ -4,7 +4,7 @@
 //! a sum of two sines against the frequency-domain value √Σ(Aᵢ·|W(fᵢ)|)²/2 of the analog
 //! weighting (within 1 %), and equal to the same samples in a plain CSV.
 
-use harness_core::assessment::{assess_csv, AxisColumn};
+use harness_core::assess::assessment::{assess_csv, AxisColumn};
 use harness_core::iso2631::{analog_response, Axis, EvaluationOptions, Weighting};
 use harness_core::record::ReadOptions;
 
@@ -190,13 +190,13 @@ fn an_unknown_or_conflicting_unit_is_refused() {
 /// the frequency-domain a_w (16-bit quantisation is far below 1 %); float samples too.
 #[test]
 fn a_wav_export_with_its_calibration_gives_the_frequency_domain_a_w() {
-    use harness_core::assessment::assess_source;
-    use harness_core::record_source::RecordSource;
-    use harness_core::wav_record::WavOptions;
+    use harness_core::assess::assessment::assess_source;
+    use harness_core::record::source::RecordSource;
+    use harness_core::record::wav::WavOptions;
     let expected = expected_a_w();
     let folder = tempfile::tempdir().unwrap();
     let full_scale_g = 2.0;
-    let full_scale = full_scale_g * harness_core::record_layout::STANDARD_GRAVITY;
+    let full_scale = full_scale_g * harness_core::record::layout::STANDARD_GRAVITY;
     for (name, format, bits) in [
         ("int16.wav", hound::SampleFormat::Int, 16),
         ("float32.wav", hound::SampleFormat::Float, 32),

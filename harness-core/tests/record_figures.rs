@@ -3,10 +3,10 @@
 //! PSD integrates to a_w², a sine lands in its band with its r.m.s., and the MTVV marked in the
 //! time history is the assessment's.
 
-use harness_core::assessment::{assess_source, AxisColumn};
+use harness_core::assess::assessment::{assess_source, AxisColumn};
 use harness_core::iso2631::{Axis, EvaluationOptions};
+use harness_core::record::source::RecordSource;
 use harness_core::record::ReadOptions;
-use harness_core::record_source::RecordSource;
 
 /// Broadband noise (a deterministic linear congruential sequence, summed to a smooth
 /// spectrum), plus a burst, as `time,az`.

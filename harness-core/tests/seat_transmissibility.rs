@@ -3,11 +3,11 @@
 //! phase), so that SEAT = 100·(Σ (A_i|H_i||W_i|)² / Σ (A_i|W_i|)²)^½ and the PSD ratio at each
 //! tone's bin is |H_i|.
 
-use harness_core::assessment::{assess_source, AxisColumn};
+use harness_core::assess::assessment::{assess_source, AxisColumn};
+use harness_core::assess::transmissibility::seat_transmissibility;
 use harness_core::iso2631::{analog_response, Axis, EvaluationOptions, Weighting};
+use harness_core::record::source::RecordSource;
 use harness_core::record::ReadOptions;
-use harness_core::record_source::RecordSource;
-use harness_core::transmissibility::seat_transmissibility;
 use std::f64::consts::PI;
 
 /// The Welch bins of a 8192-sample segment at 1000 Hz hold the tones exactly.

@@ -1,6 +1,6 @@
 //! Rating a CSV file as it streams gives the numbers of rating it in memory, bit for bit.
 
-use harness_core::assessment::{assess, assess_csv, AxisColumn, AxisRecord};
+use harness_core::assess::assessment::{assess, assess_csv, AxisColumn, AxisRecord};
 use harness_core::iso2631::{Axis, EvaluationOptions};
 use harness_core::record::read_csv;
 
@@ -88,7 +88,7 @@ fn a_streamed_assessment_equals_the_one_in_memory() {
 /// reported by its index as in memory.
 #[test]
 fn an_axis_rated_as_its_samples_arrive_equals_the_one_in_memory() {
-    use harness_core::assessment::StreamedAxis;
+    use harness_core::assess::assessment::StreamedAxis;
     let fs = 250.0;
     let samples: Vec<f64> = (0..7_500)
         .map(|n| {

@@ -15,7 +15,7 @@ use harness_core::optimize::{
 };
 use serde::Serialize;
 
-use harness_core::verification::compass_search;
+use harness_core::optimize::compass::compass_search;
 
 use crate::model::PaperModel;
 use crate::road_response::{RoadResponse, RoadSpectrum};

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use harness_core::assessment::{assess, AxisRecord};
+use harness_core::assess::assessment::{assess, AxisRecord};
 use harness_core::fmu::{simulate, Assignment, Experiment, Fmu};
 use harness_core::iso2631::{Axis, EvaluationOptions};
 use harness_core::optimize::GaOptions;

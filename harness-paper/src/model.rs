@@ -5,9 +5,9 @@
 
 use std::collections::BTreeMap;
 
+use harness_core::analysis::modal::Mode;
+use harness_core::analysis::spectral::{Forcing, PeakExplanations};
 use harness_core::fmu::{Assignment, ModelInfo, Value};
-use harness_core::modal::Mode;
-use harness_core::spectral::{Forcing, PeakExplanations};
 use nalgebra::{DMatrix, Matrix3};
 use serde::Serialize;
 
@@ -161,7 +161,7 @@ impl PaperModel {
     pub fn modes(&self) -> Vec<Mode> {
         let (mass, damping, stiffness) = self.matrices();
         let dynamic = |matrix: Matrix3<f64>| DMatrix::from_iterator(3, 3, matrix.iter().copied());
-        harness_core::modal::modes(&dynamic(mass), &dynamic(damping), &dynamic(stiffness))
+        harness_core::analysis::modal::modes(&dynamic(mass), &dynamic(damping), &dynamic(stiffness))
     }
 
     /// What explains the peaks of a seat-acceleration spectrum of this model: the terrain

@@ -6,8 +6,8 @@
 use std::path::Path;
 
 use base64::Engine as _;
-use harness_core::design::OptimizeReport;
-use harness_core::spectral::SpectralReport;
+use harness_core::analysis::spectral::SpectralReport;
+use harness_core::optimize::design::OptimizeReport;
 use minijinja::{Environment, Value};
 use pulldown_cmark::{html, CowStr, Event, Options, Parser, Tag};
 use serde::Serialize;

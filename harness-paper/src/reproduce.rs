@@ -4,14 +4,14 @@
 
 use std::path::{Path, PathBuf};
 
-use harness_core::design::{
+use harness_core::analysis::spectral::{analyse, SpectralError, SpectralOptions, SpectralReport};
+use harness_core::fmu::{Experiment, Fmu, FmuError};
+use harness_core::optimize::design::{
     optimize, write_outputs, DesignError, OptimizeReport, OptimizeSettings,
 };
-use harness_core::fmu::{Experiment, Fmu, FmuError};
-use harness_core::objective::{ObjectiveKind, PeakConstraint};
+use harness_core::optimize::objective::{ObjectiveKind, PeakConstraint};
 use harness_core::optimize::GenerationRecord;
 use harness_core::plot::PlotError;
-use harness_core::spectral::{analyse, SpectralError, SpectralOptions, SpectralReport};
 
 use crate::model::PaperModel;
 use crate::published;
@@ -66,7 +66,7 @@ pub enum ReproduceError {
     #[error(transparent)]
     SemiActive(#[from] crate::semi_active::SemiActiveError),
     #[error(transparent)]
-    Ssp(#[from] harness_core::ssp::SspError),
+    Ssp(#[from] harness_core::cosim::ssp::SspError),
     #[error("{0}")]
     Settings(String),
 }

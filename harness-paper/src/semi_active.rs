@@ -16,15 +16,16 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use harness_core::cosim::{self, Endpoint, Master, System};
-use harness_core::design::{
+use harness_core::cosim::{self, System};
+use harness_core::fmu::{Experiment, Fmu, FmuError, Session};
+use harness_core::iso2631::{evaluate_axis, Iso2631Error, Weighting};
+use harness_core::optimize::design::{
     optimize, optimize_system, DesignError, OptimizeReport, OptimizeSettings,
 };
-use harness_core::fmu::{Assignment, Experiment, Fmu, FmuError, Session};
-use harness_core::iso2631::{evaluate_axis, Iso2631Error, Weighting};
-use harness_core::objective::{ObjectiveKind, PeakConstraint};
+use harness_core::optimize::objective::{ObjectiveKind, PeakConstraint};
 use harness_core::plot::{Chart, Figure, PlotError, Series};
 use harness_core::signal::{peak_magnitude, root_mean_square};
+use harness_core::simulation::{Simulation, SimulationError, SystemSimulation};
 
 use crate::published;
 use crate::reproduce::Progress;
@@ -50,7 +51,7 @@ pub enum SemiActiveError {
     #[error(transparent)]
     Fmu(#[from] FmuError),
     #[error(transparent)]
-    Cosim(#[from] cosim::CosimError),
+    Simulation(#[from] SimulationError),
     #[error(transparent)]
     Design(#[from] DesignError),
     #[error(transparent)]
@@ -254,38 +255,19 @@ fn measures(
     })
 }
 
+/// The seat's outputs that the conditions are measured by.
+const MEASURED: [&str; 4] = [
+    "seat_acceleration",
+    "seat_acceleration_x",
+    "seat_travel",
+    "seat_damper_force",
+];
+
 /// The passive seat `settings` (bare names) over every condition.
 fn run_passive(fmu: &Fmu, settings: &[String]) -> Result<Vec<ConditionResult>, SemiActiveError> {
-    let recorded: Vec<String> = [
-        "seat_acceleration",
-        "seat_acceleration_x",
-        "seat_travel",
-        "seat_damper_force",
-    ]
-    .iter()
-    .map(|name| name.to_string())
-    .collect();
+    let recorded: Vec<String> = MEASURED.iter().map(|name| name.to_string()).collect();
     let mut session = Session::new(fmu, &recorded)?;
-    let experiment = Experiment::new(0.0, STOP, STEP)?;
-    let mut results = Vec::new();
-    for &speed in &SPEEDS_KMH {
-        for &road_class in &ROAD_CLASSES {
-            let mut texts = road(road_class, speed, "");
-            texts.extend(settings.iter().cloned());
-            let assignments = Assignment::parse_all(&fmu.info, &texts)?;
-            let trace = session.run(&assignments, &experiment)?;
-            let column = |name: &str| trace.column(name).unwrap_or_default();
-            results.push(measures(
-                road_class,
-                speed,
-                column("seat_acceleration"),
-                column("seat_acceleration_x"),
-                column("seat_travel"),
-                column("seat_damper_force"),
-            )?);
-        }
-    }
-    Ok(results)
+    run_conditions(&mut session, "", settings)
 }
 
 /// The semi-active seat `settings` (`COMPONENT.NAME=VALUE`) over every condition.
@@ -293,33 +275,34 @@ fn run_semi_active(
     system: &System,
     settings: &[String],
 ) -> Result<Vec<ConditionResult>, SemiActiveError> {
-    let endpoint = |name: &str| system.endpoint(name).map_err(SemiActiveError::System);
-    let recorded: Vec<Endpoint> = [
-        "seat.seat_acceleration",
-        "seat.seat_acceleration_x",
-        "seat.seat_travel",
-        "seat.seat_damper_force",
-    ]
-    .iter()
-    .map(|name| endpoint(name))
-    .collect::<Result<_, _>>()?;
+    let recorded: Vec<String> = MEASURED.iter().map(|name| format!("seat.{name}")).collect();
     let options = cosim::Options {
         experiment: Experiment::new(0.0, STOP, STEP)?,
         algorithm: cosim::Algorithm::Jacobi,
         order: None,
     };
-    let mut master = Master::new(system)?;
+    let mut simulation = SystemSimulation::new(system, options, &recorded)?;
+    run_conditions(&mut simulation, "seat.", settings)
+}
+
+/// `simulation` over every condition with `settings`, the seat's variables under `prefix`.
+fn run_conditions(
+    simulation: &mut dyn Simulation,
+    prefix: &str,
+    settings: &[String],
+) -> Result<Vec<ConditionResult>, SemiActiveError> {
+    let experiment = Experiment::new(0.0, STOP, STEP)?;
     let mut results = Vec::new();
     for &speed in &SPEEDS_KMH {
         for &road_class in &ROAD_CLASSES {
-            let mut texts = road(road_class, speed, "seat.");
+            let mut texts = road(road_class, speed, prefix);
             texts.extend(settings.iter().cloned());
-            let overrides = texts
+            let settings = texts
                 .iter()
-                .map(|text| system.setting(text).map_err(SemiActiveError::System))
+                .map(|text| simulation.parse_setting(text))
                 .collect::<Result<Vec<_>, _>>()?;
-            let mut columns = vec![Vec::new(); recorded.len()];
-            master.run(&options, &overrides, &recorded, |_, values| {
+            let mut columns = vec![Vec::new(); MEASURED.len()];
+            simulation.run(&settings, &experiment, &mut |_, values| {
                 for (column, value) in columns.iter_mut().zip(values) {
                     column.push(*value);
                 }
@@ -506,7 +489,7 @@ fn tuned_text(design: &DesignResult) -> String {
             let name = value.name.rsplit('.').next().unwrap_or(&value.name);
             format!(
                 "{name} {}",
-                harness_core::precision::significant(value.value, 4)
+                harness_core::number_format::significant(value.value, 4)
             )
         })
         .collect::<Vec<_>>()

@@ -341,14 +341,14 @@ pub fn run_and_write_study(
         reason,
     };
     std::fs::create_dir_all(out).map_err(|error| write_error("", error.to_string()))?;
-    harness_core::output::write_atomically(
+    harness_core::atomic_files::write_atomically(
         &out.join("study.md"),
         markdown_table(&results).as_bytes(),
     )
     .map_err(|error| write_error("study.md", error.to_string()))?;
     let json = serde_json::to_string_pretty(&results)
         .map_err(|error| write_error("study.json", error.to_string()))?;
-    harness_core::output::write_atomically(&out.join("study.json"), json.as_bytes())
+    harness_core::atomic_files::write_atomically(&out.join("study.json"), json.as_bytes())
         .map_err(|error| write_error("study.json", error.to_string()))?;
     harness_core::plot::save(
         &seat_displacement_figure(&results),

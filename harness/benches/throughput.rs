@@ -18,7 +18,7 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use harness_core::fmu::{open, Experiment, Session};
-use harness_core::objective::{DesignEvaluator, ObjectiveKind, ObjectiveSpec};
+use harness_core::optimize::objective::{DesignEvaluator, ObjectiveKind, ObjectiveSpec};
 use harness_core::optimize::{
     parse_variable, with_threaded_evaluator, GaOptions, GeneticAlgorithm,
 };

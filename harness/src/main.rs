@@ -63,7 +63,7 @@ fn scratch_folder() -> anyhow::Result<tempfile::TempDir> {
     let folder = tempfile::Builder::new().prefix("harness-run").tempdir()?;
     let path = folder.path().to_path_buf();
     // No other thread runs yet, so changing the environment races with nothing.
-    for variable in harness_core::isolation::TEMPORARY_FOLDER_VARIABLES {
+    for variable in harness_core::simulation::sandbox::TEMPORARY_FOLDER_VARIABLES {
         std::env::set_var(variable, &path);
     }
     ctrlc::set_handler(move || {

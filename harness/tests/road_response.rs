@@ -5,7 +5,7 @@ mod common;
 
 use std::collections::BTreeMap;
 
-use harness_core::assessment::{assess, AxisRecord};
+use harness_core::assess::assessment::{assess, AxisRecord};
 use harness_core::fmu::{open, Assignment, Experiment, Session};
 use harness_core::iso2631::{Axis, EvaluationOptions};
 use harness_paper::model::PaperModel;

@@ -22,7 +22,11 @@
 //! Recorded values at t_n + h are read after every component has stepped and before the new
 //! inputs are set: an input's value is the one it had during the step.
 
-use crate::fmu::{Assignment, Experiment, FmuError, Participant, ValueType};
+use std::time::Duration;
+
+use crate::fmu::{
+    drive, Assignment, Experiment, FmuError, Participant, StepOutcome, Stepper, ValueType,
+};
 
 use super::system::{Endpoint, Link, System};
 
@@ -51,6 +55,14 @@ pub enum CosimError {
     Settings(String),
     #[error("{0}")]
     Sample(String),
+    #[error(
+        "{system}: the run took longer than its limit of {limit_s} s (stopped at t = {time} s)"
+    )]
+    TimedOut {
+        system: std::path::PathBuf,
+        limit_s: f64,
+        time: f64,
+    },
 }
 
 /// What a run leaves besides its samples: the components' warnings, each once.
@@ -58,6 +70,9 @@ pub enum CosimError {
 pub struct RunSummary {
     pub warnings: Vec<String>,
     pub samples: usize,
+    /// Set when a component ended the simulation early (Discard with `fmi2Terminated`):
+    /// the last communication point every component reached, where the run ended.
+    pub ended_at: Option<f64>,
 }
 
 /// The master of one run.
@@ -127,6 +142,8 @@ pub fn run(
 pub struct Master<'a> {
     run: Run<'a>,
     used: bool,
+    /// The longest wall-clock time a run may take, checked between communication steps.
+    time_limit: Option<Duration>,
 }
 
 impl<'a> Master<'a> {
@@ -149,7 +166,19 @@ impl<'a> Master<'a> {
                 participants,
             },
             used: false,
+            time_limit: None,
         })
+    }
+
+    /// Ends each later run with [`CosimError::TimedOut`] once it has taken more than
+    /// `limit` of wall-clock time (checked between communication steps, as for one FMU).
+    pub fn set_time_limit(&mut self, limit: Option<Duration>) {
+        self.time_limit = limit;
+    }
+
+    /// The system this master runs.
+    pub fn system(&self) -> &'a System {
+        self.run.system
     }
 
     /// One run: the system's parameter values, then `overrides` (component index and
@@ -202,16 +231,6 @@ impl<'a> Master<'a> {
                 .exit_initialization_mode(start)
                 .map_err(run.fail(index))?;
         }
-        let mut values = vec![0.0; recorded.len()];
-        let mut record =
-            |run: &mut Run, time: f64, values: &mut Vec<f64>| -> Result<(), CosimError> {
-                for (slot, endpoint) in values.iter_mut().zip(recorded) {
-                    *slot = run.read(endpoint, time)?;
-                }
-                sample(time, values).map_err(CosimError::Sample)
-            };
-        record(run, start, &mut values)?;
-        run.pass(&all_links, start)?;
         // The links into each component, for Gauss–Seidel.
         let links_into: Vec<Vec<&Link>> = (0..system.components.len())
             .map(|index| {
@@ -222,46 +241,116 @@ impl<'a> Master<'a> {
                     .collect()
             })
             .collect();
-        let steps = experiment.steps();
-        let mut time = start;
-        for step in 1..=steps {
-            let next = experiment.time(step);
-            match options.algorithm {
-                Algorithm::Jacobi => {
-                    for index in 0..system.components.len() {
-                        run.participants[index]
-                            .do_step(time, next - time)
-                            .map_err(run.fail(index))?;
-                    }
-                }
-                Algorithm::GaussSeidel => {
-                    for &index in &order {
-                        run.pass(&links_into[index], time)?;
-                        run.participants[index]
-                            .do_step(time, next - time)
-                            .map_err(run.fail(index))?;
-                    }
-                }
-            }
-            time = next;
-            record(run, time, &mut values)?;
-            if options.algorithm == Algorithm::Jacobi {
-                run.pass(&all_links, time)?;
-            }
-        }
+        let mut stepper = SystemStepper {
+            run: &mut *run,
+            recorded,
+            algorithm: options.algorithm,
+            order,
+            all_links,
+            links_into,
+            ended: vec![false; system.components.len()],
+            first: true,
+        };
+        let mut samples = 0usize;
+        let ended_at = drive(
+            &mut stepper,
+            &experiment,
+            self.time_limit,
+            recorded.len(),
+            |time, values| {
+                samples += 1;
+                sample(time, values).map_err(CosimError::Sample)
+            },
+        )?;
         let mut warnings = Vec::new();
         for index in 0..system.components.len() {
-            run.participants[index]
-                .terminate(time)
-                .map_err(run.fail(index))?;
             for warning in run.participants[index].take_warnings() {
                 warnings.push(format!("{}: {warning}", system.components[index].name));
             }
         }
         Ok(RunSummary {
             warnings,
-            samples: usize::try_from(steps + 1).unwrap_or(usize::MAX),
+            samples,
+            ended_at,
         })
+    }
+}
+
+/// One run of a system after its initialisation, as the shared loop steps it.
+struct SystemStepper<'r, 'a> {
+    run: &'r mut Run<'a>,
+    recorded: &'r [Endpoint],
+    algorithm: Algorithm,
+    order: Vec<usize>,
+    all_links: Vec<&'a Link>,
+    /// The links into each component, for Gauss–Seidel.
+    links_into: Vec<Vec<&'a Link>>,
+    /// The components that ended the simulation themselves (not terminated then).
+    ended: Vec<bool>,
+    /// Before the first sample has been handed over.
+    first: bool,
+}
+
+impl Stepper for SystemStepper<'_, '_> {
+    type Error = CosimError;
+
+    fn read(&mut self, time: f64, values: &mut [f64]) -> Result<(), CosimError> {
+        for (slot, endpoint) in values.iter_mut().zip(self.recorded) {
+            *slot = self.run.read(endpoint, time)?;
+        }
+        Ok(())
+    }
+
+    /// The values are passed once after initialisation, and after every Jacobi step.
+    fn after_sample(&mut self, time: f64) -> Result<(), CosimError> {
+        if self.first || self.algorithm == Algorithm::Jacobi {
+            self.first = false;
+            self.run.pass(&self.all_links, time)?;
+        }
+        Ok(())
+    }
+
+    /// Every component steps from `time`; when one ends the simulation, the system ends at
+    /// `time`, the last point every component reached.
+    fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, CosimError> {
+        let count = self.run.participants.len();
+        for position in 0..count {
+            let index = match self.algorithm {
+                Algorithm::Jacobi => position,
+                Algorithm::GaussSeidel => {
+                    let index = self.order[position];
+                    self.run.pass(&self.links_into[index], time)?;
+                    index
+                }
+            };
+            let outcome = self.run.participants[index]
+                .step(time, step)
+                .map_err(self.run.fail(index))?;
+            if let StepOutcome::Ended { .. } = outcome {
+                self.ended[index] = true;
+                return Ok(StepOutcome::Ended { reached: time });
+            }
+        }
+        Ok(StepOutcome::Completed)
+    }
+
+    fn finish(&mut self, time: f64) -> Result<(), CosimError> {
+        for index in 0..self.run.participants.len() {
+            if !self.ended[index] {
+                self.run.participants[index]
+                    .terminate(time)
+                    .map_err(self.run.fail(index))?;
+            }
+        }
+        Ok(())
+    }
+
+    fn timed_out(&self, limit: Duration, time: f64) -> CosimError {
+        CosimError::TimedOut {
+            system: self.run.system.package.path.clone(),
+            limit_s: limit.as_secs_f64(),
+            time,
+        }
     }
 }
 

@@ -1,8 +1,9 @@
 //! A co-simulation master for a system of FMI 2.0 Co-Simulation FMUs described in SSP 1.0:
-//! [`system`] opens and checks it, [`master`] runs it with a fixed communication step
+//! [`ssp`] reads the description, [`system`] opens and checks it, [`master`] runs it with a fixed communication step
 //! (Jacobi or Gauss–Seidel; see there for the exact order of the calls).
 
 pub mod master;
+pub mod ssp;
 pub mod system;
 
 pub use master::{record, run, Algorithm, CosimError, Master, Options, Recording, RunSummary};

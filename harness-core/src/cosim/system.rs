@@ -5,8 +5,8 @@
 
 use std::path::Path;
 
+use crate::cosim::ssp::{self, Component, Package, SspError};
 use crate::fmu::{self, ArchiveLimits, Assignment, Fmu, ValueType, VariableInfo};
-use crate::ssp::{self, Component, Package, SspError};
 
 /// One end of a connection.
 #[derive(Debug, Clone, PartialEq)]

@@ -4,7 +4,7 @@
 
 use std::io::Write;
 
-use super::master::Trace;
+use super::session::Trace;
 
 /// A number as Python's `repr` would write it (shortest round trip, exponent outside
 /// 1e-4 ≤ |x| < 1e16).

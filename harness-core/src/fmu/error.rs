@@ -47,6 +47,9 @@ pub enum FmuError {
         at: String,
         reason: String,
     },
+    /// The receiver of the samples failed (a file could not be written, say).
+    #[error("{0}")]
+    Sample(String),
     #[error("invalid simulation settings: {0}")]
     Settings(String),
     #[error("{path}: the run took longer than its limit of {limit_s} s (stopped at t = {time} s)")]

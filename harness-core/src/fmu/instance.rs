@@ -22,6 +22,7 @@ use fmi::fmi2::binding;
 
 use super::description::{ModelInfo, ValueType};
 use super::library::Functions;
+use super::stepping::StepOutcome;
 
 /// What a call returned, when it was not OK or Warning.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -405,6 +406,22 @@ impl<'a> Instance<'a> {
         // SAFETY: a live component.
         let status = unsafe { (self.functions.reset)(self.component) };
         self.call(status)
+    }
+
+    /// `fmi2DoStep`; where it returns fmi2Discard, asks the FMU whether it ended the
+    /// simulation (`fmi2Terminated`) and the last time it reached: the standard way an FMU
+    /// stops a run early.
+    pub fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, Fault> {
+        match self.do_step(time, step) {
+            Ok(()) => Ok(StepOutcome::Completed),
+            Err(Fault::Discard) if self.terminated().unwrap_or(false) => {
+                let reached = self.last_successful_time().unwrap_or(time);
+                Ok(StepOutcome::Ended {
+                    reached: reached.max(time),
+                })
+            }
+            Err(fault) => Err(fault),
+        }
     }
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), Fault> {

@@ -9,17 +9,19 @@ pub mod description;
 pub mod error;
 mod instance;
 mod library;
-pub mod master;
 pub mod participant;
+pub mod session;
+pub mod stepping;
 pub mod unpack;
 
 pub use archive::{binary_platforms, describe, open, open_with, Fmu};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
-pub use master::{
+pub use participant::Participant;
+pub use session::{
     find_variable, memory_limit, simulate, Assignment, Experiment, Session, Trace, Value,
 };
-pub use participant::Participant;
+pub use stepping::{drive, StepOutcome, Stepper};
 pub use unpack::ArchiveLimits;
 
 /// Unpacks the zip archive `path` (an `.fmu` or an `.ssp`) into `destination`, with the

@@ -1,11 +1,12 @@
 //! One FMU instance driven call by call, for a master of several FMUs (see
-//! [`crate::cosim`]): the caller decides the order of the calls; each failure is an
+//! the co-simulation master): the caller decides the order of the calls; each failure is an
 //! [`FmuError`] naming the call, the time and the FMU's own message.
 
 use super::archive::Fmu;
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
-use super::master::{set_value, Assignment};
+use super::session::{set_value, Assignment};
+use super::stepping::StepOutcome;
 
 /// An instance of `fmu` under the name the system gives it.
 pub struct Participant<'a> {
@@ -89,9 +90,10 @@ impl<'a> Participant<'a> {
             .map_err(|fault| self.failure("fmi2ExitInitializationMode", Some(time), fault))
     }
 
-    pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), FmuError> {
+    /// `fmi2DoStep`: completed, or the FMU ended the simulation (see [`StepOutcome`]).
+    pub fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, FmuError> {
         self.instance
-            .do_step(time, step)
+            .step(time, step)
             .map_err(|fault| self.failure("fmi2DoStep", Some(time), fault))
     }
 

@@ -10,6 +10,12 @@
 //!   [`Evaluator`], returning an [`OptimizationResult`] with a per-generation history.
 //! * [`SerialEvaluator`] and [`with_threaded_evaluator`]: ready evaluators.
 //!
+//! On the harness's simulations:
+//! * [`objective`]: an output of a simulation (an FMU or a system) as the objective, with
+//!   peak constraints, evaluated in this process or in child processes;
+//! * [`design`]: a design optimisation from start to end (the GA, then the [`compass`]
+//!   search that checks its answer) and the files that record it.
+//!
 //! The objective is minimised; constraints enter as a violation ≥ 0 per individual and are
 //! handled by Deb's feasibility rules.
 //!
@@ -34,10 +40,13 @@
 //! ```
 
 mod algorithm;
+pub mod compass;
+pub mod design;
 mod error;
 mod evaluation;
 mod history;
 mod mutation;
+pub mod objective;
 mod options;
 mod random;
 mod ranking;

@@ -153,7 +153,7 @@ pub enum PlotError {
 /// is written to a temporary file beside it that then replaces it, so a failure leaves the
 /// previous file whole and no temporary file behind. Returns the two paths, PNG first.
 pub fn save(figure: &Figure, path_without_extension: &Path) -> Result<Vec<PathBuf>, PlotError> {
-    let mut files = crate::output::FileSet::new();
+    let mut files = crate::atomic_files::FileSet::new();
     stage(figure, path_without_extension, &mut files)?;
     files.commit().map_err(|error| PlotError::Io {
         path: error.path,
@@ -166,7 +166,7 @@ pub fn save(figure: &Figure, path_without_extension: &Path) -> Result<Vec<PathBu
 pub fn stage(
     figure: &Figure,
     path_without_extension: &Path,
-    files: &mut crate::output::FileSet,
+    files: &mut crate::atomic_files::FileSet,
 ) -> Result<(), PlotError> {
     validate(figure)?;
     font::ensure_registered()?;

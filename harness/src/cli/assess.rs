@@ -5,15 +5,15 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness_core::assessment::{assess_source, Assessment, AxisColumn, SourceAssessment};
-use harness_core::daily_exposure::{combine_tasks, DailyExposureOfTasks, Task};
-use harness_core::exposure_report::{render_html, stage_figure_files, RecordSection};
+use harness_core::assess::assessment::{assess_source, Assessment, AxisColumn, SourceAssessment};
+use harness_core::assess::daily_exposure::{combine_tasks, DailyExposureOfTasks, Task};
+use harness_core::assess::report::{render_html, stage_figure_files, RecordSection};
+use harness_core::assess::transmissibility::SeatTransmissibility;
+use harness_core::atomic_files::FileSet;
 use harness_core::iso2631::{Axis, EuVerdict, Weighting};
-use harness_core::output::FileSet;
+use harness_core::record::source::RecordSource;
+use harness_core::record::wav::{is_wav, WavOptions};
 use harness_core::record::ReadOptions;
-use harness_core::record_source::RecordSource;
-use harness_core::transmissibility::SeatTransmissibility;
-use harness_core::wav_record::{is_wav, WavOptions};
 use serde::Serialize;
 
 #[derive(Debug, Args)]
@@ -174,7 +174,7 @@ struct RecordJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     assessment: Option<&'a Assessment>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    figures: Option<&'a [harness_core::record_figures::AxisFigures]>,
+    figures: Option<&'a [harness_core::assess::figures::AxisFigures]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
 }
@@ -284,10 +284,12 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
                 assess_one(&arguments, floor_columns, &floor_job, &read, &wav, true)
                     .with_context(|| format!("the floor record {}", floor.display()))?;
             let seat = outcomes[0].result.as_ref().expect("checked above");
-            Some(harness_core::transmissibility::seat_transmissibility(
-                seat,
-                &floor_assessed,
-            )?)
+            Some(
+                harness_core::assess::transmissibility::seat_transmissibility(
+                    seat,
+                    &floor_assessed,
+                )?,
+            )
         }
     };
     let failures: Vec<&Outcome> = outcomes
@@ -364,7 +366,7 @@ fn axis_columns(
         if !is_wav(path) {
             bail!("--columns is required for a CSV record: name its acceleration columns");
         }
-        let channels = harness_core::wav_record::channel_count(path)?;
+        let channels = harness_core::record::wav::channel_count(path)?;
         (1..=channels).map(|channel| channel.to_string()).collect()
     } else {
         columns.to_vec()
@@ -620,7 +622,7 @@ fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
                 #[serde(flatten)]
                 assessment: &'a Assessment,
                 #[serde(skip_serializing_if = "Option::is_none")]
-                figures: Option<&'a [harness_core::record_figures::AxisFigures]>,
+                figures: Option<&'a [harness_core::assess::figures::AxisFigures]>,
                 #[serde(skip_serializing_if = "Option::is_none")]
                 transmissibility: Option<&'a SeatTransmissibility>,
             }
@@ -661,7 +663,7 @@ fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
                     format!(
                         "task {} ({} h): {}",
                         outcome.job.title,
-                        harness_core::precision::hours(outcome.job.hours),
+                        harness_core::number_format::hours(outcome.job.hours),
                         outcome.job.path.display()
                     )
                 } else {
@@ -670,8 +672,8 @@ fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
                 println!(
                     "{heading}: {} samples at {} Hz ({} s)",
                     assessed.shape.samples,
-                    harness_core::precision::significant(assessed.shape.sample_rate_hz, 6),
-                    harness_core::precision::significant(
+                    harness_core::number_format::significant(assessed.shape.sample_rate_hz, 6),
+                    harness_core::number_format::significant(
                         assessed.shape.samples as f64 / assessed.shape.sample_rate_hz,
                         6
                     )

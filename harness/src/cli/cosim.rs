@@ -3,13 +3,13 @@
 
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use harness_core::assessment::{assess_streamed_with_figures, StreamedAxis};
 use harness_core::cosim::{self, Algorithm, Endpoint, Options};
-use harness_core::fmu::csv_output::TraceWriter;
 use harness_core::fmu::{ArchiveLimits, Experiment};
 use harness_core::iso2631::{Axis, Weighting};
+use harness_core::simulation::rated_run::{run_rated, RatedOutput, Rating};
+use harness_core::simulation::SystemSimulation;
 use serde::Serialize;
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -91,9 +91,11 @@ struct CosimReport {
     set: Vec<String>,
     csv: Option<String>,
     samples: usize,
+    /// Set when a component ended the simulation early: the time the run ended at.
+    terminated_at: Option<f64>,
     recorded: Vec<String>,
     rated: Vec<String>,
-    assessment: Option<harness_core::assessment::Assessment>,
+    assessment: Option<harness_core::assess::assessment::Assessment>,
     warning: Option<String>,
     fmu_warnings: Vec<String>,
 }
@@ -208,104 +210,47 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
     for (endpoint, _) in &rated {
         add(endpoint.clone());
     }
-    let rated_indices: Vec<usize> = rated
-        .iter()
-        .map(|(endpoint, _)| {
-            recorded
-                .iter()
-                .position(|candidate| candidate == endpoint)
-                .expect("every rated signal is recorded")
-        })
-        .collect();
-    let step = options.experiment.step_size;
-    let settings = arguments.evaluation.options();
-    let samples = usize::try_from(options.experiment.steps() + 1).unwrap_or(usize::MAX);
-    let mut rating: Result<Vec<StreamedAxis>, String> = rated
-        .iter()
-        .map(|(endpoint, axis)| {
-            let axis = StreamedAxis::new(
-                *axis,
-                &endpoint.name,
-                arguments.weighting,
-                1.0 / step,
-                &settings,
-            )?;
-            match arguments.plot {
-                Some(_) => axis.with_figures(samples),
-                None => Ok(axis),
-            }
-        })
-        .collect::<Result<_, harness_core::assessment::StreamedAssessError>>()
-        .map_err(|error| error.to_string());
     let names: Vec<String> = recorded
         .iter()
         .map(|endpoint| endpoint.name.clone())
         .collect();
-    let mut keep = |values: &[f64]| {
-        if let Ok(axes) = &mut rating {
-            for (axis, &index) in axes.iter_mut().zip(&rated_indices) {
-                if let Err(error) = axis.push(values[index]) {
-                    rating = Err(error.to_string());
-                    return;
-                }
-            }
-        }
+    let rating = Rating {
+        outputs: rated
+            .iter()
+            .map(|(endpoint, axis)| RatedOutput {
+                name: endpoint.name.clone(),
+                axis: *axis,
+            })
+            .collect(),
+        weighting: arguments.weighting,
+        options: arguments.evaluation.options(),
+        hours: arguments.evaluation.hours,
+        figures: arguments.plot.is_some(),
     };
-    let summary = match &arguments.out {
-        None => cosim::run(&system, &options, &recorded, |_, values| {
-            keep(values);
-            Ok(())
-        })?,
-        Some(out) => {
-            let mut outcome = None;
-            let written = harness_core::output::write_atomically_with(out, |writer| {
-                let mut csv = TraceWriter::new(writer, &names)?;
-                let result = cosim::run(&system, &options, &recorded, |time, values| {
-                    keep(values);
-                    csv.row(time, values).map_err(|error| error.to_string())
-                });
-                let failed = result.is_err();
-                outcome = Some(result);
-                if failed {
-                    return Err(std::io::Error::other("the co-simulation failed"));
-                }
-                csv.finish()
-            });
-            let summary = outcome.expect("the writer ran")?;
-            written.with_context(|| format!("writing {}", out.display()))?;
-            summary
+    let step = options.experiment.step_size;
+    let experiment = options.experiment;
+    let mut simulation = SystemSimulation::new(&system, options.clone(), &names)?;
+    let run = run_rated(
+        &mut simulation,
+        &[],
+        &experiment,
+        &rating,
+        arguments.out.as_deref(),
+    )?;
+    let (assessment, warning) = match run.rating {
+        Some(Ok((assessment, figures))) => {
+            super::write_figures(arguments.plot.as_deref(), figures)?;
+            (Some(assessment), None)
         }
+        Some(Err(error)) => (None, Some(format!("not rated by ISO 2631-1: {error}"))),
+        None => (None, None),
     };
-    let (assessment, warning) = if rated.is_empty() {
-        (None, None)
-    } else {
-        match rating.map_err(anyhow::Error::msg).and_then(|axes| {
-            if summary.samples < 2 {
-                bail!("the run recorded fewer than two samples");
-            }
-            Ok(assess_streamed_with_figures(
-                axes,
-                arguments.evaluation.hours,
-            )?)
-        }) {
-            Ok((assessment, figures)) => {
-                if let (Some(folder), Some(figures)) = (&arguments.plot, figures) {
-                    let mut files = harness_core::output::FileSet::new();
-                    harness_core::exposure_report::stage_figure_files(
-                        &figures, folder, &mut files,
-                    )?;
-                    files.commit()?;
-                }
-                (Some(assessment), None)
-            }
-            Err(error) => (None, Some(format!("not rated by ISO 2631-1: {error:#}"))),
-        }
-    };
+    let summary = run.outcome;
+    let samples = run.samples;
     super::print_fmu_warnings(&summary.warnings, None);
     if let Some(warning) = &warning {
         eprintln!("warning: {warning}");
     }
-    let experiment = options.experiment;
     if arguments.json {
         return super::print_json(&CosimReport {
             system: arguments.system.display().to_string(),
@@ -320,7 +265,8 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
             step,
             set: arguments.set.clone(),
             csv: arguments.out.as_ref().map(|out| out.display().to_string()),
-            samples: summary.samples,
+            samples,
+            terminated_at: summary.ended_at,
             recorded: names,
             rated: rated
                 .iter()
@@ -343,8 +289,11 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
             Algorithm::Jacobi => "Jacobi",
             Algorithm::GaussSeidel => "Gauss-Seidel",
         },
-        summary.samples
+        samples
     );
+    if let Some(time) = summary.ended_at {
+        println!("A component ended the simulation at t = {time} s.");
+    }
     if let Some(out) = &arguments.out {
         println!("Wrote {} ({} columns)", out.display(), names.len() + 1);
     }

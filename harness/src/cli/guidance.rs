@@ -99,7 +99,7 @@ pub fn run(arguments: GuidanceArguments, limits: &ArchiveLimits) -> Result<()> {
     let classes = guidance(&model, &settings)?;
     let table = markdown_table(&classes, &settings);
     let report = serde_json::json!({ "settings": settings, "model": model, "classes": classes });
-    let mut files = harness_core::output::FileSet::new();
+    let mut files = harness_core::atomic_files::FileSet::new();
     std::fs::create_dir_all(&arguments.out)
         .with_context(|| format!("creating {}", arguments.out.display()))?;
     files.add(&arguments.out.join("guidance.md"), table.as_bytes())?;

@@ -84,6 +84,20 @@ pub fn print_fmu_warnings(warnings: &[String], case: Option<&str>) {
     }
 }
 
+/// Writes the rated outputs' figures (PNG and SVG, with their data as CSV) into `folder`,
+/// all together, when there is a folder and there are figures.
+pub fn write_figures(
+    folder: Option<&std::path::Path>,
+    figures: Option<Vec<harness_core::assess::figures::AxisFigures>>,
+) -> anyhow::Result<()> {
+    if let (Some(folder), Some(figures)) = (folder, figures) {
+        let mut files = harness_core::atomic_files::FileSet::new();
+        harness_core::assess::report::stage_figure_files(&figures, folder, &mut files)?;
+        files.commit()?;
+    }
+    Ok(())
+}
+
 /// A run that ends with this exit code and no error message (`assess --exit-code`).
 #[derive(Debug)]
 pub struct ExitWith(pub u8);
@@ -108,7 +122,7 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
         Command::Guidance(arguments) => guidance::run(arguments, &limits),
         Command::Spectrum(arguments) => spectrum::run(arguments, &limits),
         Command::Reproduce(arguments) => reproduce::run(arguments, &limits),
-        Command::Worker => Ok(harness_core::design::serve_designs(
+        Command::Worker => Ok(harness_core::optimize::design::serve_designs(
             std::io::stdin().lock(),
             std::io::stdout().lock(),
         )?),
@@ -213,8 +227,8 @@ pub fn positive_seconds(text: &str) -> Result<f64, String> {
 }
 
 /// The command that starts a design worker: this executable's hidden `worker` command.
-pub fn worker_command() -> anyhow::Result<harness_core::isolation::WorkerCommand> {
-    Ok(harness_core::isolation::WorkerCommand {
+pub fn worker_command() -> anyhow::Result<harness_core::simulation::sandbox::WorkerCommand> {
+    Ok(harness_core::simulation::sandbox::WorkerCommand {
         program: std::env::current_exe()?,
         arguments: vec!["worker".into()],
     })

@@ -6,8 +6,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use harness_core::design::{describe, optimize, write_outputs, OptimizeSettings};
-use harness_core::objective::{ObjectiveKind, PeakConstraint};
+use harness_core::optimize::design::{describe, optimize, write_outputs, OptimizeSettings};
+use harness_core::optimize::objective::{ObjectiveKind, PeakConstraint};
 
 #[derive(Debug, Args)]
 #[command(
@@ -119,7 +119,7 @@ impl DesignArguments {
                             marked.axis
                         )
                     })?;
-                    Ok(harness_core::objective::RatedAxis {
+                    Ok(harness_core::optimize::objective::RatedAxis {
                         output: marked.variable.clone(),
                         axis,
                     })
@@ -165,7 +165,9 @@ pub fn is_system(path: &std::path::Path) -> bool {
         .and_then(|extension| extension.to_str())
         .map(str::to_ascii_lowercase);
     matches!(extension.as_deref(), Some("ssp" | "ssd"))
-        || path.join(harness_core::ssp::SYSTEM_STRUCTURE).is_file()
+        || path
+            .join(harness_core::cosim::ssp::SYSTEM_STRUCTURE)
+            .is_file()
 }
 
 impl DesignArguments {
@@ -175,7 +177,7 @@ impl DesignArguments {
         if self.variables.is_empty() {
             anyhow::bail!("give the design variables with --var COMPONENT.NAME=LOW:HIGH");
         }
-        let mut axes: Vec<harness_core::objective::RatedAxis> = Vec::new();
+        let mut axes: Vec<harness_core::optimize::objective::RatedAxis> = Vec::new();
         for component in &system.components {
             for marked in &component.fmu.info.rated_outputs {
                 let axis: harness_core::iso2631::Axis = marked.axis.parse().map_err(|error| {
@@ -187,7 +189,7 @@ impl DesignArguments {
                     )
                 })?;
                 if !axes.iter().any(|rated| rated.axis == axis) {
-                    axes.push(harness_core::objective::RatedAxis {
+                    axes.push(harness_core::optimize::objective::RatedAxis {
                         output: format!("{}.{}", component.name, marked.variable),
                         axis,
                     });
@@ -225,8 +227,8 @@ impl DesignArguments {
         &self,
         variables: Vec<String>,
         output: String,
-        axes: Vec<harness_core::objective::RatedAxis>,
-        isolation: Option<harness_core::isolation::WorkerCommand>,
+        axes: Vec<harness_core::optimize::objective::RatedAxis>,
+        isolation: Option<harness_core::simulation::sandbox::WorkerCommand>,
     ) -> OptimizeSettings {
         OptimizeSettings {
             axes,
@@ -261,11 +263,15 @@ pub fn run(arguments: OptimizeArguments, limits: &ArchiveLimits) -> Result<()> {
             order: None,
         };
         let bar = bar_for(settings.generations);
-        let report =
-            harness_core::design::optimize_system(&system, &options, &settings, |record| {
+        let report = harness_core::optimize::design::optimize_system(
+            &system,
+            &options,
+            &settings,
+            |record| {
                 bar.set_position(record.generation as u64 + 1);
                 bar.set_message(format!("{:.6}", record.best_objective));
-            })?;
+            },
+        )?;
         bar.finish_and_clear();
         report
     } else {

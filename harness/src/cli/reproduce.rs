@@ -103,7 +103,7 @@ pub fn run(arguments: ReproduceArguments, limits: &ArchiveLimits) -> Result<()> 
     let report = reproduce(&fmu, &settings, &mut Terminal { bar: None })?;
     let out = &arguments.out;
     let write = |name: &str, bytes: &[u8]| {
-        harness_core::output::write_atomically(&out.join(name), bytes)
+        harness_core::atomic_files::write_atomically(&out.join(name), bytes)
             .with_context(|| format!("writing {}", out.join(name).display()))
     };
     let markdown = report.to_markdown()?;

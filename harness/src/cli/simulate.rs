@@ -7,10 +7,10 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use harness_core::assessment::{assess_streamed_with_figures, StreamedAssessError, StreamedAxis};
-use harness_core::fmu::csv_output::TraceWriter;
 use harness_core::fmu::{Assignment, Experiment, Session};
 use harness_core::iso2631::{Axis, Weighting};
+use harness_core::simulation::rated_run::{run_rated, RatedOutput, Rating};
+use harness_core::simulation::Setting;
 use serde::Serialize;
 
 #[derive(Debug, Args)]
@@ -85,7 +85,7 @@ struct SimulationReport<'a> {
     terminated_at: Option<f64>,
     /// The rated output, when one was rated.
     output: Option<&'a str>,
-    assessment: Option<harness_core::assessment::Assessment>,
+    assessment: Option<harness_core::assess::assessment::Assessment>,
     /// Why no rating was made, when an output was to be rated but could not be.
     warning: Option<String>,
     /// What the FMU warned of during the run (status Warning), each once.
@@ -146,89 +146,51 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     if arguments.out.is_none() {
         // Nothing is written: only the rated outputs are read from the FMU.
         recorded.clear();
+    } else if recorded.is_empty() {
+        // Every output is written (as fmpy does), and the rated ones with them.
+        recorded = fmu
+            .info
+            .outputs()
+            .into_iter()
+            .filter(|variable| variable.value_type != harness_core::fmu::ValueType::String)
+            .map(|variable| variable.name.clone())
+            .collect();
     }
-    if !(arguments.out.is_some() && recorded.is_empty()) {
-        for (name, _) in &rated {
-            if !recorded.contains(name) {
-                recorded.push(name.clone());
-            }
+    for (name, _) in &rated {
+        if !recorded.contains(name) {
+            recorded.push(name.clone());
         }
     }
-    // The samples stream to the CSV as they are simulated; the rated outputs are assessed as
-    // they are simulated, in memory independent of the run's length. An error of the rating
-    // is reported after the run, which it does not stop.
     let mut session = Session::new(&fmu, &recorded)?;
     session.set_time_limit(arguments.timeout.map(std::time::Duration::from_secs_f64));
     let names = session.recorded_names().to_vec();
-    let rated_indices: Vec<usize> = rated
-        .iter()
-        .filter_map(|(name, _)| names.iter().position(|candidate| candidate == name))
+    let settings: Vec<Setting> = assignments
+        .into_iter()
+        .map(|assignment| Setting {
+            component: 0,
+            assignment,
+        })
         .collect();
-    let options = arguments.evaluation.options();
-    let mut rating: Option<Result<Vec<StreamedAxis>, StreamedAssessError>> =
-        (!rated.is_empty() && rated_indices.len() == rated.len()).then(|| {
-            rated
-                .iter()
-                .map(|(name, axis)| {
-                    let axis =
-                        StreamedAxis::new(*axis, name, arguments.weighting, 1.0 / step, &options)?;
-                    match arguments.plot {
-                        Some(_) => axis.with_figures(
-                            usize::try_from(experiment.steps() + 1).unwrap_or(usize::MAX),
-                        ),
-                        None => Ok(axis),
-                    }
-                })
-                .collect()
-        });
-    let mut samples = 0usize;
-    let mut last_time = arguments.start;
-    let mut keep = |time: f64, values: &[f64]| {
-        samples += 1;
-        last_time = time;
-        if let Some(Ok(axes)) = &mut rating {
-            for (axis, &index) in axes.iter_mut().zip(&rated_indices) {
-                if let Err(error) = axis.push(values[index]) {
-                    rating = Some(Err(error));
-                    return;
-                }
-            }
-        }
+    let rating = Rating {
+        outputs: rated
+            .iter()
+            .map(|(name, axis)| RatedOutput {
+                name: name.clone(),
+                axis: *axis,
+            })
+            .collect(),
+        weighting: arguments.weighting,
+        options: arguments.evaluation.options(),
+        hours: arguments.evaluation.hours,
+        figures: arguments.plot.is_some(),
     };
-    let terminated_at = match &arguments.out {
-        None => session.run_with(&assignments, &experiment, |time, values| {
-            keep(time, values);
-            Ok(())
-        })?,
-        Some(out) => {
-            let mut simulation_error = None;
-            let mut terminated_at = None;
-            let written = harness_core::output::write_atomically_with(out, |writer| {
-                let mut csv = TraceWriter::new(writer, &names)?;
-                let run = session.run_with(&assignments, &experiment, |time, values| {
-                    keep(time, values);
-                    csv.row(time, values)
-                        .map_err(|error| harness_core::fmu::FmuError::Io {
-                            path: out.clone(),
-                            reason: error.to_string(),
-                        })
-                });
-                match run {
-                    Ok(reached) => terminated_at = reached,
-                    Err(error) => {
-                        simulation_error = Some(error);
-                        return Err(std::io::Error::other("the simulation failed"));
-                    }
-                }
-                csv.finish()
-            });
-            if let Some(error) = simulation_error {
-                return Err(error.into());
-            }
-            written.with_context(|| format!("writing {}", out.display()))?;
-            terminated_at
-        }
-    };
+    let run = run_rated(
+        &mut session,
+        &settings,
+        &experiment,
+        &rating,
+        arguments.out.as_deref(),
+    )?;
     let rated_names = || {
         rated
             .iter()
@@ -236,32 +198,22 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let (assessment, warning) = match rating {
-        Some(rating) => match rating
-            .map_err(anyhow::Error::from)
-            .and_then(|axes| rate(axes, samples, &arguments))
-        {
-            Ok((assessment, figures)) => {
-                if let (Some(folder), Some(figures)) = (&arguments.plot, figures) {
-                    let mut files = harness_core::output::FileSet::new();
-                    harness_core::exposure_report::stage_figure_files(
-                        &figures, folder, &mut files,
-                    )?;
-                    files.commit()?;
-                }
-                (Some(assessment), None)
-            }
-            Err(error) => (
-                None,
-                Some(format!(
-                    "{} was not rated by ISO 2631-1: {error:#}",
-                    rated_names()
-                )),
-            ),
-        },
+    let (assessment, warning) = match run.rating {
+        Some(Ok((assessment, figures))) => {
+            super::write_figures(arguments.plot.as_deref(), figures)?;
+            (Some(assessment), None)
+        }
+        Some(Err(error)) => (
+            None,
+            Some(format!(
+                "{} was not rated by ISO 2631-1: {error}",
+                rated_names()
+            )),
+        ),
         None => (None, None),
     };
-    let fmu_warnings = session.take_warnings();
+    let (samples, last_time, terminated_at) = (run.samples, run.last_time, run.outcome.ended_at);
+    let fmu_warnings = run.outcome.warnings;
     super::print_fmu_warnings(&fmu_warnings, None);
     if let Some(warning) = &warning {
         eprintln!("warning: {warning}");
@@ -310,7 +262,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
 /// Runs this same command without `--isolate` in a child process: its outputs are the
 /// child's; its death by a signal, or its overrunning `--timeout`, is this run's error.
 fn run_isolated(path: &std::path::Path, arguments: &SimulateArguments) -> Result<()> {
-    let command = harness_core::isolation::WorkerCommand {
+    let command = harness_core::simulation::sandbox::WorkerCommand {
         program: std::env::current_exe()?,
         arguments: std::env::args_os()
             .skip(1)
@@ -322,27 +274,9 @@ fn run_isolated(path: &std::path::Path, arguments: &SimulateArguments) -> Result
     let limit = arguments
         .timeout
         .map(|seconds| std::time::Duration::from_secs_f64(seconds + 1.0));
-    match harness_core::isolation::run_to_end(&command, limit) {
+    match harness_core::simulation::sandbox::run_to_end(&command, limit) {
         Ok(0) => Ok(()),
         Ok(code) => std::process::exit(code),
         Err(fault) => bail!("{}: {fault}", path.display()),
     }
-}
-
-/// The ISO 2631-1 assessment of one recorded output.
-fn rate(
-    axes: Vec<StreamedAxis>,
-    samples: usize,
-    arguments: &SimulateArguments,
-) -> Result<(
-    harness_core::assessment::Assessment,
-    Option<Vec<harness_core::record_figures::AxisFigures>>,
-)> {
-    if samples < 2 {
-        bail!("the run recorded fewer than two samples");
-    }
-    Ok(assess_streamed_with_figures(
-        axes,
-        arguments.evaluation.hours,
-    )?)
 }

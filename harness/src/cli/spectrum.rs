@@ -6,8 +6,10 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
+use harness_core::analysis::spectral::{
+    analyse, PeakExplanations, SpectralOptions, SpectralReport,
+};
 use harness_core::fmu::{Assignment, Experiment};
-use harness_core::spectral::{analyse, PeakExplanations, SpectralOptions, SpectralReport};
 use harness_paper::model::PaperModel;
 
 #[derive(Debug, Args)]
@@ -148,7 +150,7 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
     };
     if arguments.segment.is_none() && arguments.csv.is_some() {
         options.segment_length =
-            harness_core::record_figures::segment_length(sample_rate_hz, samples.len());
+            harness_core::assess::figures::segment_length(sample_rate_hz, samples.len());
     }
     let report = analyse(&samples, sample_rate_hz, &options, &model)?;
     write(&report, &title, arguments.out.as_deref())?;
@@ -169,7 +171,7 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
 pub fn write(report: &SpectralReport, title: &str, out: Option<&std::path::Path>) -> Result<()> {
     if let Some(out) = out {
         std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-        let mut files = harness_core::output::FileSet::new();
+        let mut files = harness_core::atomic_files::FileSet::new();
         files.add(
             &out.join("spectrum.json"),
             serde_json::to_string_pretty(report)?.as_bytes(),

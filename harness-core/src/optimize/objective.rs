@@ -4,18 +4,14 @@
 
 use serde::Serialize;
 
-use crate::cosim::{self, Endpoint, Master, System};
+use super::evaluation::Evaluation;
+use super::variable::Variable;
+use crate::cosim::{self, System};
 use crate::fmu::{
-    find_variable, Assignment, Experiment, Fmu, FmuError, Session, Value, ValueType, VariableInfo,
+    find_variable, Assignment, Experiment, Fmu, FmuError, Session, ValueType, VariableInfo,
 };
 use crate::iso2631::{Axis, Iso2631Error, Weighting, WeightingFilter};
-use crate::optimize::{Evaluation, Variable};
-
-impl From<cosim::CosimError> for ObjectiveError {
-    fn from(error: cosim::CosimError) -> Self {
-        ObjectiveError::Cosim(Box::new(error))
-    }
-}
+use crate::simulation::{Setting, Simulation, SimulationError, SystemSimulation, Target};
 
 /// What is minimised.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -116,9 +112,8 @@ pub enum ObjectiveError {
     Fmu(#[from] FmuError),
     #[error(transparent)]
     Iso2631(#[from] Iso2631Error),
-    /// A system's run failed (boxed: the error is large and rare).
     #[error(transparent)]
-    Cosim(Box<cosim::CosimError>),
+    Simulation(#[from] SimulationError),
     #[error("design variable {name}: {reason}")]
     Variable { name: String, reason: String },
 }
@@ -184,34 +179,16 @@ pub struct FailedDesign {
 /// Where the evaluators of one run collect their failed designs.
 pub type FailureLog = std::sync::Mutex<Vec<FailedDesign>>;
 
-/// What an evaluator runs: one FMU, or a system of FMUs (SSP), each reused for every design
-/// through `fmi2Reset`.
-enum Runner<'a> {
-    Fmu {
-        fmu: &'a Fmu,
-        session: Session<'a>,
-        /// The recorded outputs' names.
-        recorded: Vec<String>,
-        design_references: Vec<(String, u32)>,
-        assignments: Vec<Assignment>,
-    },
-    System {
-        system: &'a System,
-        master: Master<'a>,
-        options: cosim::Options,
-        recorded: Vec<Endpoint>,
-        /// Each design variable's component and value reference.
-        design: Vec<(usize, String, u32)>,
-        /// The spec's other values (`COMPONENT.NAME=VALUE`), then the design's.
-        overrides: Vec<(usize, Assignment)>,
-        fixed: usize,
-        warnings: Vec<String>,
-    },
-}
-
-/// One worker's evaluator: an FMU session (or a system's master) reused for every design.
+/// One worker's evaluator: a simulation (one FMU, or a system of FMUs) reused for every
+/// design through `fmi2Reset`.
 pub struct DesignEvaluator<'a> {
-    runner: Runner<'a>,
+    simulation: Box<dyn Simulation + 'a>,
+    /// Each design variable's target, in the order of a design's values.
+    design: Vec<Target>,
+    /// The spec's other values, then the design's (reused from design to design).
+    settings: Vec<Setting>,
+    fixed: usize,
+    warnings: Vec<String>,
     spec: &'a ObjectiveSpec,
     filter: Option<WeightingFilter>,
     axis_filters: Vec<(WeightingFilter, f64)>,
@@ -260,24 +237,22 @@ impl<'a> DesignEvaluator<'a> {
         variables: &[Variable],
     ) -> Result<Self, ObjectiveError> {
         let (recorded, constraint_columns) = recorded_outputs(spec)?;
-        let mut session = Session::new(fmu, &recorded)?;
-        session.set_time_limit(spec.time_limit_s.map(std::time::Duration::from_secs_f64));
-        let design_references = variables
+        let session = Session::new(fmu, &recorded)?;
+        let fixed = spec
+            .fixed
             .iter()
-            .map(|variable| {
-                let info = find_variable(&fmu.info, variable.name())?;
-                Ok((info.name.clone(), info.value_reference))
+            .map(|assignment| Setting {
+                component: 0,
+                assignment: assignment.clone(),
             })
-            .collect::<Result<_, FmuError>>()?;
-        let count = recorded.len();
-        let runner = Runner::Fmu {
-            fmu,
-            session,
-            recorded,
-            design_references,
-            assignments: Vec::new(),
-        };
-        Self::with_runner(runner, spec, count, constraint_columns)
+            .collect();
+        Self::with_simulation(
+            Box::new(session),
+            fixed,
+            spec,
+            variables,
+            constraint_columns,
+        )
     }
 
     /// An evaluator of designs of a system of FMUs, run by `options`: every name (the
@@ -289,51 +264,34 @@ impl<'a> DesignEvaluator<'a> {
         variables: &[Variable],
         settings: &[String],
     ) -> Result<Self, ObjectiveError> {
-        let (names, constraint_columns) = recorded_outputs(spec)?;
-        let system_error = |reason: String| ObjectiveError::Variable {
-            name: "system".into(),
-            reason,
-        };
-        let recorded = names
+        let (recorded, constraint_columns) = recorded_outputs(spec)?;
+        let simulation = SystemSimulation::new(system, options, &recorded)?;
+        let fixed = settings
             .iter()
-            .map(|name| system.endpoint(name).map_err(system_error))
+            .map(|text| simulation.parse_setting(text))
             .collect::<Result<Vec<_>, _>>()?;
-        let design = variables
-            .iter()
-            .map(|variable| {
-                let endpoint = system.endpoint(variable.name()).map_err(system_error)?;
-                let name = variable
-                    .name()
-                    .split_once('.')
-                    .map_or("", |(_, name)| name)
-                    .to_string();
-                Ok((endpoint.component, name, endpoint.value_reference))
-            })
-            .collect::<Result<Vec<_>, ObjectiveError>>()?;
-        let overrides = settings
-            .iter()
-            .map(|text| system.setting(text).map_err(system_error))
-            .collect::<Result<Vec<_>, _>>()?;
-        let count = recorded.len();
-        let runner = Runner::System {
-            system,
-            master: Master::new(system)?,
-            options,
-            recorded,
-            design,
-            fixed: overrides.len(),
-            overrides,
-            warnings: Vec::new(),
-        };
-        Self::with_runner(runner, spec, count, constraint_columns)
+        Self::with_simulation(
+            Box::new(simulation),
+            fixed,
+            spec,
+            variables,
+            constraint_columns,
+        )
     }
 
-    fn with_runner(
-        runner: Runner<'a>,
+    fn with_simulation(
+        mut simulation: Box<dyn Simulation + 'a>,
+        fixed: Vec<Setting>,
         spec: &'a ObjectiveSpec,
-        recorded_count: usize,
+        variables: &[Variable],
         constraint_columns: Vec<usize>,
     ) -> Result<Self, ObjectiveError> {
+        simulation.set_time_limit(spec.time_limit_s.map(std::time::Duration::from_secs_f64));
+        let design = variables
+            .iter()
+            .map(|variable| simulation.target(variable.name()))
+            .collect::<Result<Vec<_>, _>>()?;
+        let recorded_count = simulation.recorded_names().len();
         let rate = 1.0 / spec.experiment.step_size;
         let filter = match spec.kind {
             ObjectiveKind::Wk => Some(WeightingFilter::new(Weighting::Wk, rate)?),
@@ -353,7 +311,11 @@ impl<'a> DesignEvaluator<'a> {
             Vec::new()
         };
         Ok(DesignEvaluator {
-            runner,
+            simulation,
+            design,
+            fixed: fixed.len(),
+            settings: fixed,
+            warnings: Vec::new(),
             spec,
             filter,
             axis_filters,
@@ -371,10 +333,7 @@ impl<'a> DesignEvaluator<'a> {
 
     /// What the FMUs warned of in the last run, each once.
     pub fn take_warnings(&mut self) -> Vec<String> {
-        match &mut self.runner {
-            Runner::Fmu { session, .. } => session.take_warnings(),
-            Runner::System { warnings, .. } => std::mem::take(warnings),
-        }
+        std::mem::take(&mut self.warnings)
     }
 
     /// Simulates the design `values` and measures its objective and constraint violation.
@@ -410,55 +369,20 @@ impl<'a> DesignEvaluator<'a> {
                 *peak = peak.max(value.abs());
             }
         };
-        match &mut self.runner {
-            Runner::Fmu {
-                session,
-                design_references,
-                assignments,
-                ..
-            } => {
-                assignments.clear();
-                assignments.extend(self.spec.fixed.iter().cloned());
-                for ((name, value_reference), &value) in design_references.iter().zip(values) {
-                    assignments.push(Assignment {
-                        name: name.clone(),
-                        value_reference: *value_reference,
-                        value: Value::Real(value),
-                    });
-                }
-                session.run_with(assignments, &self.spec.experiment, |_, values| {
+        self.settings.truncate(self.fixed);
+        self.settings.extend(
+            self.design
+                .iter()
+                .zip(values)
+                .map(|(target, &value)| target.real(value)),
+        );
+        let outcome =
+            self.simulation
+                .run(&self.settings, &self.spec.experiment, &mut |_, values| {
                     consume(values);
                     Ok(())
                 })?;
-            }
-            Runner::System {
-                master,
-                options,
-                recorded,
-                design,
-                overrides,
-                fixed,
-                warnings,
-                ..
-            } => {
-                overrides.truncate(*fixed);
-                for ((component, name, value_reference), &value) in design.iter().zip(values) {
-                    overrides.push((
-                        *component,
-                        Assignment {
-                            name: name.clone(),
-                            value_reference: *value_reference,
-                            value: Value::Real(value),
-                        },
-                    ));
-                }
-                let summary = master.run(options, overrides, recorded, |_, values| {
-                    consume(values);
-                    Ok(())
-                })?;
-                *warnings = summary.warnings;
-            }
-        }
+        self.warnings = outcome.warnings;
         let count = samples.max(1) as f64;
         let factored: Vec<f64> = axis_squares
             .iter()
@@ -503,14 +427,7 @@ impl<'a> DesignEvaluator<'a> {
                 return Ok(Evaluation::new(measures.objective, measures.violation))
             }
             Ok(measures) => format!("the objective is {}", measures.objective),
-            Err(ObjectiveError::Fmu(
-                error @ (FmuError::Call { .. } | FmuError::TimedOut { .. }),
-            )) => error.to_string(),
-            Err(ObjectiveError::Cosim(error))
-                if matches!(*error, cosim::CosimError::Component { .. }) =>
-            {
-                error.to_string()
-            }
+            Err(ObjectiveError::Simulation(error)) if error.is_run_failure() => error.to_string(),
             Err(error) => return Err(error),
         };
         if let Ok(mut failures) = log.lock() {
@@ -519,30 +436,12 @@ impl<'a> DesignEvaluator<'a> {
                 reason,
             });
         }
-        match &mut self.runner {
-            Runner::Fmu {
-                fmu,
-                session,
-                recorded,
-                ..
-            } => {
-                if session.is_lost() {
-                    *session = Session::new(fmu, recorded)?;
-                    session.set_time_limit(
-                        self.spec
-                            .time_limit_s
-                            .map(std::time::Duration::from_secs_f64),
-                    );
-                }
-            }
-            // The components' instances may be in any state after a failure: new ones.
-            Runner::System { system, master, .. } => *master = Master::new(system)?,
-        }
+        self.simulation.recover()?;
         Ok(Evaluation::new(f64::INFINITY, f64::INFINITY))
     }
 }
 
-/// The answer of a design worker (see [`crate::design::serve_designs`]) to one design.
+/// The answer of a design worker (see [`crate::optimize::design::serve_designs`]) to one design.
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum WorkerAnswer {
@@ -555,10 +454,10 @@ pub enum WorkerAnswer {
     Failed { reason: String },
 }
 
-/// A design evaluator whose FMU runs in a child process ([`crate::isolation::Worker`]): a
+/// A design evaluator whose FMU runs in a child process ([`crate::simulation::sandbox::Worker`]): a
 /// crash, an abort or a hang of the FMU fails that design only.
 pub struct IsolatedDesignEvaluator<'a> {
-    worker: crate::isolation::Worker,
+    worker: crate::simulation::sandbox::Worker,
     limit: std::time::Duration,
     failures: &'a FailureLog,
 }
@@ -567,7 +466,7 @@ impl<'a> IsolatedDesignEvaluator<'a> {
     /// `worker` answers designs (its set-up already given); each answer is awaited at most
     /// `limit`.
     pub fn new(
-        worker: crate::isolation::Worker,
+        worker: crate::simulation::sandbox::Worker,
         limit: std::time::Duration,
         failures: &'a FailureLog,
     ) -> Self {

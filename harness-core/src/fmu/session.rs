@@ -7,6 +7,7 @@ use super::archive::Fmu;
 use super::description::{ModelInfo, ValueType, VariableInfo};
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
+use super::stepping::{drive, StepOutcome, Stepper};
 
 /// Sets a checked value on `instance`: the FMU's answer, or an error before the call (a
 /// String with a NUL).
@@ -259,7 +260,7 @@ impl Experiment {
     /// Communication point `step` of a run of `steps` steps ([`Experiment::steps`], counted
     /// once by the caller).
     #[inline]
-    fn point(&self, step: u64, steps: u64) -> f64 {
+    pub(super) fn point(&self, step: u64, steps: u64) -> f64 {
         if step >= steps {
             self.stop_time
         } else {
@@ -309,6 +310,8 @@ pub struct Session<'a> {
     real_positions: Vec<usize>,
     real_buffer: Vec<f64>,
     used: bool,
+    /// Whether the FMU ended the current run itself (it is not terminated then).
+    ended: bool,
     /// The longest wall-clock time a run may take, checked between communication steps.
     time_limit: Option<std::time::Duration>,
 }
@@ -384,24 +387,39 @@ impl<'a> Session<'a> {
                 })
                 .collect(),
             used: false,
+            ended: false,
             time_limit: None,
         })
     }
 
-    /// Ends each later run with [`FmuError::TimedOut`] once it has taken more than `limit`
-    /// of wall-clock time (checked between communication steps: a call that never returns
-    /// needs the child-process isolation of [`crate::isolation`]).
     /// The warnings the FMU logged (status Warning) since they were last taken, each once.
     pub fn take_warnings(&self) -> Vec<String> {
         self.instance.take_warnings()
     }
 
+    /// Ends each later run with [`FmuError::TimedOut`] once it has taken more than `limit`
+    /// of wall-clock time (checked between communication steps: a call that never returns
+    /// needs the child-process isolation of the simulation sandbox).
     pub fn set_time_limit(&mut self, limit: Option<std::time::Duration>) {
         self.time_limit = limit;
     }
 
     pub fn info(&self) -> &ModelInfo {
         &self.fmu.info
+    }
+
+    /// The FMU this session runs.
+    pub fn fmu(&self) -> &'a Fmu {
+        self.fmu
+    }
+
+    /// A new instance in place of this one (after fmi2Fatal, when it may not be called
+    /// again), recording the same variables within the same time limit.
+    pub fn renew(&mut self) -> Result<(), FmuError> {
+        let limit = self.time_limit;
+        *self = Session::new(self.fmu, &self.names)?;
+        self.time_limit = limit;
+        Ok(())
     }
 
     /// The names of the recorded variables, in the order of each sample's values.
@@ -512,7 +530,7 @@ impl<'a> Session<'a> {
         &mut self,
         assignments: &[Assignment],
         experiment: &Experiment,
-        mut sample: impl FnMut(f64, &[f64]) -> Result<(), FmuError>,
+        sample: impl FnMut(f64, &[f64]) -> Result<(), FmuError>,
     ) -> Result<Option<f64>, FmuError> {
         if self.is_lost() {
             return Err(FmuError::call(
@@ -544,73 +562,49 @@ impl<'a> Session<'a> {
             .exit_initialization_mode()
             .map_err(|fault| self.failure("fmi2ExitInitializationMode", Some(start), fault))?;
 
-        let mut values = vec![0.0; self.recorded.len()];
-        let mut record = |session: &mut Self, time: f64, values: &mut Vec<f64>| {
-            session
-                .sample(values)
-                .map_err(|fault| session.failure("fmi2Get", Some(time), fault))?;
-            sample(time, values)
-        };
-        record(self, start, &mut values)?;
-        let mut terminated_at = None;
-        let mut time = start;
-        let started = std::time::Instant::now();
-        let steps = experiment.steps();
-        // The clock costs as much to read as a fast model step: it is read after every step
-        // while steps are slow, every CLOCK_INTERVAL steps once they take under
-        // FAST_STEPS / CLOCK_INTERVAL each.
-        let (mut next_check, mut last_check) = (1, std::time::Duration::ZERO);
-        for step in 1..=steps {
-            if let (Some(limit), true) = (self.time_limit, step >= next_check) {
-                let elapsed = started.elapsed();
-                if elapsed > limit {
-                    return Err(FmuError::TimedOut {
-                        path: self.fmu.path.clone(),
-                        limit_s: limit.as_secs_f64(),
-                        time,
-                    });
-                }
-                let fast = elapsed - last_check < FAST_STEPS;
-                next_check = step + if fast { CLOCK_INTERVAL } else { 1 };
-                last_check = elapsed;
-            }
-            let next = experiment.point(step, steps);
-            match self.instance.do_step(time, next - time) {
-                Ok(()) => {
-                    time = next;
-                    record(self, time, &mut values)?;
-                }
-                Err(Fault::Discard) => {
-                    // The standard way: did the FMU end the simulation, and where?
-                    let terminated = self.instance.terminated().unwrap_or(false);
-                    if !terminated {
-                        return Err(self.failure("fmi2DoStep", Some(time), Fault::Discard));
-                    }
-                    let reached = self.instance.last_successful_time().unwrap_or(time);
-                    if reached > time {
-                        record(self, reached, &mut values)?;
-                    }
-                    terminated_at = Some(reached);
-                    break;
-                }
-                Err(fault) => return Err(self.failure("fmi2DoStep", Some(time), fault)),
-            }
+        let limit = self.time_limit;
+        let count = self.recorded.len();
+        self.ended = false;
+        drive(self, experiment, limit, count, sample)
+    }
+}
+
+impl Stepper for Session<'_> {
+    type Error = FmuError;
+
+    fn read(&mut self, time: f64, values: &mut [f64]) -> Result<(), FmuError> {
+        self.sample(values)
+            .map_err(|fault| self.failure("fmi2Get", Some(time), fault))
+    }
+
+    fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, FmuError> {
+        let outcome = self
+            .instance
+            .step(time, step)
+            .map_err(|fault| self.failure("fmi2DoStep", Some(time), fault))?;
+        self.ended = matches!(outcome, StepOutcome::Ended { .. });
+        Ok(outcome)
+    }
+
+    fn finish(&mut self, time: f64) -> Result<(), FmuError> {
+        if self.ended {
+            return Ok(());
         }
-        if terminated_at.is_none() {
-            self.instance
-                .terminate()
-                .map_err(|fault| self.failure("fmi2Terminate", Some(time), fault))?;
+        self.instance
+            .terminate()
+            .map_err(|fault| self.failure("fmi2Terminate", Some(time), fault))
+    }
+
+    fn timed_out(&self, limit: std::time::Duration, time: f64) -> FmuError {
+        FmuError::TimedOut {
+            path: self.fmu.path.clone(),
+            limit_s: limit.as_secs_f64(),
+            time,
         }
-        Ok(terminated_at)
     }
 }
 
 const GIBIBYTE: f64 = (1u64 << 30) as f64;
-
-/// A run's time limit is checked every this many steps while they are fast: while
-/// this many steps take under [`FAST_STEPS`].
-const CLOCK_INTERVAL: u64 = 64;
-const FAST_STEPS: std::time::Duration = std::time::Duration::from_millis(1);
 
 /// The memory a run may hold (a trace, or the samples to rate): [`TRACE_MEMORY_LIMIT`], or half the memory the system
 /// reports available if that is less (Linux; elsewhere the fixed limit).

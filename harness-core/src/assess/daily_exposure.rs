@@ -19,7 +19,7 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::assessment::Assessment;
+use crate::assess::assessment::Assessment;
 use crate::iso2631::{
     caution_zone, dominant_axis, eu_verdict_a8, eu_verdict_vdv, Axis, CautionZoneEquation,
     CautionZoneVerdict, EuVerdict, Iso2631Error, EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8,
@@ -202,7 +202,7 @@ pub fn extra_time_text(hours: Option<f64>) -> String {
     match hours {
         None => "never".to_string(),
         Some(0.0) => "none (already reached)".to_string(),
-        Some(hours) => crate::precision::duration_h(hours),
+        Some(hours) => crate::number_format::duration_h(hours),
     }
 }
 
@@ -213,7 +213,7 @@ impl DailyExposureOfTasks {
             text,
             "Daily exposure of {} task(s), {} h in all (Directive 2002/44/EC, ISO 2631-1)",
             self.tasks.len(),
-            crate::precision::hours(self.exposure_hours)
+            crate::number_format::hours(self.exposure_hours)
         );
         for caveat in &self.caveats {
             let _ = writeln!(text, "  caveat: {caveat}");

@@ -9,19 +9,21 @@ use serde::Serialize;
 use crate::fmu::{find_variable, Assignment, Experiment, Fmu, FmuError};
 use std::time::Duration;
 
-use crate::cosim::{self, System};
-use crate::isolation::{Worker, WorkerCommand};
-use crate::objective::{
+use super::algorithm::GeneticAlgorithm;
+use super::compass::{compass_search, SearchResult};
+use super::evaluation::Evaluation;
+use super::history::{GenerationRecord, OptimizationResult};
+use super::objective::{
     check_design_variable, check_design_variables, DesignEvaluator, FailedDesign, FailureLog,
     IsolatedDesignEvaluator, ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint,
     RatedAxis, WorkerAnswer,
 };
-use crate::optimize::{
-    parse_variable, with_threaded_evaluator, Evaluation, GaOptions, GenerationRecord,
-    GeneticAlgorithm, OptimizationResult, StallCriterion, Variable,
-};
+use super::options::{GaOptions, StallCriterion};
+use super::threaded::with_threaded_evaluator;
+use super::variable::{parse_variable, Variable};
+use crate::cosim::{self, System};
 use crate::plot::PlotError;
-use crate::verification::{compass_search, SearchResult};
+use crate::simulation::sandbox::{Worker, WorkerCommand};
 
 /// What an optimisation is asked to do.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
@@ -287,7 +289,6 @@ fn worker_setup(fmu: &Fmu, settings: &OptimizeSettings) -> Result<String, Design
     serde_json::to_string(&setup).map_err(|error| DesignError::Run(error.to_string()))
 }
 
-/// Runs the GA (and its check) as configured; `progress` is called after each generation.
 /// What is optimised: one FMU, or a system of FMUs run by a co-simulation master.
 #[derive(Clone, Copy)]
 pub enum Target<'a> {
@@ -298,7 +299,73 @@ pub enum Target<'a> {
     },
 }
 
-/// The GA over `settings`' variables of `fmu`, checked by a compass search.
+impl<'a> Target<'a> {
+    /// The FMU's or the system's file, for the report.
+    fn path(&self) -> String {
+        match self {
+            Target::Fmu(fmu) => fmu.path.display().to_string(),
+            Target::System { system, .. } => system.package.path.display().to_string(),
+        }
+    }
+
+    /// The objective of `settings`, its design variables checked against the model.
+    fn spec(&self, settings: &OptimizeSettings) -> Result<ObjectiveSpec, DesignError> {
+        let variables = settings.variables()?;
+        match self {
+            Target::Fmu(fmu) => {
+                check_design_variables(fmu, &variables)?;
+                settings.spec(fmu)
+            }
+            Target::System { system, .. } => {
+                for variable in &variables {
+                    let info = system.variable_info(variable.name()).map_err(|reason| {
+                        DesignError::Settings(format!("a design variable: {reason}"))
+                    })?;
+                    check_design_variable(info, variable)?;
+                }
+                settings.system_spec(system)
+            }
+        }
+    }
+
+    /// An evaluator of designs in this process.
+    fn evaluator<'s>(
+        &self,
+        spec: &'s ObjectiveSpec,
+        variables: &[Variable],
+        settings: &OptimizeSettings,
+    ) -> Result<DesignEvaluator<'s>, ObjectiveError>
+    where
+        'a: 's,
+    {
+        match *self {
+            Target::Fmu(fmu) => DesignEvaluator::new(fmu, spec, variables),
+            Target::System { system, options } => DesignEvaluator::for_system(
+                system,
+                cosim::Options {
+                    experiment: spec.experiment,
+                    ..options.clone()
+                },
+                spec,
+                variables,
+                &settings.set,
+            ),
+        }
+    }
+
+    /// The set-up line of the design workers in child processes.
+    fn worker_setup(&self, settings: &OptimizeSettings) -> Result<String, DesignError> {
+        match self {
+            Target::Fmu(fmu) => worker_setup(fmu, settings),
+            Target::System { .. } => Err(DesignError::Settings(
+                "isolation in child processes is for single FMUs, not systems".into(),
+            )),
+        }
+    }
+}
+
+/// The GA over `settings`' variables of `fmu`, checked by a compass search; `progress` is
+/// called after each generation.
 pub fn optimize(
     fmu: &Fmu,
     settings: &OptimizeSettings,
@@ -315,52 +382,24 @@ pub fn optimize_system(
     settings: &OptimizeSettings,
     progress: impl FnMut(&GenerationRecord),
 ) -> Result<OptimizeReport, DesignError> {
-    if settings.isolation.is_some() {
-        return Err(DesignError::Settings(
-            "isolation in child processes is for single FMUs, not systems".into(),
-        ));
-    }
     optimize_target(Target::System { system, options }, settings, progress)
 }
 
+/// Runs the GA (and its check) on `target` as configured.
 fn optimize_target(
     target: Target,
     settings: &OptimizeSettings,
     mut progress: impl FnMut(&GenerationRecord),
 ) -> Result<OptimizeReport, DesignError> {
     let variables = settings.variables()?;
-    let spec = match target {
-        Target::Fmu(fmu) => {
-            check_design_variables(fmu, &variables)?;
-            settings.spec(fmu)?
-        }
-        Target::System { system, .. } => {
-            for variable in &variables {
-                let info = system.variable_info(variable.name()).map_err(|reason| {
-                    DesignError::Settings(format!("a design variable: {reason}"))
-                })?;
-                check_design_variable(info, variable)?;
-            }
-            settings.system_spec(system)?
-        }
+    let spec = target.spec(settings)?;
+    // Refused before any design is run.
+    let setup = match settings.isolation {
+        Some(_) => Some(target.worker_setup(settings)?),
+        None => None,
     };
-    let new_evaluator = || match target {
-        Target::Fmu(fmu) => DesignEvaluator::new(fmu, &spec, &variables),
-        Target::System { system, options } => DesignEvaluator::for_system(
-            system,
-            cosim::Options {
-                experiment: spec.experiment,
-                ..options.clone()
-            },
-            &spec,
-            &variables,
-            &settings.set,
-        ),
-    };
-    let path = match target {
-        Target::Fmu(fmu) => fmu.path.display().to_string(),
-        Target::System { system, .. } => system.package.path.display().to_string(),
-    };
+    let new_evaluator = || target.evaluator(&spec, &variables, settings);
+    let path = target.path();
     let genetic_algorithm = GeneticAlgorithm::new(variables.clone(), settings.options())
         .map_err(|error| DesignError::Settings(error.to_string()))?;
     // One FMU instance per thread: more threads than cores only cost memory.
@@ -374,16 +413,9 @@ fn optimize_target(
     let failure_log = FailureLog::default();
     // With isolation, every evaluator (the GA's workers and the check) is a child process
     // started with the same set-up line.
-    let isolation = match &settings.isolation {
-        None => None,
-        Some(command) => Some((
-            command,
-            match target {
-                Target::Fmu(fmu) => worker_setup(fmu, settings)?,
-                Target::System { .. } => unreachable!("refused by optimize_system"),
-            },
-            isolated_answer_limit(settings),
-        )),
+    let isolation = match (&settings.isolation, setup) {
+        (Some(command), Some(setup)) => Some((command, setup, isolated_answer_limit(settings))),
+        _ => None,
     };
     let isolated_evaluator = |(command, setup, limit): &(&WorkerCommand, String, Duration)| {
         let worker = Worker::new((*command).clone(), setup.clone());
@@ -551,13 +583,13 @@ pub fn write_outputs(report: &OptimizeReport, out: &Path) -> Result<(), DesignEr
         path: path.display().to_string(),
         reason,
     };
-    let staged = |error: crate::output::FileSetError| DesignError::Write {
+    let staged = |error: crate::atomic_files::FileSetError| DesignError::Write {
         path: error.path.display().to_string(),
         reason: error.source.to_string(),
     };
     std::fs::create_dir_all(out).map_err(|error| write_error(out, error.to_string()))?;
     // All four files are written before any replaces the previous run's.
-    let mut files = crate::output::FileSet::new();
+    let mut files = crate::atomic_files::FileSet::new();
     let json = serde_json::to_string_pretty(report)
         .map_err(|error| write_error(&out.join("result.json"), error.to_string()))?;
     files

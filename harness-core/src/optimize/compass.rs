@@ -4,7 +4,8 @@
 
 use serde::Serialize;
 
-use crate::optimize::{Evaluation, Variable};
+use super::evaluation::Evaluation;
+use super::variable::Variable;
 
 /// Where the search ended.
 #[derive(Debug, Clone, Serialize)]

@@ -7,8 +7,8 @@
 
 use serde::Serialize;
 
+use crate::analysis::modal::Mode;
 use crate::iso2631::{Iso2631Error, Weighting, WeightingFilter};
-use crate::modal::Mode;
 use crate::plot::{Chart, Figure, Series};
 use crate::signal::{
     amplitude_spectrum, find_peaks, welch_psd, Butterworth, PeakOptions, SignalError, Window,
@@ -228,8 +228,8 @@ impl SpectralReport {
     pub fn to_text(&self) -> String {
         let mut text = format!(
             "Spectrum: fourth-order Butterworth low-pass at {} Hz (zero phase), FFT resolution {} Hz, Welch segments of {} samples\n",
-            crate::precision::significant(self.options.cutoff_hz, 4),
-            crate::precision::significant(self.frequency_resolution_hz, 4),
+            crate::number_format::significant(self.options.cutoff_hz, 4),
+            crate::number_format::significant(self.frequency_resolution_hz, 4),
             self.options.segment_length
         );
         for forcing in &self.forcing {
@@ -276,7 +276,7 @@ impl SpectralReport {
                 } else {
                     "amplitude"
                 },
-                crate::precision::significant(peak.amplitude, 4),
+                crate::number_format::significant(peak.amplitude, 4),
                 peak.explanation.as_deref().unwrap_or("(not explained)")
             ));
         }

@@ -7,9 +7,9 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
+use crate::assess::figures::{AxisFigureCollector, AxisFigures};
+use crate::record::source::RecordSource;
 use crate::record::{ReadOptions, RecordError, RecordShape};
-use crate::record_figures::{AxisFigureCollector, AxisFigures};
-use crate::record_source::RecordSource;
 
 use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
@@ -333,7 +333,7 @@ impl StreamedAxis {
         })
     }
 
-    /// Also collects the data of the figures ([`crate::record_figures`]) for a record of
+    /// Also collects the data of the figures ([`crate::assess::figures`]) for a record of
     /// about `expected_samples` samples (which sets the time history's resolution).
     pub fn with_figures(
         mut self,
@@ -576,8 +576,8 @@ impl Assessment {
                 "  axis {axis} ({}, {}, {} s at {} Hz)",
                 self.sources[axis],
                 summary.weighting,
-                crate::precision::significant(summary.duration_s, 4),
-                crate::precision::significant(summary.sample_rate_hz, 6)
+                crate::number_format::significant(summary.duration_s, 4),
+                crate::number_format::significant(summary.sample_rate_hz, 6)
             );
             let _ = writeln!(
                 text,
@@ -615,7 +615,7 @@ impl Assessment {
                     "    {:<26}{:10.4} m/s2, partial A(8) for {} h {:.4} m/s2",
                     format!("k·a_w (k = {})", exposure.k),
                     exposure.k_a_w,
-                    crate::precision::hours(self.exposure_hours),
+                    crate::number_format::hours(self.exposure_hours),
                     exposure.partial_a8
                 );
             }
@@ -653,9 +653,10 @@ impl Assessment {
         let _ = writeln!(
             text,
             "  daily exposure for {} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: action 0.5, limit 1.15)",
-            crate::precision::hours(self.exposure_hours), self.a8, self.dominant_axis, self.a8_verdict
+            crate::number_format::hours(self.exposure_hours), self.a8, self.dominant_axis, self.a8_verdict
         );
-        let hours = |value: Option<f64>| value.map_or("never".into(), crate::precision::duration_h);
+        let hours =
+            |value: Option<f64>| value.map_or("never".into(), crate::number_format::duration_h);
         let _ = writeln!(
             text,
             "  at this level the action value is reached after {} a day, the limit value after {}",

@@ -8,19 +8,19 @@ use std::path::Path;
 use base64::Engine as _;
 use serde::Serialize;
 
-use crate::assessment::Assessment;
-use crate::daily_exposure::DailyExposureOfTasks;
-use crate::iso2631::EuVerdict;
-use crate::output::FileSet;
-use crate::plot::{Figure, PlotError};
-use crate::precision::{duration_h, hours, significant};
-use crate::record::RecordShape;
-use crate::record_figures::{
+use crate::assess::assessment::Assessment;
+use crate::assess::daily_exposure::DailyExposureOfTasks;
+use crate::assess::figures::{
     band_figure, figure_tables, spectrum_figure, time_history_figure, AxisFigures,
 };
-use crate::transmissibility::SeatTransmissibility;
+use crate::assess::transmissibility::SeatTransmissibility;
+use crate::atomic_files::FileSet;
+use crate::iso2631::EuVerdict;
+use crate::number_format::{duration_h, hours, significant};
+use crate::plot::{Figure, PlotError};
+use crate::record::RecordShape;
 
-const TEMPLATE: &str = include_str!("../templates/exposure_report.html.j2");
+const TEMPLATE: &str = include_str!("../../templates/exposure_report.html.j2");
 
 /// One assessed record in the report.
 pub struct RecordSection<'a> {
@@ -366,7 +366,7 @@ fn daily_view(daily: &DailyExposureOfTasks) -> DailyView {
     let axes: Vec<String> = daily.a8_per_axis.keys().cloned().collect();
     let more = |hours: Option<f64>| match hours {
         Some(hours) if hours > 0.0 => format!("{} more", duration_h(hours)),
-        other => crate::daily_exposure::extra_time_text(other),
+        other => crate::assess::daily_exposure::extra_time_text(other),
     };
     DailyView {
         task_count: daily.tasks.len(),

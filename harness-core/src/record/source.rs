@@ -3,8 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::record::wav::{is_wav, scan_wav, WavOptions};
 use crate::record::{scan_csv_with, ReadOptions, RecordError, RecordShape};
-use crate::wav_record::{is_wav, scan_wav, WavOptions};
 
 /// A record file and how to read it.
 #[derive(Debug, Clone, PartialEq)]

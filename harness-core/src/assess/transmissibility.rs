@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::assessment::SourceAssessment;
+use crate::assess::assessment::SourceAssessment;
 use crate::plot::{Chart, Figure, Series};
 
 /// One axis's transmissibility.
@@ -130,8 +130,8 @@ impl SeatTransmissibility {
                 values.seat_percent,
                 peak.map_or(String::new(), |(frequency, value)| format!(
                     ", highest transmissibility {} at {} Hz",
-                    crate::precision::significant(*value, 3),
-                    crate::precision::significant(*frequency, 3)
+                    crate::number_format::significant(*value, 3),
+                    crate::number_format::significant(*frequency, 3)
                 ))
             ));
         }

@@ -10,8 +10,8 @@
 
 use std::path::Path;
 
+use crate::record::layout::{acceleration_factor, KNOWN_ACCELERATION_UNITS};
 use crate::record::{RecordError, RecordShape, MINIMUM_SAMPLES};
-use crate::record_layout::{acceleration_factor, KNOWN_ACCELERATION_UNITS};
 
 /// How to turn a WAV file's samples into accelerations.
 #[derive(Debug, Clone, PartialEq)]
@@ -224,7 +224,7 @@ mod tests {
         .unwrap();
         assert_eq!(shape.samples, 100);
         assert_eq!(shape.sample_rate_hz, 1000.0);
-        let g = crate::record_layout::STANDARD_GRAVITY;
+        let g = crate::record::layout::STANDARD_GRAVITY;
         // −16384 / 32768 of 2 g full scale = −1 g.
         assert_eq!(rows[7].1[0], -g);
         assert_eq!(rows[7].1[1], 700.0 / 32768.0 * 2.0 * g);

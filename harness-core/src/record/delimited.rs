@@ -1,11 +1,11 @@
 //! Acceleration records from CSV files (measured and exported by a vibration meter, or
 //! written by fmpy or this harness): a time column (or a stated rate) and one to three
 //! acceleration columns, sampled at a fixed rate, in whatever layout and units the file uses
-//! ([`crate::record_layout`]), converted to seconds and m/s².
+//! ([`crate::record::layout`]), converted to seconds and m/s².
 
 use std::path::Path;
 
-use crate::record_layout;
+use super::layout;
 
 /// The largest magnitude a record may hold: the VDV sums fourth powers, which overflow
 /// beyond about 1e77; no acceleration, time or meter reading comes near this.
@@ -296,7 +296,7 @@ fn scan<E: From<RecordError>>(
 /// The most bytes of a file's start read to find its layout.
 const LAYOUT_BYTES: usize = 4 << 20;
 
-/// The file's first lines (at most [`record_layout::LAYOUT_LINES`], within
+/// The file's first lines (at most [`layout::LAYOUT_LINES`], within
 /// [`LAYOUT_BYTES`]), where each starts in the bytes read, those bytes, and the reader of the
 /// rest.
 fn first_lines(
@@ -308,7 +308,7 @@ fn first_lines(
     let mut start = Vec::new();
     let mut lines = Vec::new();
     let mut offsets = Vec::new();
-    while lines.len() < record_layout::LAYOUT_LINES && start.len() < LAYOUT_BYTES {
+    while lines.len() < layout::LAYOUT_LINES && start.len() < LAYOUT_BYTES {
         let mut line = Vec::new();
         let read = Read::take(&mut reader, (LAYOUT_BYTES - start.len()) as u64)
             .read_until(b'\n', &mut line)
@@ -325,7 +325,7 @@ fn first_lines(
         }
         offsets.push(start.len());
         lines.push(
-            record_layout::decode_line(&line)
+            layout::decode_line(&line)
                 .trim_end_matches(['\r', '\n'])
                 .to_string(),
         );
@@ -405,10 +405,10 @@ fn scan_rows(
     let found_time_column = (options.time_column == DEFAULT_TIME_COLUMN
         && options.sample_rate_hz.is_none())
     .then(|| {
-        record_layout::detect(&lines, &wanted)
+        layout::detect(&lines, &wanted)
             .names
             .into_iter()
-            .find(|name| record_layout::is_time_name(name))
+            .find(|name| layout::is_time_name(name))
     })
     .flatten();
     let time_column = found_time_column
@@ -417,7 +417,7 @@ fn scan_rows(
     if options.sample_rate_hz.is_none() {
         wanted.push(time_column);
     }
-    let layout = record_layout::detect(&lines, &wanted);
+    let layout = layout::detect(&lines, &wanted);
     // The rows from the header on: the preamble's lines are not read as CSV.
     let header_offset = offsets.get(layout.preamble_lines).copied().unwrap_or(0);
     let mut from_header = std::io::Cursor::new(start);
@@ -467,8 +467,7 @@ fn scan_rows(
             let file_unit = layout.units[index].as_deref();
             let unit = match (file_unit, options.unit.as_deref()) {
                 (Some(file), Some(given))
-                    if record_layout::acceleration_factor(file)
-                        != record_layout::acceleration_factor(given) =>
+                    if layout::acceleration_factor(file) != layout::acceleration_factor(given) =>
                 {
                     return Err(RecordError::ConflictingUnit {
                         path: path.to_string(),
@@ -480,17 +479,17 @@ fn scan_rows(
                 (Some(unit), _) | (None, Some(unit)) => unit,
                 (None, None) => "m/s2",
             };
-            record_layout::acceleration_factor(unit).ok_or_else(|| RecordError::UnknownUnit {
+            layout::acceleration_factor(unit).ok_or_else(|| RecordError::UnknownUnit {
                 path: path.to_string(),
                 column: column.clone(),
                 unit: unit.to_string(),
-                known: record_layout::KNOWN_ACCELERATION_UNITS,
+                known: layout::KNOWN_ACCELERATION_UNITS,
             })
         })
         .collect::<Result<_, _>>()?;
     let time_factor = match time_index.and_then(|index| layout.units[index].as_deref()) {
         None => 1.0,
-        Some(unit) => record_layout::time_factor(unit).ok_or_else(|| RecordError::UnknownUnit {
+        Some(unit) => layout::time_factor(unit).ok_or_else(|| RecordError::UnknownUnit {
             path: path.to_string(),
             column: time_column.to_string(),
             unit: unit.to_string(),
@@ -519,7 +518,7 @@ fn scan_rows(
                 hint: row.iter().find(|field| field.contains(&b'\n')).map_or(
                     String::new(),
                     |field| {
-                        let field = record_layout::decode_line(field);
+                        let field = layout::decode_line(field);
                         format!(
                             " (the field {} runs over {} lines: an unclosed quote?)",
                             quoted_excerpt(&field),
@@ -530,15 +529,11 @@ fn scan_rows(
             });
         }
         let number = |index: usize, column: &str| -> Result<f64, RecordError> {
-            let text = record_layout::decode_line(&row[index]);
+            let text = layout::decode_line(&row[index]);
             let text = text.as_ref();
             let is_time = Some(index) == time_index;
-            let value = record_layout::parse_number(text, layout.decimal_comma)
-                .or_else(|| {
-                    is_time
-                        .then(|| record_layout::parse_clock_time(text))
-                        .flatten()
-                })
+            let value = layout::parse_number(text, layout.decimal_comma)
+                .or_else(|| is_time.then(|| layout::parse_clock_time(text)).flatten())
                 .ok_or_else(|| RecordError::NotANumber {
                     path: path.to_string(),
                     line,
@@ -572,7 +567,7 @@ fn scan_rows(
             // Time stamps are rounded to their printed decimals (the most any stamp shows:
             // shortest-form printing drops trailing zeros): a step may be off the record's by
             // that much (two steps of 0.977 ms printed as 0.001 s and 0.000 s).
-            most_decimals = most_decimals.max(decimals(&record_layout::decode_line(&row[index])));
+            most_decimals = most_decimals.max(decimals(&layout::decode_line(&row[index])));
             let resolution = 10f64.powi(-most_decimals) * time_factor;
             let step = time - previous;
             let expected = (previous - first_time) / (samples - 1).max(1) as f64;
@@ -613,7 +608,7 @@ fn scan_rows(
         if previous_time.is_none() {
             first_time = time;
             if let Some(index) = time_index {
-                most_decimals = decimals(&record_layout::decode_line(&row[index]));
+                most_decimals = decimals(&layout::decode_line(&row[index]));
             }
         }
         previous_time = Some(time);

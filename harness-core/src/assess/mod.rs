@@ -1,0 +1,10 @@
+//! The ISO 2631-1 assessment of records, as a vibration meter's software gives it: the
+//! [`assessment`] of one record (in one pass, in constant memory), the [`daily_exposure`] of
+//! a day of tasks, the seat's [`transmissibility`] from a floor record, the [`figures`]
+//! collected in the assessment's pass, and the HTML [`report`].
+
+pub mod assessment;
+pub mod daily_exposure;
+pub mod figures;
+pub mod report;
+pub mod transmissibility;

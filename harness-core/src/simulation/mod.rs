@@ -1,0 +1,284 @@
+//! One interface to what the harness runs: a single FMU ([`Session`]) or a system of FMUs
+//! ([`SystemSimulation`], a [`Master`] with what it records). Whatever runs designs or
+//! rates a seat is written once against [`Simulation`]; both sides step through the same
+//! loop ([`crate::fmu::stepping`]), so the time limit, an FMU's early end and its warnings
+//! behave alike on both.
+
+pub mod rated_run;
+pub mod sandbox;
+
+use std::path::Path;
+use std::time::Duration;
+
+use crate::cosim::{CosimError, Endpoint, Master, Options, System};
+use crate::fmu::{find_variable, Assignment, Experiment, FmuError, Session, Value, VariableInfo};
+
+/// A variable to set in every run: which component (0 for a single FMU) and its value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    pub component: usize,
+    pub assignment: Assignment,
+}
+
+/// A settable variable found by its path (`NAME` in an FMU, `COMPONENT.NAME` in a system).
+#[derive(Debug, Clone)]
+pub struct Target {
+    pub component: usize,
+    pub variable: VariableInfo,
+}
+
+impl Target {
+    /// The setting of this (Real) variable to `value`.
+    pub fn real(&self, value: f64) -> Setting {
+        Setting {
+            component: self.component,
+            assignment: Assignment {
+                name: self.variable.name.clone(),
+                value_reference: self.variable.value_reference,
+                value: Value::Real(value),
+            },
+        }
+    }
+}
+
+/// What a run leaves besides its samples.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunOutcome {
+    /// Set when a model ended the run early (Discard with `fmi2Terminated`): the time the
+    /// run ended at.
+    pub ended_at: Option<f64>,
+    /// The warnings the FMUs logged during the run, each once (a system's prefixed with the
+    /// component's name).
+    pub warnings: Vec<String>,
+}
+
+/// Why a simulation could not be set up or run.
+#[derive(Debug, thiserror::Error)]
+pub enum SimulationError {
+    #[error(transparent)]
+    Fmu(#[from] FmuError),
+    /// A system's run failed (boxed: the error is large and rare).
+    #[error(transparent)]
+    System(Box<CosimError>),
+    /// A variable path that the simulation does not have, or that cannot be set.
+    #[error("{0}")]
+    Variable(String),
+}
+
+impl From<CosimError> for SimulationError {
+    fn from(error: CosimError) -> Self {
+        SimulationError::System(Box::new(error))
+    }
+}
+
+impl SimulationError {
+    /// Whether the error is a failure of the run itself (an FMI call failed, the run took
+    /// too long), which fails one design, rather than of its settings.
+    pub fn is_run_failure(&self) -> bool {
+        match self {
+            SimulationError::Fmu(error) => {
+                matches!(error, FmuError::Call { .. } | FmuError::TimedOut { .. })
+            }
+            SimulationError::System(error) => matches!(
+                **error,
+                CosimError::Component { .. } | CosimError::TimedOut { .. }
+            ),
+            SimulationError::Variable(_) => false,
+        }
+    }
+}
+
+/// Where each sample goes: the time and the recorded values, in the order of
+/// [`Simulation::recorded_names`]. An error ends the run with it.
+pub type SampleSink<'s> = dyn FnMut(f64, &[f64]) -> Result<(), String> + 's;
+
+/// A simulation that can be run many times, each run from the start.
+pub trait Simulation {
+    /// The FMU or the system's archive, for messages.
+    fn source(&self) -> &Path;
+
+    /// The recorded variables, in the order of each sample's values.
+    fn recorded_names(&self) -> Vec<String>;
+
+    /// The settable variable at `path`: `NAME` for an FMU, `COMPONENT.NAME` in a system.
+    fn target(&self, path: &str) -> Result<Target, SimulationError>;
+
+    /// `PATH=VALUE` as a checked setting (the variable exists, may be set, and the value has
+    /// its type and lies within its bounds).
+    fn parse_setting(&self, text: &str) -> Result<Setting, SimulationError>;
+
+    /// One run from the start with `settings` (after the model's or the system's own
+    /// values), handing every communication point's values to `sample`.
+    fn run(
+        &mut self,
+        settings: &[Setting],
+        experiment: &Experiment,
+        sample: &mut SampleSink<'_>,
+    ) -> Result<RunOutcome, SimulationError>;
+
+    /// Ends each later run with an error once it has taken more than `limit` of wall-clock
+    /// time.
+    fn set_time_limit(&mut self, limit: Option<Duration>);
+
+    /// After a failed run: new instances where the old ones may not be called again.
+    fn recover(&mut self) -> Result<(), SimulationError>;
+}
+
+impl Simulation for Session<'_> {
+    fn source(&self) -> &Path {
+        self.fmu().path.as_path()
+    }
+
+    fn recorded_names(&self) -> Vec<String> {
+        Session::recorded_names(self).to_vec()
+    }
+
+    fn target(&self, path: &str) -> Result<Target, SimulationError> {
+        Ok(Target {
+            component: 0,
+            variable: find_variable(self.info(), path)?.clone(),
+        })
+    }
+
+    fn parse_setting(&self, text: &str) -> Result<Setting, SimulationError> {
+        Ok(Setting {
+            component: 0,
+            assignment: Assignment::parse(self.info(), text)?,
+        })
+    }
+
+    fn run(
+        &mut self,
+        settings: &[Setting],
+        experiment: &Experiment,
+        sample: &mut SampleSink<'_>,
+    ) -> Result<RunOutcome, SimulationError> {
+        let assignments: Vec<Assignment> = settings
+            .iter()
+            .map(|setting| setting.assignment.clone())
+            .collect();
+        let ended_at = self.run_with(&assignments, experiment, |time, values| {
+            sample(time, values).map_err(FmuError::Sample)
+        })?;
+        Ok(RunOutcome {
+            ended_at,
+            warnings: self.take_warnings(),
+        })
+    }
+
+    fn set_time_limit(&mut self, limit: Option<Duration>) {
+        Session::set_time_limit(self, limit);
+    }
+
+    fn recover(&mut self) -> Result<(), SimulationError> {
+        if self.is_lost() {
+            self.renew()?;
+        }
+        Ok(())
+    }
+}
+
+/// A system of FMUs as a [`Simulation`]: its master, how it runs and what it records.
+pub struct SystemSimulation<'a> {
+    master: Master<'a>,
+    options: Options,
+    recorded: Vec<Endpoint>,
+    time_limit: Option<Duration>,
+    /// Reused from run to run.
+    overrides: Vec<(usize, Assignment)>,
+}
+
+impl<'a> SystemSimulation<'a> {
+    /// Instantiates every component of `system`, to record `recorded` (`COMPONENT.NAME`).
+    pub fn new(
+        system: &'a System,
+        options: Options,
+        recorded: &[String],
+    ) -> Result<SystemSimulation<'a>, SimulationError> {
+        let recorded = recorded
+            .iter()
+            .map(|name| system.endpoint(name).map_err(SimulationError::Variable))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(SystemSimulation {
+            master: Master::new(system)?,
+            options,
+            recorded,
+            time_limit: None,
+            overrides: Vec::new(),
+        })
+    }
+}
+
+impl Simulation for SystemSimulation<'_> {
+    fn source(&self) -> &Path {
+        self.master.system().package.path.as_path()
+    }
+
+    fn recorded_names(&self) -> Vec<String> {
+        self.recorded
+            .iter()
+            .map(|endpoint| endpoint.name.clone())
+            .collect()
+    }
+
+    fn target(&self, path: &str) -> Result<Target, SimulationError> {
+        let system = self.master.system();
+        let endpoint = system.endpoint(path).map_err(SimulationError::Variable)?;
+        let variable = system
+            .variable_info(path)
+            .map_err(SimulationError::Variable)?;
+        Ok(Target {
+            component: endpoint.component,
+            variable: variable.clone(),
+        })
+    }
+
+    fn parse_setting(&self, text: &str) -> Result<Setting, SimulationError> {
+        let (component, assignment) = self
+            .master
+            .system()
+            .setting(text)
+            .map_err(SimulationError::Variable)?;
+        Ok(Setting {
+            component,
+            assignment,
+        })
+    }
+
+    fn run(
+        &mut self,
+        settings: &[Setting],
+        experiment: &Experiment,
+        sample: &mut SampleSink<'_>,
+    ) -> Result<RunOutcome, SimulationError> {
+        self.overrides.clear();
+        self.overrides.extend(
+            settings
+                .iter()
+                .map(|setting| (setting.component, setting.assignment.clone())),
+        );
+        let options = Options {
+            experiment: *experiment,
+            ..self.options.clone()
+        };
+        let summary = self
+            .master
+            .run(&options, &self.overrides, &self.recorded, sample)?;
+        Ok(RunOutcome {
+            ended_at: summary.ended_at,
+            warnings: summary.warnings,
+        })
+    }
+
+    fn set_time_limit(&mut self, limit: Option<Duration>) {
+        self.time_limit = limit;
+        self.master.set_time_limit(limit);
+    }
+
+    /// The components' instances may be in any state after a failure: new ones.
+    fn recover(&mut self) -> Result<(), SimulationError> {
+        self.master = Master::new(self.master.system())?;
+        self.master.set_time_limit(self.time_limit);
+        Ok(())
+    }
+}
