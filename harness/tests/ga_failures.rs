@@ -129,3 +129,101 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
         );
     }
 }
+
+/// A system of one Oscillator whose runs take far longer than their limit: a microsecond per
+/// internal RK4 step (10 000 per communication step) over 2000 s of simulated time make one
+/// design's run take over a minute (0.4 ms per communication step on a 2-core build machine,
+/// 200 000 steps). `optimize SYSTEM --timeout 1` stops each design's run after 1 s (the same
+/// loop as for a single FMU), scores it infeasible with the reason, and leaves nothing in the
+/// temporary folder.
+#[test]
+fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let system = folder.path().join("slow-system");
+    std::fs::create_dir_all(system.join("resources")).unwrap();
+    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    std::fs::write(
+        system.join("SystemStructure.ssd"),
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    version="1.0" name="slow">
+  <ssd:System name="slow">
+    <ssd:Elements>
+      <ssd:Component name="oscillator" source="resources/Oscillator.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>
+          <ssd:Connector name="position" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="slow steps">
+                <ssv:Parameters>
+                  <ssv:Parameter name="max_step"><ssv:Real value="1e-6"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#,
+    )
+    .unwrap();
+    let temporary = tempfile::tempdir().unwrap();
+    let started = std::time::Instant::now();
+    let output = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args([
+            "optimize",
+            system.to_str().unwrap(),
+            "--var",
+            "oscillator.damping=4:12",
+            "--output",
+            "oscillator.position",
+            "--objective",
+            "raw",
+            "--population",
+            "4",
+            "--generations",
+            "1",
+            "--stop",
+            "2000",
+            "--step",
+            "0.01",
+            "--threads",
+            "2",
+            "--no-check",
+            "--timeout",
+            "1",
+            "--json",
+        ])
+        .env("TMPDIR", temporary.path())
+        .env_remove("OSCILLATOR_MISBEHAVIOUR")
+        .output()
+        .expect("running the harness");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let failed = report["failed_designs"].as_array().unwrap();
+    let evaluations = report["result"]["evaluations"].as_u64().unwrap() as usize;
+    assert!(evaluations > 0);
+    assert_eq!(failed.len(), evaluations, "every design runs on: {report}");
+    for design in failed {
+        let reason = design["reason"].as_str().unwrap();
+        assert!(
+            reason.contains("slow-system")
+                && reason.contains("the run took longer than its limit of 1 s"),
+            "{reason}"
+        );
+    }
+    // Without the limit, the six runs take over a minute each, two at a time; with it,
+    // about a second each.
+    assert!(started.elapsed().as_secs() < 60);
+    let left = common::entries_left(temporary.path());
+    assert!(left.is_empty(), "left {left:?}");
+}
