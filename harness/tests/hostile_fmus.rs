@@ -115,6 +115,25 @@ fn a_library_without_the_fmi_functions_is_refused_before_any_call() {
 }
 
 #[test]
+fn a_library_cut_short_is_refused_before_loading() {
+    // Loading a library whose segments lie beyond the end of its file maps pages that do
+    // not exist: the first touch kills the process with SIGBUS. It is refused instead.
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator_with(folder.path(), &[], |mut binary| {
+        binary.truncate(4096);
+        binary
+    });
+    let (code, stderr) = simulate(&fmu, "", &[]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("Oscillator.fmu")
+            && stderr.contains("binaries/linux64/Oscillator.so")
+            && (stderr.contains("cut short") || stderr.contains("cannot be read as one")),
+        "{stderr}"
+    );
+}
+
+#[test]
 fn a_binary_for_another_cpu_or_not_a_library_is_refused_before_loading() {
     let folder = tempfile::tempdir().unwrap();
     // The same library with its ELF machine set to 64-bit ARM.

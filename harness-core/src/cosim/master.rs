@@ -25,7 +25,8 @@
 use std::time::Duration;
 
 use crate::fmu::{
-    drive, Assignment, Experiment, FmuError, Participant, StepOutcome, Stepper, ValueType,
+    drive, fits_in_memory, Assignment, Experiment, FmuError, Participant, StepOutcome, Stepper,
+    ValueType,
 };
 
 use super::system::{Endpoint, Link, System};
@@ -473,6 +474,8 @@ pub fn record(
     options: &Options,
     recorded: &[Endpoint],
 ) -> Result<Recording, CosimError> {
+    fits_in_memory(options.experiment.steps().saturating_add(1), recorded.len())
+        .map_err(CosimError::Settings)?;
     let mut times = Vec::new();
     let mut columns = vec![Vec::new(); recorded.len()];
     let summary = run(system, options, recorded, |time, values| {

@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use fmi::fmi2::binding::{self, Fmi2Binding};
+use object::{Architecture, BinaryFormat, Object, ObjectSection, ObjectSegment};
 
 use super::error::FmuError;
 
@@ -190,138 +191,133 @@ pub(crate) fn load(fmu: &Path, library: &Path, shown_name: &str) -> Result<Libra
     }
 }
 
-/// The executable formats and CPUs this build can load.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Machine {
-    X86_64,
-    X86,
-    Aarch64,
-    Other(u16),
-}
-
-impl Machine {
-    fn host() -> Option<Machine> {
-        match std::env::consts::ARCH {
-            "x86_64" => Some(Machine::X86_64),
-            "x86" => Some(Machine::X86),
-            "aarch64" => Some(Machine::Aarch64),
-            _ => None,
-        }
-    }
-
-    fn describe(self) -> String {
-        match self {
-            Machine::X86_64 => "x86-64".into(),
-            Machine::X86 => "32-bit x86".into(),
-            Machine::Aarch64 => "64-bit ARM".into(),
-            Machine::Other(code) => format!("machine code {code:#x}"),
-        }
-    }
-}
-
-/// Refuses a file that is not a shared library of this platform's format for this CPU.
+/// Refuses a file that is not a whole shared library of this platform's format for this CPU:
+/// it is parsed as ELF (Linux) or PE (Windows) by the `object` crate, and every segment and
+/// section must lie within the file, since the loader maps them and a library cut short
+/// would kill the process (SIGBUS) when a page beyond its end is touched.
 fn check_machine(fmu: &Path, library: &Path, shown_name: &str) -> Result<(), FmuError> {
     let bad = |reason: String| FmuError::BadBinary {
         path: fmu.to_path_buf(),
         binary: shown_name.to_string(),
         reason,
     };
-    let mut header = [0u8; 512];
-    let length = {
-        use std::io::Read;
-        let mut file = std::fs::File::open(library)
-            .map_err(|error| bad(format!("it cannot be read: {error}")))?;
-        let mut filled = 0;
-        while filled < header.len() {
-            match file.read(&mut header[filled..]) {
-                Ok(0) => break,
-                Ok(count) => filled += count,
-                Err(error) => return Err(bad(format!("it cannot be read: {error}"))),
-            }
-        }
-        filled
-    };
-    let header = &header[..length];
-    let found = if cfg!(target_os = "windows") {
-        pe_machine(header).ok_or_else(|| bad("it is not a Windows DLL (no PE header)".into()))?
+    let data =
+        std::fs::read(library).map_err(|error| bad(format!("it cannot be read: {error}")))?;
+    check_library(&data).map_err(bad)
+}
+
+/// What [`check_machine`] checks, on the file's bytes.
+fn check_library(data: &[u8]) -> Result<(), String> {
+    let (expected, kind) = if cfg!(target_os = "windows") {
+        (BinaryFormat::Pe, "a Windows DLL")
     } else if cfg!(target_os = "linux") {
-        elf_machine(header).ok_or_else(|| {
-            bad("it is not a Linux shared library (no 64- or 32-bit ELF header)".into())
-        })?
+        (BinaryFormat::Elf, "a Linux shared library")
     } else {
         return Ok(());
     };
-    match Machine::host() {
-        Some(host) if host != found => Err(bad(format!(
+    let file = object::File::parse(data)
+        .map_err(|error| format!("it is not {kind} (it cannot be read as one: {error})"))?;
+    if file.format() != expected {
+        return Err(format!(
+            "it is not {kind}: it is a {:?} file",
+            file.format()
+        ));
+    }
+    let length = data.len() as u64;
+    let beyond = |offset: u64, size: u64| offset.checked_add(size).is_none_or(|end| end > length);
+    for segment in file.segments() {
+        let (offset, size) = segment.file_range();
+        if beyond(offset, size) {
+            return Err(format!(
+                "it is cut short: a segment lies at bytes {offset} to {} of a file of {length}                  bytes",
+                offset.saturating_add(size)
+            ));
+        }
+    }
+    for section in file.sections() {
+        if let Some((offset, size)) = section.file_range() {
+            if beyond(offset, size) {
+                return Err(format!(
+                    "it is cut short: section {} lies at bytes {offset} to {} of a file of \
+                     {length} bytes",
+                    section.name().unwrap_or("?"),
+                    offset.saturating_add(size)
+                ));
+            }
+        }
+    }
+    let found = file.architecture();
+    match host_architecture() {
+        Some(host) if host != found => Err(format!(
             "it is built for {}, this machine is {}",
-            found.describe(),
-            host.describe()
-        ))),
+            describe(found),
+            describe(host)
+        )),
         _ => Ok(()),
     }
 }
 
-/// The CPU of an ELF file, from `e_machine` (with the class checked against it).
-fn elf_machine(header: &[u8]) -> Option<Machine> {
-    if header.len() < 20 || &header[..4] != b"\x7fELF" {
-        return None;
+/// This build's CPU, as the `object` crate names it.
+fn host_architecture() -> Option<Architecture> {
+    match std::env::consts::ARCH {
+        "x86_64" => Some(Architecture::X86_64),
+        "x86" => Some(Architecture::I386),
+        "aarch64" => Some(Architecture::Aarch64),
+        _ => None,
     }
-    let little_endian = header[5] == 1;
-    let code = if little_endian {
-        u16::from_le_bytes([header[18], header[19]])
-    } else {
-        u16::from_be_bytes([header[18], header[19]])
-    };
-    let class_64 = header[4] == 2;
-    Some(match (code, class_64) {
-        (62, true) => Machine::X86_64,
-        (3, false) => Machine::X86,
-        (183, true) => Machine::Aarch64,
-        (code, _) => Machine::Other(code),
-    })
 }
 
-/// The CPU of a PE file (a Windows DLL), from its COFF header.
-fn pe_machine(header: &[u8]) -> Option<Machine> {
-    if header.len() < 64 || &header[..2] != b"MZ" {
-        return None;
+fn describe(architecture: Architecture) -> String {
+    match architecture {
+        Architecture::X86_64 => "x86-64".into(),
+        Architecture::I386 => "32-bit x86".into(),
+        Architecture::Aarch64 => "64-bit ARM".into(),
+        other => format!("{other:?}"),
     }
-    let offset = u32::from_le_bytes([header[60], header[61], header[62], header[63]]) as usize;
-    let signature = header.get(offset..offset + 6)?;
-    if &signature[..4] != b"PE\0\0" {
-        return None;
-    }
-    Some(match u16::from_le_bytes([signature[4], signature[5]]) {
-        0x8664 => Machine::X86_64,
-        0x014c => Machine::X86,
-        0xaa64 => Machine::Aarch64,
-        code => Machine::Other(code),
-    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn elf_and_pe_machines_are_read() {
-        let mut elf = vec![0u8; 64];
-        elf[..4].copy_from_slice(b"\x7fELF");
-        elf[4] = 2;
-        elf[5] = 1;
-        elf[18] = 62;
-        assert_eq!(elf_machine(&elf), Some(Machine::X86_64));
-        elf[18] = 183;
-        assert_eq!(elf_machine(&elf), Some(Machine::Aarch64));
-        assert_eq!(elf_machine(b"MZ not an elf file at all........"), None);
+    /// This test program is a whole ELF file of this machine (on Linux).
+    fn own_executable() -> Vec<u8> {
+        std::fs::read(std::env::current_exe().unwrap()).unwrap()
+    }
 
-        let mut pe = vec![0u8; 128];
-        pe[..2].copy_from_slice(b"MZ");
-        pe[60] = 64;
-        pe[64..68].copy_from_slice(b"PE\0\0");
-        pe[68..70].copy_from_slice(&0x8664u16.to_le_bytes());
-        assert_eq!(pe_machine(&pe), Some(Machine::X86_64));
-        pe[68..70].copy_from_slice(&0xaa64u16.to_le_bytes());
-        assert_eq!(pe_machine(&pe), Some(Machine::Aarch64));
+    #[test]
+    #[cfg(target_os = "linux")]
+    fn a_whole_library_of_this_machine_passes() {
+        assert_eq!(check_library(&own_executable()), Ok(()));
+    }
+
+    #[test]
+    #[cfg(target_os = "linux")]
+    fn a_library_cut_short_is_refused_before_it_is_mapped() {
+        let whole = own_executable();
+        for length in [4096, whole.len() / 2, whole.len() - 1] {
+            let reason = check_library(&whole[..length]).unwrap_err();
+            assert!(
+                reason.contains("cut short") || reason.contains("cannot be read as one"),
+                "{length}: {reason}"
+            );
+        }
+    }
+
+    #[test]
+    #[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+    fn another_format_or_cpu_is_refused() {
+        let mut other = own_executable();
+        // e_machine 183: 64-bit ARM.
+        other[18..20].copy_from_slice(&183u16.to_le_bytes());
+        assert_eq!(
+            check_library(&other),
+            Err("it is built for 64-bit ARM, this machine is x86-64".to_string())
+        );
+        let reason = check_library(b"MZ this is not a library at all").unwrap_err();
+        assert!(
+            reason.starts_with("it is not a Linux shared library"),
+            "{reason}"
+        );
     }
 }

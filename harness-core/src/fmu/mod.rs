@@ -9,6 +9,7 @@ pub mod description;
 pub mod error;
 mod instance;
 mod library;
+pub mod memory;
 pub mod participant;
 pub mod session;
 pub mod stepping;
@@ -17,10 +18,9 @@ pub mod unpack;
 pub use archive::{binary_platforms, describe, open, open_with, Fmu};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
+pub use memory::{fits_in_memory, memory_limit};
 pub use participant::Participant;
-pub use session::{
-    find_variable, memory_limit, simulate, Assignment, Experiment, Session, Trace, Value,
-};
+pub use session::{find_variable, simulate, Assignment, Experiment, Session, Trace, Value};
 pub use stepping::{drive, StepOutcome, Stepper};
 pub use unpack::ArchiveLimits;
 

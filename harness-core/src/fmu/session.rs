@@ -7,6 +7,7 @@ use super::archive::Fmu;
 use super::description::{ModelInfo, ValueType, VariableInfo};
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
+use super::memory::fits_in_memory;
 use super::stepping::{drive, StepOutcome, Stepper};
 
 /// Sets a checked value on `instance`: the FMU's answer, or an error before the call (a
@@ -319,10 +320,6 @@ pub struct Session<'a> {
 /// Numbers the instances of this process, so each has its own name in messages.
 static INSTANCE_COUNTER: AtomicU64 = AtomicU64::new(0);
 
-/// The most bytes a run may hold in memory as its trace, unless the machine reports less
-/// memory available (then half of that).
-const TRACE_MEMORY_LIMIT: u64 = 8 << 30;
-
 impl<'a> Session<'a> {
     /// Instantiates the FMU to record `outputs` (when empty: all outputs but String ones,
     /// which a numeric trace cannot hold).
@@ -483,26 +480,7 @@ impl<'a> Session<'a> {
         experiment: &Experiment,
     ) -> Result<Trace, FmuError> {
         let samples = experiment.steps().saturating_add(1);
-        let bytes = samples
-            .saturating_mul(self.recorded.len() as u64 + 1)
-            .saturating_mul(8);
-        // The system's available memory is consulted only for a trace that could exceed it.
-        const SMALL_TRACE_BYTES: u64 = 1 << 26;
-        let limit = if bytes <= SMALL_TRACE_BYTES {
-            u64::MAX
-        } else {
-            memory_limit()
-        };
-        if bytes > limit {
-            return Err(FmuError::Settings(format!(
-                "{samples} samples of {} variables need {:.1} GiB in memory, more than the {:.1} GiB \
-                 allowed here: use a longer step or a shorter run, or stream the samples to a \
-                 file (simulate --out without rating)",
-                self.recorded.len(),
-                bytes as f64 / GIBIBYTE,
-                limit as f64 / GIBIBYTE
-            )));
-        }
+        fits_in_memory(samples, self.recorded.len()).map_err(FmuError::Settings)?;
         let capacity = samples as usize;
         let mut columns = vec![Vec::with_capacity(capacity); self.recorded.len()];
         let mut times = Vec::with_capacity(capacity);
@@ -602,25 +580,6 @@ impl Stepper for Session<'_> {
             time,
         }
     }
-}
-
-const GIBIBYTE: f64 = (1u64 << 30) as f64;
-
-/// The memory a run may hold (a trace, or the samples to rate): [`TRACE_MEMORY_LIMIT`], or half the memory the system
-/// reports available if that is less (Linux; elsewhere the fixed limit).
-pub fn memory_limit() -> u64 {
-    let available = std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|text| {
-            let line = text
-                .lines()
-                .find(|line| line.starts_with("MemAvailable:"))?;
-            let kibibytes: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
-            Some(kibibytes.saturating_mul(1024))
-        });
-    available.map_or(TRACE_MEMORY_LIMIT, |bytes| {
-        (bytes / 2).min(TRACE_MEMORY_LIMIT)
-    })
 }
 
 /// Opens a session and runs once.
