@@ -25,6 +25,18 @@ fn write_record(path: &std::path::Path, seconds: f64) {
     std::fs::write(path, text).unwrap();
 }
 
+/// The default options, and a settling time without the mean removed.
+fn option_sets() -> [EvaluationOptions; 2] {
+    [
+        EvaluationOptions::default(),
+        EvaluationOptions {
+            settling_s: 2.5,
+            remove_mean: false,
+            ..EvaluationOptions::default()
+        },
+    ]
+}
+
 #[test]
 fn a_streamed_assessment_equals_the_one_in_memory() {
     let folder = tempfile::tempdir().unwrap();
@@ -32,14 +44,7 @@ fn a_streamed_assessment_equals_the_one_in_memory() {
     write_record(&path, 30.0);
     let columns: Vec<String> = ["ax", "ay", "az"].map(String::from).to_vec();
     let axes = [Axis::X, Axis::Y, Axis::Z];
-    for options in [
-        EvaluationOptions::default(),
-        EvaluationOptions {
-            settling_s: 2.5,
-            remove_mean: false,
-            ..EvaluationOptions::default()
-        },
-    ] {
+    for options in option_sets() {
         let record = read_csv(&path, "time", &columns).unwrap();
         let records: Vec<AxisRecord> = axes
             .iter()
@@ -96,27 +101,25 @@ fn an_axis_rated_as_its_samples_arrive_equals_the_one_in_memory() {
             9.81 + 0.7 * (2.0 * std::f64::consts::PI * 4.3 * t).sin() + 0.1 * (t * 37.0).cos()
         })
         .collect();
-    for options in [
-        EvaluationOptions::default(),
-        EvaluationOptions {
-            settling_s: 2.5,
-            remove_mean: false,
-            ..EvaluationOptions::default()
-        },
-    ] {
-        let record = AxisRecord {
-            axis: Axis::Z,
-            source: "seat_acceleration".into(),
-            samples: &samples,
-            weighting: None,
+    for options in option_sets() {
+        // The same samples assessed in memory and as they arrive.
+        let both = |samples: &[f64]| {
+            let record = AxisRecord {
+                axis: Axis::Z,
+                source: "seat_acceleration".into(),
+                samples,
+                weighting: None,
+            };
+            let in_memory = assess(&[record], fs, 8.0, &options);
+            let mut streamed =
+                StreamedAxis::new(Axis::Z, "seat_acceleration", None, fs, &options).unwrap();
+            for &sample in samples {
+                streamed.push(sample).unwrap();
+            }
+            (in_memory, streamed.finish(8.0))
         };
-        let in_memory = assess(&[record], fs, 8.0, &options).unwrap();
-        let mut streamed =
-            StreamedAxis::new(Axis::Z, "seat_acceleration", None, fs, &options).unwrap();
-        for &sample in &samples {
-            streamed.push(sample).unwrap();
-        }
-        let streamed = streamed.finish(8.0).unwrap();
+        let (in_memory, streamed) = both(&samples);
+        let (in_memory, streamed) = (in_memory.unwrap(), streamed.unwrap());
         assert_eq!(
             serde_json::to_string(&streamed).unwrap(),
             serde_json::to_string(&in_memory).unwrap(),
@@ -125,19 +128,8 @@ fn an_axis_rated_as_its_samples_arrive_equals_the_one_in_memory() {
 
         let mut spoiled = samples.clone();
         spoiled[4_000] = f64::NAN;
-        let record = AxisRecord {
-            axis: Axis::Z,
-            source: "seat_acceleration".into(),
-            samples: &spoiled,
-            weighting: None,
-        };
-        let expected = assess(&[record], fs, 8.0, &options).unwrap_err();
-        let mut streamed =
-            StreamedAxis::new(Axis::Z, "seat_acceleration", None, fs, &options).unwrap();
-        for &sample in &spoiled {
-            streamed.push(sample).unwrap();
-        }
-        let error = streamed.finish(8.0).unwrap_err();
+        let (expected, streamed) = both(&spoiled);
+        let (expected, error) = (expected.unwrap_err(), streamed.unwrap_err());
         assert_eq!(error.to_string(), expected.to_string());
     }
 }

@@ -25,7 +25,7 @@ use harness_core::optimize::design::{
 use harness_core::optimize::objective::{ObjectiveKind, PeakConstraint};
 use harness_core::plot::{Chart, Figure, PlotError, Series};
 use harness_core::signal::{peak_magnitude, root_mean_square};
-use harness_core::simulation::{Simulation, SimulationError, SystemSimulation};
+use harness_core::simulation::{record, Simulation, SimulationError, SystemSimulation};
 
 use crate::published;
 use crate::reproduce::Progress;
@@ -301,20 +301,12 @@ fn run_conditions(
                 .iter()
                 .map(|text| simulation.parse_setting(text))
                 .collect::<Result<Vec<_>, _>>()?;
-            let mut columns = vec![Vec::new(); MEASURED.len()];
-            simulation.run(&settings, &experiment, &mut |_, values| {
-                for (column, value) in columns.iter_mut().zip(values) {
-                    column.push(*value);
-                }
-                Ok(())
-            })?;
+            let trace = record(simulation, &settings, &experiment)?;
+            let [vertical, fore_aft, travel, force] = &trace.columns[..] else {
+                unreachable!("the four measured outputs are recorded")
+            };
             results.push(measures(
-                road_class,
-                speed,
-                &columns[0],
-                &columns[1],
-                &columns[2],
-                &columns[3],
+                road_class, speed, vertical, fore_aft, travel, force,
             )?);
         }
     }

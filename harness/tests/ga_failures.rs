@@ -177,31 +177,13 @@ fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
     .unwrap();
     let temporary = tempfile::tempdir().unwrap();
     let started = std::time::Instant::now();
+    let options = "--var oscillator.damping=4:12 --output oscillator.position --objective raw \
+                   --population 4 --generations 1 --stop 2000 --step 0.01 --threads 2 \
+                   --no-check --timeout 1 --json";
     let output = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args([
-            "optimize",
-            system.to_str().unwrap(),
-            "--var",
-            "oscillator.damping=4:12",
-            "--output",
-            "oscillator.position",
-            "--objective",
-            "raw",
-            "--population",
-            "4",
-            "--generations",
-            "1",
-            "--stop",
-            "2000",
-            "--step",
-            "0.01",
-            "--threads",
-            "2",
-            "--no-check",
-            "--timeout",
-            "1",
-            "--json",
-        ])
+        .arg("optimize")
+        .arg(&system)
+        .args(options.split_whitespace())
         .env("TMPDIR", temporary.path())
         .env_remove("OSCILLATOR_MISBEHAVIOUR")
         .output()

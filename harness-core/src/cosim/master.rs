@@ -25,8 +25,7 @@
 use std::time::Duration;
 
 use crate::fmu::{
-    drive, fits_in_memory, Assignment, Experiment, FmuError, Participant, StepOutcome, Stepper,
-    ValueType,
+    drive, Assignment, Experiment, FmuError, Participant, StepOutcome, Stepper, ValueType,
 };
 
 use super::system::{Endpoint, Link, System};
@@ -125,17 +124,6 @@ impl<'a> Run<'a> {
         }
         Ok(())
     }
-}
-
-/// Runs the system, handing the time and the values of `recorded` at every communication
-/// point (the start included) to `sample`.
-pub fn run(
-    system: &System,
-    options: &Options,
-    recorded: &[Endpoint],
-    sample: impl FnMut(f64, &[f64]) -> Result<(), String>,
-) -> Result<RunSummary, CosimError> {
-    Master::new(system)?.run(options, &[], recorded, sample)
 }
 
 /// The master of a system, with one instance per component, reused from run to run (through
@@ -447,51 +435,4 @@ fn algebraic_loop(system: &System) -> Option<Vec<String>> {
         }
     }
     None
-}
-
-/// A run's samples in memory.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Recording {
-    /// `component.variable` of each column.
-    pub names: Vec<String>,
-    pub times: Vec<f64>,
-    pub columns: Vec<Vec<f64>>,
-    pub warnings: Vec<String>,
-}
-
-impl Recording {
-    pub fn column(&self, name: &str) -> Option<&[f64]> {
-        self.names
-            .iter()
-            .position(|candidate| candidate == name)
-            .map(|index| self.columns[index].as_slice())
-    }
-}
-
-/// Runs the system and keeps the samples of `recorded` in memory.
-pub fn record(
-    system: &System,
-    options: &Options,
-    recorded: &[Endpoint],
-) -> Result<Recording, CosimError> {
-    fits_in_memory(options.experiment.steps().saturating_add(1), recorded.len())
-        .map_err(CosimError::Settings)?;
-    let mut times = Vec::new();
-    let mut columns = vec![Vec::new(); recorded.len()];
-    let summary = run(system, options, recorded, |time, values| {
-        times.push(time);
-        for (column, value) in columns.iter_mut().zip(values) {
-            column.push(*value);
-        }
-        Ok(())
-    })?;
-    Ok(Recording {
-        names: recorded
-            .iter()
-            .map(|endpoint| endpoint.name.clone())
-            .collect(),
-        times,
-        columns,
-        warnings: summary.warnings,
-    })
 }

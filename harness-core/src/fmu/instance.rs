@@ -381,30 +381,29 @@ impl<'a> Instance<'a> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Fault> {
-        self.usable()?;
-        // SAFETY: a live component.
-        let status = unsafe { (self.functions.enter_initialization_mode)(self.component) };
-        self.call(status)
+        self.call_without_arguments(self.functions.enter_initialization_mode)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Fault> {
-        self.usable()?;
-        // SAFETY: a live component.
-        let status = unsafe { (self.functions.exit_initialization_mode)(self.component) };
-        self.call(status)
+        self.call_without_arguments(self.functions.exit_initialization_mode)
     }
 
     pub fn terminate(&mut self) -> Result<(), Fault> {
-        self.usable()?;
-        // SAFETY: a live component.
-        let status = unsafe { (self.functions.terminate)(self.component) };
-        self.call(status)
+        self.call_without_arguments(self.functions.terminate)
     }
 
     pub fn reset(&mut self) -> Result<(), Fault> {
+        self.call_without_arguments(self.functions.reset)
+    }
+
+    /// A call that takes the component alone.
+    fn call_without_arguments(
+        &mut self,
+        function: unsafe extern "C" fn(binding::fmi2Component) -> binding::fmi2Status,
+    ) -> Result<(), Fault> {
         self.usable()?;
         // SAFETY: a live component.
-        let status = unsafe { (self.functions.reset)(self.component) };
+        let status = unsafe { function(self.component) };
         self.call(status)
     }
 
@@ -498,37 +497,36 @@ impl<'a> Instance<'a> {
     /// After a Discard: whether the FMU ended the simulation (`fmi2Terminated`), if it can
     /// say.
     pub fn terminated(&mut self) -> Option<bool> {
-        let function = self.functions.get_boolean_status?;
-        if self.lost {
-            return None;
-        }
-        let mut value = 0;
-        // SAFETY: a live component and one value.
-        let status = unsafe {
-            function(
-                self.component,
-                binding::fmi2StatusKind_fmi2Terminated,
-                &mut value,
-            )
-        };
-        self.call(status).ok().map(|()| value != 0)
+        let function = self.functions.get_boolean_status;
+        self.status(function, binding::fmi2StatusKind_fmi2Terminated)
+            .map(|value| value != 0)
     }
 
     /// After the FMU ended the simulation: the last time it reached.
     pub fn last_successful_time(&mut self) -> Option<f64> {
-        let function = self.functions.get_real_status?;
+        let function = self.functions.get_real_status;
+        self.status(function, binding::fmi2StatusKind_fmi2LastSuccessfulTime)
+    }
+
+    /// One status value through `fmi2Get*Status`, if the FMU has the function and answers.
+    fn status<T: Default>(
+        &mut self,
+        function: Option<
+            unsafe extern "C" fn(
+                binding::fmi2Component,
+                binding::fmi2StatusKind,
+                *mut T,
+            ) -> binding::fmi2Status,
+        >,
+        kind: binding::fmi2StatusKind,
+    ) -> Option<T> {
+        let function = function?;
         if self.lost {
             return None;
         }
-        let mut value = 0.0;
+        let mut value = T::default();
         // SAFETY: a live component and one value.
-        let status = unsafe {
-            function(
-                self.component,
-                binding::fmi2StatusKind_fmi2LastSuccessfulTime,
-                &mut value,
-            )
-        };
+        let status = unsafe { function(self.component, kind, &mut value) };
         self.call(status).ok().map(|()| value)
     }
 }

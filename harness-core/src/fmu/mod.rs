@@ -20,7 +20,9 @@ pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
 pub use memory::{fits_in_memory, memory_limit};
 pub use participant::Participant;
-pub use session::{find_variable, simulate, Assignment, Experiment, Session, Trace, Value};
+pub use session::{
+    find_variable, simulate, Assignment, Experiment, Session, Trace, TraceColumns, Value,
+};
 pub use stepping::{drive, StepOutcome, Stepper};
 pub use unpack::ArchiveLimits;
 

@@ -28,16 +28,29 @@ impl<'a> Participant<'a> {
         Ok(Participant { fmu, instance })
     }
 
-    pub fn fmu(&self) -> &Fmu {
+    pub fn fmu(&self) -> &'a Fmu {
         self.fmu
     }
 
+    /// The error of `call` at `time` that returned `fault`, with the FMU's own last message
+    /// when it logged one.
     fn failure(&self, call: &'static str, time: Option<f64>, fault: Fault) -> FmuError {
         let reason = match self.instance.take_last_error() {
             Some(message) => format!("{fault}: {message}"),
             None => format!("it returned {fault}"),
         };
         FmuError::call(&self.fmu.path, call, time, reason)
+    }
+
+    /// Calls the instance through `function`; a fault is the error of `call` at `time`.
+    pub(super) fn call<T>(
+        &mut self,
+        call: &'static str,
+        time: Option<f64>,
+        function: impl FnOnce(&mut Instance<'a>) -> Result<T, Fault>,
+    ) -> Result<T, FmuError> {
+        let result = function(&mut self.instance);
+        result.map_err(|fault| self.failure(call, time, fault))
     }
 
     /// Sets a checked value.
@@ -47,66 +60,72 @@ impl<'a> Participant<'a> {
     }
 
     pub fn set_real(&mut self, reference: u32, value: f64, time: f64) -> Result<(), FmuError> {
-        self.instance
-            .set_real(reference, value)
-            .map_err(|fault| self.failure("fmi2SetReal", Some(time), fault))
+        self.call("fmi2SetReal", Some(time), |instance| {
+            instance.set_real(reference, value)
+        })
     }
 
     pub fn set_integer(&mut self, reference: u32, value: i32, time: f64) -> Result<(), FmuError> {
-        self.instance
-            .set_integer(reference, value)
-            .map_err(|fault| self.failure("fmi2SetInteger", Some(time), fault))
+        self.call("fmi2SetInteger", Some(time), |instance| {
+            instance.set_integer(reference, value)
+        })
     }
 
     pub fn get_real(&mut self, reference: u32, time: f64) -> Result<f64, FmuError> {
         let mut value = [0.0];
-        self.instance
-            .get_real(&[reference], &mut value)
-            .map_err(|fault| self.failure("fmi2GetReal", Some(time), fault))?;
+        self.call("fmi2GetReal", Some(time), |instance| {
+            instance.get_real(&[reference], &mut value)
+        })?;
         Ok(value[0])
     }
 
     pub fn get_integer(&mut self, reference: u32, time: f64) -> Result<i32, FmuError> {
-        self.instance
-            .get_integer(reference)
-            .map_err(|fault| self.failure("fmi2GetInteger", Some(time), fault))
+        self.call("fmi2GetInteger", Some(time), |instance| {
+            instance.get_integer(reference)
+        })
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
-        self.instance
-            .setup_experiment(start, stop)
-            .map_err(|fault| self.failure("fmi2SetupExperiment", Some(start), fault))
+        self.call("fmi2SetupExperiment", Some(start), |instance| {
+            instance.setup_experiment(start, stop)
+        })
     }
 
     pub fn enter_initialization_mode(&mut self, time: f64) -> Result<(), FmuError> {
-        self.instance
-            .enter_initialization_mode()
-            .map_err(|fault| self.failure("fmi2EnterInitializationMode", Some(time), fault))
+        self.call("fmi2EnterInitializationMode", Some(time), |instance| {
+            instance.enter_initialization_mode()
+        })
     }
 
     pub fn exit_initialization_mode(&mut self, time: f64) -> Result<(), FmuError> {
-        self.instance
-            .exit_initialization_mode()
-            .map_err(|fault| self.failure("fmi2ExitInitializationMode", Some(time), fault))
+        self.call("fmi2ExitInitializationMode", Some(time), |instance| {
+            instance.exit_initialization_mode()
+        })
     }
 
     /// `fmi2DoStep`: completed, or the FMU ended the simulation (see [`StepOutcome`]).
     pub fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, FmuError> {
-        self.instance
-            .step(time, step)
-            .map_err(|fault| self.failure("fmi2DoStep", Some(time), fault))
+        self.call("fmi2DoStep", Some(time), |instance| {
+            instance.step(time, step)
+        })
     }
 
     pub fn terminate(&mut self, time: f64) -> Result<(), FmuError> {
-        self.instance
-            .terminate()
-            .map_err(|fault| self.failure("fmi2Terminate", Some(time), fault))
+        self.call("fmi2Terminate", Some(time), Instance::terminate)
     }
 
     pub fn reset(&mut self) -> Result<(), FmuError> {
-        self.instance
-            .reset()
-            .map_err(|fault| self.failure("fmi2Reset", None, fault))
+        self.call("fmi2Reset", None, Instance::reset)
+    }
+
+    /// Whether a call returned fmi2Fatal: the instance may not be called again.
+    pub fn is_lost(&self) -> bool {
+        self.instance.is_lost()
+    }
+
+    /// The instance's name.
+    pub fn name(&self) -> &str {
+        self.instance.name()
     }
 
     /// The warnings the FMU logged since they were last taken, each once.

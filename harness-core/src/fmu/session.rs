@@ -8,6 +8,7 @@ use super::description::{ModelInfo, ValueType, VariableInfo};
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
 use super::memory::fits_in_memory;
+use super::participant::Participant;
 use super::stepping::{drive, StepOutcome, Stepper};
 
 /// Sets a checked value on `instance`: the FMU's answer, or an error before the call (a
@@ -293,6 +294,48 @@ impl Trace {
     }
 }
 
+/// Samples collected into the columns of a [`Trace`], as a run held in memory gives them.
+pub struct TraceColumns {
+    times: Vec<f64>,
+    columns: Vec<Vec<f64>>,
+}
+
+impl TraceColumns {
+    /// Room for every sample of a run of `experiment` recording `count` variables, or why
+    /// they would not fit in the memory this machine has (see [`fits_in_memory`]).
+    pub fn for_run(experiment: &Experiment, count: usize) -> Result<TraceColumns, String> {
+        let samples = experiment.steps().saturating_add(1);
+        fits_in_memory(samples, count)?;
+        let capacity = samples as usize;
+        Ok(TraceColumns {
+            times: Vec::with_capacity(capacity),
+            columns: vec![Vec::with_capacity(capacity); count],
+        })
+    }
+
+    pub fn push(&mut self, time: f64, values: &[f64]) {
+        self.times.push(time);
+        for (column, value) in self.columns.iter_mut().zip(values) {
+            column.push(*value);
+        }
+    }
+
+    pub fn into_trace(
+        self,
+        names: Vec<String>,
+        terminated_at: Option<f64>,
+        warnings: Vec<String>,
+    ) -> Trace {
+        Trace {
+            names,
+            times: self.times,
+            columns: self.columns,
+            terminated_at,
+            warnings,
+        }
+    }
+}
+
 /// A recorded variable.
 #[derive(Debug, Clone)]
 struct Recorded {
@@ -302,8 +345,7 @@ struct Recorded {
 
 /// One instance of an FMU, reusable for many runs (through `fmi2Reset`).
 pub struct Session<'a> {
-    fmu: &'a Fmu,
-    instance: Instance<'a>,
+    participant: Participant<'a>,
     names: Vec<String>,
     recorded: Vec<Recorded>,
     real_references: Vec<u32>,
@@ -349,14 +391,7 @@ impl<'a> Session<'a> {
             fmu.info.model_name,
             INSTANCE_COUNTER.fetch_add(1, Ordering::Relaxed)
         );
-        let instance = Instance::new(
-            &fmu.library.functions,
-            &fmu.info,
-            &name,
-            &fmu.resource_location,
-            false,
-        )
-        .map_err(|failure| FmuError::call(&fmu.path, "fmi2Instantiate", None, failure.reason))?;
+        let participant = Participant::new(fmu, &name)?;
         let real_positions: Vec<usize> = chosen
             .iter()
             .enumerate()
@@ -364,8 +399,7 @@ impl<'a> Session<'a> {
             .map(|(position, _)| position)
             .collect();
         Ok(Session {
-            fmu,
-            instance,
+            participant,
             real_references: real_positions
                 .iter()
                 .map(|&position| chosen[position].value_reference)
@@ -391,7 +425,7 @@ impl<'a> Session<'a> {
 
     /// The warnings the FMU logged (status Warning) since they were last taken, each once.
     pub fn take_warnings(&self) -> Vec<String> {
-        self.instance.take_warnings()
+        self.participant.take_warnings()
     }
 
     /// Ends each later run with [`FmuError::TimedOut`] once it has taken more than `limit`
@@ -402,19 +436,19 @@ impl<'a> Session<'a> {
     }
 
     pub fn info(&self) -> &ModelInfo {
-        &self.fmu.info
+        &self.fmu().info
     }
 
     /// The FMU this session runs.
     pub fn fmu(&self) -> &'a Fmu {
-        self.fmu
+        self.participant.fmu()
     }
 
     /// A new instance in place of this one (after fmi2Fatal, when it may not be called
     /// again), recording the same variables within the same time limit.
     pub fn renew(&mut self) -> Result<(), FmuError> {
         let limit = self.time_limit;
-        *self = Session::new(self.fmu, &self.names)?;
+        *self = Session::new(self.fmu(), &self.names)?;
         self.time_limit = limit;
         Ok(())
     }
@@ -427,48 +461,7 @@ impl<'a> Session<'a> {
     /// Whether a call returned fmi2Fatal: the instance may not be called again, and a new
     /// session is needed for another run.
     pub fn is_lost(&self) -> bool {
-        self.instance.is_lost()
-    }
-
-    fn failure(&self, call: &'static str, time: Option<f64>, fault: Fault) -> FmuError {
-        let reason = match self.instance.take_last_error() {
-            Some(message) => format!("{fault}: {message}"),
-            None => format!("it returned {fault}"),
-        };
-        FmuError::call(&self.fmu.path, call, time, reason)
-    }
-
-    fn apply(&mut self, assignment: &Assignment, time: Option<f64>) -> Result<(), FmuError> {
-        set_value(&mut self.instance, assignment)?
-            .map_err(|fault| self.failure("fmi2Set", time, fault))
-    }
-
-    /// Reads every recorded variable: all reals in one `fmi2GetReal`, others one by one.
-    fn sample(&mut self, values: &mut [f64]) -> Result<(), Fault> {
-        if !self.real_references.is_empty() {
-            self.instance
-                .get_real(&self.real_references, &mut self.real_buffer)?;
-            for (&position, &value) in self.real_positions.iter().zip(&self.real_buffer) {
-                values[position] = value;
-            }
-        }
-        if self.real_references.len() == self.recorded.len() {
-            return Ok(());
-        }
-        for (slot, recorded) in values.iter_mut().zip(&self.recorded) {
-            match recorded.value_type {
-                ValueType::Real | ValueType::String => {}
-                ValueType::Integer | ValueType::Enumeration => {
-                    *slot = f64::from(self.instance.get_integer(recorded.value_reference)?);
-                }
-                ValueType::Boolean => {
-                    *slot = f64::from(u8::from(
-                        self.instance.get_boolean(recorded.value_reference)?,
-                    ));
-                }
-            }
-        }
-        Ok(())
+        self.participant.is_lost()
     }
 
     /// One run held in memory: [`Session::run_with`] collecting every sample into a
@@ -479,25 +472,13 @@ impl<'a> Session<'a> {
         assignments: &[Assignment],
         experiment: &Experiment,
     ) -> Result<Trace, FmuError> {
-        let samples = experiment.steps().saturating_add(1);
-        fits_in_memory(samples, self.recorded.len()).map_err(FmuError::Settings)?;
-        let capacity = samples as usize;
-        let mut columns = vec![Vec::with_capacity(capacity); self.recorded.len()];
-        let mut times = Vec::with_capacity(capacity);
+        let mut columns =
+            TraceColumns::for_run(experiment, self.recorded.len()).map_err(FmuError::Settings)?;
         let terminated_at = self.run_with(assignments, experiment, |time, values| {
-            times.push(time);
-            for (column, value) in columns.iter_mut().zip(values) {
-                column.push(*value);
-            }
+            columns.push(time, values);
             Ok(())
         })?;
-        Ok(Trace {
-            names: self.names.clone(),
-            times,
-            columns,
-            terminated_at,
-            warnings: self.take_warnings(),
-        })
+        Ok(columns.into_trace(self.names.clone(), terminated_at, self.take_warnings()))
     }
 
     /// One run: reset (from the second run on), set the values, initialise, step to the
@@ -512,33 +493,26 @@ impl<'a> Session<'a> {
     ) -> Result<Option<f64>, FmuError> {
         if self.is_lost() {
             return Err(FmuError::call(
-                &self.fmu.path,
+                &self.fmu().path,
                 "fmi2Reset",
                 None,
                 "the instance returned fmi2Fatal earlier and may not be called again",
             ));
         }
         if self.used {
-            self.instance
-                .reset()
-                .map_err(|fault| self.failure("fmi2Reset", None, fault))?;
+            self.participant.reset()?;
         }
         self.used = true;
         // Warnings are those of this run.
         self.take_warnings();
         for assignment in assignments {
-            self.apply(assignment, None)?;
+            self.participant.apply(assignment, None)?;
         }
         let start = experiment.start_time;
-        self.instance
-            .setup_experiment(start, Some(experiment.stop_time))
-            .map_err(|fault| self.failure("fmi2SetupExperiment", Some(start), fault))?;
-        self.instance
-            .enter_initialization_mode()
-            .map_err(|fault| self.failure("fmi2EnterInitializationMode", Some(start), fault))?;
-        self.instance
-            .exit_initialization_mode()
-            .map_err(|fault| self.failure("fmi2ExitInitializationMode", Some(start), fault))?;
+        self.participant
+            .setup_experiment(start, Some(experiment.stop_time))?;
+        self.participant.enter_initialization_mode(start)?;
+        self.participant.exit_initialization_mode(start)?;
 
         let limit = self.time_limit;
         let count = self.recorded.len();
@@ -550,16 +524,38 @@ impl<'a> Session<'a> {
 impl Stepper for Session<'_> {
     type Error = FmuError;
 
+    /// Every recorded variable: all reals in one `fmi2GetReal`, others one by one.
     fn read(&mut self, time: f64, values: &mut [f64]) -> Result<(), FmuError> {
-        self.sample(values)
-            .map_err(|fault| self.failure("fmi2Get", Some(time), fault))
+        let (recorded, references) = (&self.recorded, &self.real_references);
+        let (positions, buffer) = (&self.real_positions, &mut self.real_buffer);
+        self.participant.call("fmi2Get", Some(time), |instance| {
+            if !references.is_empty() {
+                instance.get_real(references, buffer)?;
+                for (&position, &value) in positions.iter().zip(buffer.iter()) {
+                    values[position] = value;
+                }
+            }
+            if references.len() == recorded.len() {
+                return Ok(());
+            }
+            for (slot, recorded) in values.iter_mut().zip(recorded) {
+                match recorded.value_type {
+                    ValueType::Real | ValueType::String => {}
+                    ValueType::Integer | ValueType::Enumeration => {
+                        *slot = f64::from(instance.get_integer(recorded.value_reference)?);
+                    }
+                    ValueType::Boolean => {
+                        *slot =
+                            f64::from(u8::from(instance.get_boolean(recorded.value_reference)?));
+                    }
+                }
+            }
+            Ok(())
+        })
     }
 
     fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, FmuError> {
-        let outcome = self
-            .instance
-            .step(time, step)
-            .map_err(|fault| self.failure("fmi2DoStep", Some(time), fault))?;
+        let outcome = self.participant.step(time, step)?;
         self.ended = matches!(outcome, StepOutcome::Ended { .. });
         Ok(outcome)
     }
@@ -568,14 +564,12 @@ impl Stepper for Session<'_> {
         if self.ended {
             return Ok(());
         }
-        self.instance
-            .terminate()
-            .map_err(|fault| self.failure("fmi2Terminate", Some(time), fault))
+        self.participant.terminate(time)
     }
 
     fn timed_out(&self, limit: std::time::Duration, time: f64) -> FmuError {
         FmuError::TimedOut {
-            path: self.fmu.path.clone(),
+            path: self.fmu().path.clone(),
             limit_s: limit.as_secs_f64(),
             time,
         }
@@ -596,7 +590,7 @@ impl std::fmt::Debug for Session<'_> {
     fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         formatter
             .debug_struct("Session")
-            .field("instance", &self.instance.name())
+            .field("instance", &self.participant.name())
             .field("recorded", &self.names)
             .finish()
     }

@@ -195,16 +195,19 @@ mod tests {
         writer.finalize().unwrap();
     }
 
+    /// A meter's two channels at 1000 Hz, 16-bit integers.
+    const TWO_CHANNELS_16_BIT: hound::WavSpec = hound::WavSpec {
+        channels: 2,
+        sample_rate: 1000,
+        bits_per_sample: 16,
+        sample_format: hound::SampleFormat::Int,
+    };
+
     #[test]
     fn integer_samples_are_fractions_of_full_scale_times_the_calibration() {
         let folder = tempfile::tempdir().unwrap();
         let path = folder.path().join("meter.wav");
-        let spec = hound::WavSpec {
-            channels: 2,
-            sample_rate: 1000,
-            bits_per_sample: 16,
-            sample_format: hound::SampleFormat::Int,
-        };
+        let spec = TWO_CHANNELS_16_BIT;
         let frames: Vec<[i32; 2]> = (0..100).map(|i| [i * 100, -16384]).collect();
         write_wav(&path, spec, &frames);
         let options = WavOptions {
@@ -235,12 +238,7 @@ mod tests {
     fn refuses_what_it_cannot_know() {
         let folder = tempfile::tempdir().unwrap();
         let path = folder.path().join("meter.wav");
-        let spec = hound::WavSpec {
-            channels: 2,
-            sample_rate: 1000,
-            bits_per_sample: 16,
-            sample_format: hound::SampleFormat::Int,
-        };
+        let spec = TWO_CHANNELS_16_BIT;
         write_wav(&path, spec, &vec![[0, 0]; 100]);
         let scan = |calibration: Vec<f64>, unit: Option<&str>, columns: &[&str]| {
             let options = WavOptions {

@@ -11,7 +11,10 @@ use std::path::Path;
 use std::time::Duration;
 
 use crate::cosim::{CosimError, Endpoint, Master, Options, System};
-use crate::fmu::{find_variable, Assignment, Experiment, FmuError, Session, Value, VariableInfo};
+use crate::fmu::{
+    find_variable, Assignment, Experiment, FmuError, Session, Trace, TraceColumns, Value,
+    VariableInfo,
+};
 
 /// A variable to set in every run: which component (0 for a single FMU) and its value.
 #[derive(Debug, Clone, PartialEq)]
@@ -122,6 +125,23 @@ pub trait Simulation {
 
     /// After a failed run: new instances where the old ones may not be called again.
     fn recover(&mut self) -> Result<(), SimulationError>;
+}
+
+/// One run held in memory: every sample of the recorded variables as a [`Trace`]. A run
+/// whose samples would not fit in the memory this machine has is refused before it starts
+/// (the same guard as [`Session::run`]).
+pub fn record(
+    simulation: &mut dyn Simulation,
+    settings: &[Setting],
+    experiment: &Experiment,
+) -> Result<Trace, SimulationError> {
+    let names = simulation.recorded_names();
+    let mut columns = TraceColumns::for_run(experiment, names.len()).map_err(FmuError::Settings)?;
+    let outcome = simulation.run(settings, experiment, &mut |time, values| {
+        columns.push(time, values);
+        Ok(())
+    })?;
+    Ok(columns.into_trace(names, outcome.ended_at, outcome.warnings))
 }
 
 impl Simulation for Session<'_> {

@@ -608,12 +608,8 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
 }
 
 fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
-    let Results {
-        outcomes,
-        daily,
-        transmissibility,
-        single,
-    } = *results;
+    let (outcomes, daily) = (results.outcomes, results.daily);
+    let (transmissibility, single) = (results.transmissibility, results.single);
     if arguments.json {
         if single {
             let assessed = outcomes[0].result.as_ref().expect("checked above");

@@ -7,8 +7,8 @@ use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use harness_core::cosim::{self, Algorithm, Endpoint, Options};
 use harness_core::fmu::{ArchiveLimits, Experiment};
-use harness_core::iso2631::{Axis, Weighting};
-use harness_core::simulation::rated_run::{run_rated, RatedOutput, Rating};
+use harness_core::iso2631::Axis;
+use harness_core::simulation::rated_run::{run_rated, RatedOutput};
 use harness_core::simulation::SystemSimulation;
 use serde::Serialize;
 
@@ -59,22 +59,8 @@ pub struct CosimArguments {
     /// Write the recorded signals to this CSV file ("time" first).
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
-    /// The acceleration to rate, COMPONENT.VARIABLE (default: the ones the FMUs mark).
-    #[arg(long)]
-    output: Option<String>,
-    /// The axis of --output (default: the FMU's mark, else z).
-    #[arg(long)]
-    axis: Option<Axis>,
-    /// A frequency weighting other than the standard's for the axis.
-    #[arg(long)]
-    weighting: Option<Weighting>,
     #[command(flatten)]
-    evaluation: super::EvaluationArguments,
-    /// Write the figures of the rated signals (weighted time history with the running r.m.s.
-    /// and the MTVV, one-third-octave bands, spectra; PNG and SVG) and their data (CSV) to
-    /// this folder, as `simulate --plot` does.
-    #[arg(long, value_name = "FOLDER")]
-    plot: Option<PathBuf>,
+    rating: super::RatingArguments,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
@@ -105,11 +91,11 @@ fn rated_signals(
     arguments: &CosimArguments,
     system: &cosim::System,
 ) -> Result<Vec<(Endpoint, Axis)>> {
-    if let Some(given) = &arguments.output {
+    if let Some(given) = &arguments.rating.output {
         let endpoint = system.endpoint(given).map_err(anyhow::Error::msg)?;
         let info = &system.components[endpoint.component].fmu.info;
         let variable = given.split_once('.').map_or("", |(_, name)| name);
-        let axis = match (arguments.axis, info.marked_axis(variable)) {
+        let axis = match (arguments.rating.axis, info.marked_axis(variable)) {
             (Some(axis), _) => axis,
             (None, Some(marked)) => marked.parse().context("the FMU's rating annotation")?,
             (None, None) => Axis::Z,
@@ -214,19 +200,15 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
         .iter()
         .map(|endpoint| endpoint.name.clone())
         .collect();
-    let rating = Rating {
-        outputs: rated
+    let rating = arguments.rating.rating(
+        rated
             .iter()
             .map(|(endpoint, axis)| RatedOutput {
                 name: endpoint.name.clone(),
                 axis: *axis,
             })
             .collect(),
-        weighting: arguments.weighting,
-        options: arguments.evaluation.options(),
-        hours: arguments.evaluation.hours,
-        figures: arguments.plot.is_some(),
-    };
+    );
     let step = options.experiment.step_size;
     let experiment = options.experiment;
     let mut simulation = SystemSimulation::new(&system, options.clone(), &names)?;
@@ -237,14 +219,15 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
         &rating,
         arguments.out.as_deref(),
     )?;
-    let (assessment, warning) = match run.rating {
-        Some(Ok((assessment, figures))) => {
-            super::write_figures(arguments.plot.as_deref(), figures)?;
-            (Some(assessment), None)
-        }
-        Some(Err(error)) => (None, Some(format!("not rated by ISO 2631-1: {error}"))),
-        None => (None, None),
-    };
+    let rated_names: Vec<&str> = rated
+        .iter()
+        .map(|(endpoint, _)| endpoint.name.as_str())
+        .collect();
+    let (assessment, warning) = super::rated_assessment(
+        run.rating,
+        arguments.rating.plot.as_deref(),
+        &rated_names.join(", "),
+    )?;
     let summary = run.outcome;
     let samples = run.samples;
     super::print_fmu_warnings(&summary.warnings, None);
@@ -291,14 +274,10 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
         },
         samples
     );
-    if let Some(time) = summary.ended_at {
-        println!("A component ended the simulation at t = {time} s.");
-    }
-    if let Some(out) = &arguments.out {
-        println!("Wrote {} ({} columns)", out.display(), names.len() + 1);
-    }
-    if let Some(assessment) = assessment {
-        print!("{}", assessment.to_text());
-    }
+    super::print_run_end(
+        summary.ended_at.map(|time| ("A component", time)),
+        arguments.out.as_deref().map(|out| (out, names.len() + 1)),
+        assessment.as_ref(),
+    );
     Ok(())
 }

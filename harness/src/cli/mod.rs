@@ -98,6 +98,47 @@ pub fn write_figures(
     Ok(())
 }
 
+/// The assessment of a rated run, its figures written into `plot`; or, when the outputs
+/// `rated` could not be rated, the warning that says why.
+pub fn rated_assessment(
+    rating: Option<Result<harness_core::simulation::rated_run::RatedAssessment, String>>,
+    plot: Option<&std::path::Path>,
+    rated: &str,
+) -> anyhow::Result<(
+    Option<harness_core::assess::assessment::Assessment>,
+    Option<String>,
+)> {
+    Ok(match rating {
+        Some(Ok((assessment, figures))) => {
+            write_figures(plot, figures)?;
+            (Some(assessment), None)
+        }
+        Some(Err(error)) => (
+            None,
+            Some(format!("{rated} was not rated by ISO 2631-1: {error}")),
+        ),
+        None => (None, None),
+    })
+}
+
+/// The end of a run's text: where the model ended it early, the CSV written and the
+/// assessment.
+pub fn print_run_end(
+    ended: Option<(&str, f64)>,
+    csv: Option<(&std::path::Path, usize)>,
+    assessment: Option<&harness_core::assess::assessment::Assessment>,
+) {
+    if let Some((who, time)) = ended {
+        println!("{who} ended the simulation at t = {time} s.");
+    }
+    if let Some((out, columns)) = csv {
+        println!("Wrote {} ({columns} columns)", out.display());
+    }
+    if let Some(assessment) = assessment {
+        print!("{}", assessment.to_text());
+    }
+}
+
 /// A run that ends with this exit code and no error message (`assess --exit-code`).
 #[derive(Debug)]
 pub struct ExitWith(pub u8);
@@ -181,6 +222,45 @@ pub fn chosen_output(
 pub fn print_json(value: &impl serde::Serialize) -> anyhow::Result<()> {
     println!("{}", serde_json::to_string_pretty(value)?);
     Ok(())
+}
+
+/// How `simulate` and `cosim` rate their outputs and draw the figures.
+#[derive(Debug, clap::Args)]
+pub struct RatingArguments {
+    /// The acceleration output to rate by ISO 2631-1: NAME of an FMU, COMPONENT.NAME of a
+    /// system (default: the ones the FMUs mark, one per axis).
+    #[arg(long)]
+    pub output: Option<String>,
+    /// The axis that output stands for (x, y or z): sets the default weighting (default: the
+    /// FMU's mark, else z).
+    #[arg(long)]
+    pub axis: Option<harness_core::iso2631::Axis>,
+    /// A frequency weighting other than the standard's for the axis (wk, wd, wf, wc, we, wj, wb).
+    #[arg(long)]
+    pub weighting: Option<harness_core::iso2631::Weighting>,
+    #[command(flatten)]
+    pub evaluation: EvaluationArguments,
+    /// Write the figures of the rated outputs (weighted time history with the running r.m.s.
+    /// and the MTVV, one-third-octave bands, spectra; PNG and SVG) and their data (CSV) to
+    /// this folder.
+    #[arg(long, value_name = "FOLDER")]
+    pub plot: Option<std::path::PathBuf>,
+}
+
+impl RatingArguments {
+    /// The rating of `outputs` as these arguments ask.
+    pub fn rating(
+        &self,
+        outputs: Vec<harness_core::simulation::rated_run::RatedOutput>,
+    ) -> harness_core::simulation::rated_run::Rating {
+        harness_core::simulation::rated_run::Rating {
+            outputs,
+            weighting: self.weighting,
+            options: self.evaluation.options(),
+            hours: self.evaluation.hours,
+            figures: self.plot.is_some(),
+        }
+    }
 }
 
 /// The ISO 2631-1 options shared by `simulate` and `assess`.

@@ -8,8 +8,8 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use harness_core::fmu::{Assignment, Experiment, Session};
-use harness_core::iso2631::{Axis, Weighting};
-use harness_core::simulation::rated_run::{run_rated, RatedOutput, Rating};
+use harness_core::iso2631::Axis;
+use harness_core::simulation::rated_run::{run_rated, RatedOutput};
 use harness_core::simulation::Setting;
 use serde::Serialize;
 
@@ -44,26 +44,11 @@ pub struct SimulateArguments {
     /// Variables to record, comma-separated (default: all outputs).
     #[arg(long, value_delimiter = ',', value_name = "NAMES")]
     record: Vec<String>,
-    /// The acceleration output to rate by ISO 2631-1 (default: the one the FMU marks, if any).
-    #[arg(long)]
-    output: Option<String>,
-    /// The axis that output stands for (x, y or z): sets the default weighting (default: the
-    /// FMU's mark, else z).
-    #[arg(long)]
-    axis: Option<Axis>,
-    /// A frequency weighting other than the standard's for the axis (wk, wd, wf, wc, we, wj, wb).
-    #[arg(long)]
-    weighting: Option<Weighting>,
     #[command(flatten)]
-    evaluation: super::EvaluationArguments,
+    rating: super::RatingArguments,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
-    /// Write the figures of the rated outputs (weighted time history with the running r.m.s.
-    /// and the MTVV, one-third-octave bands, spectra; PNG and SVG) and their data (CSV) to
-    /// this folder.
-    #[arg(long, value_name = "FOLDER")]
-    plot: Option<PathBuf>,
     /// Stop the run when it has taken this much wall-clock time, s.
     #[arg(long, value_name = "SECONDS", value_parser = super::positive_seconds)]
     timeout: Option<f64>,
@@ -102,9 +87,9 @@ fn rated_outputs(
         axis.parse()
             .with_context(|| format!("the FMU's rating annotation names the axis \"{axis}\""))
     };
-    if let Some(given) = arguments.output.as_deref() {
+    if let Some(given) = arguments.rating.output.as_deref() {
         let name = super::chosen_output(Some(given), info, "rate")?;
-        let axis = match (arguments.axis, info.marked_axis(&name)) {
+        let axis = match (arguments.rating.axis, info.marked_axis(&name)) {
             (Some(axis), _) => axis,
             (None, Some(marked)) => parse(marked)?,
             (None, None) => Axis::Z,
@@ -119,7 +104,7 @@ fn rated_outputs(
             rated.push((name, axis));
         }
     }
-    if let (Some(axis), [(_, only)]) = (arguments.axis, rated.as_mut_slice()) {
+    if let (Some(axis), [(_, only)]) = (arguments.rating.axis, rated.as_mut_slice()) {
         *only = axis;
     }
     Ok(rated)
@@ -171,19 +156,15 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             assignment,
         })
         .collect();
-    let rating = Rating {
-        outputs: rated
+    let rating = arguments.rating.rating(
+        rated
             .iter()
             .map(|(name, axis)| RatedOutput {
                 name: name.clone(),
                 axis: *axis,
             })
             .collect(),
-        weighting: arguments.weighting,
-        options: arguments.evaluation.options(),
-        hours: arguments.evaluation.hours,
-        figures: arguments.plot.is_some(),
-    };
+    );
     let run = run_rated(
         &mut session,
         &settings,
@@ -198,20 +179,8 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let (assessment, warning) = match run.rating {
-        Some(Ok((assessment, figures))) => {
-            super::write_figures(arguments.plot.as_deref(), figures)?;
-            (Some(assessment), None)
-        }
-        Some(Err(error)) => (
-            None,
-            Some(format!(
-                "{} was not rated by ISO 2631-1: {error}",
-                rated_names()
-            )),
-        ),
-        None => (None, None),
-    };
+    let (assessment, warning) =
+        super::rated_assessment(run.rating, arguments.rating.plot.as_deref(), &rated_names())?;
     let (samples, last_time, terminated_at) = (run.samples, run.last_time, run.outcome.ended_at);
     let fmu_warnings = run.outcome.warnings;
     super::print_fmu_warnings(&fmu_warnings, None);
@@ -247,15 +216,11 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             format!(", {}", arguments.set.join(", "))
         }
     );
-    if let Some(time) = terminated_at {
-        println!("The FMU ended the simulation at t = {time} s.");
-    }
-    if let Some(out) = &arguments.out {
-        println!("Wrote {} ({} columns)", out.display(), names.len() + 1);
-    }
-    if let Some(assessment) = assessment {
-        print!("{}", assessment.to_text());
-    }
+    super::print_run_end(
+        terminated_at.map(|time| ("The FMU", time)),
+        arguments.out.as_deref().map(|out| (out, names.len() + 1)),
+        assessment.as_ref(),
+    );
     Ok(())
 }
 
