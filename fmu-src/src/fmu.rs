@@ -468,7 +468,12 @@ mod tests {
         let force = get(&mut instance, "seat_damper_force");
         assert!(relative.abs() > 1e-6, "{relative}");
         assert!((force + 2500.0 * relative).abs() <= 1e-12 * force.abs().max(1.0));
-        assert_eq!(Output::SeatDamperForce, Output::SeatDamperForce);
+        // The variable read is the model's damper force output.
+        let (_, variable) = variables::by_name("seat_damper_force").unwrap();
+        assert!(matches!(
+            variable.quantity,
+            variables::Quantity::Output(Output::SeatDamperForce)
+        ));
     }
 
     #[test]

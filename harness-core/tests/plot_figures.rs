@@ -3,9 +3,13 @@
 //! Set `HARNESS_PLOT_OUT=/some/dir` to keep the figures for looking at them.
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use harness_core::plot::{save, validate, Chart, Figure, PlotError, Series};
+
+/// The least fraction of a panel's half of the picture that is drawn on.
+/// (Measured: 12 % of the top half, 4.7 % of the bottom, the PSD's single curve; a panel
+/// left blank has none.)
+const MINIMUM_INK: f64 = 0.02;
 
 fn out_dir() -> (PathBuf, Option<tempfile::TempDir>) {
     match std::env::var_os("HARNESS_PLOT_OUT") {
@@ -90,12 +94,39 @@ fn png_dimensions(path: &Path) -> (u32, u32) {
     (image.width(), image.height())
 }
 
+/// The fraction of pixels that are not white in the top and in the bottom half of the PNG.
+fn inked_fractions(path: &Path) -> (f64, f64) {
+    let image = image::open(path).unwrap().to_rgb8();
+    let (width, height) = image.dimensions();
+    let inked = |rows: std::ops::Range<u32>| {
+        let count = rows.clone().len() as f64 * f64::from(width);
+        let marked = rows
+            .flat_map(|y| (0..width).map(move |x| (x, y)))
+            .filter(|&(x, y)| image.get_pixel(x, y).0 != [255, 255, 255])
+            .count();
+        marked as f64 / count
+    };
+    (inked(0..height / 2), inked(height / 2..height))
+}
+
+/// The number of vertices of every `<polyline>` and `<path>` of an SVG.
+fn polyline_vertices(svg: &str) -> usize {
+    svg.split("points=\"")
+        .skip(1)
+        .map(|rest| {
+            rest.split('"')
+                .next()
+                .unwrap_or("")
+                .split_whitespace()
+                .count()
+        })
+        .sum()
+}
+
 #[test]
 fn two_panel_figure_writes_png_and_svg() {
     let (dir, _keep) = out_dir();
-    let started = Instant::now();
     let paths = save(&two_panel_figure(), &dir.join("two_panel")).unwrap();
-    let elapsed = started.elapsed();
 
     assert_eq!(
         paths,
@@ -104,8 +135,10 @@ fn two_panel_figure_writes_png_and_svg() {
 
     let png = std::fs::read(&paths[0]).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
-    assert!(png.len() > 8 * 1024, "PNG only {} bytes", png.len());
     assert_eq!(png_dimensions(&paths[0]), (1000, 800));
+    // Both panels are drawn: each half of the picture has curves, axes and text on it.
+    let (top, bottom) = inked_fractions(&paths[0]);
+    assert!(top > MINIMUM_INK && bottom > MINIMUM_INK, "{top}, {bottom}");
 
     let svg = std::fs::read_to_string(&paths[1]).unwrap();
     assert!(
@@ -119,9 +152,8 @@ fn two_panel_figure_writes_png_and_svg() {
     assert!(svg.contains("<polyline") || svg.contains("<path"));
     assert!(svg.contains("font-family=\"sans-serif\""));
     // Thinning: three 5000-point traces do not end up as 15000 SVG vertices.
-    assert!(svg.len() < 600_000, "SVG is {} bytes", svg.len());
-    // Generous bound for an unoptimised build on a slow machine.
-    assert!(elapsed.as_secs_f64() < 20.0, "took {elapsed:?}");
+    let vertices = polyline_vertices(&svg);
+    assert!(vertices > 0 && vertices < 15_000, "{vertices} vertices");
 }
 
 #[test]

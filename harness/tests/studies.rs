@@ -75,6 +75,10 @@ const STORED: [(&str, f64, f64, f64, f64); 9] = [
     ),
 ];
 
+/// A sine record's VDV against its closed form: measured within 0.11 % (x, where 60 s
+/// holds no whole number of periods and the weighting's start-up counts most), allowed 0.3 %.
+const VDV_TOLERANCE: f64 = 3e-3;
+
 fn close(actual: f64, expected: f64) -> bool {
     (actual - expected).abs() <= 1e-9 * expected.abs()
 }
@@ -230,10 +234,24 @@ fn assess_rates_a_triaxial_record_per_axis() {
             (a_w / expected - 1.0).abs() < 0.02,
             "axis {axis}: a_w {a_w} vs {expected}"
         );
-        assert!(report["axes"][axis]["vdv"].as_f64().unwrap() > 0.0);
+        // A sine's VDV over T = 60 s: (∫ a_w(t)⁴ dt)^¼ = a_w·(1.5·T)^¼ (the mean of sin⁴ is
+        // 3/8 of the amplitude's fourth power, 3/2 of the r.m.s.'s).
+        let vdv = report["axes"][axis]["vdv"].as_f64().unwrap();
+        let sine_vdv = a_w * (1.5 * 60.0f64).powf(0.25);
+        assert!(
+            (vdv / sine_vdv - 1.0).abs() < VDV_TOLERANCE,
+            "axis {axis}: VDV {vdv} vs {sine_vdv}"
+        );
     }
+    // A(8) over 8 h is the largest k·a_w: 1.4 for x and y, 1 for z.
     let a8 = report["a8"].as_f64().unwrap();
-    assert!(a8 > 0.0 && report["a8_verdict"].is_string());
+    let factored = ["x", "y", "z"].map(|axis| {
+        let k = if axis == "z" { 1.0 } else { 1.4 };
+        k * report["axes"][axis]["a_w"].as_f64().unwrap()
+    });
+    let largest = factored.iter().fold(0.0f64, |most, &value| most.max(value));
+    assert!((a8 / largest - 1.0).abs() < 1e-12, "A(8) {a8} vs {largest}");
+    assert!(report["a8_verdict"].is_string());
 
     let (success, _, stderr) = common::harness(&[
         "assess",
