@@ -179,7 +179,7 @@ impl Model for SeatFmu {
                         "the {name} tyre left the road before t = {} s: the half-car is \
                          nonlinear from there, and an ISO 8608 road this rough at this speed \
                          throws the machine (see {name}_contact_loss_fraction)",
-                        crate::model::simulation::number(target)
+                        crate::model::simulation_error::number(target)
                     ),
                 );
             }

@@ -16,7 +16,7 @@ use std::sync::Arc;
 use super::parameters::{ModelKind, Parameters};
 use super::propagator::StageForceMap;
 use super::road::RoadProfile;
-use super::simulation::count_as_real;
+use super::time_grid::count_as_real;
 
 /// The ChaCha words used by one value: each value is made from one 64-bit output.
 const WORDS_PER_VALUE: u128 = 2;

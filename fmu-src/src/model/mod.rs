@@ -5,17 +5,22 @@
 pub mod contact;
 pub mod dynamics;
 pub mod excitation;
+mod half_car;
 mod inverse_fft;
 pub mod outputs;
 pub mod parameters;
 pub mod propagator;
 pub mod road;
 pub mod simulation;
+pub mod simulation_error;
 pub mod snapshot;
+mod time_grid;
 
 pub use dynamics::{LinearSystem, State};
 pub use excitation::{Excitation, RoadExcitation, TerrainExcitation, WheelForces};
+pub use half_car::StaticDeflections;
 pub use outputs::{Output, Outputs};
 pub use parameters::{InvalidParameter, ModelKind, ParameterId, Parameters, ROAD_CLASSES};
-pub use simulation::{Simulation, SimulationError, StaticDeflections};
+pub use simulation::Simulation;
+pub use simulation_error::SimulationError;
 pub use snapshot::SnapshotError;

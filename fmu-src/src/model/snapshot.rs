@@ -15,6 +15,8 @@ use super::contact::AirborneSteps;
 use super::dynamics::State;
 use super::parameters::{ParameterId, Parameters};
 use super::simulation::Simulation;
+use super::simulation_error::{number, SimulationError};
+use super::time_grid::{count_as_real, resolves_step, time_tolerance};
 
 /// The tag, with the layout's version (04: the tyres' counts off the road joined).
 const TAG: &[u8; 8] = b"SEATHV04";
@@ -161,4 +163,51 @@ impl Simulation {
     pub fn from_bytes(bytes: &[u8]) -> Result<Simulation, SnapshotError> {
         Simulation::from_snapshot_parts(decode(bytes)?)
     }
+}
+
+/// Why the parts of a snapshot are not those of a run, if they are not.
+pub(super) fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
+    parts
+        .parameters
+        .validate()
+        .map_err(|error| error.to_string())?;
+    let (start, time, n) = (parts.start_time, parts.time, parts.step_count);
+    let solver_step = parts.parameters.solver_step;
+    let finite = [start, time].iter().all(|value| value.is_finite());
+    if !(finite && parts.grid_state.is_finite() && parts.state.is_finite()) {
+        return Err("non-finite time or state".to_string());
+    }
+    if !resolves_step(solver_step, start, time) {
+        return Err(SimulationError::UnresolvedStep { time, solver_step }.to_string());
+    }
+    // As `advance_to` leaves a run: on the grid point n (within the tolerance), with the
+    // state the grid state, or between it and the next one, clear of both.
+    let tolerance = time_tolerance(solver_step, start, time);
+    let grid_time = start + count_as_real(n) * solver_step;
+    let next_grid_time = start + count_as_real(n.saturating_add(1)) * solver_step;
+    let on_grid = (time - grid_time).abs() <= tolerance;
+    if !(on_grid || (time > grid_time + tolerance && time < next_grid_time - tolerance)) {
+        return Err(format!(
+            "t = {} s is neither t0 + n·dt nor between it and the next grid point \
+             (t0 = {} s, n = {n}, dt = {} s: t0 + n·dt = {} s)",
+            number(time),
+            number(start),
+            number(solver_step),
+            number(grid_time)
+        ));
+    }
+    if !parts.airborne.is_consistent(n) {
+        return Err(format!(
+            "the tyres' counts off the road {:?} are not those of a run of {n} steps",
+            parts.airborne
+        ));
+    }
+    if on_grid && parts.grid_state != parts.state {
+        return Err(format!(
+            "t = {} s is the grid point t0 + n·dt but the state there differs from the \
+             grid state",
+            number(time)
+        ));
+    }
+    Ok(())
 }
