@@ -6,11 +6,12 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use harness_core::assess::assessment::{assess_source, Assessment, AxisColumn, SourceAssessment};
-use harness_core::assess::daily_exposure::{combine_tasks, DailyExposureOfTasks, Task};
+use harness_core::assess::batch::{combine_day, exit_code, record_jobs, Job};
+use harness_core::assess::daily_exposure::DailyExposureOfTasks;
 use harness_core::assess::report::{render_html, stage_figure_files, RecordSection};
 use harness_core::assess::transmissibility::SeatTransmissibility;
 use harness_core::atomic_files::FileSet;
-use harness_core::iso2631::{Axis, EuVerdict, Weighting};
+use harness_core::iso2631::{Axis, Weighting};
 use harness_core::record::source::RecordSource;
 use harness_core::record::wav::{is_wav, WavOptions};
 use harness_core::record::ReadOptions;
@@ -135,13 +136,6 @@ fn parse_task(text: &str) -> Result<TaskArgument, String> {
     })
 }
 
-/// One record to assess: its title and file, for its hours.
-struct Job {
-    title: String,
-    path: PathBuf,
-    hours: f64,
-}
-
 /// What became of one record.
 struct Outcome {
     job: Job,
@@ -179,37 +173,6 @@ struct RecordJson<'a> {
     error: Option<String>,
 }
 
-/// The .csv and .wav files of a folder, in name order; a file as it is.
-fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
-    for path in paths {
-        if path.is_dir() {
-            let mut found: Vec<PathBuf> = std::fs::read_dir(path)
-                .with_context(|| format!("{}: cannot list the folder", path.display()))?
-                .filter_map(|entry| entry.ok().map(|entry| entry.path()))
-                .filter(|file| {
-                    file.is_file()
-                        && file
-                            .extension()
-                            .and_then(|extension| extension.to_str())
-                            .is_some_and(|extension| {
-                                extension.eq_ignore_ascii_case("csv")
-                                    || extension.eq_ignore_ascii_case("wav")
-                            })
-                })
-                .collect();
-            if found.is_empty() {
-                bail!("{}: the folder holds no .csv or .wav file", path.display());
-            }
-            found.sort();
-            files.extend(found);
-        } else {
-            files.push(path.clone());
-        }
-    }
-    Ok(files)
-}
-
 pub fn run(arguments: AssessArguments) -> Result<()> {
     let jobs: Vec<Job> = match (arguments.records.is_empty(), arguments.tasks.is_empty()) {
         (true, true) => {
@@ -218,14 +181,7 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
         (false, false) => bail!(
             "give records or --task, not both: with --task, every record of the day is a task"
         ),
-        (false, true) => expand(&arguments.records)?
-            .into_iter()
-            .map(|path| Job {
-                title: path.display().to_string(),
-                path,
-                hours: arguments.evaluation.hours,
-            })
-            .collect(),
+        (false, true) => record_jobs(&arguments.records, arguments.evaluation.hours)?,
         (true, false) => arguments
             .tasks
             .iter()
@@ -299,30 +255,9 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
     let daily = if arguments.tasks.is_empty() {
         None
     } else {
-        if !failures.is_empty() {
-            let messages: Vec<String> = failures
-                .iter()
-                .map(|outcome| {
-                    format!(
-                        "task {}: {:#}",
-                        outcome.job.title,
-                        outcome.result.as_ref().err().unwrap()
-                    )
-                })
-                .collect();
-            bail!("the day cannot be combined:\n  {}", messages.join("\n  "));
-        }
-        let tasks: Vec<Task> = outcomes
-            .iter()
-            .filter_map(|outcome| {
-                outcome.result.as_ref().ok().map(|assessed| Task {
-                    name: outcome.job.title.clone(),
-                    source: outcome.job.path.display().to_string(),
-                    assessment: assessed.assessment.clone(),
-                })
-            })
-            .collect();
-        Some(combine_tasks(&tasks)?)
+        let jobs: Vec<&Job> = outcomes.iter().map(|outcome| &outcome.job).collect();
+        let results: Vec<_> = outcomes.iter().map(|outcome| &outcome.result).collect();
+        Some(combine_day(&jobs, &results)?)
     };
     let results = Results {
         outcomes: &outcomes,
@@ -340,13 +275,13 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
         );
     }
     let code = match &daily {
-        Some(daily) => exit_code(daily.a8_verdict.max(daily.vdv_verdict)),
+        Some(daily) => exit_code(daily.a8_verdict, daily.vdv_verdict),
         None => outcomes
             .iter()
             .filter_map(|outcome| outcome.result.as_ref().ok())
             .filter_map(|assessed| {
                 let assessment = &assessed.assessment;
-                exit_code(assessment.a8_verdict.max(assessment.vdv_verdict))
+                exit_code(assessment.a8_verdict, assessment.vdv_verdict)
             })
             .max(),
     };
@@ -422,16 +357,6 @@ fn assess_one(
         &arguments.evaluation.options(),
         figures,
     )?)
-}
-
-/// The code of `--exit-code` for the worse of the A(8) and VDV verdicts: 4 above a limit
-/// value, 3 above an action value, `None` below both.
-fn exit_code(verdict: EuVerdict) -> Option<u8> {
-    match verdict {
-        EuVerdict::AboveLimitValue => Some(4),
-        EuVerdict::AboveActionValue => Some(3),
-        EuVerdict::BelowActionValue => None,
-    }
 }
 
 /// A file-system-safe folder name for a record's figures.
