@@ -410,6 +410,7 @@ impl<'a> Instance<'a> {
     /// `fmi2DoStep`; where it returns fmi2Discard, asks the FMU whether it ended the
     /// simulation (`fmi2Terminated`) and the last time it reached: the standard way an FMU
     /// stops a run early.
+    #[inline]
     pub fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, Fault> {
         match self.do_step(time, step) {
             Ok(()) => Ok(StepOutcome::Completed),

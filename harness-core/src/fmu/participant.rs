@@ -43,6 +43,7 @@ impl<'a> Participant<'a> {
     }
 
     /// Calls the instance through `function`; a fault is the error of `call` at `time`.
+    #[inline]
     pub(super) fn call<T>(
         &mut self,
         call: &'static str,
@@ -104,6 +105,7 @@ impl<'a> Participant<'a> {
     }
 
     /// `fmi2DoStep`: completed, or the FMU ended the simulation (see [`StepOutcome`]).
+    #[inline]
     pub fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, FmuError> {
         self.call("fmi2DoStep", Some(time), |instance| {
             instance.step(time, step)

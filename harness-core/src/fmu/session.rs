@@ -525,6 +525,7 @@ impl Stepper for Session<'_> {
     type Error = FmuError;
 
     /// Every recorded variable: all reals in one `fmi2GetReal`, others one by one.
+    #[inline]
     fn read(&mut self, time: f64, values: &mut [f64]) -> Result<(), FmuError> {
         let (recorded, references) = (&self.recorded, &self.real_references);
         let (positions, buffer) = (&self.real_positions, &mut self.real_buffer);
@@ -554,6 +555,7 @@ impl Stepper for Session<'_> {
         })
     }
 
+    #[inline]
     fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, FmuError> {
         let outcome = self.participant.step(time, step)?;
         self.ended = matches!(outcome, StepOutcome::Ended { .. });

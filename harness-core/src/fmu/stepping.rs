@@ -119,6 +119,7 @@ impl Clock {
     }
 
     /// Before step `step`: the limit, if the run has taken longer.
+    #[inline]
     fn exceeded(&mut self, step: u64) -> Option<Duration> {
         let limit = self.limit?;
         if step < self.next_check {

@@ -212,46 +212,44 @@ impl OptimizeSettings {
     /// The spec for a system: every name is `COMPONENT.NAME`; `set` is applied by the
     /// system's evaluator.
     pub fn system_spec(&self, system: &System) -> Result<ObjectiveSpec, DesignError> {
-        let check = |name: &str, what: &str| {
-            system
-                .endpoint(name)
-                .map(|_| ())
-                .map_err(|reason| DesignError::Settings(format!("{what}: {reason}")))
-        };
-        check(&self.output, "the output to minimise")?;
-        for constraint in &self.constraints {
-            check(&constraint.output, "a constraint")?;
-        }
-        for rated in &self.axes {
-            check(&rated.output, "a rated axis")?;
-        }
+        let spec = self.checked_spec(Vec::new(), |name| system.endpoint(name).map(|_| ()))?;
         for text in &self.set {
             system
                 .setting(text)
                 .map_err(|reason| DesignError::Settings(format!("--set {text}: {reason}")))?;
         }
-        Ok(ObjectiveSpec {
-            output: self.output.clone(),
-            kind: self.objective,
-            axes: self.axes.clone(),
-            experiment: Experiment::new(0.0, self.stop, self.step)?,
-            fixed: Vec::new(),
-            constraints: self.constraints.clone(),
-            time_limit_s: self.time_limit_s,
-        })
+        Ok(spec)
     }
 
     pub fn spec(&self, fmu: &Fmu) -> Result<ObjectiveSpec, DesignError> {
         let fixed = Assignment::parse_all(&fmu.info, &self.set)?;
-        find_variable(&fmu.info, &self.output)
-            .map_err(|error| DesignError::Settings(format!("the output to minimise: {error}")))?;
-        for constraint in &self.constraints {
-            find_variable(&fmu.info, &constraint.output)
-                .map_err(|error| DesignError::Settings(format!("a constraint: {error}")))?;
-        }
-        for rated in &self.axes {
-            find_variable(&fmu.info, &rated.output)
-                .map_err(|error| DesignError::Settings(format!("a rated axis: {error}")))?;
+        self.checked_spec(fixed, |name| {
+            find_variable(&fmu.info, name)
+                .map(|_| ())
+                .map_err(|error| error.to_string())
+        })
+    }
+
+    /// The spec with `fixed`, once `exists` has found every output it names (the one to
+    /// minimise, the constraints', the rated axes').
+    fn checked_spec(
+        &self,
+        fixed: Vec<Assignment>,
+        exists: impl Fn(&str) -> Result<(), String>,
+    ) -> Result<ObjectiveSpec, DesignError> {
+        let named = std::iter::once((self.output.as_str(), "the output to minimise"))
+            .chain(
+                self.constraints
+                    .iter()
+                    .map(|constraint| (constraint.output.as_str(), "a constraint")),
+            )
+            .chain(
+                self.axes
+                    .iter()
+                    .map(|rated| (rated.output.as_str(), "a rated axis")),
+            );
+        for (name, what) in named {
+            exists(name).map_err(|reason| DesignError::Settings(format!("{what}: {reason}")))?;
         }
         Ok(ObjectiveSpec {
             output: self.output.clone(),
