@@ -431,6 +431,66 @@ fn stop_after_ends_the_run_early_at_the_last_successful_time() {
     assert_eq!(trace.times.len(), 11);
 }
 
+#[test]
+fn a_component_that_ends_the_run_ends_the_systems_run_where_every_component_arrived() {
+    use harness_core::cosim::{Algorithm, Options};
+    use harness_core::simulation::{record, SystemSimulation};
+    let built = build();
+    let folder = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(folder.path().join("resources")).unwrap();
+    std::fs::copy(
+        &built.archive,
+        folder.path().join("resources/Dahlquist.fmu"),
+    )
+    .unwrap();
+    let parameter = |name: &str, value: f64| {
+        format!("<ssv:Parameter name=\"{name}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>")
+    };
+    let ssd = format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    version="1.0" name="decay">
+  <ssd:System name="decay">
+    <ssd:Elements>
+      <ssd:Component name="decay" source="resources/Dahlquist.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="ends at 0.45 s"><ssv:Parameters>{}{}{}</ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#,
+        parameter("k", 2.0),
+        parameter("x0", 3.0),
+        parameter("stop_after", 0.45)
+    );
+    std::fs::write(folder.path().join("SystemStructure.ssd"), ssd).unwrap();
+    let system = harness_core::cosim::load(folder.path(), &Default::default()).unwrap();
+    let experiment = Experiment::new(0.0, 1.0, 0.1).unwrap();
+    let options = Options {
+        experiment,
+        algorithm: Algorithm::Jacobi,
+        order: None,
+    };
+    let mut simulation = SystemSimulation::new(&system, options, &["decay.x".into()]).unwrap();
+    // The component reaches 0.45 s inside the step from 0.4 s: the system ends at 0.4 s, the
+    // last communication point every component reached, with no row repeated.
+    let trace = record(&mut simulation, &[], &experiment).unwrap();
+    assert_eq!(trace.terminated_at, Some(0.4));
+    assert_eq!(trace.times, grid(0.1, 5));
+    assert_relative_eq!(
+        *trace.column("decay.x").unwrap().last().unwrap(),
+        3.0 * (-0.8_f64).exp(),
+        max_relative = 1e-12
+    );
+    // The same master runs again (through fmi2Reset) to the same end.
+    assert_eq!(record(&mut simulation, &[], &experiment).unwrap(), trace);
+}
+
 // ---- 5. Bad --set values ---------------------------------------------------------------------
 
 #[test]
