@@ -3,8 +3,6 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Serialize;
-
 use super::assessment::SourceAssessment;
 use super::daily_exposure::{combine_tasks, DailyExposureError, DailyExposureOfTasks, Task};
 use crate::iso2631::EuVerdict;
@@ -115,96 +113,6 @@ pub fn exit_code(a8: EuVerdict, vdv: EuVerdict) -> Option<u8> {
         EuVerdict::AboveActionValue => Some(3),
         EuVerdict::BelowActionValue => None,
     }
-}
-
-/// One row of the `--summary` CSV: a record's figures, or the error of a record that could
-/// not be assessed (its figures empty).
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
-pub struct SummaryRow {
-    pub name: String,
-    pub file: String,
-    pub samples: Option<usize>,
-    pub sample_rate_hz: Option<f64>,
-    pub duration_s: Option<f64>,
-    pub hours: Option<f64>,
-    pub a_wx_m_s2: Option<f64>,
-    pub a_wy_m_s2: Option<f64>,
-    pub a_wz_m_s2: Option<f64>,
-    pub a_v_m_s2: Option<f64>,
-    pub a8_m_s2: Option<f64>,
-    pub a8_axis: Option<String>,
-    pub a8_verdict: Option<String>,
-    #[serde(rename = "vdv_exposure_m_s1.75")]
-    pub vdv_exposure_m_s1_75: Option<f64>,
-    pub vdv_verdict: Option<String>,
-    pub mtvv_max_m_s2: Option<f64>,
-    pub crest_factor_above_9: Option<bool>,
-    pub caveat: Option<String>,
-    pub error: Option<String>,
-}
-
-impl SummaryRow {
-    /// The row of `job`, assessed as `result` (or the reason it could not be).
-    pub fn new(job: &Job, result: Result<&SourceAssessment, String>) -> SummaryRow {
-        let mut row = SummaryRow {
-            name: job.title.clone(),
-            file: job.path.display().to_string(),
-            ..SummaryRow::default()
-        };
-        let assessed = match result {
-            Ok(assessed) => assessed,
-            Err(error) => {
-                row.error = Some(error);
-                return row;
-            }
-        };
-        let assessment = &assessed.assessment;
-        let a_w = |axis: &str| assessment.axes.get(axis).map(|summary| summary.a_w);
-        let samples = assessed.shape.samples;
-        let rate = assessed.shape.sample_rate_hz;
-        SummaryRow {
-            samples: Some(samples),
-            sample_rate_hz: Some(rate),
-            duration_s: Some(samples as f64 / rate),
-            hours: Some(assessment.exposure_hours),
-            a_wx_m_s2: a_w("x"),
-            a_wy_m_s2: a_w("y"),
-            a_wz_m_s2: a_w("z"),
-            a_v_m_s2: Some(assessment.a_v_health),
-            a8_m_s2: Some(assessment.a8),
-            a8_axis: Some(assessment.dominant_axis.to_string()),
-            a8_verdict: Some(assessment.a8_verdict.to_string()),
-            vdv_exposure_m_s1_75: Some(assessment.vdv_exposure),
-            vdv_verdict: Some(assessment.vdv_verdict.to_string()),
-            mtvv_max_m_s2: Some(
-                assessment
-                    .axes
-                    .values()
-                    .map(|summary| summary.mtvv)
-                    .fold(0.0, f64::max),
-            ),
-            crest_factor_above_9: Some(
-                assessment
-                    .axes
-                    .values()
-                    .any(|summary| summary.crest_factor_exceeded),
-            ),
-            caveat: assessment.caveat.clone(),
-            ..row
-        }
-    }
-}
-
-/// The `--summary` CSV of `rows`, a header of the field names first.
-pub fn summary_csv(rows: &[SummaryRow]) -> Result<String, csv::Error> {
-    let mut writer = csv::WriterBuilder::new().from_writer(Vec::new());
-    for row in rows {
-        writer.serialize(row)?;
-    }
-    let bytes = writer
-        .into_inner()
-        .map_err(|error| csv::Error::from(error.into_error()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use harness_core::assess::assessment::{assess_source, Assessment, AxisColumn, SourceAssessment};
-use harness_core::assess::batch::{combine_day, exit_code, record_jobs, Job, SummaryRow};
+use harness_core::assess::batch::{combine_day, exit_code, record_jobs, Job};
 use harness_core::assess::daily_exposure::DailyExposureOfTasks;
 use harness_core::assess::report::{render_html, stage_figure_files, RecordSection};
 use harness_core::assess::transmissibility::SeatTransmissibility;
@@ -456,17 +456,80 @@ fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
 
 /// One row per record: what it is, its numbers, or why it could not be read.
 fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
-    let rows: Vec<SummaryRow> = outcomes
-        .iter()
-        .map(|outcome| {
-            let result = outcome
-                .result
-                .as_ref()
-                .map_err(|error| format!("{error:#}"));
-            SummaryRow::new(&outcome.job, result)
-        })
-        .collect();
-    Ok(harness_core::assess::batch::summary_csv(&rows)?)
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record([
+        "name",
+        "file",
+        "samples",
+        "sample_rate_hz",
+        "duration_s",
+        "hours",
+        "a_wx_m_s2",
+        "a_wy_m_s2",
+        "a_wz_m_s2",
+        "a_v_m_s2",
+        "a8_m_s2",
+        "a8_axis",
+        "a8_verdict",
+        "vdv_exposure_m_s1.75",
+        "vdv_verdict",
+        "mtvv_max_m_s2",
+        "crest_factor_above_9",
+        "caveat",
+        "error",
+    ])?;
+    for outcome in outcomes {
+        let name = outcome.job.title.clone();
+        let file = outcome.job.path.display().to_string();
+        match &outcome.result {
+            Err(error) => {
+                let mut row = vec![name, file];
+                row.extend(std::iter::repeat_n(String::new(), 16));
+                row.push(format!("{error:#}"));
+                writer.write_record(&row)?;
+            }
+            Ok(assessed) => {
+                let assessment = &assessed.assessment;
+                let a_w = |axis: &str| {
+                    assessment
+                        .axes
+                        .get(axis)
+                        .map_or(String::new(), |summary| summary.a_w.to_string())
+                };
+                let mtvv = assessment
+                    .axes
+                    .values()
+                    .map(|summary| summary.mtvv)
+                    .fold(0.0, f64::max);
+                let crest = assessment
+                    .axes
+                    .values()
+                    .any(|summary| summary.crest_factor_exceeded);
+                writer.write_record([
+                    name,
+                    file,
+                    assessed.shape.samples.to_string(),
+                    assessed.shape.sample_rate_hz.to_string(),
+                    (assessed.shape.samples as f64 / assessed.shape.sample_rate_hz).to_string(),
+                    assessment.exposure_hours.to_string(),
+                    a_w("x"),
+                    a_w("y"),
+                    a_w("z"),
+                    assessment.a_v_health.to_string(),
+                    assessment.a8.to_string(),
+                    assessment.dominant_axis.to_string(),
+                    assessment.a8_verdict.to_string(),
+                    assessment.vdv_exposure.to_string(),
+                    assessment.vdv_verdict.to_string(),
+                    mtvv.to_string(),
+                    crest.to_string(),
+                    assessment.caveat.clone().unwrap_or_default(),
+                    String::new(),
+                ])?;
+            }
+        }
+    }
+    Ok(String::from_utf8(writer.into_inner()?)?)
 }
 
 fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
