@@ -443,31 +443,16 @@ fn a_component_that_ends_the_run_ends_the_systems_run_where_every_component_arri
         folder.path().join("resources/Dahlquist.fmu"),
     )
     .unwrap();
-    let parameter = |name: &str, value: f64| {
-        format!("<ssv:Parameter name=\"{name}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>")
-    };
-    let ssd = format!(
-        r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    version="1.0" name="decay">
-  <ssd:System name="decay">
-    <ssd:Elements>
-      <ssd:Component name="decay" source="resources/Dahlquist.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
-          <ssv:ParameterSet version="1.0" name="ends at 0.45 s"><ssv:Parameters>{}{}{}</ssv:Parameters></ssv:ParameterSet>
-        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
-      </ssd:Component>
-    </ssd:Elements>
-  </ssd:System>
-</ssd:SystemStructureDescription>
-"#,
-        parameter("k", 2.0),
-        parameter("x0", 3.0),
-        parameter("stop_after", 0.45)
-    );
+    let parameters = [("k", 2.0), ("x0", 3.0), ("stop_after", 0.45)]
+        .map(|(name, value)| {
+            format!("<ssv:Parameter name=\"{name}\"><ssv:Real value=\"{value}\"/></ssv:Parameter>")
+        })
+        .concat();
+    let template = std::fs::read_to_string(source_folder().join("../one_component.ssd")).unwrap();
+    let ssd = template
+        .replace("COMPONENT", "decay")
+        .replace("SOURCE", "resources/Dahlquist.fmu")
+        .replace("PARAMETERS", &parameters);
     std::fs::write(folder.path().join("SystemStructure.ssd"), ssd).unwrap();
     let system = harness_core::cosim::load(folder.path(), &Default::default()).unwrap();
     let experiment = Experiment::new(0.0, 1.0, 0.1).unwrap();

@@ -143,38 +143,17 @@ fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
     let system = folder.path().join("slow-system");
     std::fs::create_dir_all(system.join("resources")).unwrap();
     std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    std::fs::write(
-        system.join("SystemStructure.ssd"),
-        r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    version="1.0" name="slow">
-  <ssd:System name="slow">
-    <ssd:Elements>
-      <ssd:Component name="oscillator" source="resources/Oscillator.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="position" kind="output"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings>
-          <ssd:ParameterBinding>
-            <ssd:ParameterValues>
-              <ssv:ParameterSet version="1.0" name="slow steps">
-                <ssv:Parameters>
-                  <ssv:Parameter name="max_step"><ssv:Real value="1e-6"/></ssv:Parameter>
-                </ssv:Parameters>
-              </ssv:ParameterSet>
-            </ssd:ParameterValues>
-          </ssd:ParameterBinding>
-        </ssd:ParameterBindings>
-      </ssd:Component>
-    </ssd:Elements>
-  </ssd:System>
-</ssd:SystemStructureDescription>
-"#,
-    )
-    .unwrap();
+    let template =
+        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
+            .unwrap();
+    let ssd = template
+        .replace("COMPONENT", "oscillator")
+        .replace("SOURCE", "resources/Oscillator.fmu")
+        .replace(
+            "PARAMETERS",
+            r#"<ssv:Parameter name="max_step"><ssv:Real value="1e-6"/></ssv:Parameter>"#,
+        );
+    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
     let temporary = tempfile::tempdir().unwrap();
     let started = std::time::Instant::now();
     let options = "--var oscillator.damping=4:12 --output oscillator.position --objective raw \
