@@ -4,9 +4,11 @@
 //! misbehaving FMU's status values and messages are never trusted.
 
 pub mod archive;
+pub mod assignment;
 pub mod csv_output;
 pub mod description;
 pub mod error;
+pub mod experiment;
 mod instance;
 mod library;
 pub mod memory;
@@ -16,13 +18,13 @@ pub mod stepping;
 pub mod unpack;
 
 pub use archive::{binary_platforms, describe, open, open_with, Fmu};
+pub use assignment::{find_variable, Assignment, Value};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
+pub use experiment::Experiment;
 pub use memory::{fits_in_memory, memory_limit};
 pub use participant::Participant;
-pub use session::{
-    find_variable, simulate, Assignment, Experiment, Session, Trace, TraceColumns, Value,
-};
+pub use session::{simulate, Session, Trace, TraceColumns};
 pub use stepping::{drive, StepOutcome, Stepper};
 pub use unpack::ArchiveLimits;
 

@@ -3,9 +3,9 @@
 //! [`FmuError`] naming the call, the time and the FMU's own message.
 
 use super::archive::Fmu;
+use super::assignment::{set_value, Assignment};
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
-use super::session::{set_value, Assignment};
 use super::stepping::StepOutcome;
 
 /// An instance of `fmu` under the name the system gives it.

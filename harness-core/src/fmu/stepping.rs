@@ -8,7 +8,7 @@
 
 use std::time::{Duration, Instant};
 
-use super::session::Experiment;
+use super::experiment::Experiment;
 
 /// How a communication step ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
