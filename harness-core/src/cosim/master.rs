@@ -25,7 +25,8 @@
 use std::time::Duration;
 
 use crate::fmu::{
-    drive, Assignment, Experiment, FmuError, Participant, StepOutcome, Stepper, ValueType,
+    drive, Assignment, Experiment, FmuError, Participant, RunOutcome, StepOutcome, Stepper,
+    ValueType,
 };
 
 use super::system::{Endpoint, Link, System};
@@ -65,14 +66,11 @@ pub enum CosimError {
     },
 }
 
-/// What a run leaves besides its samples: the components' warnings, each once.
-#[derive(Debug, Clone, Default)]
-pub struct RunSummary {
-    pub warnings: Vec<String>,
-    pub samples: usize,
-    /// Set when a component ended the simulation early (Discard with `fmi2Terminated`):
-    /// the last communication point every component reached, where the run ended.
-    pub ended_at: Option<f64>,
+/// A value to set in a run: which component (0 for a single FMU) and its checked value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    pub component: usize,
+    pub assignment: Assignment,
 }
 
 /// The master of one run.
@@ -170,16 +168,26 @@ impl<'a> Master<'a> {
         self.run.system
     }
 
-    /// One run: the system's parameter values, then `overrides` (component index and
-    /// value), initialisation and the steps, handing the values of `recorded` at every
-    /// communication point to `sample`.
+    /// A new instance of every component in place of these (after a failure, when they may
+    /// be in any state), within the same time limit.
+    pub fn renew(&mut self) -> Result<(), CosimError> {
+        let limit = self.time_limit;
+        *self = Master::new(self.run.system)?;
+        self.time_limit = limit;
+        Ok(())
+    }
+
+    /// One run: the system's parameter values, then `overrides`, initialisation and the
+    /// steps, handing the values of `recorded` at every communication point to `sample`.
+    /// When a component ends the run early, `ended_at` is the last communication point
+    /// every component reached.
     pub fn run(
         &mut self,
         options: &Options,
-        overrides: &[(usize, Assignment)],
+        overrides: &[Setting],
         recorded: &[Endpoint],
         mut sample: impl FnMut(f64, &[f64]) -> Result<(), String>,
-    ) -> Result<RunSummary, CosimError> {
+    ) -> Result<RunOutcome, CosimError> {
         let run = &mut self.run;
         let system = run.system;
         let order = step_order(system, options)?;
@@ -197,8 +205,8 @@ impl<'a> Master<'a> {
             let own = system.components[index].assignments.iter();
             let extra = overrides
                 .iter()
-                .filter(|(component, _)| *component == index)
-                .map(|(_, assignment)| assignment);
+                .filter(|setting| setting.component == index)
+                .map(|setting| &setting.assignment);
             for assignment in own.chain(extra) {
                 run.participants[index]
                     .apply(assignment, None)
@@ -240,16 +248,12 @@ impl<'a> Master<'a> {
             ended: vec![false; system.components.len()],
             first: true,
         };
-        let mut samples = 0usize;
         let ended_at = drive(
             &mut stepper,
             &experiment,
             self.time_limit,
             recorded.len(),
-            |time, values| {
-                samples += 1;
-                sample(time, values).map_err(CosimError::Sample)
-            },
+            |time, values| sample(time, values).map_err(CosimError::Sample),
         )?;
         let mut warnings = Vec::new();
         for index in 0..system.components.len() {
@@ -257,11 +261,7 @@ impl<'a> Master<'a> {
                 warnings.push(format!("{}: {warning}", system.components[index].name));
             }
         }
-        Ok(RunSummary {
-            warnings,
-            samples,
-            ended_at,
-        })
+        Ok(RunOutcome { ended_at, warnings })
     }
 }
 

@@ -6,5 +6,5 @@ pub mod master;
 pub mod ssp;
 pub mod system;
 
-pub use master::{Algorithm, CosimError, Master, Options, RunSummary};
+pub use master::{Algorithm, CosimError, Master, Options, Setting};
 pub use system::{load, Endpoint, Link, LoadedComponent, System};

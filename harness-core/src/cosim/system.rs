@@ -54,6 +54,16 @@ impl System {
 
     /// `component.variable` as an endpoint (for recording), or why not.
     pub fn endpoint(&self, qualified: &str) -> Result<Endpoint, String> {
+        let (component, variable) = self.locate(qualified)?;
+        Ok(endpoint(
+            component,
+            &self.components[component].name,
+            variable,
+        ))
+    }
+
+    /// `component.variable`'s component index and the variable, or why not.
+    pub fn locate(&self, qualified: &str) -> Result<(usize, &VariableInfo), String> {
         let (component_name, variable_name) = qualified
             .split_once('.')
             .ok_or_else(|| format!("\"{qualified}\" is not of the form COMPONENT.VARIABLE"))?;
@@ -66,7 +76,7 @@ impl System {
         let info = &self.components[component].fmu.info;
         let variable =
             fmu::find_variable(info, variable_name).map_err(|error| error.to_string())?;
-        Ok(endpoint(component, component_name, variable))
+        Ok((component, variable))
     }
 
     /// Adds `COMPONENT.NAME=VALUE` to that component's parameter values, after those of
@@ -92,10 +102,7 @@ impl System {
 
     /// The model description's entry of `component.variable`.
     pub fn variable_info(&self, qualified: &str) -> Result<&VariableInfo, String> {
-        let endpoint = self.endpoint(qualified)?;
-        let info = &self.components[endpoint.component].fmu.info;
-        let name = qualified.split_once('.').map_or("", |(_, name)| name);
-        fmu::find_variable(info, name).map_err(|error| error.to_string())
+        self.locate(qualified).map(|(_, variable)| variable)
     }
 
     pub fn component_names(&self) -> Vec<&str> {

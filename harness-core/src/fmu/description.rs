@@ -246,6 +246,15 @@ impl ModelInfo {
             .collect()
     }
 
+    /// The outputs a numeric trace can hold: all but String ones. What a session records
+    /// when it is given no names.
+    pub fn numeric_outputs(&self) -> Vec<&VariableInfo> {
+        self.variables
+            .iter()
+            .filter(|variable| variable.is_output() && variable.value_type != ValueType::String)
+            .collect()
+    }
+
     /// The names closest to `name`, for "did you mean" hints: those within a quarter of its
     /// length in edits (at least one for a name of two letters or more; none for one letter,
     /// whose case alone may differ): a typo, a letter missing or swapped, case ignored, nearest

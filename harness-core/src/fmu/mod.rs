@@ -25,7 +25,7 @@ pub use experiment::Experiment;
 pub use memory::{fits_in_memory, memory_limit};
 pub use participant::Participant;
 pub use session::{simulate, Session, Trace, TraceColumns};
-pub use stepping::{drive, StepOutcome, Stepper};
+pub use stepping::{drive, RunOutcome, StepOutcome, Stepper};
 pub use unpack::ArchiveLimits;
 
 /// Unpacks the zip archive `path` (an `.fmu` or an `.ssp`) into `destination`, with the

@@ -108,11 +108,7 @@ impl<'a> Session<'a> {
     /// which a numeric trace cannot hold).
     pub fn new(fmu: &'a Fmu, outputs: &[String]) -> Result<Session<'a>, FmuError> {
         let chosen: Vec<&VariableInfo> = if outputs.is_empty() {
-            fmu.info
-                .outputs()
-                .into_iter()
-                .filter(|variable| variable.value_type != ValueType::String)
-                .collect()
+            fmu.info.numeric_outputs()
         } else {
             outputs
                 .iter()
@@ -226,9 +222,9 @@ impl<'a> Session<'a> {
     /// stop time handing each communication point's time and recorded values to `sample`,
     /// terminate. Returns the time the FMU ended the run at, if it ended it early (Discard
     /// with `fmi2Terminated`). An error of `sample` ends the run with that error.
-    pub fn run_with(
+    pub fn run_with<'s>(
         &mut self,
-        assignments: &[Assignment],
+        assignments: impl IntoIterator<Item = &'s Assignment>,
         experiment: &Experiment,
         sample: impl FnMut(f64, &[f64]) -> Result<(), FmuError>,
     ) -> Result<Option<f64>, FmuError> {

@@ -10,6 +10,17 @@ use std::time::{Duration, Instant};
 
 use super::experiment::Experiment;
 
+/// What a run leaves besides its samples.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RunOutcome {
+    /// Set when a model ended the run early (Discard with `fmi2Terminated`): the time the
+    /// run ended at.
+    pub ended_at: Option<f64>,
+    /// The warnings the FMUs logged during the run, each once (a system's prefixed with the
+    /// component's name).
+    pub warnings: Vec<String>,
+}
+
 /// How a communication step ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum StepOutcome {

@@ -7,21 +7,16 @@
 pub mod rated_run;
 pub mod sandbox;
 
-use std::path::Path;
 use std::time::Duration;
+
+pub use crate::cosim::Setting;
+pub use crate::fmu::RunOutcome;
 
 use crate::cosim::{CosimError, Endpoint, Master, Options, System};
 use crate::fmu::{
     find_variable, Assignment, Experiment, FmuError, Session, Trace, TraceColumns, Value,
     VariableInfo,
 };
-
-/// A variable to set in every run: which component (0 for a single FMU) and its value.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Setting {
-    pub component: usize,
-    pub assignment: Assignment,
-}
 
 /// A settable variable found by its path (`NAME` in an FMU, `COMPONENT.NAME` in a system).
 #[derive(Debug, Clone)]
@@ -42,17 +37,6 @@ impl Target {
             },
         }
     }
-}
-
-/// What a run leaves besides its samples.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct RunOutcome {
-    /// Set when a model ended the run early (Discard with `fmi2Terminated`): the time the
-    /// run ended at.
-    pub ended_at: Option<f64>,
-    /// The warnings the FMUs logged during the run, each once (a system's prefixed with the
-    /// component's name).
-    pub warnings: Vec<String>,
 }
 
 /// Why a simulation could not be set up or run.
@@ -97,9 +81,6 @@ pub type SampleSink<'s> = dyn FnMut(f64, &[f64]) -> Result<(), String> + 's;
 
 /// A simulation that can be run many times, each run from the start.
 pub trait Simulation {
-    /// The FMU or the system's archive, for messages.
-    fn source(&self) -> &Path;
-
     /// The recorded variables, in the order of each sample's values.
     fn recorded_names(&self) -> Vec<String>;
 
@@ -145,10 +126,6 @@ pub fn record(
 }
 
 impl Simulation for Session<'_> {
-    fn source(&self) -> &Path {
-        self.fmu().path.as_path()
-    }
-
     fn recorded_names(&self) -> Vec<String> {
         Session::recorded_names(self).to_vec()
     }
@@ -173,11 +150,8 @@ impl Simulation for Session<'_> {
         experiment: &Experiment,
         sample: &mut SampleSink<'_>,
     ) -> Result<RunOutcome, SimulationError> {
-        let assignments: Vec<Assignment> = settings
-            .iter()
-            .map(|setting| setting.assignment.clone())
-            .collect();
-        let ended_at = self.run_with(&assignments, experiment, |time, values| {
+        let assignments = settings.iter().map(|setting| &setting.assignment);
+        let ended_at = self.run_with(assignments, experiment, |time, values| {
             sample(time, values).map_err(FmuError::Sample)
         })?;
         Ok(RunOutcome {
@@ -203,9 +177,6 @@ pub struct SystemSimulation<'a> {
     master: Master<'a>,
     options: Options,
     recorded: Vec<Endpoint>,
-    time_limit: Option<Duration>,
-    /// Reused from run to run.
-    overrides: Vec<(usize, Assignment)>,
 }
 
 impl<'a> SystemSimulation<'a> {
@@ -223,17 +194,11 @@ impl<'a> SystemSimulation<'a> {
             master: Master::new(system)?,
             options,
             recorded,
-            time_limit: None,
-            overrides: Vec::new(),
         })
     }
 }
 
 impl Simulation for SystemSimulation<'_> {
-    fn source(&self) -> &Path {
-        self.master.system().package.path.as_path()
-    }
-
     fn recorded_names(&self) -> Vec<String> {
         self.recorded
             .iter()
@@ -242,13 +207,13 @@ impl Simulation for SystemSimulation<'_> {
     }
 
     fn target(&self, path: &str) -> Result<Target, SimulationError> {
-        let system = self.master.system();
-        let endpoint = system.endpoint(path).map_err(SimulationError::Variable)?;
-        let variable = system
-            .variable_info(path)
+        let (component, variable) = self
+            .master
+            .system()
+            .locate(path)
             .map_err(SimulationError::Variable)?;
         Ok(Target {
-            component: endpoint.component,
+            component,
             variable: variable.clone(),
         })
     }
@@ -271,34 +236,21 @@ impl Simulation for SystemSimulation<'_> {
         experiment: &Experiment,
         sample: &mut SampleSink<'_>,
     ) -> Result<RunOutcome, SimulationError> {
-        self.overrides.clear();
-        self.overrides.extend(
-            settings
-                .iter()
-                .map(|setting| (setting.component, setting.assignment.clone())),
-        );
         let options = Options {
             experiment: *experiment,
             ..self.options.clone()
         };
-        let summary = self
+        Ok(self
             .master
-            .run(&options, &self.overrides, &self.recorded, sample)?;
-        Ok(RunOutcome {
-            ended_at: summary.ended_at,
-            warnings: summary.warnings,
-        })
+            .run(&options, settings, &self.recorded, sample)?)
     }
 
     fn set_time_limit(&mut self, limit: Option<Duration>) {
-        self.time_limit = limit;
         self.master.set_time_limit(limit);
     }
 
     /// The components' instances may be in any state after a failure: new ones.
     fn recover(&mut self) -> Result<(), SimulationError> {
-        self.master = Master::new(self.master.system())?;
-        self.master.set_time_limit(self.time_limit);
-        Ok(())
+        Ok(self.master.renew()?)
     }
 }

@@ -142,20 +142,14 @@ pub fn run_rated(
                 }
                 csv.finish()
             });
-            let outcome = match run {
-                Some(result) => result?,
-                None => {
-                    return Err(RatedRunError::Write {
-                        path: out.display().to_string(),
-                        reason: "the file could not be opened".into(),
-                    })
-                }
-            };
+            // The simulation's error first; then the file's (which is all there is when the
+            // file could not be opened and nothing ran).
+            let outcome = run.transpose()?;
             written.map_err(|error| RatedRunError::Write {
                 path: out.display().to_string(),
                 reason: error.to_string(),
             })?;
-            outcome
+            outcome.unwrap_or_default()
         }
     };
     let rating = axes.map(|axes| {

@@ -135,9 +135,8 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         // Every output is written (as fmpy does), and the rated ones with them.
         recorded = fmu
             .info
-            .outputs()
+            .numeric_outputs()
             .into_iter()
-            .filter(|variable| variable.value_type != harness_core::fmu::ValueType::String)
             .map(|variable| variable.name.clone())
             .collect();
     }
