@@ -161,37 +161,82 @@ fn the_laws_answer_through_the_c_api_at_once() {
     assert!(late.logged(&["stop time"]));
 }
 
+/// The bytes of `state`, serialized by `instance`.
+///
+/// # Safety
+/// `state` must be a state of `instance`, not yet freed.
+unsafe fn serialized(instance: &Instance, state: fmi2FMUstate) -> Vec<u8> {
+    let binding = &controller().binding;
+    let mut size = 0usize;
+    assert_eq!(
+        binding.fmi2SerializedFMUstateSize(instance.component, state, &mut size),
+        OK
+    );
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        binding.fmi2SerializeFMUstate(
+            instance.component,
+            state,
+            bytes.as_mut_ptr() as *mut fmi2Byte,
+            size
+        ),
+        OK
+    );
+    bytes
+}
+
+/// The command and the inputs after one more step of 1 s from `time`, with the seat's
+/// velocity set to `seat_velocity` first.
+fn next_step(instance: &Instance, time: f64, seat_velocity: f64) -> [f64; 3] {
+    assert_eq!(instance.set_real(&["seat_velocity"], &[seat_velocity]), OK);
+    assert_eq!(instance.do_step(time, 1.0), OK);
+    ["c2_command", "seat_velocity", "mount_velocity"].map(|name| instance.get_real(name).unwrap())
+}
+
 #[test]
 fn states_round_trip_and_hostile_serialized_states_are_refused() {
     let fmu = controller();
     let binding = &fmu.binding;
     let instance = instance("controller-states");
     instance.initialize(Some(10.0));
-    assert_eq!(instance.set_real(&["seat_velocity"], &[0.3]), OK);
+    assert_eq!(
+        instance.set_real(&["seat_velocity", "mount_velocity"], &[0.3, -0.1]),
+        OK
+    );
     assert_eq!(instance.do_step(0.0, 1.0), OK);
     let mut state: fmi2FMUstate = std::ptr::null_mut();
-    let mut size = 0usize;
     unsafe {
         assert_eq!(binding.fmi2GetFMUstate(instance.component, &mut state), OK);
-        assert_eq!(
-            binding.fmi2SerializedFMUstateSize(instance.component, state, &mut size),
-            OK
-        );
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            binding.fmi2SerializeFMUstate(
-                instance.component,
-                state,
-                bytes.as_mut_ptr() as *mut fmi2Byte,
-                size
-            ),
-            OK
-        );
+        let bytes = serialized(&instance, state);
+        let size = bytes.len();
+        // Restored, the saved state takes the next step as the original did.
+        let original = next_step(&instance, 1.0, 0.7);
         assert_eq!(instance.set_real(&["seat_velocity"], &[-0.9]), OK);
         assert_eq!(binding.fmi2SetFMUstate(instance.component, state), OK);
         assert_eq!(instance.get_real("seat_velocity"), Ok(0.3));
-        // Every byte flipped in turn, and truncations: each is refused or gives a state
-        // that serializes back to itself, and the process goes on.
+        assert_eq!(instance.get_real("mount_velocity"), Ok(-0.1));
+        let replayed = next_step(&instance, 1.0, 0.7);
+        assert_eq!(original.map(f64::to_bits), replayed.map(f64::to_bits));
+        assert_ne!(original[0], 0.0);
+        // Deserialized into a fresh instance, the same.
+        let fresh = instance_named("deserialized");
+        fresh.initialize(Some(10.0));
+        let mut copy: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            binding.fmi2DeSerializeFMUstate(
+                fresh.component,
+                bytes.as_ptr() as *const fmi2Byte,
+                size,
+                &mut copy
+            ),
+            OK
+        );
+        assert_eq!(binding.fmi2SetFMUstate(fresh.component, copy), OK);
+        let from_bytes = next_step(&fresh, 1.0, 0.7);
+        assert_eq!(original.map(f64::to_bits), from_bytes.map(f64::to_bits));
+        binding.fmi2FreeFMUstate(fresh.component, &mut copy);
+        // Every byte flipped in turn, and truncations: each is refused or gives a state that
+        // serializes back to the same bytes, and the process goes on.
         let mut refused = 0;
         for index in 0..bytes.len() {
             let mut hostile = bytes.clone();
@@ -204,6 +249,11 @@ fn states_round_trip_and_hostile_serialized_states_are_refused() {
                 &mut restored,
             );
             if status == OK {
+                assert_eq!(
+                    serialized(&instance, restored),
+                    hostile,
+                    "byte {index} flipped: accepted, but it serializes to other bytes"
+                );
                 binding.fmi2FreeFMUstate(instance.component, &mut restored);
             } else {
                 refused += 1;

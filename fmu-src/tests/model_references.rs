@@ -116,8 +116,9 @@ fn steady_state_seat_acceleration_matches_the_frequency_response() {
     let measured = fitted_amplitude(&times, &accelerations, omega);
     let relative = (measured - expected_amplitude).abs() / expected_amplitude;
     eprintln!("steady-state seat acceleration amplitude {measured} m/s2, analytic {expected_amplitude}, relative {relative:e}");
+    // The README states 3.8e-9 (RK4's truncation at dt = 0.002 s); allowed: 2.6 times that.
     assert!(
-        relative < 1e-6,
+        relative < 1e-8,
         "amplitude {measured} vs analytic {expected_amplitude}: relative {relative:e}"
     );
 }
@@ -149,10 +150,8 @@ fn pitch_of_the_sinusoid_matches_its_closed_form() {
     }
     let scale_of_pitch = closed_form(10.0).abs();
     eprintln!("worst pitch error {worst:e} rad; pitch at 10 s {scale_of_pitch} rad");
-    assert!(
-        worst < 1e-9 * scale_of_pitch.max(1.0),
-        "worst pitch error {worst:e} rad"
-    );
+    // The README states 4.5e-11 rad over 10 s; allowed: 2.2 times that.
+    assert!(worst < 1e-10, "worst pitch error {worst:e} rad");
 }
 
 #[test]
@@ -182,9 +181,11 @@ fn pitch_of_the_random_force_is_its_exact_double_sum() {
     let mut simulation = run_to(parameters, end);
     let pitch = simulation.outputs().pitch_angle;
     eprintln!("random-force pitch {pitch} rad vs exact sum {expected}");
+    // RK4 is exact here: what remains is the rounding of 2500 steps (1.5e-14 relative).
+    let relative = (pitch - expected).abs() / expected.abs();
     assert!(
-        (pitch - expected).abs() < 1e-10 * expected.abs(),
-        "pitch {pitch} vs {expected}"
+        relative < 5e-14,
+        "pitch {pitch} vs {expected}: relative {relative:e}"
     );
 }
 

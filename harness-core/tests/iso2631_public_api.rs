@@ -18,9 +18,20 @@ fn sine(amplitude: f64, f_hz: f64, fs: f64, seconds: f64) -> Vec<f64> {
         .collect()
 }
 
-/// `(n, f, Wk, Wd, Wf)` rows of the reference table; a missing file fails the test with its
-/// path in the message.
-fn reference_rows() -> Vec<(i32, [Option<f64>; 3])> {
+/// The weightings of the reference table's columns, in their order after `n` and `f_hz`.
+const COLUMNS: [Weighting; 7] = [
+    Weighting::Wk,
+    Weighting::Wd,
+    Weighting::Wf,
+    Weighting::Wb,
+    Weighting::Wc,
+    Weighting::We,
+    Weighting::Wj,
+];
+
+/// `(n, [Wk, Wd, Wf, Wb, Wc, We, Wj])` rows of the reference table; a missing file fails the
+/// test with its path in the message.
+fn reference_rows() -> Vec<(i32, [Option<f64>; 7])> {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../tests/reference/iso8041-annexB-weighting-factors.csv");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
@@ -30,7 +41,10 @@ fn reference_rows() -> Vec<(i32, [Option<f64>; 3])> {
         )
     });
     let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    assert_eq!(lines.next().map(str::trim), Some("n,f_hz,Wk,Wd,Wf"));
+    assert_eq!(
+        lines.next().map(str::trim),
+        Some("n,f_hz,Wk,Wd,Wf,Wb,Wc,We,Wj")
+    );
     lines
         .filter(|l| !l.trim().is_empty())
         .map(|line| {
@@ -41,7 +55,10 @@ fn reference_rows() -> Vec<(i32, [Option<f64>; 3])> {
                     .filter(|c| !c.is_empty())
                     .map(|c| c.parse().unwrap())
             };
-            (cells[0].parse().unwrap(), [value(2), value(3), value(4)])
+            (
+                cells[0].parse().unwrap(),
+                std::array::from_fn(|i| value(i + 2)),
+            )
         })
         .collect()
 }
@@ -52,10 +69,7 @@ fn analog_weightings_round_to_the_annex_b_factors() {
     let mut checked = 0;
     for (n, values) in rows {
         let f = 10f64.powf(f64::from(n) / 10.0);
-        for (w, tabulated) in [Weighting::Wk, Weighting::Wd, Weighting::Wf]
-            .into_iter()
-            .zip(values)
-        {
+        for (w, tabulated) in COLUMNS.into_iter().zip(values) {
             if let Some(t) = tabulated {
                 let exact = analog_response(w, f).norm();
                 assert!(
@@ -66,7 +80,7 @@ fn analog_weightings_round_to_the_annex_b_factors() {
             }
         }
     }
-    assert!(checked > 80);
+    assert_eq!(checked, 95 + 4 * 37);
 }
 
 #[test]
@@ -80,8 +94,9 @@ fn command_line_flow_for_one_axis() {
     // 6.31 Hz (n = 8): |Wk| = 1.054 in ISO 8041-1 Annex B.
     let f = 10f64.powf(0.8);
     let summary = evaluate_axis(&sine(1.0, f, fs, 120.0), fs, w).unwrap();
+    // Measured 5.6e-4 from Annex B's four figures at 500 Hz; allowed 1.5e-3.
     assert!(
-        (summary.a_w / (1.054 / SQRT_2) - 1.0).abs() < 5e-3,
+        (summary.a_w / (1.054 / SQRT_2) - 1.0).abs() < 1.5e-3,
         "{summary:?}"
     );
     let json = serde_json::to_value(&summary).unwrap();
@@ -99,8 +114,14 @@ fn command_line_flow_for_one_axis() {
     }
     assert_eq!(json["weighting"], "wk");
     assert_eq!(json["duration_s"], 120.0);
-    // A 200 Hz record is accepted, a 100 Hz one is refused with a clear error.
-    assert!(evaluate_axis(&sine(1.0, f, 200.0, 10.0), 200.0, w).is_ok());
+    // A 200 Hz record is accepted and rated as Annex B says (measured 2.6e-3 from it, the
+    // digital filter's warping at the lowest rate it takes; allowed 5e-3), a 100 Hz one is
+    // refused with a clear error.
+    let at_200_hz = evaluate_axis(&sine(1.0, f, 200.0, 120.0), 200.0, w).unwrap();
+    assert!(
+        (at_200_hz.a_w / (1.054 / SQRT_2) - 1.0).abs() < 5e-3,
+        "{at_200_hz:?}"
+    );
     let err = evaluate_axis(&sine(1.0, f, 100.0, 10.0), 100.0, w).unwrap_err();
     assert!(err.to_string().contains("too low"), "{err}");
     assert!(WeightingFilter::new(w, 1000.0).is_ok());

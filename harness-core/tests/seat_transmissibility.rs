@@ -59,8 +59,10 @@ fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
             .sum()
     };
     let expected = 100.0 * (weighted(true) / weighted(false)).sqrt();
+    // SEAT % from the digital weighting against the analog |W|: 5.1e-4 measured (the filter's
+    // start-up and its departure from the analog response), allowed 1.5e-3.
     assert!(
-        (z.seat_percent / expected - 1.0).abs() < 0.01,
+        (z.seat_percent / expected - 1.0).abs() < 1.5e-3,
         "SEAT {} % against {expected} %",
         z.seat_percent
     );
@@ -72,9 +74,11 @@ fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
             .position(|f| (f - frequency).abs() < 1e-9)
             .unwrap();
         let value = z.transmissibility[index];
+        // Each tone lies on a Welch bin: the PSD ratio is |H| to the rounding (4e-16 measured).
         assert!(
-            (value / gain - 1.0).abs() < 0.01,
-            "{frequency} Hz: {value} against {gain}"
+            (value / gain - 1.0).abs() < 1e-12,
+            "{frequency} Hz: {value} against {gain}: {:e}",
+            value / gain - 1.0
         );
     }
 }

@@ -36,16 +36,30 @@ fn a_w(report: &serde_json::Value, axis: &str) -> f64 {
     report["axes"][axis]["a_w"].as_f64().unwrap()
 }
 
-/// Each example is read at its rate and in m/s²: the script made every seat's z r.m.s.
-/// between 0.35 and 0.55 m/s² (read in g as if m/s², it would be 9.8 times lower).
+/// The r.m.s. of the Z column of `day/road_in_g.csv`, m/s², computed here from the file (in g,
+/// comma-separated; about zero, as `assess` reports the unweighted r.m.s.).
+fn road_record_z_rms() -> f64 {
+    let text = std::fs::read_to_string(record("day/road_in_g.csv")).unwrap();
+    let values: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|line| line.rsplit(',').next().unwrap().parse::<f64>().unwrap() * 9.80665)
+        .collect();
+    (values.iter().map(|v| v * v).sum::<f64>() / values.len() as f64).sqrt()
+}
+
+/// Each example is read at its rate and in m/s²: the script (`scripts/make_example_records.py`)
+/// scaled each seat's z noise to an r.m.s. of 0.55, 0.35, 0.5 and 0.5 m/s²; the road record
+/// adds shocks to its 0.45 m/s², so its r.m.s. is computed from the file. Read in g as if
+/// m/s², a record would be 9.8 times lower; at the wrong rate, its a_w would move.
 #[test]
 fn every_example_record_is_read_at_its_rate_and_in_m_per_s2() {
-    for (name, extra, rate) in [
-        ("day/field_semicolon.csv", vec![], 1000.0),
-        ("day/headland_preamble.csv", vec![], 1000.0),
-        ("day/road_in_g.csv", vec![], 1000.0),
-        ("rate_only.csv", vec!["--rate", "1000"], 1000.0),
-        ("milliseconds_1024hz.csv", vec![], 1024.0),
+    for (name, extra, rate, z_rms) in [
+        ("day/field_semicolon.csv", vec![], 1000.0, 0.55),
+        ("day/headland_preamble.csv", vec![], 1000.0, 0.35),
+        ("day/road_in_g.csv", vec![], 1000.0, road_record_z_rms()),
+        ("rate_only.csv", vec!["--rate", "1000"], 1000.0, 0.5),
+        ("milliseconds_1024hz.csv", vec![], 1024.0, 0.5),
     ] {
         let columns = if name == "rate_only.csv" {
             "ax,ay,az"
@@ -64,7 +78,11 @@ fn every_example_record_is_read_at_its_rate_and_in_m_per_s2() {
         );
         // x below z, as made.
         let rms = z["rms"].as_f64().unwrap();
-        assert!((0.3..0.7).contains(&rms), "{name}: z r.m.s. {rms}");
+        // What remains is the files' rounding to 5 or 6 decimals: 4e-8 measured.
+        assert!(
+            (rms / z_rms - 1.0).abs() < 1e-6,
+            "{name}: z r.m.s. {rms} m/s2, made {z_rms} m/s2"
+        );
         assert!(a_w(&report, "x") < a_w(&report, "z"), "{name}");
     }
 }

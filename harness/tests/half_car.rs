@@ -9,7 +9,7 @@ use std::collections::BTreeMap;
 use harness_core::fmu::{open, Assignment, Experiment, Session};
 use harness_core::signal::{find_peaks, welch_psd, PeakOptions};
 use harness_paper::model::PaperModel;
-use seat_harvester::model::road::{class_bounds, class_value, RoadProfile, ROAD_SPACING};
+use seat_harvester::model::road::{RoadProfile, ROAD_SPACING};
 
 fn half_car_run(
     settings: &[&str],
@@ -161,9 +161,25 @@ fn the_half_car_pitch_stays_bounded() {
     assert!(peak_pitch > 1e-4);
 }
 
+/// ISO 8608:2016 Table 1, the degree of roughness Gd(n0) at n0 = 0.1 cycles/m, 1e-6 m³:
+/// (class, lower limit, geometric mean, upper limit); class A from 0, class H's upper
+/// limit is taken as twice its mean.
+const ISO_8608_CLASSES: [(u8, f64, f64, f64); 8] = [
+    (1, 0.0, 16.0, 32.0),
+    (2, 32.0, 64.0, 128.0),
+    (3, 128.0, 256.0, 512.0),
+    (4, 512.0, 1024.0, 2048.0),
+    (5, 2048.0, 4096.0, 8192.0),
+    (6, 8192.0, 16384.0, 32768.0),
+    (7, 32768.0, 65536.0, 131072.0),
+    (8, 131072.0, 262144.0, 524288.0),
+];
+
 #[test]
 fn the_generated_road_lies_in_its_iso_8608_class() {
     for road_class in [1u8, 3, 5, 8] {
+        let (_, lower, class_mean, upper) = ISO_8608_CLASSES[usize::from(road_class) - 1];
+        let (lower, class_mean, upper) = (lower * 1e-6, class_mean * 1e-6, upper * 1e-6);
         let profile = RoadProfile::generate(7, road_class, 0.0);
         let psd = welch_psd(profile.grid_heights(), 1.0 / ROAD_SPACING, 8192).unwrap();
         // Gd(n0) estimated from the PSD scaled back by (n/n0)² over 0.05–1 cycles/m.
@@ -175,13 +191,14 @@ fn the_generated_road_lies_in_its_iso_8608_class() {
             .map(|(n, density)| density * (n / 0.1).powi(2))
             .collect();
         let mean = estimates.iter().sum::<f64>() / estimates.len() as f64;
-        let (lower, upper) = class_bounds(road_class);
         assert!(
             lower < mean && mean < upper,
             "class {road_class}: Gd(n0) {mean:e}, band {lower:e}–{upper:e}"
         );
+        // The estimate's sampling error over these ~200 Welch bins is about 2 %; measured
+        // +1.0 % (the classes share their phases); allowed 5 %.
         assert!(
-            (mean / class_value(road_class) - 1.0).abs() < 0.15,
+            (mean / class_mean - 1.0).abs() < 0.05,
             "class {road_class}: {mean:e}"
         );
         // The slope: the PSD falls by 20 dB per decade (n^-2) between 0.1 and 1 cycles/m.

@@ -54,7 +54,8 @@ fn a_record_that_cannot_be_rated_is_a_warning() {
     );
     assert!(out.is_file());
 
-    // At 1 kHz it is rated.
+    // At 1 kHz it is rated, as `assess` rates the same CSV.
+    let rated = folder.path().join("rated.csv");
     let (ok, stdout, stderr) = common::harness(&[
         "simulate",
         fmu.to_str().unwrap(),
@@ -62,9 +63,39 @@ fn a_record_that_cannot_be_rated_is_a_warning() {
         "acceleration",
         "--step",
         "0.001",
+        "--out",
+        rated.to_str().unwrap(),
     ]);
     assert!(ok, "{stderr}");
     assert!(stdout.contains("weighted r.m.s. a_w"), "{stdout}");
+    let json = |arguments: &[&str]| -> serde_json::Value {
+        let (ok, stdout, stderr) = common::harness(arguments);
+        assert!(ok, "{stderr}");
+        serde_json::from_str(&stdout).unwrap()
+    };
+    let simulated = json(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--output",
+        "acceleration",
+        "--step",
+        "0.001",
+        "--json",
+    ]);
+    let assessed = json(&[
+        "assess",
+        rated.to_str().unwrap(),
+        "--columns",
+        "acceleration",
+        "--json",
+    ]);
+    // The same samples through the same weighting: equal, bit for bit.
+    let axis = |report: &serde_json::Value| report["axes"]["z"].clone();
+    let (simulated, assessed) = (axis(&simulated["assessment"]), axis(&assessed));
+    assert!(simulated["a_w"].as_f64().unwrap() > 0.0);
+    for metric in ["a_w", "vdv", "mtvv", "peak", "samples"] {
+        assert_eq!(simulated[metric], assessed[metric], "{metric}");
+    }
 
     // An unknown output is still an error.
     let (ok, _, stderr) = common::harness(&["simulate", fmu.to_str().unwrap(), "--output", "nope"]);

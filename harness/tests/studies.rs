@@ -7,80 +7,48 @@ mod common;
 use harness_core::fmu::{open, Experiment};
 use harness_paper::study::{paper_cases, run_study};
 
-/// (case, unweighted RMS, a_w, peak seat displacement, pitch at 10 s) from a run of this
-/// code, kept to catch unintended changes in the model, the master or the weighting.
-const STORED: [(&str, f64, f64, f64, f64); 9] = [
-    (
-        "Table II baseline",
-        3.6854600344325585,
-        1.7871642747444318,
-        0.19722000581343296,
-        1.2521374979311932,
-    ),
-    (
-        "k2 = 3000 N/m",
-        4.2342080455850954,
-        2.052118028574432,
-        0.2882919689176798,
-        1.2521374979311932,
-    ),
-    (
-        "k2 = 5000 N/m",
-        4.0647621862128815,
-        1.9712255575983944,
-        0.25506055110889514,
-        1.2521374979311932,
-    ),
-    (
-        "k2 = 7000 N/m",
-        3.90716013545029,
-        1.8922612968170343,
-        0.22848976329773782,
-        1.2521374979311932,
-    ),
-    (
-        "c2 = 100 N.s/m",
-        3.85470608627095,
-        1.8675123480536957,
-        0.20769225272076672,
-        1.2521374979311932,
-    ),
-    (
-        "c2 = 400 N.s/m",
-        3.6854600344325585,
-        1.7871642747444318,
-        0.19722000581343296,
-        1.2521374979311932,
-    ),
-    (
-        "c2 = 600 N.s/m",
-        3.5850609181912545,
-        1.7387895127514328,
-        0.19067222117914417,
-        1.2521374979311932,
-    ),
-    (
-        "no suspension (c2 = 0, k2 = 1e6)",
-        0.1468485513062788,
-        0.07198900222704852,
-        0.004855100520272836,
-        1.2521374979311932,
-    ),
-    (
-        "paper's optimum",
-        0.2728754741073606,
-        0.17023944615531392,
-        0.010034424984539405,
-        1.9384160817857057,
-    ),
-];
+/// A stored study row: (case, unweighted RMS, a_w, peak seat displacement, pitch at 10 s).
+struct Stored {
+    name: String,
+    rms: f64,
+    a_w: f64,
+    peak: f64,
+    pitch: f64,
+}
+
+/// The study table recorded from a run of this code (`tests/reference/paper-study-table.csv`,
+/// which the fmpy tests read too), kept to catch unintended changes in the model, the master
+/// or the weighting.
+fn stored() -> Vec<Stored> {
+    let path = common::workspace_root().join("tests/reference/paper-study-table.csv");
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(&path)
+        .unwrap();
+    reader
+        .records()
+        .map(|record| {
+            let record = record.unwrap();
+            let number = |index: usize| record[index].parse::<f64>().unwrap();
+            Stored {
+                name: record[0].to_string(),
+                rms: number(1),
+                a_w: number(2),
+                peak: number(3),
+                pitch: number(4),
+            }
+        })
+        .collect()
+}
 
 /// A sine record's VDV against its closed form: measured within 0.11 % (x, where 60 s
 /// holds no whole number of periods and the weighting's start-up counts most), allowed 0.3 %.
 const VDV_TOLERANCE: f64 = 3e-3;
 
+/// Within 1e-12 relative: a change in the order of rounding moves these values by about
+/// 1e-14 (re-recorded then); any change to the model, the master or the weighting by more.
 fn close(actual: f64, expected: f64) -> bool {
-    (actual - expected).abs() <= 1e-9 * expected.abs()
+    (actual - expected).abs() <= 1e-12 * expected.abs()
 }
 
 #[test]
@@ -88,9 +56,18 @@ fn the_study_table_matches_the_stored_values() {
     let fmu = open(common::packed_fmu()).unwrap();
     let experiment = Experiment::new(0.0, 10.0, 0.002).unwrap();
     let results = run_study(&fmu, &paper_cases(), &experiment).unwrap();
-    assert_eq!(results.len(), STORED.len());
-    for (result, (name, rms, a_w, peak, pitch)) in results.iter().zip(STORED) {
-        assert_eq!(result.case.name, name);
+    let stored = stored();
+    assert_eq!(results.len(), stored.len());
+    for (result, row) in results.iter().zip(&stored) {
+        let Stored {
+            name,
+            rms,
+            a_w,
+            peak,
+            pitch,
+        } = row;
+        let (rms, a_w, peak, pitch) = (*rms, *a_w, *peak, *pitch);
+        assert_eq!(&result.case.name, name);
         assert!(
             close(result.rms, rms),
             "{name}: rms {} vs {rms}",
@@ -113,8 +90,10 @@ fn the_study_table_matches_the_stored_values() {
         );
         assert_eq!(result.traces.times.len(), 5001);
     }
-    // The paper's reported optimum reproduces its published 0.2726 m/s² within 0.5 %.
-    assert!((results[8].rms / 0.2726 - 1.0).abs() < 0.005);
+    // The paper's reported optimum reproduces its published 0.2726 m/s² within 0.11 % (the
+    // README's claim); allowed 0.2 %, which the published value's rounding (±0.02 %) leaves.
+    let deviation = (results[8].rms / 0.2726 - 1.0).abs();
+    assert!(deviation < 0.002, "{} m/s2: {deviation:e}", results[8].rms);
     // Softer springs move the seat more, as the paper's Fig. 3 shows.
     assert!(results[1].peak_seat_displacement > results[2].peak_seat_displacement);
     assert!(results[2].peak_seat_displacement > results[3].peak_seat_displacement);

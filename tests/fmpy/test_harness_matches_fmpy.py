@@ -1,4 +1,5 @@
-"""The harness's master against fmpy's on the same FMU: the CSV traces agree to 1e-12."""
+"""The harness's master against fmpy's on the same FMU: the CSV traces are equal, bit for bit
+(the CSV writes the shortest decimal that reads back as the same double)."""
 
 import csv
 import os
@@ -43,6 +44,5 @@ def test_harness_trace_equals_fmpy(fmu_path, harness_bin, tmp_path, settings):
     assert list(header[1:]) == [name for name in reference.dtype.names if name != "time"]
     assert data.shape[0] == len(reference)
     for column, name in enumerate(header):
-        expected = reference[name]
-        scale = max(np.max(np.abs(expected)), 1e-300)
-        assert np.max(np.abs(data[:, column] - expected)) <= 1e-12 * scale, name
+        differing = np.flatnonzero(data[:, column] != reference[name])
+        assert differing.size == 0, f"{name}: {differing.size} values differ, the first at row {differing[:1]}"

@@ -59,9 +59,17 @@ def test_simulates_with_input_signals_and_follows_the_laws(law_number, switching
         start_values={"law": law_number, "switching": switching},
         input=signals, output=["seat_velocity", "mount_velocity", "c2_command"],
     )
+    # fmpy sets the inputs at the start of each communication step and records the outputs at
+    # its end: the row at t_k (k >= 1) carries the signals of t_(k-1), the first row those of
+    # t_0. The expected command is computed from the signals supplied, never from the
+    # FMU's own report of its inputs.
+    in_effect = np.concatenate([signals[:1], signals[:-1]])
     expected = [law(seat, mount, law_number, switching)
-                for seat, mount in zip(result["seat_velocity"], result["mount_velocity"])]
-    assert np.allclose(result["c2_command"], expected, rtol=1e-12, atol=0.0)
+                for seat, mount in zip(in_effect["seat_velocity"], in_effect["mount_velocity"])]
+    assert np.array_equal(result["seat_velocity"], in_effect["seat_velocity"])
+    assert np.array_equal(result["mount_velocity"], in_effect["mount_velocity"])
+    # The law's arithmetic is the same few operations in the same order: equal, bit for bit.
+    assert np.array_equal(result["c2_command"], expected)
     assert len(set(result["c2_command"])) > 1, "the command varies with the velocities"
 
 

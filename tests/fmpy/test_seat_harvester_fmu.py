@@ -1,6 +1,7 @@
 """The packed FMU checked by a second, independent tool: fmpy validates its model
 description and simulates it in co-simulation mode."""
 
+import csv
 import math
 
 import numpy as np
@@ -8,6 +9,8 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
+
+from conftest import ROOT
 
 # The paper's GA optimum (Fig. 5) and its reported RMS seat acceleration.
 PAPER_OPTIMUM = {"m2": 40.05, "k2": 18726.12, "c2": 19940.50, "V": 2.48}
@@ -42,15 +45,32 @@ def test_model_description_declares_the_paper_variables(fmu_path):
     assert description.coSimulation.canSerializeFMUstate
 
 
-@pytest.mark.parametrize("start_values", [{}, {"k2": 5000.0}], ids=["table-II", "k2=5000"])
-def test_simulates_in_co_simulation(fmu_path, start_values):
+def stored_study_table():
+    """The study table the Rust tests hold the harness's runs to (tests/reference)."""
+    with open(ROOT / "tests" / "reference" / "paper-study-table.csv", newline="") as handle:
+        rows = csv.DictReader(line for line in handle if not line.startswith("#"))
+        return {row["case"]: row for row in rows}
+
+
+@pytest.mark.parametrize(
+    "case, start_values",
+    [("Table II baseline", {}), ("k2 = 5000 N/m", {"k2": 5000.0}), ("paper's optimum", PAPER_OPTIMUM)],
+)
+def test_simulates_in_co_simulation_as_the_rust_reference_does(fmu_path, case, start_values):
     result = simulate(fmu_path, **start_values)
     assert len(result) == 5001
     assert result["time"][0] == 0.0 and math.isclose(result["time"][-1], 10.0)
     for name in result.dtype.names:
         assert np.all(np.isfinite(result[name])), name
     assert result["seat_acceleration"][0] == 0.0  # from rest
-    assert np.max(np.abs(result["seat_acceleration"])) > 1.0
+    stored = stored_study_table()[case]
+    # The largest displacement and the last pitch are values of the trace, recorded from the
+    # harness's run of this FMU: equal, bit for bit. The r.m.s. sums in another order than
+    # Rust's (numpy sums pairwise): within 1e-14.
+    assert np.max(np.abs(result["seat_displacement"])) == float(stored["peak_seat_displacement_m"])
+    assert result["pitch_angle"][-1] == float(stored["pitch_at_10_s_rad"])
+    rms = math.sqrt(np.mean(result["seat_acceleration"] ** 2))
+    assert rms == pytest.approx(float(stored["rms_m_s2"]), rel=1e-14, abs=0), rms
 
 
 def test_softer_seat_spring_changes_the_response(fmu_path):
@@ -69,7 +89,7 @@ def test_communication_steps_do_not_change_the_seat_trace(fmu_path):
             index = round(t / 0.002)
             if math.isclose(t, index * 0.002, rel_tol=0, abs_tol=1e-9):
                 expected = lookup[index]
-                assert a == pytest.approx(expected, rel=1e-12, abs=1e-12 * 10), (interval, t)
+                assert a == expected, (interval, t)  # bit for bit, as the README claims
                 shared += 1
         assert shared >= 10.0 / (0.026 if interval == 0.0013 else interval) - 1, (interval, shared)
 
@@ -79,7 +99,8 @@ def test_paper_optimum_gives_the_published_rms(fmu_path):
     acceleration = result["seat_acceleration"]
     assert len(acceleration) == 5001
     rms = math.sqrt(np.mean(acceleration**2))
-    assert rms == pytest.approx(PAPER_OPTIMUM_RMS, rel=0.005), rms
+    # The README claims 0.11 % from the published value; allowed 0.2 %.
+    assert rms == pytest.approx(PAPER_OPTIMUM_RMS, rel=0.002), rms
 
 
 def test_bad_start_value_is_an_error_with_a_message(fmu_path, capfd):

@@ -204,7 +204,9 @@ mod tests {
         for frequency in [0.05, 1.0, 2.5, 3.0, 5.0, 9.5] {
             let line = (frequency * length).round() as usize;
             let ratio = enveloped[line] / raw[line];
-            let expected = enveloping(line as f64 / length, contact_length);
+            // Written from the formula, not from `enveloping`.
+            let argument = std::f64::consts::PI * (line as f64 / length) * contact_length;
+            let expected = argument.sin() / argument;
             assert!(
                 (ratio.re - expected).abs() < 1e-9 && ratio.im.abs() < 1e-9,
                 "n = {frequency}: {ratio} against {expected}"

@@ -591,10 +591,6 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
-    fn assert_agrees(name: &str, parameters: Parameters) {
-        assert_agrees_within(name, parameters, 1e-12);
-    }
-
     fn assert_agrees_within(name: &str, parameters: Parameters, tolerance: f64) {
         let steps = (10.0 / parameters.solver_step).round() as u64;
         let relative = largest_relative_difference(parameters, steps);
@@ -604,8 +600,11 @@ mod tests {
 
     #[test]
     fn the_propagator_agrees_with_the_staged_rk4() {
-        assert_agrees("paper, defaults", Parameters::default());
-        assert_agrees(
+        // Measured: 7.2e-15 (paper), 1.9e-14 (half-car in contact), 1.1e-12 (class H losing
+        // contact); each allowed under three times that.
+        let (paper, half_car, losing_contact) = (2e-14, 5e-14, 3e-12);
+        assert_agrees_within("paper, defaults", Parameters::default(), paper);
+        assert_agrees_within(
             "paper, Table III",
             Parameters {
                 seat_mass: 40.05,
@@ -614,15 +613,17 @@ mod tests {
                 travel_speed: 2.48,
                 ..Parameters::default()
             },
+            paper,
         );
         for road_class in [1, 3] {
-            assert_agrees(
+            assert_agrees_within(
                 &format!("half_car, class {road_class}"),
                 Parameters {
                     model: ModelKind::HalfCar,
                     road_class,
                     ..Parameters::default()
                 },
+                half_car,
             );
         }
         // Class H loses contact: the grid steps that do are taken stage by stage in both, but
@@ -636,7 +637,7 @@ mod tests {
         let mut run = Simulation::new(class_h, 0.0).unwrap();
         run.advance_to(10.0).unwrap();
         assert!(run.output(Output::RearContactLossFraction) > 0.0);
-        assert_agrees_within("half_car, class 8, losing contact", class_h, 1e-10);
+        assert_agrees_within("half_car, class 8, losing contact", class_h, losing_contact);
     }
 
     /// Lifted well above its static equilibrium and let go, the half-car leaves the road:

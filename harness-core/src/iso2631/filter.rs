@@ -287,7 +287,7 @@ fn magnitude_matched(section: &AnalogSection, a: [f64; 3], fs: f64) -> SecondOrd
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::iso2631::reference::{reference_table, within_tolerance, Column};
+    use crate::iso2631::reference::{reference_table, within_tolerance};
     use crate::iso2631::weighting::analog_response;
 
     /// Band numbers of the test range 0.5–160 Hz.
@@ -315,18 +315,13 @@ mod tests {
         rms(&output[settle..]) / rms(&input[settle..])
     }
 
-    /// The reference factor for a band: the ISO 8041-1 Annex B value where the table has one
-    /// for this weighting, otherwise the exact analog response.
+    /// The reference factor for a band: the ISO 8041-1 Annex B value.
     fn reference(w: Weighting, n: i32, table: &[crate::iso2631::reference::ReferenceRow]) -> f64 {
-        let column = match w {
-            Weighting::Wk => Some(Column::Wk),
-            Weighting::Wd => Some(Column::Wd),
-            Weighting::Wf => Some(Column::Wf),
-            _ => None,
-        };
-        column
-            .and_then(|c| table.iter().find(|r| r.n == n).and_then(|r| r.value(c)))
-            .unwrap_or_else(|| analog_response(w, band_hz(n)).norm())
+        table
+            .iter()
+            .find(|r| r.n == n)
+            .and_then(|r| r.value(w))
+            .unwrap_or_else(|| panic!("ISO 8041-1 Annex B tabulates no {w} at band {n}"))
     }
 
     /// The bands a weighting is tested in: 0.5–160 Hz, for Wf only where ISO 8041-1 Annex B
@@ -335,7 +330,7 @@ mod tests {
         if w == Weighting::Wf {
             table
                 .iter()
-                .filter(|r| r.value(Column::Wf).is_some())
+                .filter(|r| r.value(Weighting::Wf).is_some())
                 .map(|r| r.n)
                 .collect()
         } else {

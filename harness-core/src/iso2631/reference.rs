@@ -4,37 +4,30 @@
 
 use std::path::PathBuf;
 
+use crate::iso2631::weighting::Weighting;
+
 /// Location of the reference table, relative to the harness crate.
 pub(crate) fn reference_path() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../tests/reference/iso8041-annexB-weighting-factors.csv")
 }
 
-/// A weighting column of the reference table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Column {
-    Wk,
-    Wd,
-    Wf,
-}
-
-/// One row: band number `n`, exact centre frequency `10^(n/10)` Hz and the tabulated factors.
+/// One row: band number `n`, exact centre frequency `10^(n/10)` Hz and the tabulated factor
+/// of each weighting that has one in that band.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct ReferenceRow {
     pub(crate) n: i32,
     pub(crate) f_hz: f64,
-    wk: Option<f64>,
-    wd: Option<f64>,
-    wf: Option<f64>,
+    values: Vec<(Weighting, f64)>,
 }
 
 impl ReferenceRow {
-    pub(crate) fn value(&self, column: Column) -> Option<f64> {
-        match column {
-            Column::Wk => self.wk,
-            Column::Wd => self.wd,
-            Column::Wf => self.wf,
-        }
+    /// The tabulated |W(f)| of `weighting` in this band, if the table has one.
+    pub(crate) fn value(&self, weighting: Weighting) -> Option<f64> {
+        self.values
+            .iter()
+            .find(|(w, _)| *w == weighting)
+            .map(|(_, value)| *value)
     }
 }
 
@@ -63,13 +56,12 @@ pub(crate) fn reference_table() -> Vec<ReferenceRow> {
             .position(|h| *h == name)
             .unwrap_or_else(|| panic!("{} has no column {name}", path.display()))
     };
-    let (i_n, i_f, i_wk, i_wd, i_wf) = (
-        column("n"),
-        column("f_hz"),
-        column("Wk"),
-        column("Wd"),
-        column("Wf"),
-    );
+    let (i_n, i_f) = (column("n"), column("f_hz"));
+    // Every weighting has its column, named by its symbol (Wk, Wd, ...).
+    let weighting_columns: Vec<(Weighting, usize)> = Weighting::ALL
+        .into_iter()
+        .map(|w| (w, column(w.symbol())))
+        .collect();
     let rows: Vec<ReferenceRow> = lines
         .filter(|l| !l.trim().is_empty())
         .map(|line| {
@@ -91,13 +83,11 @@ pub(crate) fn reference_table() -> Vec<ReferenceRow> {
                 (f_listed / f_hz - 1.0).abs() < 1e-5,
                 "row {line:?}: f_hz is not 10^(n/10)"
             );
-            ReferenceRow {
-                n,
-                f_hz,
-                wk: number(i_wk),
-                wd: number(i_wd),
-                wf: number(i_wf),
-            }
+            let values = weighting_columns
+                .iter()
+                .filter_map(|&(w, i)| number(i).map(|value| (w, value)))
+                .collect();
+            ReferenceRow { n, f_hz, values }
         })
         .collect();
     assert!(!rows.is_empty(), "{} has no data rows", path.display());

@@ -237,7 +237,7 @@ pub fn evaluate_seated_with(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::iso2631::reference::{reference_table, Column};
+    use crate::iso2631::reference::reference_table;
     use crate::iso2631::weighting::analog_response;
     use std::f64::consts::{PI, SQRT_2};
 
@@ -256,10 +256,10 @@ mod tests {
             settling_s: 20.0,
             ..EvaluationOptions::default()
         };
-        for (w, column) in [(Weighting::Wk, Column::Wk), (Weighting::Wd, Column::Wd)] {
+        for w in [Weighting::Wk, Weighting::Wd] {
             for n in [0, 4, 8, 12] {
                 let row = table.iter().find(|r| r.n == n).unwrap();
-                let factor = row.value(column).unwrap();
+                let factor = row.value(w).unwrap();
                 let amplitude = 1.7;
                 let record = sine(amplitude, row.f_hz, fs, 120.0);
                 let expected = factor * amplitude / SQRT_2;

@@ -304,7 +304,7 @@ pub(crate) fn analog_sections(w: Weighting) -> Vec<AnalogSection> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::iso2631::reference::{reference_table, Column};
+    use crate::iso2631::reference::reference_table;
 
     #[test]
     fn names_parse_case_insensitively_and_display_the_standard_symbol() {
@@ -367,14 +367,10 @@ mod tests {
     fn analog_response_reproduces_iso8041_annex_b_factors() {
         let table = reference_table();
         let mut checked = 0;
-        for (column, w) in [
-            (Column::Wk, Weighting::Wk),
-            (Column::Wd, Weighting::Wd),
-            (Column::Wf, Weighting::Wf),
-        ] {
+        for w in Weighting::ALL {
             let mut worst: f64 = 0.0;
             for row in &table {
-                let Some(tabulated) = row.value(column) else {
+                let Some(tabulated) = row.value(w) else {
                     continue;
                 };
                 let exact = analog_response(w, row.f_hz).norm();
@@ -394,7 +390,8 @@ mod tests {
             );
             assert!(worst < 1e-3);
         }
-        assert!(checked > 80, "only {checked} tabulated values found");
+        // Wk, Wd, Wf: 95 values; Wb, Wc, We, Wj: 37 bands each.
+        assert_eq!(checked, 95 + 4 * 37, "tabulated values found");
     }
 
     #[test]
@@ -405,47 +402,5 @@ mod tests {
             let h_neg = analog_response(w, -3.7);
             assert!((h - h_neg.conj()).norm() < 1e-12 * h.norm());
         }
-    }
-
-    /// Hand-computed checks of the weightings the reference table does not cover.
-    #[test]
-    fn untabulated_weightings_have_their_hand_computed_shape() {
-        // Wj has no a-v transition: at 40 Hz the step is ~1 and only the band limits act.
-        // |Hl(40 Hz)| = 1/sqrt(1 + (40/100)^4), |Hh(40 Hz)| = 1/sqrt(1 + (0.4/40)^4).
-        let band = 1.0 / (1.0 + 0.4f64.powi(4)).sqrt() / (1.0 + 0.01f64.powi(4)).sqrt();
-        let step_40 = {
-            let s = Complex64::new(0.0, 2.0 * PI * 40.0);
-            let (w5, w6) = (2.0 * PI * 3.75, 2.0 * PI * 5.32);
-            ((Complex64::new(1.0, 0.0) + s / (0.91 * w5) + s * s / (w5 * w5))
-                / (Complex64::new(1.0, 0.0) + s / (0.91 * w6) + s * s / (w6 * w6))
-                * (w5 / w6).powi(2))
-            .norm()
-        };
-        let wj = analog_response(Weighting::Wj, 40.0).norm();
-        assert!((wj - band * step_40).abs() < 1e-12, "Wj(40 Hz) = {wj}");
-        assert!((step_40 - 1.0).abs() < 0.02);
-        // Wb at 1.2 Hz lies on the step's lower plateau: close to K·(f5/f6)² = 1.024·0.390625
-        // times the high-pass factor (the step itself has risen by only ~3 % there).
-        let f = 1.2;
-        let hp = 1.0 / (1.0 + (0.4f64 / f).powi(4)).sqrt();
-        let wb = analog_response(Weighting::Wb, f).norm();
-        let low_asymptote = 1.024 * (2.5f64 / 4.0).powi(2) * hp;
-        assert!(
-            (wb / low_asymptote - 1.0).abs() < 0.1,
-            "Wb(1.2 Hz) = {wb}, asymptote {low_asymptote}"
-        );
-        // Wc, We: a-v transition with f3 = f4: well above f4 the weighting falls as f4/f
-        // (1/Q4 terms vanish), e.g. We at 20 Hz ~ 1/20 times the band limits.
-        let we = analog_response(Weighting::We, 20.0).norm();
-        let expect = (1.0f64 + 20.0f64.powi(2)).sqrt()
-            / ((1.0 - 400.0f64).powi(2) + (20.0f64 / 0.63).powi(2)).sqrt()
-            / (1.0 + 0.2f64.powi(4)).sqrt()
-            / (1.0 + 0.02f64.powi(4)).sqrt();
-        assert!(
-            (we - expect).abs() < 1e-12,
-            "We(20 Hz) = {we}, expected {expect}"
-        );
-        let wc = analog_response(Weighting::Wc, 4.0).norm();
-        assert!(wc > 0.9 && wc < 1.2, "Wc(4 Hz) = {wc}");
     }
 }
