@@ -8,12 +8,22 @@ cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
-cargo xtask pack
-# The win64 DLL's tests run under wine (tests/win64.rs); SEAT_LINUX_ONLY=1 leaves them out.
-if [ "${SEAT_LINUX_ONLY:-0}" != 1 ]; then
+# The win64 DLLs' tests run under wine (tests/win64.rs) on the DLLs this run builds (older
+# ones fail them); SEAT_LINUX_ONLY=1 leaves them out, and the run says so at its end.
+SEAT_WIN64_BUILT_SINCE="$(date +%s)"
+export SEAT_WIN64_BUILT_SINCE
+if [ "${SEAT_LINUX_ONLY:-0}" = 1 ]; then
+    cargo xtask pack --linux-only
+else
+    cargo xtask pack
     cargo xtask build-win64 --panic-probe
     export SEAT_WIN64_TESTS=required
 fi
 cargo test --workspace --locked
 cargo build --release --locked -p harness
-.venv/bin/python -m pytest tests/fmpy -q
+# The conftest fails the run on any skipped test (SEAT_ALLOW_SKIPS=1 lets them pass).
+.venv/bin/python -m pytest tests/fmpy -q -rs
+if [ "${SEAT_LINUX_ONLY:-0}" = 1 ]; then
+    echo "test.sh: WIN64 LEFT OUT: SEAT_LINUX_ONLY=1 was set, so the win64 DLLs were neither" >&2
+    echo "test.sh: built nor tested (tests/win64.rs passed without running). Unset it to test them." >&2
+fi

@@ -492,9 +492,19 @@ fn status_inquiries() {
 
 // ---- Bounded work per call and checked FMU states --------------------------------------
 
-/// A generous bound on one call in a debug build of the tests: the faults these tests
-/// guard against were loops of minutes.
-const PROMPT: Duration = Duration::from_millis(50);
+/// One generous limit on a whole probe (a debug build, on two cores shared with other
+/// builds): the faults these probes guard against were loops of minutes in one call. A
+/// single call is held to its work instead (the internal steps it took), never to a time.
+const PROBE_LIMIT: Duration = Duration::from_secs(300);
+
+/// Fails when the probe begun at `begun` took longer than [`PROBE_LIMIT`].
+fn assert_probe_within_its_limit(begun: Instant, probe: &str) {
+    let elapsed = begun.elapsed();
+    assert!(
+        elapsed < PROBE_LIMIT,
+        "{probe} took {elapsed:?}, over its limit of {PROBE_LIMIT:?}"
+    );
+}
 
 /// The serialized state's header: tag, machine state, start time, stop-time flag, stop
 /// time, flag for a running simulation; the simulation's snapshot follows.
@@ -574,16 +584,15 @@ fn serialized_state(instance: &Instance) -> Vec<u8> {
     }
 }
 
-/// `fmi2DeSerializeFMUstate` of `bytes` on `instance`: the status, the state (NULL unless
-/// OK; the caller frees it) and how long the call took.
-fn deserialize(instance: &Instance, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate, Duration) {
+/// `fmi2DeSerializeFMUstate` of `bytes` on `instance`: the status and the state (NULL unless
+/// OK; the caller frees it).
+fn deserialize(instance: &Instance, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     let mut state: fmi2FMUstate = std::ptr::null_mut();
     let pointer = bytes.as_ptr() as *const fmi2Byte;
-    let begun = Instant::now();
     let status = unsafe {
         binding_ref().fmi2DeSerializeFMUstate(instance.component, pointer, bytes.len(), &mut state)
     };
-    (status, state, begun.elapsed())
+    (status, state)
 }
 
 fn set_state(instance: &Instance, state: fmi2FMUstate) -> fmi2Status {
@@ -597,11 +606,60 @@ fn free_state(instance: &Instance, mut state: fmi2FMUstate) {
     );
 }
 
-/// `fmi2DoStep` and how long it took.
-fn timed_step(instance: &Instance, time: f64, step: f64) -> (fmi2Status, Duration) {
-    let begun = Instant::now();
+/// A running instance's work, read from its serialized state: the internal steps taken
+/// since the start, its internal step dt and its bound on one call's steps.
+struct Work {
+    steps: u64,
+    solver_step: f64,
+    max_steps_per_call: f64,
+}
+
+/// The work of `instance` so far, or None when it is not running a simulation.
+fn work(instance: &Instance) -> Option<Work> {
+    use seat_harvester::model::ParameterId;
+    let bytes = serialized_state(instance);
+    if bytes.get(RUNNING) != Some(&1) {
+        return None;
+    }
+    let read = |offset: usize| -> [u8; 8] { bytes[offset..offset + 8].try_into().unwrap() };
+    let parameter = |id: ParameterId| {
+        let index = ParameterId::ALL.iter().position(|p| *p == id).unwrap();
+        f64::from_le_bytes(read(PARAMETERS + 8 * index))
+    };
+    Some(Work {
+        steps: u64::from_le_bytes(read(STEP_COUNT)),
+        solver_step: parameter(ParameterId::SolverStep),
+        max_steps_per_call: parameter(ParameterId::MaxStepsPerCall),
+    })
+}
+
+/// `fmi2DoStep` and the internal steps it took (None when the instance was not running
+/// before and after). A step of `step` seconds needs at most ⌈step/dt⌉ + 1 of them, and
+/// never more than `max_steps_per_call`: both are asserted here.
+fn counted_step(instance: &Instance, time: f64, step: f64) -> (fmi2Status, Option<u64>) {
+    let before = work(instance);
     let status = instance.do_step(time, step);
-    (status, begun.elapsed())
+    let taken = match (before, work(instance)) {
+        (Some(before), Some(after)) => {
+            let taken = after.steps.wrapping_sub(before.steps);
+            // A step that is not positive (or not a number) needs none.
+            let needed = if step > 0.0 {
+                (step / before.solver_step).ceil() + 1.0
+            } else {
+                0.0
+            };
+            assert!(
+                (taken as f64) <= needed.min(before.max_steps_per_call),
+                "a step of {step} s took {taken} internal steps of {} s (at most {needed} \
+                 needed, {} allowed)",
+                before.solver_step,
+                before.max_steps_per_call
+            );
+            Some(taken)
+        }
+        _ => None,
+    };
+    (status, taken)
 }
 
 fn set_integer(instance: &Instance, name: &str, value: i32) -> fmi2Status {
@@ -620,9 +678,9 @@ fn a_step_beyond_max_steps_per_call_is_refused_at_once_and_changes_nothing() {
         OK
     );
     let before = serialized_state(&instance);
-    let (status, elapsed) = timed_step(&instance, 1.0, 1e9);
+    let (status, taken) = counted_step(&instance, 1.0, 1e9);
     assert_eq!(status, ERROR);
-    assert!(elapsed < PROMPT, "a refused 1e9 s step took {elapsed:?}");
+    assert_eq!(taken, Some(0), "a refused 1e9 s step did work");
     assert!(
         instance.logged(&[
             "fmi2DoStep",
@@ -670,18 +728,18 @@ fn non_finite_negative_and_zero_communication_steps_are_refused() {
     {
         let instance = Instance::new(&format!("hostile-step-{index}"));
         instance.initialize(None);
-        let (status, elapsed) = timed_step(&instance, 0.0, step);
+        let (status, taken) = counted_step(&instance, 0.0, step);
         assert_eq!(status, ERROR, "step {step}");
-        assert!(elapsed < PROMPT, "step {step}: {elapsed:?}");
+        assert_eq!(taken, Some(0), "step {step}");
         assert!(instance.logged(&["communicationStepSize"]), "step {step}");
         assert_eq!(instance.get_real("time"), Ok(0.0));
     }
     for (index, point) in [f64::NAN, 1e9, -1e150, 0.001].into_iter().enumerate() {
         let instance = Instance::new(&format!("hostile-communication-point-{index}"));
         instance.initialize(None);
-        let (status, elapsed) = timed_step(&instance, point, 0.002);
+        let (status, taken) = counted_step(&instance, point, 0.002);
         assert_eq!(status, ERROR, "point {point}");
-        assert!(elapsed < PROMPT, "point {point}: {elapsed:?}");
+        assert_eq!(taken, Some(0), "point {point}");
         assert!(
             instance.logged(&["currentCommunicationPoint"]),
             "point {point}"
@@ -695,9 +753,9 @@ fn a_tiny_dt_cannot_make_a_short_step_hang() {
     let instance = Instance::new("tiny-dt");
     assert_eq!(instance.set_real(&["dt"], &[1e-300]), OK);
     instance.initialize(None);
-    let (status, elapsed) = timed_step(&instance, 0.0, 0.002);
+    let (status, taken) = counted_step(&instance, 0.0, 0.002);
     assert_eq!(status, ERROR);
-    assert!(elapsed < PROMPT, "{elapsed:?}");
+    assert_eq!(taken, Some(0));
     assert!(
         instance.logged(&["2e297 internal steps", "max_steps_per_call"]),
         "{:?}",
@@ -718,7 +776,7 @@ fn crafted_start_times_are_refused_at_once() {
     instance.initialize(Some(10.0));
     assert_eq!(instance.do_step(0.0, 1.0), OK);
     let genuine = serialized_state(&instance);
-    let (status, valid, _) = deserialize(&instance, &genuine);
+    let (status, valid) = deserialize(&instance, &genuine);
     assert_eq!(status, OK);
     for start in [-1e150f64, -1e7] {
         // The simulation's start time alone, then with the experiment's.
@@ -728,15 +786,14 @@ fn crafted_start_times_are_refused_at_once() {
             if with_experiment {
                 put(&mut bytes, EXPERIMENT_START, start.to_le_bytes());
             }
-            let (status, state, elapsed) = deserialize(&instance, &bytes);
+            let (status, state) = deserialize(&instance, &bytes);
             assert_eq!(status, ERROR, "start {start}");
             assert!(state.is_null());
-            assert!(elapsed < PROMPT, "start {start}: {elapsed:?}");
-            // The instance refused the bytes, not the work: a valid state steps at once.
+            // The instance refused the bytes, not the work: a valid state takes its one step.
             assert_eq!(set_state(&instance, valid), OK);
-            let (status, elapsed) = timed_step(&instance, 1.0, 0.002);
+            let (status, taken) = counted_step(&instance, 1.0, 0.002);
             assert_eq!(status, OK);
-            assert!(elapsed < PROMPT, "{elapsed:?}");
+            assert_eq!(taken, Some(1));
         }
     }
     assert!(instance.logged(&["fmi2DeSerializeFMUstate", "t = 1 s is neither t0 + n·dt"]));
@@ -840,8 +897,9 @@ fn random_blob(genuine: &[u8], random: &mut impl FnMut(usize) -> usize) -> Vec<u
 }
 
 /// 10 000 random blobs and 10 000 mutations of genuine states: each deserialisation is
-/// answered (OK or fmi2Error) within milliseconds; an accepted one steps 2 ms within
-/// milliseconds too; after a refused one, a valid state steps 2 ms at once.
+/// answered (OK or fmi2Error); an accepted one steps 2 ms taking no more internal steps than
+/// 2 ms need and its bound allows; after a refused one, a valid state takes its one step.
+/// The whole probe (about 10 s in a debug build) is held to one generous limit.
 #[test]
 fn hostile_serialized_states_are_answered_within_milliseconds() {
     use rand_core::{Rng, SeedableRng};
@@ -850,9 +908,10 @@ fn hostile_serialized_states_are_answered_within_milliseconds() {
     let genuine = genuine_states();
     let instance = Instance::new("hostile-states");
     let probe = Instance::new("hostile-states-probe");
-    let (status, valid, _) = deserialize(&instance, &genuine[0]);
+    let begun = Instant::now();
+    let (status, valid) = deserialize(&instance, &genuine[0]);
     assert_eq!(status, OK);
-    let mut slowest = [Duration::ZERO; 3];
+    let mut most_steps = 0u64;
     let mut accepted = [0usize; 2];
     for round in 0..20_000 {
         let blob = round < 10_000;
@@ -862,38 +921,35 @@ fn hostile_serialized_states_are_answered_within_milliseconds() {
         } else {
             mutated(base, &mut random)
         };
-        let (status, state, elapsed) = deserialize(&instance, &bytes);
-        slowest[usize::from(!blob)] = slowest[usize::from(!blob)].max(elapsed);
-        assert!(elapsed < PROMPT, "round {round}: {elapsed:?} for {bytes:?}");
+        let (status, state) = deserialize(&instance, &bytes);
         match status {
             OK => {
                 accepted[usize::from(!blob)] += 1;
                 assert_eq!(set_state(&probe, state), OK);
                 if let Ok(time) = probe.get_real("time") {
-                    let (status, elapsed) = timed_step(&probe, time, 0.002);
+                    let (status, taken) = counted_step(&probe, time, 0.002);
                     assert!(status == OK || status == ERROR, "round {round}: {status}");
-                    assert!(
-                        elapsed < PROMPT,
-                        "round {round}: a 2 ms step took {elapsed:?}"
-                    );
-                    slowest[2] = slowest[2].max(elapsed);
+                    most_steps = most_steps.max(taken.unwrap_or(0));
                 }
                 free_state(&probe, state);
             }
             ERROR => {
                 assert!(state.is_null());
                 assert_eq!(set_state(&instance, valid), OK);
-                let (status, elapsed) = timed_step(&instance, 1.0, 0.002);
+                let (status, taken) = counted_step(&instance, 1.0, 0.002);
                 assert_eq!(status, OK, "round {round}");
-                assert!(elapsed < PROMPT, "round {round}: {elapsed:?}");
+                assert_eq!(taken, Some(1), "round {round}");
             }
             other => panic!("round {round}: status {other}"),
         }
     }
     println!(
-        "slowest deserialisation: {:?} (random blobs), {:?} (mutations); slowest 2 ms step \
-         after an accepted one: {:?}; accepted: {} blobs, {} mutations",
-        slowest[0], slowest[1], slowest[2], accepted[0], accepted[1]
+        "most internal steps of a 2 ms step after an accepted state: {most_steps}; accepted: \
+         {} blobs, {} mutations; the probe took {:?}",
+        accepted[0],
+        accepted[1],
+        begun.elapsed()
     );
     free_state(&instance, valid);
+    assert_probe_within_its_limit(begun, "the hostile-state probe");
 }

@@ -12,6 +12,8 @@
 //! The DLLs come from `cargo xtask pack` and `cargo xtask build-win64 --panic-probe`
 //! (`scripts/test.sh` runs both). Without them the tests say so and pass, unless
 //! `SEAT_WIN64_TESTS=required` (set by `scripts/test.sh`), when a missing DLL fails them.
+//! `SEAT_WIN64_BUILT_SINCE` (seconds since 1970, set by `scripts/test.sh` before it builds)
+//! fails them on a DLL older than that: a stale DLL left by an earlier run is never tested.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -24,6 +26,23 @@ fn root() -> PathBuf {
 fn dll(name: &str) -> Option<PathBuf> {
     let path = root().join("target/win64").join(name);
     if path.is_file() {
+        if let Ok(since) = std::env::var("SEAT_WIN64_BUILT_SINCE") {
+            let since: u64 = since
+                .parse()
+                .expect("SEAT_WIN64_BUILT_SINCE is seconds since 1970");
+            let built = std::fs::metadata(&path)
+                .and_then(|metadata| metadata.modified())
+                .unwrap()
+                .duration_since(std::time::UNIX_EPOCH)
+                .unwrap()
+                .as_secs();
+            assert!(
+                built >= since,
+                "{} was built {} s before this run began: a stale DLL, not this run's",
+                path.display(),
+                since - built
+            );
+        }
         return Some(path);
     }
     if std::env::var("SEAT_WIN64_TESTS").as_deref() == Ok("required") {

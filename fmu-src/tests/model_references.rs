@@ -298,9 +298,7 @@ fn a_snapshot_whose_time_does_not_follow_from_its_start_and_step_count_is_refuse
     for start in [-1e150, -1e7, -1.0, 1e-3, f64::NAN, 1e308] {
         let mut bytes = genuine.clone();
         put(&mut bytes, START_TIME_OFFSET, start.to_le_bytes());
-        let begun = std::time::Instant::now();
         let error = Simulation::from_bytes(&bytes).unwrap_err().to_string();
-        assert!(begun.elapsed().as_millis() < 50, "start {start}: {error}");
         assert!(error.contains("invalid"), "start {start}: {error}");
     }
     for count in [0, 499, 501, 1 << 53, u64::MAX] {
@@ -315,10 +313,18 @@ fn a_snapshot_whose_time_does_not_follow_from_its_start_and_step_count_is_refuse
     put(&mut bytes, START_TIME_OFFSET, (-1e7f64).to_le_bytes());
     put(&mut bytes, STEP_COUNT_OFFSET, 0u64.to_le_bytes());
     put(&mut bytes, TIME_OFFSET, (-1e7f64).to_le_bytes());
-    let begun = std::time::Instant::now();
     let mut restored = Simulation::from_bytes(&bytes).unwrap();
     restored.advance_to(-1e7 + 0.002).unwrap();
-    assert!(begun.elapsed().as_millis() < 50);
+    let after = restored.to_bytes();
+    let step_count = u64::from_le_bytes(
+        after[STEP_COUNT_OFFSET..STEP_COUNT_OFFSET + 8]
+            .try_into()
+            .unwrap(),
+    );
+    assert_eq!(
+        step_count, 1,
+        "the next 2 ms took {step_count} internal steps"
+    );
     // At -1e150 s no start, time and step count are consistent: dt is below the rounding.
     put(&mut bytes, START_TIME_OFFSET, (-1e150f64).to_le_bytes());
     put(&mut bytes, TIME_OFFSET, (-1e150f64).to_le_bytes());

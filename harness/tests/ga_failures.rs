@@ -55,6 +55,19 @@ fn optimize_with(
     serde_json::from_slice(&output.stdout).expect("optimize --json prints JSON")
 }
 
+/// Whether the Oscillator fails for this damping and mass under a `*-1-percent` misbehaviour:
+/// its rule (`fails` in `tests/fmus/oscillator/oscillator.c`), the FNV-1a hash of the bytes of
+/// mass, stiffness (800 N/m, not varied here) and damping, divisible by 100.
+fn oscillator_fails(damping: f64, mass: f64) -> bool {
+    let mut hash: u64 = 1469598103934665603;
+    for value in [mass, 800.0, damping] {
+        for byte in value.to_ne_bytes() {
+            hash = (hash ^ u64::from(byte)).wrapping_mul(1099511628211);
+        }
+    }
+    hash.is_multiple_of(100)
+}
+
 fn best(report: &serde_json::Value) -> (f64, Vec<f64>) {
     let result = &report["result"];
     let values = result["best_values"]
@@ -82,7 +95,8 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
     let cases: [(&str, &[&str], &str); 6] = [
         ("error-1-percent", &[], "this parameter set fails"),
         ("fatal-1-percent", &[], "this parameter set fails"),
-        // The same failures of an FMU in child processes come back the same way.
+        // The same failures of an FMU in child processes come back the same way. A healthy
+        // design takes a few milliseconds: 5 s cannot end one, even on a loaded machine.
         (
             "error-1-percent",
             &["--isolate"],
@@ -92,7 +106,7 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
         ("abort-1-percent", &["--isolate"], "SIGABRT"),
         (
             "hang-1-percent",
-            &["--isolate", "--timeout", "0.5"],
+            &["--isolate", "--timeout", "5"],
             "did not finish within",
         ),
     ];
@@ -105,9 +119,20 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
             "{misbehaviour}: {} of {evaluations} designs failed",
             failed.len()
         );
+        // Exactly the designs the FMU's rule picks failed, each for its reason.
         for design in failed {
             let reason = design["reason"].as_str().unwrap();
             assert!(reason.contains(expected), "{misbehaviour}: {reason}");
+            let values: Vec<f64> = design["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|value| value.as_f64().unwrap())
+                .collect();
+            assert!(
+                oscillator_fails(values[0], values[1]),
+                "{misbehaviour}: a design the FMU does not fail was scored failed: {values:?}"
+            );
         }
         // The GA's path differs once some designs score infeasible, so its answer is
         // compared at the precision of the search, not bit for bit.

@@ -285,15 +285,22 @@ fn an_interrupted_run_removes_its_unpacked_fmu() {
 #[test]
 fn a_trace_too_large_for_memory_is_refused_before_the_run() {
     let folder = tempfile::tempdir().unwrap();
-    let fmu = harness_core::fmu::open(&common::oscillator(folder.path())).unwrap();
+    // An Oscillator whose first fmi2DoStep returns fmi2Fatal: had the run begun, its error
+    // would be that step's.
+    let built = common::oscillator_with(folder.path(), &["-DMISBEHAVIOUR=\"fatal\""], |binary| {
+        binary
+    });
+    let fmu = harness_core::fmu::open(&built).unwrap();
     let mut session = harness_core::fmu::Session::new(&fmu, &[]).unwrap();
-    // 1e9 samples of 4 outputs and the time: 37 GiB.
+    // 1e9 samples of 4 outputs and the time: 37 GiB, refused before the first step.
     let experiment = harness_core::fmu::Experiment::new(0.0, 10.0, 1e-8).unwrap();
-    let started = std::time::Instant::now();
     let error = session.run(&[], &experiment).unwrap_err().to_string();
     assert!(
         error.contains("1000000001 samples of 4 variables need 37.3 GiB"),
         "{error}"
     );
-    assert!(started.elapsed().as_secs() < 5, "refused before running");
+    // The same FMU fails at its first step, so the test above would see it.
+    let short = harness_core::fmu::Experiment::new(0.0, 0.1, 0.01).unwrap();
+    let error = session.run(&[], &short).unwrap_err().to_string();
+    assert!(error.contains("fmi2Fatal"), "{error}");
 }

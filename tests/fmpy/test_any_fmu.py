@@ -2,7 +2,6 @@
 `tests/fmus/` (Dahlquist and Oscillator, built here with gcc). Neither marks an output for
 rating, so the harness only simulates; its CSV must hold fmpy's trace exactly."""
 
-import shutil
 import subprocess
 import zipfile
 from pathlib import Path
@@ -34,7 +33,6 @@ def build(tmp_path: Path, name: str, source: str) -> Path:
     return fmu
 
 
-@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is needed to build the test FMUs")
 @pytest.mark.parametrize(
     "name, source, stop, step",
     [("Oscillator", "oscillator", 2.0, 0.01), ("Dahlquist", "dahlquist", 5.0, 0.1)],

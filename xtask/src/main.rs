@@ -10,14 +10,15 @@
 //! - `build-win64 [--panic-probe]`: the win64 libraries alone (with the test-only panic
 //!   probe when asked), for the tests; prints the DLLs' paths.
 
+mod archive;
 mod windows;
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{bail, Context, Result};
-use zip::write::SimpleFileOptions;
+
+use archive::{fmu_entries, platforms, write_zip, Binary, ZipEntry};
 
 /// One FMU of the workspace.
 pub struct Product {
@@ -236,71 +237,34 @@ fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
     Ok(packed)
 }
 
-/// An archive entry: its name, its bytes, and its Unix mode when it is not the default.
-type ZipEntry = (String, Vec<u8>, Option<u32>);
-
-/// Writes a zip archive of `entries` to `target`, beside it first and then moved over it:
-/// an interrupted pack leaves the previous archive whole. A fixed timestamp keeps the
-/// archive the same for the same inputs.
-fn write_zip(target: &Path, entries: &[ZipEntry]) -> Result<()> {
-    let folder = target.parent().context("the archive has no folder")?;
-    let mut file = tempfile::NamedTempFile::new_in(folder)
-        .with_context(|| format!("creating a temporary file in {}", folder.display()))?;
-    let mut archive = zip::ZipWriter::new(file.as_file_mut());
-    let options = SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    for (entry, bytes, mode) in entries {
-        let entry_options = match mode {
-            Some(mode) => options.unix_permissions(*mode),
-            None => options,
-        };
-        archive.start_file(entry.as_str(), entry_options)?;
-        archive.write_all(bytes)?;
-    }
-    archive.finish()?;
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        file.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644))?;
-    }
-    file.as_file().sync_all()?;
-    file.persist(target)
-        .with_context(|| format!("writing {}", target.display()))?;
-    Ok(())
-}
-
 /// Packs the FMU of `product` (win64 too when `toolchain` is there); returns its path and
-/// the platforms in it.
+/// the platforms in it, read from the entries written, with what was left out and why.
 fn pack(
     root: &Path,
     product: &Product,
     toolchain: &std::result::Result<windows::Toolchain, String>,
 ) -> Result<(PathBuf, Vec<String>)> {
     let model_identifier = product.model_identifier;
-    let mut binaries = vec![(
-        format!(
-            "binaries/{}/{model_identifier}{}",
-            platform_folder()?,
-            std::env::consts::DLL_SUFFIX
-        ),
-        native_library(root, product)?,
-    )];
-    let mut platforms = vec![platform_folder()?.to_string()];
-    match toolchain {
+    let mut binaries = vec![Binary {
+        platform: platform_folder()?,
+        file_name: format!("{model_identifier}{}", std::env::consts::DLL_SUFFIX),
+        bytes: native_library(root, product)?,
+    }];
+    let left_out = match toolchain {
         Ok(toolchain) => {
             let dll = windows::build(root, toolchain, product, false)?;
             let bytes =
                 std::fs::read(&dll).with_context(|| format!("reading {}", dll.display()))?;
-            binaries.push((format!("binaries/win64/{model_identifier}.dll"), bytes));
-            platforms.push("win64".into());
+            binaries.push(Binary {
+                platform: "win64",
+                file_name: format!("{model_identifier}.dll"),
+                bytes,
+            });
+            None
         }
-        Err(reason) if reason == "--linux-only" => {
-            platforms.push("win64 left out (--linux-only)".into())
-        }
-        Err(_) => platforms.push("win64 not packed: cross toolchain missing".into()),
-    }
+        Err(reason) if reason == "--linux-only" => Some("win64 left out (--linux-only)"),
+        Err(_) => Some("win64 not packed: cross toolchain missing"),
+    };
     // The description is generated, not read from the committed file: the packed FMU always
     // matches the code, and a stale committed file is left for its test to find.
     let description = model_description(root, product)?;
@@ -308,12 +272,9 @@ fn pack(
     let dist = root.join("dist");
     std::fs::create_dir_all(&dist)?;
     let fmu_path = dist.join(format!("{model_identifier}.fmu"));
-    let mut entries = vec![("modelDescription.xml".to_string(), description, None)];
-    entries.extend(
-        binaries
-            .into_iter()
-            .map(|(entry, bytes)| (entry, bytes, Some(0o755))),
-    );
+    let entries: Vec<ZipEntry> = fmu_entries(description, binaries);
     write_zip(&fmu_path, &entries)?;
-    Ok((fmu_path, platforms))
+    let mut reported = platforms(&entries);
+    reported.extend(left_out.map(String::from));
+    Ok((fmu_path, reported))
 }

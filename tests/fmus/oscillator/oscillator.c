@@ -25,7 +25,8 @@
  * Which sets fail is a fixed function (a hash) of mass, stiffness and damping, so a design
  * fails on every run and on every instance. If OSCILLATOR_FREED_AFTER_FATAL names a file,
  * fmi2FreeInstance creates it when called on an instance that returned fmi2Fatal (which the
- * standard forbids). Compiled with -DWITHOUT_DO_STEP, the library lacks fmi2DoStep.
+ * standard forbids). Compiled with -DWITHOUT_DO_STEP, the library lacks fmi2DoStep; compiled
+ * with -DMISBEHAVIOUR='"fatal"' (any mode above), it misbehaves so when the variable is unset.
  */
 #include <math.h>
 #include <signal.h>
@@ -118,6 +119,9 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2St
     snprintf(instance->name, sizeof instance->name, "%s", name);
     start(instance);
     const char *misbehaviour = getenv("OSCILLATOR_MISBEHAVIOUR");
+#ifdef MISBEHAVIOUR
+    if (!misbehaviour) misbehaviour = MISBEHAVIOUR;
+#endif
     instance->misbehaviour = misbehaviour ? misbehaviour : "";
     instance->failure = fmi2OK;
     if (misbehaviour && strcmp(misbehaviour, "error-1-percent") == 0) instance->failure = fmi2Error;
