@@ -634,8 +634,9 @@ fn work(instance: &Instance) -> Option<Work> {
 }
 
 /// `fmi2DoStep` and the internal steps it took (None when the instance was not running
-/// before and after). A step of `step` seconds needs at most ⌈step/dt⌉ + 1 of them, and
-/// never more than `max_steps_per_call`: both are asserted here.
+/// before and after). A step of `step` seconds needs at most ⌈step/dt⌉ of them (from the grid
+/// point at or before the current time to the one at or before the end), and never more than
+/// `max_steps_per_call`: both are asserted here.
 fn counted_step(instance: &Instance, time: f64, step: f64) -> (fmi2Status, Option<u64>) {
     let before = work(instance);
     let status = instance.do_step(time, step);
@@ -644,7 +645,7 @@ fn counted_step(instance: &Instance, time: f64, step: f64) -> (fmi2Status, Optio
             let taken = after.steps.wrapping_sub(before.steps);
             // A step that is not positive (or not a number) needs none.
             let needed = if step > 0.0 {
-                (step / before.solver_step).ceil() + 1.0
+                (step / before.solver_step).ceil()
             } else {
                 0.0
             };

@@ -2,11 +2,11 @@
 //!
 //! - `model-description`: writes the top-level `modelDescription.xml` from the variable table;
 //! - `variable-table`: prints the variable table as Markdown, for the README;
-//! - `pack [--linux-only]`: builds each FMU's library ([`PRODUCTS`]: the seat model and the
-//!   seat controller) in release mode for linux64 and, when the cross toolchain is installed
-//!   ([`windows`]), for win64, and packs them into `dist/<modelIdentifier>.fmu` with a
-//!   freshly generated model description (the committed file is not rewritten); it says
-//!   which platforms it packed;
+//! - `pack [--linux-only] [--dist FOLDER]`: builds each FMU's library ([`PRODUCTS`]: the seat
+//!   model and the seat controller) in release mode for linux64 and, when the cross toolchain
+//!   is installed ([`windows`]), for win64, and packs them into `dist/<modelIdentifier>.fmu`
+//!   (or FOLDER, when the example systems are not packed) with a freshly generated model
+//!   description (the committed file is not rewritten); it says which platforms it packed;
 //! - `build-win64 [--panic-probe]`: the win64 libraries alone (with the test-only panic
 //!   probe when asked), for the tests; prints the DLLs' paths.
 
@@ -54,7 +54,14 @@ fn main() -> Result<()> {
     match task.as_str() {
         "model-description" => write_model_description(&root),
         "pack" => {
-            let linux_only = std::env::args().skip(2).any(|argument| argument == "--linux-only");
+            let arguments: Vec<String> = std::env::args().skip(2).collect();
+            let linux_only = arguments.iter().any(|argument| argument == "--linux-only");
+            let dist = match arguments.iter().position(|argument| argument == "--dist") {
+                Some(index) => Some(PathBuf::from(
+                    arguments.get(index + 1).context("--dist needs a folder")?,
+                )),
+                None => None,
+            };
             let toolchain = if linux_only {
                 Err("--linux-only".to_string())
             } else {
@@ -67,16 +74,19 @@ fn main() -> Result<()> {
                     );
                 }
             }
+            let folder = dist.clone().unwrap_or_else(|| root.join("dist"));
             for product in &PRODUCTS {
-                let (fmu, platforms) = pack(&root, product, &toolchain)?;
+                let (fmu, platforms) = pack(&root, &folder, product, &toolchain)?;
                 println!(
                     "{} ({})",
                     fmu.strip_prefix(&root).unwrap_or(&fmu).display(),
                     platforms.join(", ")
                 );
             }
-            for system in pack_systems(&root)? {
-                println!("{}", system.strip_prefix(&root).unwrap_or(&system).display());
+            if dist.is_none() {
+                for system in pack_systems(&root)? {
+                    println!("{}", system.strip_prefix(&root).unwrap_or(&system).display());
+                }
             }
             Ok(())
         }
@@ -105,7 +115,7 @@ fn main() -> Result<()> {
             Ok(())
         }
         _ => bail!(
-            "usage: cargo xtask <model-description | pack [--linux-only] | build-win64 [--panic-probe] | variable-table>"
+            "usage: cargo xtask <model-description | pack [--linux-only] [--dist FOLDER] | build-win64 [--panic-probe] | variable-table>"
         ),
     }
 }
@@ -237,10 +247,12 @@ fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
     Ok(packed)
 }
 
-/// Packs the FMU of `product` (win64 too when `toolchain` is there); returns its path and
-/// the platforms in it, read from the entries written, with what was left out and why.
+/// Packs the FMU of `product` into `dist` (win64 too when `toolchain` is there); returns its
+/// path and the platforms in it, read from the entries written, with what was left out and
+/// why.
 fn pack(
     root: &Path,
+    dist: &Path,
     product: &Product,
     toolchain: &std::result::Result<windows::Toolchain, String>,
 ) -> Result<(PathBuf, Vec<String>)> {
@@ -269,8 +281,7 @@ fn pack(
     // matches the code, and a stale committed file is left for its test to find.
     let description = model_description(root, product)?;
 
-    let dist = root.join("dist");
-    std::fs::create_dir_all(&dist)?;
+    std::fs::create_dir_all(dist)?;
     let fmu_path = dist.join(format!("{model_identifier}.fmu"));
     let entries: Vec<ZipEntry> = fmu_entries(description, binaries);
     write_zip(&fmu_path, &entries)?;

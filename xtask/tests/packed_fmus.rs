@@ -108,42 +108,61 @@ fn the_committed_model_description_is_the_seat_fmus_generated_one() {
     );
 }
 
-/// `pack` reports the platforms it packed: the folders with a library in each archive.
+/// The platform folders of the FMU at `path` that hold a library, in the archive's order.
+fn platforms_in(path: &PathBuf) -> Vec<String> {
+    entries(path)
+        .into_iter()
+        .filter_map(|(name, _)| {
+            let (platform, file) = name.strip_prefix("binaries/")?.split_once('/')?;
+            (!file.is_empty()).then(|| platform.to_string())
+        })
+        .collect()
+}
+
+/// `pack` reports the platforms it packed, the folders with a library in each archive:
+/// with win64 when the toolchain is there, and without it under `--linux-only` (into a
+/// scratch folder, so the FMUs of `dist/` stay as they are).
 #[test]
 fn pack_reports_the_platforms_in_the_archives() {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let output = Command::new(cargo)
-        .current_dir(root())
-        .args(["xtask", "pack"])
-        .output()
-        .unwrap();
-    assert!(output.status.success(), "cargo xtask pack failed");
-    let report = String::from_utf8(output.stdout).unwrap();
-    for (identifier, ..) in PRODUCTS {
-        let fmu = root().join("dist").join(format!("{identifier}.fmu"));
-        let mut platforms: Vec<String> = Vec::new();
-        for (name, _) in entries(&fmu) {
-            if let Some((platform, _)) = name
-                .strip_prefix("binaries/")
-                .and_then(|rest| rest.split_once('/'))
-            {
-                platforms.push(platform.to_string());
+    let scratch = tempfile::tempdir().unwrap();
+    let pack = |extra: &[&str]| {
+        let output = Command::new(&cargo)
+            .current_dir(root())
+            .args(["xtask", "pack", "--dist"])
+            .arg(scratch.path())
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "cargo xtask pack {extra:?} failed");
+        String::from_utf8(output.stdout).unwrap()
+    };
+    for extra in [&[][..], &["--linux-only"][..]] {
+        let report = pack(extra);
+        for (identifier, ..) in PRODUCTS {
+            let fmu = scratch.path().join(format!("{identifier}.fmu"));
+            // The report's line: "<path>/<identifier>.fmu (linux64, win64)", with a note
+            // after the platforms when win64 was left out.
+            let line = report
+                .lines()
+                .find(|line| line.contains(&format!("{identifier}.fmu (")))
+                .unwrap_or_else(|| panic!("no line for {identifier}.fmu in {report}"));
+            let listed: Vec<&str> = line
+                .split_once(".fmu (")
+                .unwrap()
+                .1
+                .trim_end_matches(')')
+                .split(", ")
+                .filter(|item| !item.contains(' '))
+                .collect();
+            assert_eq!(listed, platforms_in(&fmu), "{extra:?}: {line}");
+            if extra.is_empty() && std::env::var("SEAT_WIN64_TESTS").as_deref() == Ok("required") {
+                assert_eq!(listed, ["linux64", "win64"], "{line}");
+            }
+            if !extra.is_empty() {
+                assert_eq!(listed, ["linux64"], "{line}");
+                assert!(line.contains("win64 left out (--linux-only)"), "{line}");
             }
         }
-        // The report's line for this FMU: "dist/<identifier>.fmu (linux64, win64)", with a
-        // note after the platforms when win64 was left out.
-        let line = report
-            .lines()
-            .find(|line| line.starts_with(&format!("dist/{identifier}.fmu (")))
-            .unwrap_or_else(|| panic!("no line for {identifier}.fmu in {report}"));
-        let listed: Vec<&str> = line
-            .split_once('(')
-            .unwrap()
-            .1
-            .trim_end_matches(')')
-            .split(", ")
-            .filter(|item| !item.contains(' '))
-            .collect();
-        assert_eq!(listed, platforms, "{line}");
     }
 }
