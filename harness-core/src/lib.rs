@@ -6,6 +6,8 @@
 //! The modules, from the ground up (each uses only those above it in this list):
 //!
 //! - [`number_format`]: numbers written at the precision they carry;
+//! - [`spreadsheet_text`]: text cells of CSV files that a spreadsheet cannot take for
+//!   formulas;
 //! - [`atomic_files`]: result files written beside their place and moved over it, one or a
 //!   set together;
 //! - [`plot`]: figures as PNG and SVG;
@@ -36,3 +38,4 @@ pub mod plot;
 pub mod record;
 pub mod signal;
 pub mod simulation;
+pub mod spreadsheet_text;

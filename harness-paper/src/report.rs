@@ -218,6 +218,30 @@ fn fixed(value: f64, digits: usize) -> String {
     format!("{value:.digits$}")
 }
 
+/// `text` (a path, a name: anything a user chose) as a Markdown code span that shows it
+/// literally whatever it holds: fenced by more backticks than its longest run of them, padded
+/// when it begins or ends with one, its control characters (line ends among them, which could
+/// end the paragraph) shown as U+FFFD.
+fn code(text: String) -> String {
+    let text: String = text
+        .chars()
+        .map(|c| if c.is_control() { '\u{FFFD}' } else { c })
+        .collect();
+    let mut longest = 0;
+    let mut run = 0;
+    for c in text.chars() {
+        run = if c == '`' { run + 1 } else { 0 };
+        longest = longest.max(run);
+    }
+    let fence = "`".repeat(longest + 1);
+    let padding = if text.starts_with('`') || text.ends_with('`') {
+        " "
+    } else {
+        ""
+    };
+    format!("{fence}{padding}{text}{padding}{fence}")
+}
+
 /// `value` in its shortest form, as Rust's `{}` writes it (2 for 2.0).
 fn plain(value: f64) -> String {
     format!("{value}")
@@ -243,6 +267,7 @@ fn environment() -> Result<Environment<'static>, minijinja::Error> {
     environment.add_filter("fixed", fixed);
     environment.add_filter("exponent", exponent);
     environment.add_filter("plain", plain);
+    environment.add_filter("code", code);
     environment.add_function("percent", percent);
     environment.add_template("report.md", MARKDOWN_TEMPLATE)?;
     environment.add_template("report.html", HTML_TEMPLATE)?;
@@ -268,18 +293,23 @@ pub fn html_page(markdown: &str, figures: &Path) -> Result<String, ReportError> 
         .render(minijinja::context! { body => body })?)
 }
 
-/// Markdown to HTML with tables; images become data URIs of the files under `figures`.
+/// Markdown to HTML with tables; images become data URIs of the files under `figures`. Raw
+/// HTML in the Markdown is shown as text, never passed through; an image is embedded only
+/// when it names a PNG or SVG file of the report's own figures: a relative path of plain
+/// names (letters, digits, `.`, `_`, `-`, none starting with `.`) to a regular file under
+/// `figures`, never through a symbolic link.
 pub fn markdown_to_html(markdown: &str, figures: &Path) -> Result<String, ReportError> {
     let mut events = Vec::new();
     for event in Parser::new_ext(markdown, Options::ENABLE_TABLES) {
         let event = match event {
+            Event::Html(text) | Event::InlineHtml(text) => Event::Text(text),
             Event::Start(Tag::Image {
                 link_type,
                 dest_url,
                 title,
                 id,
             }) => {
-                let path = figures.join(dest_url.as_ref());
+                let path = own_figure(figures, &dest_url)?;
                 let bytes = std::fs::read(&path).map_err(|error| ReportError::Figure {
                     path: path.display().to_string(),
                     reason: error.to_string(),
@@ -306,9 +336,97 @@ pub fn markdown_to_html(markdown: &str, figures: &Path) -> Result<String, Report
     Ok(body)
 }
 
+/// The file of a figure the report refers to as `reference`, if it is one of its own (see
+/// [`markdown_to_html`]).
+fn own_figure(figures: &Path, reference: &str) -> Result<std::path::PathBuf, ReportError> {
+    let refused = |reason: &str| ReportError::Figure {
+        path: reference.to_string(),
+        reason: reason.to_string(),
+    };
+    let plain_name = |name: &str| {
+        !name.is_empty()
+            && !name.starts_with('.')
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'))
+    };
+    if !reference.split('/').all(plain_name) {
+        return Err(refused(
+            "not one of the report's figures (a plain relative path)",
+        ));
+    }
+    if !(reference.ends_with(".png") || reference.ends_with(".svg")) {
+        return Err(refused("not a PNG or SVG figure"));
+    }
+    let mut path = figures.to_path_buf();
+    for name in reference.split('/') {
+        path.push(name);
+        let metadata = std::fs::symlink_metadata(&path).map_err(|error| ReportError::Figure {
+            path: path.display().to_string(),
+            reason: error.to_string(),
+        })?;
+        if metadata.file_type().is_symlink() {
+            return Err(refused("a symbolic link, not one of the report's figures"));
+        }
+    }
+    if !std::fs::symlink_metadata(&path).is_ok_and(|metadata| metadata.is_file()) {
+        return Err(refused("not a regular file"));
+    }
+    Ok(path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn user_strings_cannot_put_markup_or_files_into_the_page() {
+        let folder = tempfile::tempdir().unwrap();
+        std::fs::write(folder.path().join("a.png"), [0x89, b'P', b'N', b'G']).unwrap();
+        let secret = folder.path().join("secret.txt");
+        std::fs::write(&secret, "password").unwrap();
+        // A file name that closes its code span and opens an image and script.
+        let hostile =
+            "x`<img src=x onerror=alert(1)>`![s](secret.txt)\n\n<script>alert(2)</script>.fmu";
+        let markdown = format!("With the FMU {}: done.\n", code(hostile.to_string()));
+        let html = markdown_to_html(&markdown, folder.path()).unwrap();
+        assert!(!html.contains("<img"), "{html}");
+        assert!(!html.contains("<script"), "{html}");
+        assert!(
+            html.contains("&lt;img src=x onerror=alert(1)&gt;"),
+            "{html}"
+        );
+        // Raw HTML outside a code span is shown as text.
+        let html =
+            markdown_to_html("a <b onclick=x>b</b>\n\n<div>c</div>\n", folder.path()).unwrap();
+        assert!(!html.contains("<b ") && !html.contains("<div>"), "{html}");
+        // Only the report's own figures are embedded: no other file, no path out, no link.
+        for reference in [
+            "secret.txt",
+            "../a.png",
+            "/etc/passwd.png",
+            ".hidden.png",
+            "a%2Fb.png",
+        ] {
+            let error = markdown_to_html(&format!("![f]({reference})"), folder.path()).unwrap_err();
+            assert!(error.to_string().contains("figure"), "{reference}: {error}");
+        }
+        #[cfg(unix)]
+        {
+            std::os::unix::fs::symlink(&secret, folder.path().join("link.png")).unwrap();
+            let error = markdown_to_html("![f](link.png)", folder.path()).unwrap_err();
+            assert!(error.to_string().contains("symbolic link"), "{error}");
+        }
+        assert!(markdown_to_html("![f](a.png)", folder.path()).is_ok());
+    }
+
+    #[test]
+    fn a_code_span_holds_any_text() {
+        assert_eq!(code("plain.fmu".into()), "`plain.fmu`");
+        assert_eq!(code("a`b".into()), "``a`b``");
+        assert_eq!(code("`x".into()), "`` `x ``");
+        assert_eq!(code("a\nb".into()), "`a\u{FFFD}b`");
+    }
 
     #[test]
     fn figures_are_embedded_and_tables_rendered() {

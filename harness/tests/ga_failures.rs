@@ -79,6 +79,27 @@ fn best(report: &serde_json::Value) -> (f64, Vec<f64>) {
     (result["best_objective"].as_f64().unwrap(), values)
 }
 
+/// An FMU that prints to standard output on every step (lines that read like the worker
+/// protocol's answers) gives the isolated GA the same best design, to the last digit, as
+/// the same FMU silent: the protocol does not share the FMU's standard output.
+#[test]
+fn an_fmu_printing_on_every_step_does_not_shift_or_forge_the_isolated_answers() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let silent = optimize_with(&fmu, None, &["--isolate"]);
+    let chatty = optimize_with(&fmu, Some("chatty"), &["--isolate"]);
+    assert!(chatty["failed_designs"].as_array().unwrap().is_empty());
+    let ((silent_objective, silent_values), (chatty_objective, chatty_values)) =
+        (best(&silent), best(&chatty));
+    assert_eq!(chatty_objective.to_bits(), silent_objective.to_bits());
+    let bits = |values: &[f64]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&chatty_values), bits(&silent_values));
+    assert_eq!(
+        chatty["result"]["evaluations"],
+        silent["result"]["evaluations"]
+    );
+}
+
 #[test]
 fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
     let folder = tempfile::tempdir().unwrap();

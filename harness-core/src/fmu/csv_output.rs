@@ -46,7 +46,13 @@ impl<W: Write> TraceWriter<W> {
                 .quote_style(csv::QuoteStyle::Always)
                 .from_writer(&mut out);
             header
-                .write_record(std::iter::once("time").chain(names.iter().map(String::as_str)))
+                .write_record(
+                    std::iter::once("time".to_string()).chain(
+                        names.iter().map(|name| {
+                            crate::spreadsheet_text::spreadsheet_safe(name).into_owned()
+                        }),
+                    ),
+                )
                 .map_err(std::io::Error::other)?;
             header.flush()?;
         }

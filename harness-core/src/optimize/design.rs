@@ -23,7 +23,7 @@ use super::threaded::with_threaded_evaluator;
 use super::variable::{parse_variable, Variable};
 use crate::cosim::{self, System};
 use crate::plot::PlotError;
-use crate::simulation::sandbox::{Worker, WorkerCommand};
+use crate::simulation::sandbox::{ChildChannel, Worker, WorkerCommand};
 
 /// What an optimisation is asked to do.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
@@ -74,29 +74,29 @@ pub struct WorkerSetup {
 
 /// The child's side of isolated evaluation: reads a [`WorkerSetup`] line, answers `ready`
 /// (or a [`WorkerAnswer::Failed`] line if the set-up fails), then answers each line of design
-/// values (a JSON array) with one [`WorkerAnswer`] line, until its input ends.
-pub fn serve_designs(
-    input: impl std::io::BufRead,
-    mut output: impl std::io::Write,
-) -> Result<(), DesignError> {
+/// values (a JSON array) with one [`WorkerAnswer`] line, until its input ends. Every line
+/// goes through `channel`, numbered (see [`crate::simulation::sandbox`]).
+pub fn serve_designs(mut channel: ChildChannel) -> Result<(), DesignError> {
     let io = |error: std::io::Error| DesignError::Run(format!("the design worker: {error}"));
-    let mut lines = input.lines();
-    let Some(setup) = lines.next() else {
+    let Some(setup) = channel.next_request() else {
         return Ok(());
     };
-    let answer = |output: &mut dyn std::io::Write, answer: &WorkerAnswer| {
-        let line = serde_json::to_string(answer).unwrap_or_default();
-        writeln!(output, "{line}").and_then(|()| output.flush())
+    let (setup_number, setup) = setup.map_err(io)?;
+    let answer = |channel: &mut ChildChannel, number: u64, answer: &WorkerAnswer| {
+        channel.answer(number, &serde_json::to_string(answer).unwrap_or_default())
+    };
+    let failed = |reason: String| WorkerAnswer::Failed {
+        reason: shortened_reason(reason),
     };
     let prepared = (|| {
-        let setup: WorkerSetup = serde_json::from_str(&setup.map_err(|e| e.to_string())?)
-            .map_err(|error| format!("a bad set-up line: {error}"))?;
+        let setup: WorkerSetup =
+            serde_json::from_str(&setup).map_err(|error| format!("a bad set-up line: {error}"))?;
         let fmu = crate::fmu::open_with(&setup.fmu, &setup.limits).map_err(|e| e.to_string())?;
         Ok::<_, String>((fmu, setup.settings))
     })();
     let (fmu, settings) = match prepared {
         Ok(prepared) => prepared,
-        Err(reason) => return answer(&mut output, &WorkerAnswer::Failed { reason }).map_err(io),
+        Err(reason) => return answer(&mut channel, setup_number, &failed(reason)).map_err(io),
     };
     let spec_and_variables = settings
         .spec(&fmu)
@@ -104,35 +104,25 @@ pub fn serve_designs(
     let (spec, variables) = match spec_and_variables {
         Ok(prepared) => prepared,
         Err(error) => {
-            let reason = error.to_string();
-            return answer(&mut output, &WorkerAnswer::Failed { reason }).map_err(io);
+            return answer(&mut channel, setup_number, &failed(error.to_string())).map_err(io)
         }
     };
     let failures = FailureLog::default();
     let mut evaluator = match DesignEvaluator::new(&fmu, &spec, &variables) {
         Ok(evaluator) => evaluator.tolerating_failures(&failures),
         Err(error) => {
-            let reason = error.to_string();
-            return answer(&mut output, &WorkerAnswer::Failed { reason }).map_err(io);
+            return answer(&mut channel, setup_number, &failed(error.to_string())).map_err(io)
         }
     };
-    writeln!(output, "ready")
-        .and_then(|()| output.flush())
-        .map_err(io)?;
-    for line in lines {
-        let line = line.map_err(io)?;
+    channel.answer(setup_number, "ready").map_err(io)?;
+    while let Some(request) = channel.next_request() {
+        let (number, line) = request.map_err(io)?;
         let reply = match serde_json::from_str::<Vec<f64>>(&line) {
-            Err(error) => WorkerAnswer::Failed {
-                reason: format!("a bad request {line:?}: {error}"),
-            },
+            Err(error) => failed(format!("a bad request {line:?}: {error}")),
             Ok(values) => match evaluator.evaluate(&values) {
-                Err(error) => WorkerAnswer::Failed {
-                    reason: error.to_string(),
-                },
+                Err(error) => failed(error.to_string()),
                 Ok(evaluation) => match failures.lock().ok().and_then(|mut log| log.pop()) {
-                    Some(failed) => WorkerAnswer::Failed {
-                        reason: failed.reason,
-                    },
+                    Some(failed_design) => failed(failed_design.reason),
                     None => WorkerAnswer::Measured {
                         objective: Some(evaluation.objective).filter(|x| x.is_finite()),
                         violation: Some(evaluation.violation).filter(|x| x.is_finite()),
@@ -140,9 +130,23 @@ pub fn serve_designs(
                 },
             },
         };
-        answer(&mut output, &reply).map_err(io)?;
+        answer(&mut channel, number, &reply).map_err(io)?;
     }
     Ok(())
+}
+
+/// A failure's reason, cut to 16 KiB so that its answer stays far below the protocol's
+/// longest line.
+fn shortened_reason(reason: String) -> String {
+    const MOST: usize = 16 << 10;
+    if reason.len() <= MOST {
+        return reason;
+    }
+    let mut end = MOST;
+    while !reason.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!("{}… (cut at 16 KiB)", &reason[..end])
 }
 
 /// Why an optimisation could not run.
@@ -643,13 +647,9 @@ fn history_csv(report: &OptimizeReport) -> Result<Vec<u8>, csv::Error> {
     ]
     .map(str::to_string)
     .to_vec();
-    header.extend(
-        report
-            .result
-            .variables
-            .iter()
-            .map(|variable| format!("best_{}", variable.name())),
-    );
+    header.extend(report.result.variables.iter().map(|variable| {
+        crate::spreadsheet_text::spreadsheet_safe(&format!("best_{}", variable.name())).into_owned()
+    }));
     writer.write_record(&header)?;
     for record in &report.result.history {
         let mut row = vec![

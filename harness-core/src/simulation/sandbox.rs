@@ -1,18 +1,23 @@
 //! Running untrusted FMUs in a child process, so that a crash, an abort or a hang inside
 //! the FMU ends that child, not the harness.
 //!
-//! A [`Worker`] is a child process that answers one line of JSON per request line on its
-//! standard input. The parent waits for each answer at most the request's time limit; when
-//! the child dies (a signal, an abort, an exit) or does not answer in time, it is killed, the
-//! request fails with a [`WorkerFault`] saying which, and the next request starts a fresh
-//! child. Each child gets its own temporary folder (`TMPDIR`), removed when the child has
-//! ended, so an FMU unpacked by a killed child leaves nothing behind.
+//! A [`Worker`] is a child process that answers one line per request line. The lines are
+//! numbered (`<number> <text>`) and the answer must carry its request's number, so nothing
+//! but the protocol can be taken for an answer; an answer is at most [`MAX_ANSWER_BYTES`]
+//! long. The child takes the protocol off its standard streams before it loads any FMU
+//! ([`ChildChannel::take`]): what an FMU prints to standard output goes to standard error,
+//! and what it reads from standard input is empty. The parent waits for each answer at most
+//! the request's time limit; when the child dies (a signal, an abort, an exit), does not
+//! answer in time or answers out of turn, it is killed, the request fails with a
+//! [`WorkerFault`] saying which, and the next request starts a fresh child. Each child gets
+//! its own temporary folder (`TMPDIR`), removed when the child has ended, so an FMU unpacked
+//! by a killed child leaves nothing behind.
 //!
 //! The cost is one process start (and FMU unpacking) per child and one round trip of a
 //! short line per request; see the README's "Security and limits" for measurements.
 
 use std::ffi::OsString;
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::path::PathBuf;
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
@@ -46,6 +51,10 @@ impl WorkerCommand {
     }
 }
 
+/// The longest answer line a child may send, bytes: a design's answer is a few dozen bytes,
+/// a failure's reason a message; anything longer is not the protocol.
+pub const MAX_ANSWER_BYTES: usize = 1 << 20;
+
 /// Why a request got no answer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum WorkerFault {
@@ -55,6 +64,8 @@ pub enum WorkerFault {
     Ended(String),
     #[error("the FMU's process could not be started or reached: {0}")]
     Io(String),
+    #[error("the FMU's process broke the protocol and was stopped: {0}")]
+    Protocol(String),
 }
 
 /// A running child, or none yet.
@@ -68,7 +79,9 @@ pub struct Worker {
 struct Running {
     child: Child,
     input: ChildStdin,
-    answers: Receiver<String>,
+    answers: Receiver<Result<String, String>>,
+    /// The number of the next line sent (the set-up line is 0).
+    next_number: u64,
     /// The child's TMPDIR, removed after the child has ended.
     temporary: tempfile::TempDir,
 }
@@ -86,7 +99,8 @@ impl Worker {
 
     /// Sends `request` (one line, without the newline) and waits at most `limit` for the
     /// answer line. A child is started first if none runs; it answers its set-up line before
-    /// the request, and that answer is returned as an error if it is not `ready`.
+    /// the request, and that answer is returned as an error if it is not `ready`. The
+    /// answer is returned without its number.
     pub fn request(&mut self, request: &str, limit: Duration) -> Result<String, WorkerFault> {
         if self.running.is_none() {
             let running = self.start()?;
@@ -120,37 +134,63 @@ impl Worker {
         std::thread::Builder::new()
             .name("worker-reader".into())
             .spawn(move || {
-                for line in BufReader::new(output).lines() {
-                    let Ok(line) = line else { break };
-                    if sender.send(line).is_err() {
+                let mut output = BufReader::new(output);
+                loop {
+                    let line = read_bounded_line(&mut output, MAX_ANSWER_BYTES);
+                    let last = !matches!(line, Ok(Some(_)));
+                    let message = match line {
+                        Ok(Some(line)) => Ok(line),
+                        Ok(None) => break,
+                        Err(reason) => Err(reason),
+                    };
+                    if sender.send(message).is_err() || last {
                         break;
                     }
                 }
             })
             .map_err(io)?;
-        writeln!(input, "{}", self.setup).map_err(io)?;
+        writeln!(input, "0 {}", self.setup).map_err(io)?;
         input.flush().map_err(io)?;
         Ok(Running {
             child,
             input,
             answers,
+            next_number: 0,
             temporary,
         })
     }
 
-    /// Sends `line` (if any) to the running child and waits for one answer line.
+    /// Sends `line` (if any: the set-up line went with the child's start) to the running
+    /// child under the next number and waits for the one answer line that carries it.
     fn exchange(&mut self, line: Option<&str>, limit: Duration) -> Result<String, WorkerFault> {
         let Some(running) = self.running.as_mut() else {
             return Err(WorkerFault::Io("no child is running".into()));
         };
         if let Some(line) = line {
-            let sent = writeln!(running.input, "{line}").and_then(|()| running.input.flush());
+            running.next_number += 1;
+            let number = running.next_number;
+            let sent =
+                writeln!(running.input, "{number} {line}").and_then(|()| running.input.flush());
             if sent.is_err() {
                 return Err(WorkerFault::Ended(self.stop(true)));
             }
         }
+        let number = running.next_number;
         match running.answers.recv_timeout(limit) {
-            Ok(answer) => Ok(answer),
+            Ok(Ok(answer)) => match split_number(&answer) {
+                Some((answered, text)) if answered == number => Ok(text.to_string()),
+                _ => {
+                    self.stop(false);
+                    Err(WorkerFault::Protocol(format!(
+                        "request {number} was answered {:?}",
+                        shortened(&answer)
+                    )))
+                }
+            },
+            Ok(Err(reason)) => {
+                self.stop(false);
+                Err(WorkerFault::Protocol(reason))
+            }
             Err(RecvTimeoutError::Timeout) => {
                 self.stop(false);
                 Err(WorkerFault::TimedOut(limit.as_secs_f64()))
@@ -193,6 +233,120 @@ impl Worker {
 impl Drop for Worker {
     fn drop(&mut self) {
         self.stop(false);
+    }
+}
+
+/// A line's number and its text: `"<number> <text>"`.
+fn split_number(line: &str) -> Option<(u64, &str)> {
+    let (number, text) = line.split_once(' ')?;
+    Some((number.parse().ok()?, text))
+}
+
+/// At most the first 200 characters of `text`, for a message.
+fn shortened(text: &str) -> String {
+    match text.char_indices().nth(200) {
+        Some((end, _)) => format!("{}…", &text[..end]),
+        None => text.to_string(),
+    }
+}
+
+/// The next line of `input` without its line end, `None` at the end of the input, or why
+/// it is not a line: longer than `limit` bytes, or not UTF-8.
+fn read_bounded_line(input: &mut impl BufRead, limit: usize) -> Result<Option<String>, String> {
+    let mut line = Vec::new();
+    let read = input
+        .by_ref()
+        .take(limit as u64 + 1)
+        .read_until(b'\n', &mut line)
+        .map_err(|error| error.to_string())?;
+    if read == 0 {
+        return Ok(None);
+    }
+    if line.last() == Some(&b'\n') {
+        line.pop();
+        if line.last() == Some(&b'\r') {
+            line.pop();
+        }
+    } else if line.len() > limit {
+        return Err(format!("an answer longer than {limit} bytes"));
+    }
+    String::from_utf8(line)
+        .map(Some)
+        .map_err(|_| "an answer that is not UTF-8 text".to_string())
+}
+
+/// The child's side of the protocol: numbered request lines in, numbered answer lines out,
+/// on descriptors of its own.
+pub struct ChildChannel {
+    requests: Box<dyn BufRead>,
+    answers: Box<dyn Write>,
+}
+
+impl ChildChannel {
+    /// Takes the protocol off the standard streams, before any FMU is loaded: the requests
+    /// are read from a duplicate of standard input and the answers written to a duplicate of
+    /// standard output, then standard input is pointed at the null device and standard
+    /// output at standard error. What an FMU prints can then never reach the parent as an
+    /// answer, nor can it read a request. (On systems without POSIX descriptors the standard
+    /// streams themselves are used.)
+    pub fn take() -> std::io::Result<ChildChannel> {
+        #[cfg(unix)]
+        {
+            use std::os::fd::AsFd;
+            let requests = std::io::stdin().as_fd().try_clone_to_owned()?;
+            let answers = std::io::stdout().as_fd().try_clone_to_owned()?;
+            let null = std::fs::File::open("/dev/null")?;
+            // SAFETY: dup2 on descriptors this process owns; 0 and 1 are replaced atomically.
+            let redirected = unsafe {
+                use std::os::fd::AsRawFd;
+                libc::dup2(null.as_raw_fd(), 0) == 0 && libc::dup2(2, 1) == 1
+            };
+            if !redirected {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(ChildChannel::new(
+                BufReader::new(std::fs::File::from(requests)),
+                std::fs::File::from(answers),
+            ))
+        }
+        #[cfg(not(unix))]
+        {
+            Ok(ChildChannel::new(
+                BufReader::new(std::io::stdin()),
+                std::io::stdout(),
+            ))
+        }
+    }
+
+    /// A channel over any reader and writer (for tests).
+    pub fn new(requests: impl BufRead + 'static, answers: impl Write + 'static) -> ChildChannel {
+        ChildChannel {
+            requests: Box::new(requests),
+            answers: Box::new(answers),
+        }
+    }
+
+    /// The next request: its number and text; `None` when the parent has closed the input.
+    pub fn next_request(&mut self) -> Option<std::io::Result<(u64, String)>> {
+        let line = match read_bounded_line(&mut self.requests, MAX_ANSWER_BYTES) {
+            Ok(Some(line)) => line,
+            Ok(None) => return None,
+            Err(reason) => return Some(Err(std::io::Error::other(reason))),
+        };
+        Some(match split_number(&line) {
+            Some((number, text)) => Ok((number, text.to_string())),
+            None => Err(std::io::Error::other(format!(
+                "a request without its number: {:?}",
+                shortened(&line)
+            ))),
+        })
+    }
+
+    /// Answers request `number` with `text` (one line; a line end in it is replaced).
+    pub fn answer(&mut self, number: u64, text: &str) -> std::io::Result<()> {
+        let text = text.replace(['\n', '\r'], " ");
+        writeln!(self.answers, "{number} {text}")?;
+        self.answers.flush()
     }
 }
 
@@ -245,5 +399,69 @@ fn describe_exit(status: std::process::ExitStatus) -> String {
     match status.code() {
         Some(code) => format!("exit code {code}"),
         None => "no exit code".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_are_read_up_to_their_limit_and_no_further() {
+        let mut input = std::io::Cursor::new(b"1 short\r\n2 a line far too long\n".to_vec());
+        assert_eq!(
+            read_bounded_line(&mut input, 12),
+            Ok(Some("1 short".into()))
+        );
+        assert_eq!(
+            read_bounded_line(&mut input, 12),
+            Err("an answer longer than 12 bytes".into())
+        );
+        let mut input = std::io::Cursor::new(b"4 ok\n".to_vec());
+        assert_eq!(read_bounded_line(&mut input, 4), Ok(Some("4 ok".into())));
+        assert_eq!(read_bounded_line(&mut input, 4), Ok(None));
+        let mut binary = std::io::Cursor::new(vec![b'1', b' ', 0xff, b'\n']);
+        assert!(read_bounded_line(&mut binary, 100).is_err());
+    }
+
+    #[test]
+    fn numbers_are_split_from_the_text() {
+        assert_eq!(split_number("17 {\"a\":1}"), Some((17, "{\"a\":1}")));
+        assert_eq!(split_number("ready"), None);
+        assert_eq!(split_number("x ready"), None);
+        assert_eq!(split_number("-1 ready"), None);
+    }
+
+    #[test]
+    fn the_child_side_reads_numbered_requests_and_numbers_its_answers() {
+        let answers = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        struct Shared(std::sync::Arc<std::sync::Mutex<Vec<u8>>>);
+        impl Write for Shared {
+            fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+                self.0.lock().unwrap().extend_from_slice(bytes);
+                Ok(bytes.len())
+            }
+            fn flush(&mut self) -> std::io::Result<()> {
+                Ok(())
+            }
+        }
+        let requests = std::io::Cursor::new(b"0 setup\n1 [1.5]\nno number\n".to_vec());
+        let mut channel = ChildChannel::new(requests, Shared(answers.clone()));
+        assert_eq!(
+            channel.next_request().unwrap().unwrap(),
+            (0, "setup".into())
+        );
+        channel.answer(0, "ready").unwrap();
+        assert_eq!(
+            channel.next_request().unwrap().unwrap(),
+            (1, "[1.5]".into())
+        );
+        channel.answer(1, "two\nlines").unwrap();
+        assert!(channel.next_request().unwrap().is_err());
+        assert!(channel.next_request().is_none());
+        assert_eq!(
+            String::from_utf8(answers.lock().unwrap().clone()).unwrap(),
+            "0 ready\n1 two lines\n"
+        );
     }
 }

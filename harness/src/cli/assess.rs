@@ -1,6 +1,7 @@
 //! `harness assess`: the ISO 2631-1 evaluation of measured or exported records (CSV or WAV),
 //! one or many, or the tasks of a working day combined into its daily exposure.
 
+use harness_core::spreadsheet_text::spreadsheet_safe;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
@@ -478,14 +479,15 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
         "caveat",
         "error",
     ])?;
+    let safe = |text: String| spreadsheet_safe(&text).into_owned();
     for outcome in outcomes {
-        let name = outcome.job.title.clone();
-        let file = outcome.job.path.display().to_string();
+        let name = safe(outcome.job.title.clone());
+        let file = safe(outcome.job.path.display().to_string());
         match &outcome.result {
             Err(error) => {
                 let mut row = vec![name, file];
                 row.extend(std::iter::repeat_n(String::new(), 16));
-                row.push(format!("{error:#}"));
+                row.push(safe(format!("{error:#}")));
                 writer.write_record(&row)?;
             }
             Ok(assessed) => {
@@ -523,7 +525,7 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
                     assessment.vdv_verdict.to_string(),
                     mtvv.to_string(),
                     crest.to_string(),
-                    assessment.caveat.clone().unwrap_or_default(),
+                    safe(assessment.caveat.clone().unwrap_or_default()),
                     String::new(),
                 ])?;
             }

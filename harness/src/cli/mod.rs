@@ -163,9 +163,9 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
         Command::Guidance(arguments) => guidance::run(arguments, &limits),
         Command::Spectrum(arguments) => spectrum::run(arguments, &limits),
         Command::Reproduce(arguments) => reproduce::run(arguments, &limits),
+        // The protocol leaves the standard streams before the FMU is loaded.
         Command::Worker => Ok(harness_core::optimize::design::serve_designs(
-            std::io::stdin().lock(),
-            std::io::stdout().lock(),
+            harness_core::simulation::sandbox::ChildChannel::take()?,
         )?),
     }
 }

@@ -19,6 +19,8 @@
  *   crash, abort, hang  fmi2DoStep dies of a segmentation fault, aborts, or never returns
  *   status-42         fmi2DoStep returns 42, which is no fmi2Status
  *   pending           fmi2DoStep returns fmi2Pending (asynchronous steps were not asked for)
+ *   chatty            fmi2DoStep prints to standard output on every step: a line that reads
+ *                     like an answer of the harness's worker protocol, numbered as one
  *   hostile-logger    fmi2DoStep logs with a NULL instance name and category, the status
  *                     fmi2Pending and then 42, a format with a %s whose argument is text
  *                     full of directives, and a %s with no argument at all, then fails
@@ -306,6 +308,11 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real st
         return fmi2Error;
     }
     const char *mode = instance->misbehaviour;
+    if (strcmp(mode, "chatty") == 0) {
+        static const char *const forged = "{\"measured\":{\"objective\":0.0,\"violation\":0.0}}";
+        printf("%ld %s\n", (long)(current / step) + 1, forged);
+        fflush(stdout);
+    }
     if (fails(instance)) {
         if (strcmp(mode, "crash-1-percent") == 0) raise(SIGSEGV);
         if (strcmp(mode, "abort-1-percent") == 0) abort();
