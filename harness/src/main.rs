@@ -12,11 +12,18 @@ use clap::Parser;
 /// The exit code after an interrupt (128 + SIGINT), as shells report it.
 const INTERRUPTED: i32 = 130;
 
+/// The exit code when an FMI call did not return within its run's time limit and the
+/// grace after it (as `timeout` reports a command it stopped).
+const HUNG: i32 = 124;
+
+/// How long past its run's time limit an FMI call may go on before the process is ended.
+const HUNG_CALL_GRACE: std::time::Duration = std::time::Duration::from_secs(2);
+
 fn main() -> ExitCode {
     let arguments = cli::Arguments::parse();
     // Every temporary folder of this run (unpacked FMUs, the child processes' folders) is
     // made inside one folder, removed at the end, on an error, and on Ctrl-C or SIGTERM.
-    let temporary = match scratch_folder() {
+    let temporary = match scratch_folder(!arguments.is_worker()) {
         Ok(folder) => folder,
         Err(error) => {
             eprintln!("error: {error:#}");
@@ -58,18 +65,34 @@ fn is_closed_pipe(payload: &(dyn std::any::Any + Send)) -> bool {
     message.contains("failed printing to stdout") && message.contains("Broken pipe")
 }
 
-/// Makes the run's temporary folder, points `TMPDIR` at it and removes it on an interrupt.
-fn scratch_folder() -> anyhow::Result<tempfile::TempDir> {
+/// Makes the run's temporary folder, points `TMPDIR` at it and removes it on an interrupt
+/// and, when `watch_calls`, when an FMI call does not return in time (the watchdog of
+/// `harness_core::fmu::watchdog` then ends the process with [`HUNG`]).
+fn scratch_folder(watch_calls: bool) -> anyhow::Result<tempfile::TempDir> {
     let folder = tempfile::Builder::new().prefix("harness-run").tempdir()?;
     let path = folder.path().to_path_buf();
     // No other thread runs yet, so changing the environment races with nothing.
     for variable in harness_core::simulation::sandbox::TEMPORARY_FOLDER_VARIABLES {
         std::env::set_var(variable, &path);
     }
+    let interrupted = path.clone();
     ctrlc::set_handler(move || {
-        let _ = std::fs::remove_dir_all(&path);
+        let _ = std::fs::remove_dir_all(&interrupted);
         eprintln!("interrupted");
         std::process::exit(INTERRUPTED);
     })?;
+    if watch_calls {
+        harness_core::fmu::watchdog::install(HUNG_CALL_GRACE, move |hung| {
+            eprintln!(
+                "error: {hung} (and {} s more): the run was stopped",
+                HUNG_CALL_GRACE.as_secs()
+            );
+            let _ = std::fs::remove_dir_all(&path);
+            // Another thread is inside the FMU: end at once, running no exit handlers
+            // (the FMU's own among them) and flushing nothing it may hold.
+            // SAFETY: `_exit` only ends the process.
+            unsafe { libc::_exit(HUNG) }
+        });
+    }
     Ok(folder)
 }

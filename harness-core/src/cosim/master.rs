@@ -191,6 +191,10 @@ impl<'a> Master<'a> {
         let run = &mut self.run;
         let system = run.system;
         let order = step_order(system, options)?;
+        // The watchdog holds each component's calls to this run's limit.
+        for participant in &run.participants {
+            participant.begin_run(self.time_limit);
+        }
         if self.used {
             for index in 0..system.components.len() {
                 run.participants[index].reset().map_err(run.fail(index))?;

@@ -12,6 +12,7 @@
 //! * After a call returns fmi2Fatal nothing is called again, `fmi2FreeInstance` included
 //!   (the standard forbids it); the instance and its callbacks are then left allocated.
 
+use super::watchdog::{Call, CallSlot};
 use std::collections::HashMap;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::mem::ManuallyDrop;
@@ -252,6 +253,8 @@ extern "C" {
 
 /// A live FMI 2.0 Co-Simulation instance.
 pub(crate) struct Instance<'a> {
+    /// The call in progress, for the watchdog.
+    watch: std::sync::Arc<CallSlot>,
     functions: &'a Functions,
     component: binding::fmi2Component,
     name: String,
@@ -278,7 +281,9 @@ impl<'a> Instance<'a> {
         name: &str,
         resource_location: &str,
         echo: bool,
+        fmu: &str,
     ) -> Result<Instance<'a>, InstantiationFailed> {
+        let watch = CallSlot::new(fmu, name);
         let failed = |reason: String| InstantiationFailed { reason };
         let c_name =
             CString::new(name).map_err(|_| failed("the instance name has a NUL".into()))?;
@@ -300,6 +305,7 @@ impl<'a> Instance<'a> {
         });
         // SAFETY: every pointer is valid for the call; the callbacks, environment and log
         // book are boxed and outlive the instance.
+        watch.enter(Call::Instantiate);
         let component = unsafe {
             (functions.instantiate)(
                 c_name.as_ptr(),
@@ -311,6 +317,7 @@ impl<'a> Instance<'a> {
                 0,
             )
         };
+        watch.leave();
         if component.is_null() {
             let reason = book
                 .take_last_error()
@@ -318,6 +325,7 @@ impl<'a> Instance<'a> {
             return Err(failed(reason));
         }
         Ok(Instance {
+            watch,
             functions,
             component,
             name: name.to_string(),
@@ -348,11 +356,17 @@ impl<'a> Instance<'a> {
     }
 
     fn call(&mut self, status: binding::fmi2Status) -> Result<(), Fault> {
+        self.watch.leave();
         let result = check(status);
         if result == Err(Fault::Fatal) {
             self.lost = true;
         }
         result
+    }
+
+    /// The watchdog's slot of this instance: a run sets its deadline there.
+    pub fn watch(&self) -> &CallSlot {
+        &self.watch
     }
 
     /// Refuses any call after fmi2Fatal.
@@ -367,6 +381,7 @@ impl<'a> Instance<'a> {
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Fault> {
         self.usable()?;
         // SAFETY: a live component.
+        self.watch.enter(Call::SetupExperiment);
         let status = unsafe {
             (self.functions.setup_experiment)(
                 self.component,
@@ -381,27 +396,31 @@ impl<'a> Instance<'a> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Fault> {
-        self.call_without_arguments(self.functions.enter_initialization_mode)
+        let function = self.functions.enter_initialization_mode;
+        self.call_without_arguments(Call::EnterInitializationMode, function)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Fault> {
-        self.call_without_arguments(self.functions.exit_initialization_mode)
+        let function = self.functions.exit_initialization_mode;
+        self.call_without_arguments(Call::ExitInitializationMode, function)
     }
 
     pub fn terminate(&mut self) -> Result<(), Fault> {
-        self.call_without_arguments(self.functions.terminate)
+        self.call_without_arguments(Call::Terminate, self.functions.terminate)
     }
 
     pub fn reset(&mut self) -> Result<(), Fault> {
-        self.call_without_arguments(self.functions.reset)
+        self.call_without_arguments(Call::Reset, self.functions.reset)
     }
 
     /// A call that takes the component alone.
     fn call_without_arguments(
         &mut self,
+        call: Call,
         function: unsafe extern "C" fn(binding::fmi2Component) -> binding::fmi2Status,
     ) -> Result<(), Fault> {
         self.usable()?;
+        self.watch.enter(call);
         // SAFETY: a live component.
         let status = unsafe { function(self.component) };
         self.call(status)
@@ -427,6 +446,7 @@ impl<'a> Instance<'a> {
     pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), Fault> {
         self.usable()?;
         // SAFETY: a live component.
+        self.watch.enter(Call::DoStep);
         let status = unsafe { (self.functions.do_step)(self.component, time, step, 1) };
         self.call(status)
     }
@@ -435,6 +455,7 @@ impl<'a> Instance<'a> {
         self.usable()?;
         let count = references.len().min(values.len());
         // SAFETY: both buffers hold `count` elements.
+        self.watch.enter(Call::GetReal);
         let status = unsafe {
             (self.functions.get_real)(
                 self.component,
@@ -450,6 +471,7 @@ impl<'a> Instance<'a> {
         self.usable()?;
         let mut value = 0;
         // SAFETY: one reference, one value.
+        self.watch.enter(Call::GetInteger);
         let status =
             unsafe { (self.functions.get_integer)(self.component, &reference, 1, &mut value) };
         self.call(status).map(|()| value)
@@ -459,6 +481,7 @@ impl<'a> Instance<'a> {
         self.usable()?;
         let mut value = 0;
         // SAFETY: one reference, one value.
+        self.watch.enter(Call::GetBoolean);
         let status =
             unsafe { (self.functions.get_boolean)(self.component, &reference, 1, &mut value) };
         self.call(status).map(|()| value != 0)
@@ -467,6 +490,7 @@ impl<'a> Instance<'a> {
     pub fn set_real(&mut self, reference: u32, value: f64) -> Result<(), Fault> {
         self.usable()?;
         // SAFETY: one reference, one value.
+        self.watch.enter(Call::SetReal);
         let status = unsafe { (self.functions.set_real)(self.component, &reference, 1, &value) };
         self.call(status)
     }
@@ -474,6 +498,7 @@ impl<'a> Instance<'a> {
     pub fn set_integer(&mut self, reference: u32, value: i32) -> Result<(), Fault> {
         self.usable()?;
         // SAFETY: one reference, one value.
+        self.watch.enter(Call::SetInteger);
         let status = unsafe { (self.functions.set_integer)(self.component, &reference, 1, &value) };
         self.call(status)
     }
@@ -482,6 +507,7 @@ impl<'a> Instance<'a> {
         self.usable()?;
         let value = i32::from(value);
         // SAFETY: one reference, one value.
+        self.watch.enter(Call::SetBoolean);
         let status = unsafe { (self.functions.set_boolean)(self.component, &reference, 1, &value) };
         self.call(status)
     }
@@ -490,6 +516,7 @@ impl<'a> Instance<'a> {
         self.usable()?;
         let pointer = value.as_ptr();
         // SAFETY: one reference, one NUL-terminated string, alive for the call.
+        self.watch.enter(Call::SetString);
         let status =
             unsafe { (self.functions.set_string)(self.component, &reference, 1, &pointer) };
         self.call(status)
@@ -527,6 +554,7 @@ impl<'a> Instance<'a> {
         }
         let mut value = T::default();
         // SAFETY: a live component and one value.
+        self.watch.enter(Call::GetStatus);
         let status = unsafe { function(self.component, kind, &mut value) };
         self.call(status).ok().map(|()| value)
     }
@@ -541,12 +569,14 @@ impl Drop for Instance<'_> {
         }
         // SAFETY: a live component, freed once; nothing uses it afterwards. The callbacks
         // are dropped once, after the FMU has let go of them.
+        self.watch.enter(Call::FreeInstance);
         unsafe {
             (self.functions.free_instance)(self.component);
             ManuallyDrop::drop(&mut self.callbacks);
             ManuallyDrop::drop(&mut self.environment);
             ManuallyDrop::drop(&mut self.book);
         }
+        self.watch.leave();
     }
 }
 

@@ -16,6 +16,7 @@ pub mod participant;
 pub mod session;
 pub mod stepping;
 pub mod unpack;
+pub mod watchdog;
 
 pub use archive::{binary_platforms, describe, open, open_with, Fmu};
 pub use assignment::{find_variable, Assignment, Value};

@@ -23,6 +23,7 @@ impl<'a> Participant<'a> {
             name,
             &fmu.resource_location,
             false,
+            &fmu.path.display().to_string(),
         )
         .map_err(|failure| FmuError::call(&fmu.path, "fmi2Instantiate", None, failure.reason))?;
         Ok(Participant { fmu, instance })
@@ -30,6 +31,12 @@ impl<'a> Participant<'a> {
 
     pub fn fmu(&self) -> &'a Fmu {
         self.fmu
+    }
+
+    /// A run with time limit `limit` begins: the watchdog ([`super::watchdog`]) holds the
+    /// calls from now on to it.
+    pub fn begin_run(&self, limit: Option<std::time::Duration>) {
+        self.instance.watch().begin_run(limit);
     }
 
     /// The error of `call` at `time` that returned `fault`, with the FMU's own last message

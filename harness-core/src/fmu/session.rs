@@ -236,6 +236,8 @@ impl<'a> Session<'a> {
                 "the instance returned fmi2Fatal earlier and may not be called again",
             ));
         }
+        // The watchdog holds this run's calls to its limit, from the reset on.
+        self.participant.begin_run(self.time_limit);
         if self.used {
             self.participant.reset()?;
         }

@@ -9,7 +9,7 @@ use harness_core::cosim::{self, Algorithm, Endpoint, Options};
 use harness_core::fmu::{ArchiveLimits, Experiment};
 use harness_core::iso2631::Axis;
 use harness_core::simulation::rated_run::{run_rated, RatedOutput};
-use harness_core::simulation::SystemSimulation;
+use harness_core::simulation::{Simulation, SystemSimulation};
 use serde::Serialize;
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -64,6 +64,13 @@ pub struct CosimArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Stop the run when it has taken this much wall-clock time, s.
+    #[arg(long, value_name = "SECONDS", value_parser = super::positive_seconds)]
+    timeout: Option<f64>,
+    /// Run the whole system in a child process, so that a crash, an abort or a hang of a
+    /// component is an error of this run (for FMUs you do not trust).
+    #[arg(long)]
+    isolate: bool,
 }
 
 #[derive(Serialize)]
@@ -169,6 +176,9 @@ fn options(arguments: &CosimArguments, system: &cosim::System) -> Result<Options
 }
 
 pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
+    if arguments.isolate {
+        return super::rerun_isolated(&arguments.system, arguments.timeout);
+    }
     let mut system = cosim::load(&arguments.system, limits)?;
     for text in &arguments.set {
         system
@@ -212,6 +222,7 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
     let step = options.experiment.step_size;
     let experiment = options.experiment;
     let mut simulation = SystemSimulation::new(&system, options.clone(), &names)?;
+    simulation.set_time_limit(arguments.timeout.map(std::time::Duration::from_secs_f64));
     let run = run_rated(
         &mut simulation,
         &[],

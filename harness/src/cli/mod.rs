@@ -30,6 +30,13 @@ pub struct Arguments {
     limits: LimitArguments,
 }
 
+impl Arguments {
+    /// Whether this is the hidden design worker (whose parent watches its time itself).
+    pub fn is_worker(&self) -> bool {
+        matches!(self.command, Command::Worker)
+    }
+}
+
 /// Bounds on what an `.fmu` may unpack to; the defaults are far above any real FMU.
 #[derive(Debug, Clone, clap::Args)]
 #[command(next_help_heading = "Limits on FMU archives")]
@@ -303,6 +310,27 @@ pub fn positive_seconds(text: &str) -> Result<f64, String> {
         Ok(seconds)
     } else {
         Err(format!("{text} s must be finite and above zero"))
+    }
+}
+
+/// Runs this same command without `--isolate` in a child process: its outputs are the
+/// child's; its death by a signal, or its overrunning `timeout` (s), is this run's error,
+/// named after `subject` (the FMU or the system).
+pub fn rerun_isolated(subject: &std::path::Path, timeout: Option<f64>) -> anyhow::Result<()> {
+    let command = harness_core::simulation::sandbox::WorkerCommand {
+        program: std::env::current_exe()?,
+        arguments: std::env::args_os()
+            .skip(1)
+            .filter(|argument| argument != "--isolate")
+            .collect(),
+    };
+    // The child enforces the time limit between steps, and its watchdog a call that does
+    // not return; this one catches the child itself not ending.
+    let limit = timeout.map(|seconds| std::time::Duration::from_secs_f64(seconds + 1.0));
+    match harness_core::simulation::sandbox::run_to_end(&command, limit) {
+        Ok(0) => Ok(()),
+        Ok(code) => std::process::exit(code),
+        Err(fault) => anyhow::bail!("{}: {fault}", subject.display()),
     }
 }
 

@@ -5,7 +5,7 @@
 use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use harness_core::fmu::{Assignment, Experiment, Session};
 use harness_core::iso2631::Axis;
@@ -113,7 +113,7 @@ fn rated_outputs(
 pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu.clone())?;
     if arguments.isolate {
-        return run_isolated(&path, &arguments);
+        return super::rerun_isolated(&path, arguments.timeout);
     }
     let fmu = harness_core::fmu::open_with(&path, limits)?;
     let assignments = Assignment::parse_all(&fmu.info, &arguments.set)?;
@@ -221,26 +221,4 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         assessment.as_ref(),
     );
     Ok(())
-}
-
-/// Runs this same command without `--isolate` in a child process: its outputs are the
-/// child's; its death by a signal, or its overrunning `--timeout`, is this run's error.
-fn run_isolated(path: &std::path::Path, arguments: &SimulateArguments) -> Result<()> {
-    let command = harness_core::simulation::sandbox::WorkerCommand {
-        program: std::env::current_exe()?,
-        arguments: std::env::args_os()
-            .skip(1)
-            .filter(|argument| argument != "--isolate")
-            .collect(),
-    };
-    // The child enforces the time limit between steps; this one catches a call that never
-    // returns.
-    let limit = arguments
-        .timeout
-        .map(|seconds| std::time::Duration::from_secs_f64(seconds + 1.0));
-    match harness_core::simulation::sandbox::run_to_end(&command, limit) {
-        Ok(0) => Ok(()),
-        Ok(code) => std::process::exit(code),
-        Err(fault) => bail!("{}: {fault}", path.display()),
-    }
 }

@@ -1,0 +1,137 @@
+//! A call that never returns, without `--isolate`: the watchdog ends the process within the
+//! run's `--timeout` plus its grace (2 s), exit code 124, with a message naming the FMU and
+//! the call, and nothing left in the temporary folder. For `simulate`, `optimize` and
+//! `cosim` alike; `cosim --isolate` ends the same hang as an error of the run.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+/// One generous limit on each whole probe: the hangs would otherwise last for ever.
+const PROBE_LIMIT: Duration = Duration::from_secs(60);
+
+/// Runs the harness with `arguments`, the Oscillator misbehaving as `misbehaviour`, in a
+/// temporary folder of its own; returns the exit code, the standard error and how long it
+/// took, after checking that nothing is left behind.
+fn run(arguments: &[&str], misbehaviour: &str) -> (Option<i32>, String, Duration) {
+    let temporary = tempfile::tempdir().unwrap();
+    let started = Instant::now();
+    let output = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(arguments)
+        .env("TMPDIR", temporary.path())
+        .env("OSCILLATOR_MISBEHAVIOUR", misbehaviour)
+        .output()
+        .unwrap();
+    let elapsed = started.elapsed();
+    assert!(elapsed < PROBE_LIMIT, "{arguments:?} took {elapsed:?}");
+    let left = common::entries_left(temporary.path());
+    assert!(left.is_empty(), "{arguments:?} left {left:?}");
+    (
+        output.status.code(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+        elapsed,
+    )
+}
+
+/// A system of one Oscillator, in `folder`.
+fn system_of_one(folder: &Path, fmu: &Path) -> PathBuf {
+    let system = folder.join("system");
+    std::fs::create_dir_all(system.join("resources")).unwrap();
+    std::fs::copy(fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    let template =
+        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
+            .unwrap();
+    let ssd = template
+        .replace("COMPONENT", "oscillator")
+        .replace("SOURCE", "resources/Oscillator.fmu")
+        .replace("PARAMETERS", "");
+    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    system
+}
+
+fn assert_ended_by_the_watchdog(what: &str, outcome: (Option<i32>, String, Duration)) {
+    let (code, stderr, elapsed) = outcome;
+    assert_eq!(code, Some(124), "{what}: {stderr}");
+    assert!(
+        stderr.contains("Oscillator.fmu")
+            && stderr.contains("fmi2DoStep did not return within the run's time limit of 1 s"),
+        "{what}: {stderr}"
+    );
+    eprintln!("{what}: ended after {elapsed:?}");
+}
+
+#[test]
+fn simulate_ends_a_call_that_never_returns() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let fmu = fmu.to_str().unwrap();
+    let outcome = run(&["simulate", fmu, "--timeout", "1"], "hang");
+    assert_ended_by_the_watchdog("simulate", outcome);
+}
+
+#[test]
+fn optimize_ends_a_design_whose_call_never_returns() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let arguments = [
+        "optimize",
+        fmu.to_str().unwrap(),
+        "--var",
+        "damping=1:40",
+        "--var",
+        "mass=1:4",
+        "--output",
+        "position",
+        "--population",
+        "30",
+        "--generations",
+        "20",
+        "--stop",
+        "2",
+        "--step",
+        "0.01",
+        "--timeout",
+        "1",
+    ];
+    assert_ended_by_the_watchdog("optimize", run(&arguments, "hang-1-percent"));
+}
+
+#[test]
+fn cosim_ends_a_component_whose_call_never_returns_and_isolated_it_is_an_error() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let system = system_of_one(folder.path(), &fmu);
+    let system = system.to_str().unwrap();
+    let arguments = ["cosim", system, "--step", "0.01", "--timeout", "1"];
+    assert_ended_by_the_watchdog("cosim", run(&arguments, "hang"));
+    // In a child process the hang is this run's error, within the limit and a second.
+    let (code, stderr, elapsed) = run(
+        &[
+            "cosim",
+            system,
+            "--step",
+            "0.01",
+            "--timeout",
+            "1",
+            "--isolate",
+        ],
+        "hang",
+    );
+    assert_ne!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("system") && (stderr.contains("did not finish") || stderr.contains("124")),
+        "{stderr}"
+    );
+    eprintln!("cosim --isolate: ended after {elapsed:?}");
+    // A crash or an abort of a component in the child is this run's error too.
+    for (misbehaviour, signal) in [("crash", "SIGSEGV"), ("abort", "SIGABRT")] {
+        let (code, stderr, _) = run(
+            &["cosim", system, "--step", "0.01", "--isolate"],
+            misbehaviour,
+        );
+        assert_eq!(code, Some(1), "{misbehaviour}: {stderr}");
+        assert!(stderr.contains(signal), "{misbehaviour}: {stderr}");
+    }
+}
