@@ -234,3 +234,88 @@ fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
     let left = common::entries_left(temporary.path());
     assert!(left.is_empty(), "left {left:?}");
 }
+
+/// `optimize SYSTEM --isolate`: each worker child runs the whole system. A component that
+/// crashes, aborts or hangs for 1 % of the designs fails those designs alone (a hang at the
+/// design's time limit), the run finds the clean run's optimum and leaves nothing behind.
+#[test]
+fn an_isolated_system_optimisation_survives_its_components_crashing_aborting_and_hanging() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let system = folder.path().join("system");
+    std::fs::create_dir_all(system.join("resources")).unwrap();
+    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    let template =
+        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
+            .unwrap();
+    let ssd = template
+        .replace("COMPONENT", "oscillator")
+        .replace("SOURCE", "resources/Oscillator.fmu")
+        .replace("PARAMETERS", "");
+    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    let run = |misbehaviour: Option<&str>, extra: &[&str]| -> serde_json::Value {
+        let options = "--var oscillator.damping=1:40 --var oscillator.mass=1:4 \
+                       --output oscillator.position --objective raw --population 30 \
+                       --generations 20 --stop 2 --step 0.01 --threads 2 --json";
+        let temporary = tempfile::tempdir().unwrap();
+        let mut command = Command::new(env!("CARGO_BIN_EXE_harness"));
+        command
+            .arg("optimize")
+            .arg(&system)
+            .args(options.split_whitespace())
+            .args(extra)
+            .env("TMPDIR", temporary.path());
+        match misbehaviour {
+            Some(value) => command.env("OSCILLATOR_MISBEHAVIOUR", value),
+            None => command.env_remove("OSCILLATOR_MISBEHAVIOUR"),
+        };
+        let output = command.output().expect("running the harness");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(output.status.success(), "{misbehaviour:?}: {stderr}");
+        let left = common::entries_left(temporary.path());
+        assert!(left.is_empty(), "{misbehaviour:?} left {left:?}");
+        serde_json::from_slice(&output.stdout).unwrap()
+    };
+    let clean = run(None, &[]);
+    let (clean_objective, clean_values) = best(&clean);
+    let isolated = run(None, &["--isolate"]);
+    assert_eq!(best(&isolated).0.to_bits(), clean_objective.to_bits());
+    for (misbehaviour, options, expected) in [
+        ("crash-1-percent", &["--isolate"][..], "SIGSEGV"),
+        ("abort-1-percent", &["--isolate"][..], "SIGABRT"),
+        (
+            "hang-1-percent",
+            &["--isolate", "--timeout", "5"][..],
+            "did not finish within",
+        ),
+    ] {
+        let report = run(Some(misbehaviour), options);
+        let failed = report["failed_designs"].as_array().unwrap();
+        assert!(!failed.is_empty(), "{misbehaviour}");
+        for design in failed {
+            let reason = design["reason"].as_str().unwrap();
+            assert!(reason.contains(expected), "{misbehaviour}: {reason}");
+            let values: Vec<f64> = design["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|value| value.as_f64().unwrap())
+                .collect();
+            assert!(
+                oscillator_fails(values[0], values[1]),
+                "{misbehaviour}: {values:?}"
+            );
+        }
+        let (objective, values) = best(&report);
+        assert!(
+            (objective - clean_objective).abs() <= 1e-3 * clean_objective,
+            "{misbehaviour}: {objective} against {clean_objective}"
+        );
+        for (value, clean) in values.iter().zip(&clean_values) {
+            assert!(
+                (value - clean).abs() <= 0.02 * clean,
+                "{misbehaviour}: {values:?}"
+            );
+        }
+    }
+}

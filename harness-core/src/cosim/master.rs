@@ -32,7 +32,7 @@ use crate::fmu::{
 use super::system::{Endpoint, Link, System};
 
 /// The order of the components' steps within a communication step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Algorithm {
     Jacobi,
     GaussSeidel,

@@ -63,13 +63,33 @@ pub struct OptimizeSettings {
     pub isolation: Option<WorkerCommand>,
 }
 
-/// The first line a design worker reads: which FMU, within which limits, for which
-/// optimisation.
+/// The first line a design worker reads: which FMU or system, within which limits, for
+/// which optimisation.
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct WorkerSetup {
-    pub fmu: std::path::PathBuf,
+    pub model: WorkerModel,
     pub limits: crate::fmu::ArchiveLimits,
     pub settings: OptimizeSettings,
+}
+
+/// What a design worker simulates.
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WorkerModel {
+    /// One FMU (its absolute path).
+    Fmu { path: std::path::PathBuf },
+    /// A system (the absolute path of its `.ssp`, folder or `.ssd`) and how its master runs.
+    System {
+        path: std::path::PathBuf,
+        algorithm: cosim::Algorithm,
+        order: Option<Vec<usize>>,
+    },
+}
+
+/// What a design worker has opened.
+enum Opened {
+    Fmu(Box<Fmu>),
+    System(Box<System>, cosim::Algorithm, Option<Vec<usize>>),
 }
 
 /// The child's side of isolated evaluation: reads a [`WorkerSetup`] line, answers `ready`
@@ -91,16 +111,31 @@ pub fn serve_designs(mut channel: ChildChannel) -> Result<(), DesignError> {
     let prepared = (|| {
         let setup: WorkerSetup =
             serde_json::from_str(&setup).map_err(|error| format!("a bad set-up line: {error}"))?;
-        let fmu = crate::fmu::open_with(&setup.fmu, &setup.limits).map_err(|e| e.to_string())?;
-        Ok::<_, String>((fmu, setup.settings))
+        let opened = match setup.model {
+            WorkerModel::Fmu { path } => Opened::Fmu(Box::new(
+                crate::fmu::open_with(&path, &setup.limits).map_err(|e| e.to_string())?,
+            )),
+            WorkerModel::System {
+                path,
+                algorithm,
+                order,
+            } => Opened::System(
+                Box::new(cosim::load(&path, &setup.limits).map_err(|e| e.to_string())?),
+                algorithm,
+                order,
+            ),
+        };
+        Ok::<_, String>((opened, setup.settings))
     })();
-    let (fmu, settings) = match prepared {
+    let (opened, settings) = match prepared {
         Ok(prepared) => prepared,
         Err(reason) => return answer(&mut channel, setup_number, &failed(reason)).map_err(io),
     };
-    let spec_and_variables = settings
-        .spec(&fmu)
-        .and_then(|spec| Ok((spec, settings.variables()?)));
+    let spec_and_variables = match &opened {
+        Opened::Fmu(fmu) => settings.spec(fmu),
+        Opened::System(system, ..) => settings.system_spec(system),
+    }
+    .and_then(|spec| Ok((spec, settings.variables()?)));
     let (spec, variables) = match spec_and_variables {
         Ok(prepared) => prepared,
         Err(error) => {
@@ -108,7 +143,21 @@ pub fn serve_designs(mut channel: ChildChannel) -> Result<(), DesignError> {
         }
     };
     let failures = FailureLog::default();
-    let mut evaluator = match DesignEvaluator::new(&fmu, &spec, &variables) {
+    let evaluator = match &opened {
+        Opened::Fmu(fmu) => DesignEvaluator::new(fmu, &spec, &variables),
+        Opened::System(system, algorithm, order) => DesignEvaluator::for_system(
+            system,
+            cosim::Options {
+                experiment: spec.experiment,
+                algorithm: *algorithm,
+                order: order.clone(),
+            },
+            &spec,
+            &variables,
+            &settings.set,
+        ),
+    };
+    let mut evaluator = match evaluator {
         Ok(evaluator) => evaluator.tolerating_failures(&failures),
         Err(error) => {
             return answer(&mut channel, setup_number, &failed(error.to_string())).map_err(io)
@@ -281,11 +330,20 @@ fn isolated_answer_limit(settings: &OptimizeSettings) -> Duration {
     )
 }
 
+/// `path` made absolute (a worker may start elsewhere), or as it is.
+fn absolute(path: &Path) -> std::path::PathBuf {
+    std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
+}
+
 /// The set-up line of this optimisation's design workers.
-fn worker_setup(fmu: &Fmu, settings: &OptimizeSettings) -> Result<String, DesignError> {
+fn worker_setup(
+    model: WorkerModel,
+    limits: crate::fmu::ArchiveLimits,
+    settings: &OptimizeSettings,
+) -> Result<String, DesignError> {
     let setup = WorkerSetup {
-        fmu: std::path::absolute(&fmu.path).unwrap_or_else(|_| fmu.path.clone()),
-        limits: fmu.limits,
+        model,
+        limits,
         settings: settings.clone(),
     };
     serde_json::to_string(&setup).map_err(|error| DesignError::Run(error.to_string()))
@@ -358,10 +416,25 @@ impl<'a> Target<'a> {
     /// The set-up line of the design workers in child processes.
     fn worker_setup(&self, settings: &OptimizeSettings) -> Result<String, DesignError> {
         match self {
-            Target::Fmu(fmu) => worker_setup(fmu, settings),
-            Target::System { .. } => Err(DesignError::Settings(
-                "isolation in child processes is for single FMUs, not systems".into(),
-            )),
+            Target::Fmu(fmu) => worker_setup(
+                WorkerModel::Fmu {
+                    path: absolute(&fmu.path),
+                },
+                fmu.limits,
+                settings,
+            ),
+            Target::System { system, options } => worker_setup(
+                WorkerModel::System {
+                    path: absolute(&system.package.path),
+                    algorithm: options.algorithm,
+                    order: options.order.clone(),
+                },
+                system
+                    .components
+                    .first()
+                    .map_or_else(Default::default, |component| component.fmu.limits),
+                settings,
+            ),
         }
     }
 }
@@ -377,7 +450,8 @@ pub fn optimize(
 }
 
 /// The GA over a system's parameters: every name is `COMPONENT.NAME`, and `settings.set`
-/// holds further `COMPONENT.NAME=VALUE`s. Isolation in child processes is for single FMUs.
+/// holds further `COMPONENT.NAME=VALUE`s; with isolation each worker child runs the whole
+/// system.
 pub fn optimize_system(
     system: &System,
     options: &cosim::Options,

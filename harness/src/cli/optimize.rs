@@ -83,8 +83,9 @@ pub struct DesignArguments {
     /// is scored infeasible).
     #[arg(long, value_name = "SECONDS", default_value_t = 60.0, value_parser = super::positive_seconds)]
     pub timeout: f64,
-    /// Run the FMU in child processes (one per thread), so that a design crashing, aborting
-    /// or hanging its FMU fails alone (for FMUs you do not trust; costs a round trip per design).
+    /// Run the FMU, or the whole system, in child processes (one per thread), so that a design
+    /// crashing, aborting or hanging an FMU fails alone (for FMUs you do not trust; costs a
+    /// round trip per design).
     #[arg(long)]
     pub isolate: bool,
 }
@@ -211,15 +212,17 @@ impl DesignArguments {
                 self.objective
             );
         }
-        if self.isolate {
-            anyhow::bail!("--isolate is for single FMUs, not systems");
-        }
         let axes = if self.objective.is_multi_axis() {
             axes
         } else {
             Vec::new()
         };
-        Ok(self.with(self.variables.clone(), output, axes, None))
+        let isolation = if self.isolate {
+            Some(super::worker_command()?)
+        } else {
+            None
+        };
+        Ok(self.with(self.variables.clone(), output, axes, isolation))
     }
 
     /// The settings with these arguments' GA options, constraints and run.
