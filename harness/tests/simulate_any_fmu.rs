@@ -112,3 +112,64 @@ fn the_seat_fmu_marks_its_seat_acceleration_for_rating() {
     assert_eq!(report["output"], "seat_acceleration");
     assert!(report["assessment"]["axes"]["z"]["a_w"].as_f64().unwrap() > 0.0);
 }
+
+/// An output beyond the magnitude the VDV can hold (1e60) is not rated, with a warning that
+/// says why: no `inf` or `null` reaches the report. For `simulate` and for `cosim`.
+#[test]
+fn an_output_too_large_to_rate_is_a_warning_not_an_infinite_vdv() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    // Released from 1e70 m, the mass accelerates at 4e72 m/s².
+    let (ok, stdout, stderr) = common::harness(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--output",
+        "acceleration",
+        "--step",
+        "0.001",
+        "--set",
+        "position0=1e70",
+        "--json",
+    ]);
+    assert!(ok, "{stderr}");
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(report["assessment"].is_null(), "{report}");
+    let warning = report["warning"].as_str().unwrap();
+    assert!(
+        warning.contains("beyond the magnitude of 1e60"),
+        "{warning}"
+    );
+    assert!(!stdout.contains("inf"), "{stdout}");
+
+    let system = folder.path().join("system");
+    std::fs::create_dir_all(system.join("resources")).unwrap();
+    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    let template =
+        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
+            .unwrap();
+    let ssd = template
+        .replace("COMPONENT", "oscillator")
+        .replace("SOURCE", "resources/Oscillator.fmu")
+        .replace(
+            "PARAMETERS",
+            r#"<ssv:Parameter name="position0"><ssv:Real value="1e70"/></ssv:Parameter>"#,
+        );
+    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    let (ok, stdout, stderr) = common::harness(&[
+        "cosim",
+        system.to_str().unwrap(),
+        "--output",
+        "oscillator.acceleration",
+        "--step",
+        "0.001",
+        "--json",
+    ]);
+    assert!(ok, "{stderr}");
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(report["assessment"].is_null(), "{report}");
+    let warning = report["warning"].as_str().unwrap();
+    assert!(
+        warning.contains("beyond the magnitude of 1e60"),
+        "{warning}"
+    );
+}

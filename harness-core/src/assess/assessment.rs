@@ -350,7 +350,8 @@ impl StreamedAxis {
 
     /// The next sample.
     pub fn push(&mut self, sample: f64) -> Result<(), StreamedAssessError> {
-        if !sample.is_finite() && self.non_finite.is_none() {
+        let unusable = sample.is_nan() || sample.abs() > crate::iso2631::MAX_SAMPLE_MAGNITUDE;
+        if unusable && self.non_finite.is_none() {
             self.non_finite = Some((self.count, sample));
         }
         self.sum += sample;
@@ -381,7 +382,12 @@ impl StreamedAxis {
         mut self,
     ) -> Result<(Axis, String, AxisSummary, Option<AxisFigures>), StreamedAssessError> {
         if let Some((index, value)) = self.non_finite {
-            return Err(Iso2631Error::NonFiniteSample { index, value }.into());
+            let error = if value.is_finite() {
+                Iso2631Error::SampleTooLarge { index, value }
+            } else {
+                Iso2631Error::NonFiniteSample { index, value }
+            };
+            return Err(error.into());
         }
         let figures = std::mem::replace(&mut self.figures, FigureState::Off);
         let pending = matches!(figures, FigureState::Pending);

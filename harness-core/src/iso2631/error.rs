@@ -57,6 +57,18 @@ pub enum Iso2631Error {
         value: f64,
     },
 
+    /// An input sample is larger than [`MAX_SAMPLE_MAGNITUDE`].
+    #[error(
+        "sample {index} is {value:e}, beyond the magnitude of {MAX_SAMPLE_MAGNITUDE:e} whose \
+         fourth power the VDV can hold"
+    )]
+    SampleTooLarge {
+        /// Position of the first offending sample.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+
     /// The running-r.m.s. integration time is not a finite positive number.
     #[error("integration time must be finite and positive, got {0} s")]
     InvalidIntegrationTime(f64),
@@ -108,14 +120,30 @@ impl From<InvalidSampleRate> for Iso2631Error {
     }
 }
 
-/// Checks that every sample is finite.
+/// The largest magnitude of a sample that is evaluated: its fourth power (in the VDV), summed
+/// over any record, stays finite.
+pub const MAX_SAMPLE_MAGNITUDE: f64 = 1e60;
+
+/// Checks that every sample is finite and at most [`MAX_SAMPLE_MAGNITUDE`].
 pub(crate) fn check_finite(samples: &[f64]) -> Result<(), Iso2631Error> {
-    match samples.iter().position(|x| !x.is_finite()) {
-        Some(index) => Err(Iso2631Error::NonFiniteSample {
-            index,
-            value: samples[index],
-        }),
+    match samples.iter().position(|x| !sample_is_usable(*x)) {
+        Some(index) => Err(unusable_sample(index, samples[index])),
         None => Ok(()),
+    }
+}
+
+/// Whether a sample can be evaluated: finite and at most [`MAX_SAMPLE_MAGNITUDE`].
+#[inline]
+pub(crate) fn sample_is_usable(value: f64) -> bool {
+    value.abs() <= MAX_SAMPLE_MAGNITUDE
+}
+
+/// The error of sample `index`, `value`, which is not usable.
+pub(crate) fn unusable_sample(index: usize, value: f64) -> Iso2631Error {
+    if value.is_finite() {
+        Iso2631Error::SampleTooLarge { index, value }
+    } else {
+        Iso2631Error::NonFiniteSample { index, value }
     }
 }
 

@@ -90,7 +90,7 @@ pub mod weighting;
 pub use accumulator::AxisAccumulator;
 pub use axes::{dominant_axis, vector_sum, Axis, SEATED_COMFORT_FACTORS, SEATED_HEALTH_FACTORS};
 pub use comfort::{comfort_label, comfort_reactions, ComfortReaction};
-pub use error::Iso2631Error;
+pub use error::{Iso2631Error, MAX_SAMPLE_MAGNITUDE};
 pub use exposure::{
     assess_daily_exposure, daily_exposure, daily_exposure_seated, eu_verdict_a8, eu_verdict_vdv,
     exposure_vdv, DailyExposure, EuVerdict, EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV,

@@ -9,7 +9,7 @@ use super::layout;
 
 /// The largest magnitude a record may hold: the VDV sums fourth powers, which overflow
 /// beyond about 1e77; no acceleration, time or meter reading comes near this.
-pub const MAX_MAGNITUDE: f64 = 1e60;
+pub const MAX_MAGNITUDE: f64 = crate::iso2631::MAX_SAMPLE_MAGNITUDE;
 
 /// Longest excerpt of a field quoted in an error (a field that runs on for lines is most
 /// likely an unclosed quote, which would otherwise put the rest of the file in the message).

@@ -10,6 +10,7 @@
 
 use std::path::Path;
 
+use crate::record::delimited::MAX_MAGNITUDE;
 use crate::record::layout::{acceleration_factor, KNOWN_ACCELERATION_UNITS};
 use crate::record::{RecordError, RecordShape, MINIMUM_SAMPLES};
 
@@ -138,6 +139,17 @@ pub fn scan_wav<E: From<RecordError>>(
             channel = 0;
             for ((value, &index), scale) in values.iter_mut().zip(&wanted).zip(&scale) {
                 *value = frame[index] * scale;
+                // A float file may hold any value, and the calibration multiplies it: held
+                // to the CSV reader's limit, so that the VDV's fourth power stays finite.
+                if !value.is_finite() || value.abs() > MAX_MAGNITUDE {
+                    return Err(failed(format!(
+                        "sample {samples}, channel {}: {value:e} m/s² after the calibration \
+                         (magnitudes up to {MAX_MAGNITUDE:e} m/s² are read: the fourth power in \
+                         the VDV must stay finite)",
+                        index + 1
+                    ))
+                    .into());
+                }
             }
             row(samples as f64 / rate, &values)?;
             samples += 1;
@@ -232,6 +244,59 @@ mod tests {
         assert_eq!(rows[7].1[0], -g);
         assert_eq!(rows[7].1[1], 700.0 / 32768.0 * 2.0 * g);
         assert_eq!(rows[7].0, 0.007);
+    }
+
+    #[test]
+    fn a_sample_too_large_after_its_calibration_is_refused_naming_it() {
+        let folder = tempfile::tempdir().unwrap();
+        let write = |name: &str, odd: f32| {
+            let path = folder.path().join(name);
+            let spec = hound::WavSpec {
+                channels: 1,
+                sample_rate: 1000,
+                bits_per_sample: 32,
+                sample_format: hound::SampleFormat::Float,
+            };
+            let mut writer = hound::WavWriter::create(&path, spec).unwrap();
+            for n in 0..200 {
+                writer
+                    .write_sample(if n == 150 { odd } else { 0.5f32 })
+                    .unwrap();
+            }
+            writer.finalize().unwrap();
+            path
+        };
+        let scan = |path: &Path, calibration: f64| {
+            let options = WavOptions {
+                calibration: vec![calibration],
+                unit: None,
+            };
+            scan_wav(path, &options, &["1".into()], |_, _| {
+                Ok::<(), RecordError>(())
+            })
+            .map_err(|error| error.to_string())
+        };
+        let large = write("large.wav", 1e20);
+        // 1e20 × 1e50 m/s²: beyond the limit at sample 150, not before.
+        let error = scan(&large, 1e50).unwrap_err();
+        assert!(
+            error.contains("large.wav")
+                && error.contains("sample 150")
+                && error.contains("e70 m/s²"),
+            "{error}"
+        );
+        assert!(scan(&large, 1.0).is_ok());
+        // A calibration so large that every sample is beyond it: refused at the first.
+        let error = scan(&large, 1e300).unwrap_err();
+        assert!(error.contains("sample 0"), "{error}");
+        // Float files can hold an infinity or NaN.
+        for (name, odd) in [("inf.wav", f32::INFINITY), ("nan.wav", f32::NAN)] {
+            let error = scan(&write(name, odd), 1.0).unwrap_err();
+            assert!(
+                error.contains(name) && error.contains("sample 150"),
+                "{error}"
+            );
+        }
     }
 
     #[test]

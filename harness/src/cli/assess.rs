@@ -377,6 +377,25 @@ fn folder_name(title: &str) -> String {
         .collect()
 }
 
+/// The figure folders' names of records titled `titles`, in their order: each title's
+/// [`folder_name`], with `-2`, `-3`, … after a name an earlier record already has, so that
+/// two records whose names differ only in replaced characters never share a folder.
+fn distinct_folder_names<'t>(titles: impl Iterator<Item = &'t str>) -> Vec<String> {
+    let mut taken = std::collections::HashSet::new();
+    titles
+        .map(|title| {
+            let base = folder_name(title);
+            let mut name = base.clone();
+            let mut number = 1;
+            while !taken.insert(name.to_lowercase()) {
+                number += 1;
+                name = format!("{base}-{number}");
+            }
+            name
+        })
+        .collect()
+}
+
 /// The summary CSV, the figures and the report, all written together, atomically.
 fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
     let Results {
@@ -399,7 +418,9 @@ fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
         files.add(path, summary_csv(outcomes)?.as_bytes())?;
     }
     if let Some(folder) = &arguments.plot {
-        for outcome in outcomes {
+        let names =
+            distinct_folder_names(outcomes.iter().map(|outcome| outcome.job.title.as_str()));
+        for (outcome, name) in outcomes.iter().zip(&names) {
             let Ok(assessed) = &outcome.result else {
                 continue;
             };
@@ -409,7 +430,7 @@ fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
             let target = if single {
                 folder.clone()
             } else {
-                folder.join(folder_name(&outcome.job.title))
+                folder.join(name)
             };
             stage_figure_files(figures, &target, &mut files)?;
         }
@@ -622,6 +643,21 @@ fn print_results(arguments: &AssessArguments, results: &Results) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn records_whose_names_differ_in_replaced_characters_get_folders_of_their_own() {
+        let names = distinct_folder_names(
+            [
+                "day/a b.csv",
+                "day/a_b.csv",
+                "day/a?b.csv",
+                "day/A_B.wav",
+                "day/c.csv",
+            ]
+            .into_iter(),
+        );
+        assert_eq!(names, ["a_b", "a_b-2", "a_b-3", "A_B-4", "c"]);
+    }
 
     #[test]
     fn tasks_are_name_file_hours() {
