@@ -21,8 +21,22 @@ pub fn write_atomically_with(
     Ok(())
 }
 
+/// The process's umask, read from `/proc/self/status` (setting and restoring it would race
+/// with other threads creating files); the common 022 where it cannot be read.
+#[cfg(unix)]
+fn umask() -> u32 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|status| {
+            let line = status.lines().find(|line| line.starts_with("Umask:"))?;
+            u32::from_str_radix(line.trim_start_matches("Umask:").trim(), 8).ok()
+        })
+        .unwrap_or(0o022)
+}
+
 /// Writes what `write` produces into a temporary file beside `path`, with the permissions
-/// `path` has (or rw-r--r--), flushed to disk; the file is removed if anything fails.
+/// `path` has (or those of a new file under the umask), flushed to disk; the file is
+/// removed if anything fails.
 fn stage(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -37,15 +51,19 @@ fn stage(
         write(&mut buffered)?;
         buffered.flush()?;
     }
-    // A temporary file is private to its owner; a result file is not: keep the target's
-    // permissions, or give a new file the usual rw-r--r--.
+    // A temporary file is private to its owner; a result file is not. A file replaced keeps
+    // its permission bits (read from the file itself, never through a symbolic link, and
+    // without set-user-ID, set-group-ID or sticky bits); a new one gets rw-rw-rw- less the
+    // umask, as any program's new file does.
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        let permissions = std::fs::metadata(path)
-            .map(|metadata| metadata.permissions())
-            .unwrap_or_else(|_| std::fs::Permissions::from_mode(0o644));
-        file.as_file().set_permissions(permissions)?;
+        let mode = match std::fs::symlink_metadata(path) {
+            Ok(metadata) if metadata.file_type().is_file() => metadata.permissions().mode() & 0o777,
+            _ => 0o666 & !umask(),
+        };
+        file.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(mode))?;
     }
     file.as_file().sync_all()?;
     Ok(file)
@@ -129,10 +147,33 @@ mod tests {
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
+            let mode = |path: &Path| std::fs::metadata(path).unwrap().permissions().mode();
+            // A new file: rw-rw-rw- less the umask, as a file this process creates itself.
             let fresh = folder.path().join("fresh.csv");
             write_atomically(&fresh, b"x").unwrap();
-            let mode = std::fs::metadata(&fresh).unwrap().permissions().mode();
-            assert_eq!(mode & 0o777, 0o644);
+            let plain = folder.path().join("plain.csv");
+            std::fs::write(&plain, b"x").unwrap();
+            assert_eq!(mode(&fresh) & 0o7777, mode(&plain) & 0o7777);
+            assert_eq!(mode(&fresh) & 0o777, 0o666 & !umask());
+            // A replaced file keeps its bits, without set-user-ID, set-group-ID or sticky.
+            std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o4751)).unwrap();
+            write_atomically(&path, b"again").unwrap();
+            assert_eq!(mode(&path) & 0o7777, 0o751);
+            // Through a symbolic link: the link is replaced by a file with the new-file
+            // bits, and the file it pointed at keeps its own.
+            let secret = folder.path().join("secret");
+            std::fs::write(&secret, b"s").unwrap();
+            std::fs::set_permissions(&secret, std::fs::Permissions::from_mode(0o600)).unwrap();
+            let link = folder.path().join("link.csv");
+            std::os::unix::fs::symlink(&secret, &link).unwrap();
+            write_atomically(&link, b"out").unwrap();
+            assert!(std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_file());
+            assert_eq!(mode(&link) & 0o777, 0o666 & !umask());
+            assert_eq!(std::fs::read(&secret).unwrap(), b"s");
+            assert_eq!(mode(&secret) & 0o777, 0o600);
         }
     }
 

@@ -38,13 +38,7 @@ mod tests {
         ] {
             assert_eq!(spreadsheet_safe(hostile), format!("'{hostile}"));
         }
-        for plain in [
-            "seat_acceleration",
-            "field.csv",
-            "",
-            "a=b",
-            "controller.c2_command",
-        ] {
+        for plain in ["position", "field.csv", "", "a=b", "component.output"] {
             assert!(
                 matches!(spreadsheet_safe(plain), Cow::Borrowed(_)),
                 "{plain}"

@@ -33,6 +33,12 @@ pub struct ArchiveLimits {
     /// than [`RATIO_EXEMPT_BYTES`] (deflate reaches about 1000 on zeros; binaries and XML
     /// stay well below 100).
     pub max_compression_ratio: u64,
+    /// Most bytes of an SSP text file (a `.ssd` or `.ssv`), which is read into memory.
+    pub max_ssp_text_bytes: u64,
+    /// Deepest nesting of elements in an SSP text file.
+    pub max_ssp_depth: usize,
+    /// Most elements in an SSP text file.
+    pub max_ssp_elements: usize,
 }
 
 /// Entries that unpack to at most this many bytes are not held to the compression ratio.
@@ -45,6 +51,9 @@ impl Default for ArchiveLimits {
             max_total_bytes: 4096 * MEBIBYTE,
             max_description_bytes: 256 * MEBIBYTE,
             max_compression_ratio: 200,
+            max_ssp_text_bytes: 16 * MEBIBYTE,
+            max_ssp_depth: 64,
+            max_ssp_elements: 1_000_000,
         }
     }
 }

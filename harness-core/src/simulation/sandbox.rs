@@ -47,6 +47,7 @@ impl WorkerCommand {
         command
             .args(&self.arguments)
             .envs(TEMPORARY_FOLDER_VARIABLES.map(|variable| (variable, temporary.path())));
+        contain(&mut command);
         Ok((command, temporary))
     }
 }
@@ -54,6 +55,43 @@ impl WorkerCommand {
 /// The longest answer line a child may send, bytes: a design's answer is a few dozen bytes,
 /// a failure's reason a message; anything longer is not the protocol.
 pub const MAX_ANSWER_BYTES: usize = 1 << 20;
+
+/// Starts a child in a process group of its own (so it and whatever it starts are stopped
+/// together, [`stop_group`]), killed when this process dies (Linux's parent-death signal),
+/// and with core dumps off (a crashing FMU leaves no core file behind).
+fn contain(command: &mut Command) {
+    #[cfg(unix)]
+    {
+        use std::os::unix::process::CommandExt;
+        command.process_group(0);
+        // SAFETY: between fork and exec only async-signal-safe system calls are made.
+        unsafe {
+            command.pre_exec(|| {
+                let no_core = libc::rlimit {
+                    rlim_cur: 0,
+                    rlim_max: 0,
+                };
+                libc::setrlimit(libc::RLIMIT_CORE, &no_core);
+                #[cfg(target_os = "linux")]
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+                Ok(())
+            });
+        }
+    }
+}
+
+/// Kills `child` and every process of its group, and reaps the child.
+fn stop_group(child: &mut Child) {
+    #[cfg(unix)]
+    if let Ok(pid) = i32::try_from(child.id()) {
+        // SAFETY: a signal to the group the child leads (its id is the group's).
+        unsafe {
+            libc::kill(-pid, libc::SIGKILL);
+        }
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+}
 
 /// Why a request got no answer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -126,8 +164,7 @@ impl Worker {
             .spawn()
             .map_err(io)?;
         let (Some(mut input), Some(output)) = (child.stdin.take(), child.stdout.take()) else {
-            let _ = child.kill();
-            let _ = child.wait();
+            stop_group(&mut child);
             return Err(WorkerFault::Io("no pipes to the child".into()));
         };
         let (sender, answers) = channel();
@@ -217,11 +254,14 @@ impl Worker {
             }
         }
         let description = match status {
-            Some(status) => describe_exit(status),
+            Some(status) => {
+                // What the child started may still run in its group.
+                stop_group(&mut running.child);
+                describe_exit(status)
+            }
             None => {
                 // The kill may race with the child's own end; either way it is reaped.
-                let _ = running.child.kill();
-                let _ = running.child.wait();
+                stop_group(&mut running.child);
                 "stopped".into()
             }
         };
@@ -364,8 +404,7 @@ pub fn run_to_end(command: &WorkerCommand, limit: Option<Duration>) -> Result<i3
             break status;
         }
         if limit.is_some_and(|limit| started.elapsed() > limit) {
-            let _ = child.kill();
-            let _ = child.wait();
+            stop_group(&mut child);
             return Err(WorkerFault::TimedOut(
                 limit.map_or(0.0, |limit| limit.as_secs_f64()),
             ));

@@ -39,7 +39,7 @@ impl Arguments {
 
 /// Bounds on what an `.fmu` may unpack to; the defaults are far above any real FMU.
 #[derive(Debug, Clone, clap::Args)]
-#[command(next_help_heading = "Limits on FMU archives")]
+#[command(next_help_heading = "Limits on FMU archives and SSP systems")]
 struct LimitArguments {
     /// Most MiB an .fmu may unpack to, all files together.
     #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_total_bytes / MEBIBYTE)]
@@ -53,6 +53,15 @@ struct LimitArguments {
     /// Most files and folders in an .fmu.
     #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_entries)]
     max_archive_entries: usize,
+    /// Most MiB of an SSP system's .ssd or .ssv file (it is read into memory).
+    #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_ssp_text_bytes / MEBIBYTE)]
+    max_ssp_text_mib: u64,
+    /// Deepest nesting of elements in an SSP system's .ssd or .ssv file.
+    #[arg(long, global = true, value_name = "DEPTH", default_value_t = ArchiveLimits::default().max_ssp_depth)]
+    max_ssp_depth: usize,
+    /// Most elements in an SSP system's .ssd or .ssv file.
+    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_elements)]
+    max_ssp_elements: usize,
 }
 
 impl LimitArguments {
@@ -62,6 +71,9 @@ impl LimitArguments {
             max_total_bytes: self.max_unpacked_mib.saturating_mul(MEBIBYTE),
             max_description_bytes: self.max_description_mib.saturating_mul(MEBIBYTE),
             max_compression_ratio: self.max_compression_ratio,
+            max_ssp_text_bytes: self.max_ssp_text_mib.saturating_mul(MEBIBYTE),
+            max_ssp_depth: self.max_ssp_depth,
+            max_ssp_elements: self.max_ssp_elements,
         }
     }
 }

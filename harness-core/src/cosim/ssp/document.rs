@@ -109,14 +109,21 @@ impl SspError {
     }
 }
 
-/// Gives the path and the text of a file named relative to the SSD's folder.
-pub type ReadFile<'a> = dyn Fn(&str) -> Result<(std::path::PathBuf, String), SspError> + 'a;
+/// Gives the path and the element tree of a parameter file named relative to the SSD's
+/// folder (each file read and parsed once, however often it is named).
+pub type ReadFile<'a> =
+    dyn Fn(&str) -> Result<(std::path::PathBuf, std::rc::Rc<Element>), SspError> + 'a;
 
-/// Reads `text`, the SSD at `file`; `read` gives the text of a parameter file named
-/// relative to the SSD's folder.
-pub fn parse(file: &Path, text: &str, read: &ReadFile) -> Result<SystemStructure, SspError> {
+/// Reads `text`, the SSD at `file`, within `limits`; `read` gives the tree of a parameter
+/// file named relative to the SSD's folder.
+pub fn parse(
+    file: &Path,
+    text: &str,
+    read: &ReadFile,
+    limits: tree::TreeLimits,
+) -> Result<SystemStructure, SspError> {
     let error = |message: String| SspError::new(file, message);
-    let root = tree::parse(text).map_err(error)?;
+    let root = tree::parse(text, limits).map_err(error)?;
     let at = |element: &Element, message: &str| error(format!("{}: {message}", element.describe()));
     if root.name != "SystemStructureDescription" {
         return Err(at(
@@ -350,9 +357,7 @@ fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Componen
                     ))
                 }
                 (Some(source), None) => {
-                    let (path, text) = read(source)?;
-                    let set =
-                        tree::parse(&text).map_err(|message| SspError::new(&path, message))?;
+                    let (path, set) = read(source)?;
                     parameter_set(&set, &path, &mut parameters)?;
                 }
                 (None, Some(values)) => {

@@ -5,7 +5,10 @@
 
 use std::path::{Component, Path, PathBuf};
 
+use std::rc::Rc;
+
 use super::document::{self, SspError, SystemStructure};
+use super::tree::Element;
 use crate::fmu::ArchiveLimits;
 
 /// The name of the system structure inside an SSP.
@@ -49,16 +52,34 @@ fn resolve(
             "is an absolute path; a path relative to the SSD is needed",
         ));
     }
-    if contained
-        && relative_path
-            .components()
-            .any(|component| matches!(component, Component::ParentDir))
+    if relative_path
+        .components()
+        .any(|component| matches!(component, Component::ParentDir))
     {
-        return Err(bad("lies outside the archive"));
+        return Err(bad(if contained {
+            "lies outside the archive"
+        } else {
+            "lies outside the system's folder"
+        }));
     }
     let path = folder.join(relative_path);
     if !path.exists() {
         return Err(bad("does not exist"));
+    }
+    // A symbolic link may not lead out of the folder either.
+    let inside = match (std::fs::canonicalize(folder), std::fs::canonicalize(&path)) {
+        (Ok(folder), Ok(file)) => file.starts_with(folder),
+        _ => false,
+    };
+    if !inside {
+        return Err(bad(if contained {
+            "lies outside the archive (through a symbolic link)"
+        } else {
+            "lies outside the system's folder (through a symbolic link)"
+        }));
+    }
+    if !std::fs::metadata(&path).is_ok_and(|metadata| metadata.is_file()) {
+        return Err(bad("is not a regular file"));
     }
     Ok(path)
 }
@@ -67,6 +88,12 @@ fn resolve(
 pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
     if !path.exists() {
         return Err(SspError::new(path, "no such file or folder"));
+    }
+    if !(path.is_dir() || path.is_file()) {
+        return Err(SspError::new(
+            path,
+            "neither a folder nor a regular file (a device or a FIFO is not a system)",
+        ));
     }
     let (ssd, folder, contained, unpacked) = if path.is_dir() {
         let ssd = path.join(SYSTEM_STRUCTURE);
@@ -102,17 +129,32 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
         (ssd, unpacked.path().to_path_buf(), true, Some(unpacked))
     };
     let text = read_text(&ssd, limits)?;
-    let read = |relative: &str| -> Result<(PathBuf, String), SspError> {
+    let tree_limits = super::tree::TreeLimits {
+        max_depth: limits.max_ssp_depth,
+        max_elements: limits.max_ssp_elements,
+    };
+    // Each parameter file is read and parsed once, however many bindings name it.
+    let parsed: std::cell::RefCell<std::collections::HashMap<PathBuf, Rc<Element>>> =
+        Default::default();
+    let read = |relative: &str| -> Result<(PathBuf, Rc<Element>), SspError> {
         let file = resolve(&folder, contained, relative, "a parameter binding", path)?;
+        if let Some(tree) = parsed.borrow().get(&file) {
+            return Ok((file, tree.clone()));
+        }
         let text = read_text(&file, limits)?;
-        Ok((file, text))
+        let tree = Rc::new(
+            super::tree::parse(&text, tree_limits)
+                .map_err(|message| SspError::new(&file, message))?,
+        );
+        parsed.borrow_mut().insert(file.clone(), tree.clone());
+        Ok((file, tree))
     };
     let shown = if unpacked.is_some() {
         path.join(SYSTEM_STRUCTURE)
     } else {
         ssd.clone()
     };
-    let structure = document::parse(&shown, &text, &read)?;
+    let structure = document::parse(&shown, &text, &read, tree_limits)?;
     Ok(Package {
         path: path.to_path_buf(),
         structure,
@@ -122,20 +164,34 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
     })
 }
 
-/// A text file of the system, within the limit of a model description's size.
+/// A text file of the system: a regular file (never a device or a FIFO, which could be
+/// endless or block), within the limit of an SSP text file's size, read no further than it.
 fn read_text(path: &Path, limits: &ArchiveLimits) -> Result<String, SspError> {
-    let size = std::fs::metadata(path)
-        .map_err(|error| SspError::new(path, error.to_string()))?
-        .len();
-    if size > limits.max_description_bytes {
-        return Err(SspError::new(
+    use std::io::Read;
+    let metadata =
+        std::fs::metadata(path).map_err(|error| SspError::new(path, error.to_string()))?;
+    if !metadata.is_file() {
+        return Err(SspError::new(path, "not a regular file"));
+    }
+    let most = limits.max_ssp_text_bytes;
+    let too_large = |size: u64| {
+        SspError::new(
             path,
             format!(
-                "{size} bytes, more than the {} allowed for a description",
-                limits.max_description_bytes
+                "{size} bytes, more than the {most} allowed for an SSP text file \
+                 (raise --max-ssp-text-mib)"
             ),
-        ));
+        )
+    };
+    if metadata.len() > most {
+        return Err(too_large(metadata.len()));
     }
-    let bytes = std::fs::read(path).map_err(|error| SspError::new(path, error.to_string()))?;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|file| file.take(most + 1).read_to_end(&mut bytes))
+        .map_err(|error| SspError::new(path, error.to_string()))?;
+    if bytes.len() as u64 > most {
+        return Err(too_large(bytes.len() as u64));
+    }
     String::from_utf8(bytes).map_err(|_| SspError::new(path, "the file is not UTF-8 text"))
 }

@@ -49,28 +49,70 @@ impl Element {
     }
 }
 
-/// The root element of `text`, or the XML error with its line.
-pub fn parse(text: &str) -> Result<Element, String> {
+/// How large a document may be: the deepest nesting and the most elements.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TreeLimits {
+    pub max_depth: usize,
+    pub max_elements: usize,
+}
+
+/// The root element of `text`, or the XML error with its line. The lines are counted as the
+/// reader goes (each byte once), and a document nested deeper than `limits.max_depth` or with
+/// more than `limits.max_elements` elements is refused where it crosses the limit, so no
+/// document can make the tree deep enough to overflow the stack of any walk over it.
+pub fn parse(text: &str, limits: TreeLimits) -> Result<Element, String> {
     let mut reader = Reader::from_str(text);
-    let line_of = |position: u64| {
-        1 + text.as_bytes()[..(position as usize).min(text.len())]
-            .iter()
-            .filter(|&&byte| byte == b'\n')
-            .count()
+    let bytes = text.as_bytes();
+    // The line at `counted` bytes: advanced forwards only.
+    let (mut counted, mut line) = (0usize, 1usize);
+    let mut line_of = |position: u64| {
+        let position = (position as usize).min(bytes.len());
+        if position > counted {
+            line += bytes[counted..position]
+                .iter()
+                .filter(|&&byte| byte == b'\n')
+                .count();
+            counted = position;
+        }
+        line
     };
     let mut stack: Vec<Element> = Vec::new();
+    let mut elements = 0usize;
+    let mut count = |line: usize, depth: usize| -> Result<(), String> {
+        elements += 1;
+        if elements > limits.max_elements {
+            return Err(format!(
+                "line {line}: more than {} elements (raise --max-ssp-elements)",
+                limits.max_elements
+            ));
+        }
+        if depth > limits.max_depth {
+            return Err(format!(
+                "line {line}: elements nested deeper than {} (raise --max-ssp-depth)",
+                limits.max_depth
+            ));
+        }
+        Ok(())
+    };
     loop {
         let position = reader.buffer_position();
-        let event = reader.read_event().map_err(|error| {
-            format!(
-                "XML error on line {}: {error}",
-                line_of(reader.error_position())
-            )
-        })?;
+        let event = match reader.read_event() {
+            Ok(event) => event,
+            Err(error) => {
+                let at = line_of(reader.error_position());
+                return Err(format!("XML error on line {at}: {error}"));
+            }
+        };
         match event {
-            Event::Start(start) => stack.push(element(&start, line_of(position))?),
+            Event::Start(start) => {
+                let at = line_of(position);
+                count(at, stack.len() + 1)?;
+                stack.push(element(&start, at)?);
+            }
             Event::Empty(start) => {
-                let element = element(&start, line_of(position))?;
+                let at = line_of(position);
+                count(at, stack.len() + 1)?;
+                let element = element(&start, at)?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(element),
                     None => return Ok(element),
@@ -121,10 +163,16 @@ fn element(start: &BytesStart, line: usize) -> Result<Element, String> {
 mod tests {
     use super::*;
 
+    const LIMITS: TreeLimits = TreeLimits {
+        max_depth: 64,
+        max_elements: 1000,
+    };
+
     #[test]
     fn elements_carry_their_line_local_name_and_attributes() {
         let root = parse(
             "<?xml version=\"1.0\"?>\n<ssd:A xmlns:ssd=\"u\" name=\"x &amp; y\">\n  <ssd:B k=\"1\"/>\n  <C>\n  </C>\n</ssd:A>\n",
+            LIMITS,
         )
         .unwrap();
         assert_eq!(root.name, "A");
@@ -137,8 +185,30 @@ mod tests {
 
     #[test]
     fn broken_documents_are_refused_with_a_line() {
-        let error = parse("<a>\n<b>\n</a>").unwrap_err();
+        let error = parse("<a>\n<b>\n</a>", LIMITS).unwrap_err();
         assert!(error.contains("line"), "{error}");
-        assert!(parse("").is_err());
+        assert!(parse("", LIMITS).is_err());
+    }
+
+    #[test]
+    fn lines_are_counted_once_and_right_to_the_end_of_a_long_document() {
+        // 200 000 lines, then an element on each of the last three: counted as the reader
+        // goes, the lines come out right without recounting from the start per element.
+        let text = format!("<a>{}<b/>\n<c/>\n<d/>\n</a>", "\n".repeat(200_000));
+        let root = parse(&text, LIMITS).unwrap();
+        let lines: Vec<usize> = root.children.iter().map(|child| child.line).collect();
+        assert_eq!(lines, [200_001, 200_002, 200_003]);
+    }
+
+    #[test]
+    fn depth_and_element_limits_are_exact() {
+        let nested = |depth: usize| format!("{}{}", "<a>".repeat(depth), "</a>".repeat(depth));
+        assert!(parse(&nested(64), LIMITS).is_ok());
+        let error = parse(&nested(65), LIMITS).unwrap_err();
+        assert!(error.contains("deeper than 64"), "{error}");
+        let many = |count: usize| format!("<a>{}</a>", "<b/>".repeat(count - 1));
+        assert!(parse(&many(1000), LIMITS).is_ok());
+        let error = parse(&many(1001), LIMITS).unwrap_err();
+        assert!(error.contains("more than 1000 elements"), "{error}");
     }
 }
