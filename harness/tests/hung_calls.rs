@@ -135,3 +135,104 @@ fn cosim_ends_a_component_whose_call_never_returns_and_isolated_it_is_an_error()
         assert!(stderr.contains(signal), "{misbehaviour}: {stderr}");
     }
 }
+
+/// The state letter of process `pid` (`R`, `S`, `Z`, …), or None once it is gone.
+fn process_state(pid: &str) -> Option<char> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    stat.rsplit(')').next()?.trim_start().chars().next()
+}
+
+/// Waits (at most 10 s) until process `pid` is gone or a zombie.
+fn ended(pid: &str) -> bool {
+    let started = Instant::now();
+    while started.elapsed() < Duration::from_secs(10) {
+        match process_state(pid) {
+            None | Some('Z') | Some('X') => return true,
+            _ => std::thread::sleep(Duration::from_millis(50)),
+        }
+    }
+    false
+}
+
+/// An isolated run's child runs in a process group of its own, with core dumps off: when it
+/// overruns its limit, whatever its FMU started is stopped with it.
+#[test]
+fn an_isolated_child_and_what_its_fmu_started_are_stopped_together_without_core_dumps() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let report = folder.path().join("report.txt");
+    let temporary = tempfile::tempdir().unwrap();
+    // No pipes: a process left running would hold them open, and the test would wait.
+    let status = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args([
+            "simulate",
+            fmu.to_str().unwrap(),
+            "--timeout",
+            "1",
+            "--isolate",
+        ])
+        .env("TMPDIR", temporary.path())
+        .env("OSCILLATOR_MISBEHAVIOUR", "fork-hang")
+        .env("OSCILLATOR_REPORT", &report)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(!status.success());
+    let text = std::fs::read_to_string(&report).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let (child, grandchild, core_limit) = (lines[0], lines[1], lines[2]);
+    let (child_ended, grandchild_ended) = (ended(child), ended(grandchild));
+    let _ = Command::new("kill")
+        .args(["-KILL", child, grandchild])
+        .status();
+    assert_eq!(core_limit, "0", "core dumps are on in the child");
+    assert!(child_ended, "the child {child} runs on");
+    assert!(grandchild_ended, "the FMU's process {grandchild} runs on");
+    assert!(common::entries_left(temporary.path()).is_empty());
+}
+
+/// A design worker dies with the harness, even when the harness is killed outright.
+#[test]
+fn a_design_worker_dies_with_its_parent() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let report = folder.path().join("report.txt");
+    let mut harness = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args([
+            "optimize",
+            fmu.to_str().unwrap(),
+            "--var",
+            "damping=1:40",
+            "--output",
+            "position",
+            "--population",
+            "4",
+            "--generations",
+            "1",
+            "--threads",
+            "1",
+            "--isolate",
+        ])
+        .env("OSCILLATOR_MISBEHAVIOUR", "fork-hang")
+        .env("OSCILLATOR_REPORT", &report)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    while !report.is_file() || std::fs::read_to_string(&report).unwrap().lines().count() < 3 {
+        assert!(started.elapsed() < PROBE_LIMIT, "the worker never reported");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let text = std::fs::read_to_string(&report).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let (worker, forked) = (lines[0].to_string(), lines[1].to_string());
+    harness.kill().unwrap();
+    harness.wait().unwrap();
+    let worker_ended = ended(&worker);
+    // What the FMU itself started does not get the parent-death signal (it is not inherited
+    // across fork) and outlives a harness killed outright: this test ends it.
+    let _ = Command::new("kill").args(["-KILL", &forked]).status();
+    assert!(worker_ended, "the worker {worker} outlived the harness");
+}

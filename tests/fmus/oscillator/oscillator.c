@@ -21,6 +21,9 @@
  *   pending           fmi2DoStep returns fmi2Pending (asynchronous steps were not asked for)
  *   chatty            fmi2DoStep prints to standard output on every step: a line that reads
  *                     like an answer of the harness's worker protocol, numbered as one
+ *   fork-hang         fmi2DoStep starts a process that never ends, writes its own process id,
+ *                     that process's and its core-dump limit (one per line) to the file
+ *                     OSCILLATOR_REPORT names, and never returns
  *   hostile-logger    fmi2DoStep logs with a NULL instance name and category, the status
  *                     fmi2Pending and then 42, a format with a %s whose argument is text
  *                     full of directives, and a %s with no argument at all, then fails
@@ -32,6 +35,8 @@
  */
 #include <math.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/types.h>
 #include <unistd.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -308,6 +313,20 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real current, fmi2Real st
         return fmi2Error;
     }
     const char *mode = instance->misbehaviour;
+    if (strcmp(mode, "fork-hang") == 0) {
+        pid_t forked = fork();
+        if (forked == 0) for (;;) pause();
+        const char *report = getenv("OSCILLATOR_REPORT");
+        struct rlimit core;
+        getrlimit(RLIMIT_CORE, &core);
+        FILE *file = report ? fopen(report, "w") : NULL;
+        if (file) {
+            fprintf(file, "%ld\n%ld\n%llu\n", (long)getpid(), (long)forked,
+                    (unsigned long long)core.rlim_cur);
+            fclose(file);
+        }
+        for (;;) pause();
+    }
     if (strcmp(mode, "chatty") == 0) {
         static const char *const forged = "{\"measured\":{\"objective\":0.0,\"violation\":0.0}}";
         printf("%ld %s\n", (long)(current / step) + 1, forged);
