@@ -8,6 +8,8 @@
 //! - [`number_format`]: numbers written at the precision they carry;
 //! - [`spreadsheet_text`]: text cells of CSV files that a spreadsheet cannot take for
 //!   formulas;
+//! - [`terminal_text`]: text from FMUs and SSP files with no terminal escape left in it;
+//! - [`scratch_folder`]: temporary folders only their owner can enter;
 //! - [`atomic_files`]: result files written beside their place and moved over it, one or a
 //!   set together;
 //! - [`plot`]: figures as PNG and SVG;
@@ -36,6 +38,8 @@ pub mod number_format;
 pub mod optimize;
 pub mod plot;
 pub mod record;
+pub mod scratch_folder;
 pub mod signal;
 pub mod simulation;
 pub mod spreadsheet_text;
+pub mod terminal_text;

@@ -46,7 +46,10 @@ fn main() -> ExitCode {
         Ok(Err(error)) => match error.downcast_ref::<cli::ExitWith>() {
             Some(cli::ExitWith(code)) => ExitCode::from(*code),
             None => {
-                eprintln!("error: {error:#}");
+                // An error may quote what an FMU or a system's file said: no terminal
+                // escape of theirs reaches the screen.
+                let shown = harness_core::terminal_text::printable(&format!("{error:#}"));
+                eprintln!("error: {shown}");
                 ExitCode::FAILURE
             }
         },
@@ -69,7 +72,7 @@ fn is_closed_pipe(payload: &(dyn std::any::Any + Send)) -> bool {
 /// and, when `watch_calls`, when an FMI call does not return in time (the watchdog of
 /// `harness_core::fmu::watchdog` then ends the process with [`HUNG`]).
 fn scratch_folder(watch_calls: bool) -> anyhow::Result<tempfile::TempDir> {
-    let folder = tempfile::Builder::new().prefix("harness-run").tempdir()?;
+    let folder = harness_core::scratch_folder::create("harness-run")?;
     let path = folder.path().to_path_buf();
     // No other thread runs yet, so changing the environment races with nothing.
     for variable in harness_core::simulation::sandbox::TEMPORARY_FOLDER_VARIABLES {

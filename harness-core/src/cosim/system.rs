@@ -3,7 +3,9 @@
 //! and checked (an output to an input, of the same type, each input fed once). Each error
 //! names the SSD element it comes from.
 
-use std::path::Path;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use crate::cosim::ssp::{self, Component, Package, SspError};
 use crate::fmu::{self, ArchiveLimits, Assignment, Fmu, ValueType, VariableInfo};
@@ -32,7 +34,9 @@ pub struct Link {
 #[derive(Debug)]
 pub struct LoadedComponent {
     pub name: String,
-    pub fmu: Fmu,
+    /// Shared by every component that names the same FMU file (unpacked once, instantiated
+    /// once per component), unless the FMU can be instantiated only once per process.
+    pub fmu: Arc<Fmu>,
     pub assignments: Vec<Assignment>,
 }
 
@@ -131,14 +135,29 @@ pub fn load(path: &Path, limits: &ArchiveLimits) -> Result<System, SspError> {
         message,
     };
     let mut components = Vec::new();
+    // Each FMU file is unpacked once and shared by the components that name it; the
+    // system's archive and all its FMUs unpack within one budget of bytes.
+    let mut opened: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+    let mut unpacked_bytes = package.unpacked_bytes;
     for component in &package.structure.components {
         let source = package.resolve(&component.source, &component.origin)?;
-        let fmu = fmu::open_with(&source, limits).map_err(|failure| {
-            error(format!(
-                "{}: its FMU cannot be used: {failure}",
-                component.origin
-            ))
-        })?;
+        let identity = std::fs::canonicalize(&source).unwrap_or_else(|_| source.clone());
+        let fmu = match opened.get(&identity) {
+            Some(fmu) if !only_once_per_process(fmu) => fmu.clone(),
+            _ => {
+                let fmu =
+                    fmu::open_in_budget(&source, limits, unpacked_bytes).map_err(|failure| {
+                        error(format!(
+                            "{}: its FMU cannot be used: {failure}",
+                            component.origin
+                        ))
+                    })?;
+                unpacked_bytes += fmu.unpacked_bytes;
+                let fmu = Arc::new(fmu);
+                opened.insert(identity, fmu.clone());
+                fmu
+            }
+        };
         check_connectors(component, &fmu, &error)?;
         let mut assignments = Vec::new();
         for parameter in &component.parameters {
@@ -242,6 +261,16 @@ pub fn load(path: &Path, limits: &ArchiveLimits) -> Result<System, SspError> {
         components,
         links,
     })
+}
+
+/// Whether the FMU says it can be instantiated only once per process: a second component
+/// naming it gets a copy of its own (a library loaded from another path has globals of its
+/// own).
+fn only_once_per_process(fmu: &Fmu) -> bool {
+    fmu.info
+        .co_simulation
+        .as_ref()
+        .is_some_and(|capabilities| capabilities.can_be_instantiated_only_once_per_process)
 }
 
 /// Each declared connector names a variable of the FMU, of the declared type and a kind

@@ -25,6 +25,8 @@ pub struct Fmu {
     pub info: ModelInfo,
     /// The limits it was opened within (a child process opening it again uses the same).
     pub limits: ArchiveLimits,
+    /// The bytes it unpacked (or copied) to.
+    pub unpacked_bytes: u64,
     /// The `file:` URI of the unpacked `resources/` folder, for `fmi2Instantiate`.
     pub(super) resource_location: String,
     /// Declared before the unpacked folder, so the library is unloaded before the folder is
@@ -42,6 +44,17 @@ pub fn open(path: &Path) -> Result<Fmu, FmuError> {
 
 /// Opens `path` within `limits` and checks that it can run here.
 pub fn open_with(path: &Path, limits: &ArchiveLimits) -> Result<Fmu, FmuError> {
+    open_in_budget(path, limits, 0)
+}
+
+/// Opens `path` as [`open_with`] does, after `already_unpacked` bytes of the same unpacking
+/// budget went to other archives (a system's), so that together they stay within
+/// `limits.max_total_bytes`.
+pub fn open_in_budget(
+    path: &Path,
+    limits: &ArchiveLimits,
+    already_unpacked: u64,
+) -> Result<Fmu, FmuError> {
     let (xml, schema) = read_description(path, limits)?;
     let info = model_info(path, &schema, &xml)?;
     let model_identifier = co_simulation_identifier(path, &info)?;
@@ -49,16 +62,13 @@ pub fn open_with(path: &Path, limits: &ArchiveLimits) -> Result<Fmu, FmuError> {
         path: path.to_path_buf(),
         reason: error.to_string(),
     };
-    let folder = tempfile::Builder::new()
-        .prefix("harness-fmu")
-        .tempdir()
-        .map_err(io_error)?;
-    if path.is_dir() {
-        copy_folder(path, folder.path()).map_err(io_error)?;
+    let folder = crate::scratch_folder::create("harness-fmu").map_err(io_error)?;
+    let unpacked_bytes = if path.is_dir() {
+        copy_folder(path, folder.path()).map_err(io_error)?
     } else {
         let mut archive = unpack::open_checked(path, limits)?;
-        unpack::unpack(path, &mut archive, folder.path(), limits)?;
-    }
+        unpack::unpack(path, &mut archive, folder.path(), limits, already_unpacked)?
+    };
     let import = Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
         path: path.to_path_buf(),
         reason: error.to_string(),
@@ -86,6 +96,7 @@ pub fn open_with(path: &Path, limits: &ArchiveLimits) -> Result<Fmu, FmuError> {
         path: path.to_path_buf(),
         info,
         limits: *limits,
+        unpacked_bytes,
         resource_location,
         library: loaded,
         _unpacked: import,
@@ -242,17 +253,18 @@ fn parse(path: &Path, xml: &str) -> Result<Fmi2ModelDescription, FmuError> {
 }
 
 /// Copies an unpacked FMU into the temporary folder (symbolic links are not followed).
-fn copy_folder(source: &Path, destination: &Path) -> std::io::Result<()> {
+fn copy_folder(source: &Path, destination: &Path) -> std::io::Result<u64> {
+    let mut copied = 0;
     for entry in std::fs::read_dir(source)? {
         let entry = entry?;
         let kind = entry.file_type()?;
         let target = destination.join(entry.file_name());
         if kind.is_dir() {
             std::fs::create_dir_all(&target)?;
-            copy_folder(&entry.path(), &target)?;
+            copied += copy_folder(&entry.path(), &target)?;
         } else if kind.is_file() {
-            std::fs::copy(entry.path(), &target)?;
+            copied += std::fs::copy(entry.path(), &target)?;
         }
     }
-    Ok(())
+    Ok(copied)
 }

@@ -224,7 +224,9 @@ extern "C" fn receive_message(
             unsafe { (text(instance_name), text(category), text(message)) };
         // What the FMU says reaches terminals and reports: no control character (a terminal
         // escape among them) is kept.
-        let printable = |text: Option<std::borrow::Cow<'_, str>>| text.map(|text| printable(&text));
+        let printable = |text: Option<std::borrow::Cow<'_, str>>| {
+            text.map(|text| crate::terminal_text::printable(&text))
+        };
         let (name, category, message) = (printable(name), printable(category), printable(message));
         book.receive(
             name.as_deref(),
@@ -233,19 +235,6 @@ extern "C" fn receive_message(
             message.as_deref().unwrap_or("(no message)"),
         );
     }));
-}
-
-/// `text` with every control character but the tab and the line feed shown as U+FFFD.
-pub(crate) fn printable(text: &str) -> String {
-    text.chars()
-        .map(|c| {
-            if c.is_control() && c != '\t' && c != '\n' {
-                '\u{FFFD}'
-            } else {
-                c
-            }
-        })
-        .collect()
 }
 
 type Sink = extern "C" fn(*mut c_void, *const c_char, u32, *const c_char, *const c_char);
@@ -628,22 +617,6 @@ mod tests {
             "body_acceleration is 3 # of #r99# and #x#"
         );
         assert_eq!(book.expand_references("trailing #"), "trailing #");
-    }
-
-    #[test]
-    fn an_fmus_terminal_escapes_are_not_passed_on() {
-        let hostile = "red \u{1b}[31mtext\u{1b}]0;title\u{7}\r\u{8}\u{9b}2J\tand\nmore";
-        let shown = printable(hostile);
-        assert!(
-            !shown
-                .chars()
-                .any(|c| c.is_control() && c != '\t' && c != '\n'),
-            "{shown:?}"
-        );
-        assert_eq!(
-            shown,
-            "red \u{FFFD}[31mtext\u{FFFD}]0;title\u{FFFD}\u{FFFD}\u{FFFD}\u{FFFD}2J\tand\nmore"
-        );
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub mod stepping;
 pub mod unpack;
 pub mod watchdog;
 
-pub use archive::{binary_platforms, describe, open, open_with, Fmu};
+pub use archive::{binary_platforms, describe, open, open_in_budget, open_with, Fmu};
 pub use assignment::{find_variable, Assignment, Value};
 pub use description::{ModelInfo, ValueType, VariableInfo};
 pub use error::FmuError;
@@ -30,12 +30,12 @@ pub use stepping::{drive, RunOutcome, StepOutcome, Stepper};
 pub use unpack::ArchiveLimits;
 
 /// Unpacks the zip archive `path` (an `.fmu` or an `.ssp`) into `destination`, with the
-/// entry checks and within the limits of an FMU archive.
+/// entry checks and within the limits of an FMU archive; returns the bytes it unpacked to.
 pub fn unpack_archive(
     path: &std::path::Path,
     destination: &std::path::Path,
     limits: &ArchiveLimits,
-) -> Result<(), FmuError> {
+) -> Result<u64, FmuError> {
     let mut archive = unpack::open_checked(path, limits)?;
-    unpack::unpack(path, &mut archive, destination, limits)
+    unpack::unpack(path, &mut archive, destination, limits, 0)
 }

@@ -25,7 +25,8 @@ pub const MEBIBYTE: u64 = 1 << 20;
 pub struct ArchiveLimits {
     /// Most entries (files and folders) in the archive.
     pub max_entries: usize,
-    /// Most bytes of all entries together, decompressed.
+    /// Most bytes of all entries together, decompressed; for an SSP system, of its archive
+    /// and all its FMUs together.
     pub max_total_bytes: u64,
     /// Most bytes of `modelDescription.xml`, which is read into memory.
     pub max_description_bytes: u64,
@@ -39,6 +40,13 @@ pub struct ArchiveLimits {
     pub max_ssp_depth: usize,
     /// Most elements in an SSP text file.
     pub max_ssp_elements: usize,
+    /// Most components of an SSP system.
+    pub max_ssp_components: usize,
+    /// Most parameter bindings of an SSP system, over all its components.
+    pub max_ssp_bindings: usize,
+    /// Most parameter values of an SSP system, over all its components and bindings (a
+    /// parameter file that many bindings name counts once for each).
+    pub max_ssp_parameters: usize,
 }
 
 /// Entries that unpack to at most this many bytes are not held to the compression ratio.
@@ -54,6 +62,9 @@ impl Default for ArchiveLimits {
             max_ssp_text_bytes: 16 * MEBIBYTE,
             max_ssp_depth: 64,
             max_ssp_elements: 1_000_000,
+            max_ssp_components: 1000,
+            max_ssp_bindings: 10_000,
+            max_ssp_parameters: 100_000,
         }
     }
 }
@@ -188,12 +199,17 @@ pub(super) fn read_description_file(
 /// FMUs use), so the ratio of bytes out to bytes in can be checked as they stream: a bomb is
 /// stopped after a few MiB, not after the ratio times its whole compressed size. Each entry
 /// must then match its CRC-32 and its declared size.
+///
+/// `already_unpacked` bytes of the same budget went to other archives before this one (a
+/// system's archive and its other FMUs), so together they stay within
+/// `limits.max_total_bytes`; returns the bytes this archive unpacked to.
 pub(super) fn unpack(
     path: &Path,
     archive: &mut zip::ZipArchive<File>,
     destination: &Path,
     limits: &ArchiveLimits,
-) -> Result<(), FmuError> {
+    already_unpacked: u64,
+) -> Result<u64, FmuError> {
     let mut total = 0u64;
     for index in 0..archive.len() {
         let entry = raw_entry(path, archive, index)?;
@@ -213,7 +229,10 @@ pub(super) fn unpack(
         let (method, expected_crc, declared_size) =
             (entry.compression(), entry.crc32(), entry.size());
         let compressed = CountingReader::new(entry);
-        let remaining = limits.max_total_bytes.saturating_sub(total);
+        let remaining = limits
+            .max_total_bytes
+            .saturating_sub(already_unpacked)
+            .saturating_sub(total);
         let mut file = File::create(&target).map_err(write_error)?;
         let outcome = match method {
             zip::CompressionMethod::Stored => {
@@ -238,7 +257,8 @@ pub(super) fn unpack(
                 })
             }
         };
-        let (written, crc) = outcome.map_err(|fault| fault.into_error(path, &name, limits))?;
+        let (written, crc) =
+            outcome.map_err(|fault| fault.into_error(path, &name, limits, already_unpacked))?;
         file.flush().map_err(write_error)?;
         if crc != expected_crc || written != declared_size {
             return Err(FmuError::NotAZip {
@@ -251,7 +271,7 @@ pub(super) fn unpack(
         }
         total += written;
     }
-    Ok(())
+    Ok(total)
 }
 
 /// The read-ahead of the deflate decoder over the raw bytes; it is counted as consumed, so
@@ -266,7 +286,13 @@ enum CopyFault {
 }
 
 impl CopyFault {
-    fn into_error(self, path: &Path, name: &str, limits: &ArchiveLimits) -> FmuError {
+    fn into_error(
+        self,
+        path: &Path,
+        name: &str,
+        limits: &ArchiveLimits,
+        already_unpacked: u64,
+    ) -> FmuError {
         let what = match self {
             CopyFault::Io(error) => {
                 return FmuError::Io {
@@ -274,9 +300,15 @@ impl CopyFault {
                     reason: format!("unpacking \"{name}\": {error}"),
                 }
             }
-            CopyFault::TotalLimit => format!(
+            CopyFault::TotalLimit if already_unpacked == 0 => format!(
                 "the archive unpacks to more than the limit of {} MiB (at \"{name}\")",
                 limits.max_total_bytes / MEBIBYTE
+            ),
+            CopyFault::TotalLimit => format!(
+                "the system's archives unpack to more than the limit of {} MiB together (at \
+                 \"{name}\", after {:.1} MiB of the system's other archives)",
+                limits.max_total_bytes / MEBIBYTE,
+                already_unpacked as f64 / MEBIBYTE as f64
             ),
             CopyFault::Ratio => format!(
                 "\"{name}\" unpacks to more than {} times its packed size (a zip bomb?)",

@@ -39,9 +39,7 @@ impl WorkerCommand {
     /// The command, with a new temporary folder of its own as its `TMPDIR` (`TMP`, `TEMP`);
     /// the folder is removed when the returned guard is dropped.
     fn in_own_folder(&self, prefix: &str) -> Result<(Command, tempfile::TempDir), WorkerFault> {
-        let temporary = tempfile::Builder::new()
-            .prefix(prefix)
-            .tempdir()
+        let temporary = crate::scratch_folder::create(prefix)
             .map_err(|error| WorkerFault::Io(error.to_string()))?;
         let mut command = Command::new(&self.program);
         command

@@ -41,7 +41,8 @@ impl Arguments {
 #[derive(Debug, Clone, clap::Args)]
 #[command(next_help_heading = "Limits on FMU archives and SSP systems")]
 struct LimitArguments {
-    /// Most MiB an .fmu may unpack to, all files together.
+    /// Most MiB an .fmu may unpack to, all files together (for an SSP system: its archive
+    /// and all its FMUs together, each distinct FMU unpacked once).
     #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_total_bytes / MEBIBYTE)]
     max_unpacked_mib: u64,
     /// Most MiB of an FMU's modelDescription.xml (it is read into memory).
@@ -62,6 +63,16 @@ struct LimitArguments {
     /// Most elements in an SSP system's .ssd or .ssv file.
     #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_elements)]
     max_ssp_elements: usize,
+    /// Most components of an SSP system.
+    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_components)]
+    max_ssp_components: usize,
+    /// Most parameter bindings of an SSP system, over all its components.
+    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_bindings)]
+    max_ssp_bindings: usize,
+    /// Most parameter values of an SSP system, over all its bindings (a parameter file
+    /// named by several bindings counts for each).
+    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_parameters)]
+    max_ssp_parameters: usize,
 }
 
 impl LimitArguments {
@@ -74,6 +85,9 @@ impl LimitArguments {
             max_ssp_text_bytes: self.max_ssp_text_mib.saturating_mul(MEBIBYTE),
             max_ssp_depth: self.max_ssp_depth,
             max_ssp_elements: self.max_ssp_elements,
+            max_ssp_components: self.max_ssp_components,
+            max_ssp_bindings: self.max_ssp_bindings,
+            max_ssp_parameters: self.max_ssp_parameters,
         }
     }
 }

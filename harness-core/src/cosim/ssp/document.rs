@@ -7,6 +7,7 @@
 use std::path::Path;
 
 use super::tree::{self, Element};
+use crate::terminal_text::printable;
 
 /// A value of an `ssv:Parameter`.
 #[derive(Debug, Clone, PartialEq)]
@@ -92,9 +93,10 @@ pub struct SystemStructure {
     pub default_experiment: DefaultExperiment,
 }
 
-/// An error in an SSP file, naming the file and the element.
+/// An error in an SSP file, naming the file and the element. It is shown with every control
+/// character replaced: the names and values it quotes come from the file.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{file}: {message}")]
+#[error("{}: {}", printable(file), printable(message))]
 pub struct SspError {
     pub file: String,
     pub message: String,
@@ -109,6 +111,91 @@ impl SspError {
     }
 }
 
+/// How large a system may be: its text files' trees, and the components, parameter
+/// bindings and parameter values it adds up to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SystemLimits {
+    pub tree: tree::TreeLimits,
+    pub max_components: usize,
+    pub max_bindings: usize,
+    pub max_parameters: usize,
+}
+
+/// What the system has added up to so far, checked against its limits as it grows.
+struct Tally {
+    limits: SystemLimits,
+    components: usize,
+    bindings: usize,
+    parameters: usize,
+}
+
+impl Tally {
+    fn new(limits: SystemLimits) -> Tally {
+        Tally {
+            limits,
+            components: 0,
+            bindings: 0,
+            parameters: 0,
+        }
+    }
+
+    fn component(&mut self, file: &Path, element: &Element) -> Result<(), SspError> {
+        self.components += 1;
+        check(
+            file,
+            element,
+            self.components,
+            self.limits.max_components,
+            "components",
+            "--max-ssp-components",
+        )
+    }
+
+    fn binding(&mut self, file: &Path, element: &Element) -> Result<(), SspError> {
+        self.bindings += 1;
+        check(
+            file,
+            element,
+            self.bindings,
+            self.limits.max_bindings,
+            "parameter bindings",
+            "--max-ssp-bindings",
+        )
+    }
+
+    fn parameter(&mut self, file: &Path, element: &Element) -> Result<(), SspError> {
+        self.parameters += 1;
+        check(
+            file,
+            element,
+            self.parameters,
+            self.limits.max_parameters,
+            "parameter values",
+            "--max-ssp-parameters",
+        )
+    }
+}
+
+fn check(
+    file: &Path,
+    element: &Element,
+    count: usize,
+    most: usize,
+    what: &str,
+    flag: &str,
+) -> Result<(), SspError> {
+    if count > most {
+        return Err(SspError::new(
+            file,
+            format!(
+                "{}: the system has more than {most} {what} (raise {flag})",
+                element.describe()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Gives the path and the element tree of a parameter file named relative to the SSD's
 /// folder (each file read and parsed once, however often it is named).
 pub type ReadFile<'a> =
@@ -120,10 +207,11 @@ pub fn parse(
     file: &Path,
     text: &str,
     read: &ReadFile,
-    limits: tree::TreeLimits,
+    limits: SystemLimits,
 ) -> Result<SystemStructure, SspError> {
     let error = |message: String| SspError::new(file, message);
-    let root = tree::parse(text, limits).map_err(error)?;
+    let root = tree::parse(text, limits.tree).map_err(error)?;
+    let mut tally = Tally::new(limits);
     let at = |element: &Element, message: &str| error(format!("{}: {message}", element.describe()));
     if root.name != "SystemStructureDescription" {
         return Err(at(
@@ -170,7 +258,10 @@ pub fn parse(
     let mut components = Vec::new();
     for element in &elements.children {
         match element.name.as_str() {
-            "Component" => components.push(component(element, file, read)?),
+            "Component" => {
+                tally.component(file, element)?;
+                components.push(component(element, file, read, &mut tally)?);
+            }
             "Annotations" => {}
             _ => {
                 return Err(at(
@@ -298,7 +389,12 @@ fn fixed_step(element: &Element, file: &Path) -> Result<Option<f64>, SspError> {
     }
 }
 
-fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Component, SspError> {
+fn component(
+    element: &Element,
+    file: &Path,
+    read: &ReadFile,
+    tally: &mut Tally,
+) -> Result<Component, SspError> {
     let at = |message: &str| SspError::new(file, format!("{}: {message}", element.describe()));
     let name = required(element, "name", file)?.to_string();
     let source = required(element, "source", file)?.to_string();
@@ -325,6 +421,7 @@ fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Componen
     let mut parameters = Vec::new();
     if let Some(bindings) = element.child("ParameterBindings") {
         for binding in bindings.children_named("ParameterBinding") {
+            tally.binding(file, binding)?;
             if binding
                 .attribute("prefix")
                 .is_some_and(|prefix| !prefix.is_empty())
@@ -358,7 +455,7 @@ fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Componen
                 }
                 (Some(source), None) => {
                     let (path, set) = read(source)?;
-                    parameter_set(&set, &path, &mut parameters)?;
+                    parameter_set(&set, &path, &mut parameters, tally)?;
                 }
                 (None, Some(values)) => {
                     let set = values.child("ParameterSet").ok_or_else(|| {
@@ -367,7 +464,7 @@ fn component(element: &Element, file: &Path, read: &ReadFile) -> Result<Componen
                             format!("{}: it holds no ssv:ParameterSet", values.describe()),
                         )
                     })?;
-                    parameter_set(set, file, &mut parameters)?;
+                    parameter_set(set, file, &mut parameters, tally)?;
                 }
                 (None, None) => {
                     return Err(SspError::new(
@@ -412,6 +509,7 @@ fn parameter_set(
     set: &Element,
     file: &Path,
     parameters: &mut Vec<Parameter>,
+    tally: &mut Tally,
 ) -> Result<(), SspError> {
     let at = |element: &Element, message: String| {
         SspError::new(file, format!("{}: {message}", element.describe()))
@@ -426,6 +524,7 @@ fn parameter_set(
         return Ok(());
     };
     for parameter in list.children_named("Parameter") {
+        tally.parameter(file, parameter)?;
         let name = required(parameter, "name", file)?.to_string();
         let typed = typed_child(parameter).ok_or_else(|| {
             at(

@@ -23,6 +23,9 @@ pub struct Package {
     pub folder: PathBuf,
     /// Whether the files must lie inside `folder` (an archive's).
     contained: bool,
+    /// The bytes the archive unpacked to (none for a folder or an `.ssd`), the first part
+    /// of the system's unpacking budget.
+    pub unpacked_bytes: u64,
     /// The unpacked archive, removed when the package is dropped.
     _unpacked: Option<tempfile::TempDir>,
 }
@@ -113,11 +116,9 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
             .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
         (path.to_path_buf(), folder, false, None)
     } else {
-        let unpacked = tempfile::Builder::new()
-            .prefix("harness-ssp")
-            .tempdir()
+        let unpacked = crate::scratch_folder::create("harness-ssp")
             .map_err(|error| SspError::new(path, error.to_string()))?;
-        crate::fmu::unpack_archive(path, unpacked.path(), limits)
+        let unpacked_bytes = crate::fmu::unpack_archive(path, unpacked.path(), limits)
             .map_err(|error| SspError::new(path, error.to_string()))?;
         let ssd = unpacked.path().join(SYSTEM_STRUCTURE);
         if !ssd.is_file() {
@@ -126,7 +127,12 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
                 format!("the archive has no {SYSTEM_STRUCTURE} at its root"),
             ));
         }
-        (ssd, unpacked.path().to_path_buf(), true, Some(unpacked))
+        (
+            ssd,
+            unpacked.path().to_path_buf(),
+            true,
+            Some((unpacked, unpacked_bytes)),
+        )
     };
     let text = read_text(&ssd, limits)?;
     let tree_limits = super::tree::TreeLimits {
@@ -154,12 +160,23 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
     } else {
         ssd.clone()
     };
-    let structure = document::parse(&shown, &text, &read, tree_limits)?;
+    let system_limits = document::SystemLimits {
+        tree: tree_limits,
+        max_components: limits.max_ssp_components,
+        max_bindings: limits.max_ssp_bindings,
+        max_parameters: limits.max_ssp_parameters,
+    };
+    let structure = document::parse(&shown, &text, &read, system_limits)?;
+    let (unpacked, unpacked_bytes) = match unpacked {
+        Some((folder, bytes)) => (Some(folder), bytes),
+        None => (None, 0),
+    };
     Ok(Package {
         path: path.to_path_buf(),
         structure,
         folder,
         contained,
+        unpacked_bytes,
         _unpacked: unpacked,
     })
 }
