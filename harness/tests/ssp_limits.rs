@@ -74,6 +74,14 @@ fn deep_nesting_is_refused_where_it_crosses_the_limit() {
         "{stderr}"
     );
     assert!(!stderr.contains("overflow"), "{stderr}");
+    // Raised past it, the tree is built, searched and dropped without overflowing the
+    // stack, and the system is refused for what it lacks.
+    let (ok, stderr) = cosim(&system, &["--max-ssp-depth", "1000000"]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("deep.ssd") && stderr.contains("it has no ssd:System"),
+        "{stderr}"
+    );
 }
 
 #[test]

@@ -365,13 +365,7 @@ fn number(element: &Element, key: &str, file: &Path) -> Result<Option<f64>, SspE
 
 /// The `baseStepSize` of an `osp:FixedStepAlgorithm` among the annotations of `element`.
 fn fixed_step(element: &Element, file: &Path) -> Result<Option<f64>, SspError> {
-    fn find(element: &Element) -> Option<&Element> {
-        if element.name == "FixedStepAlgorithm" {
-            return Some(element);
-        }
-        element.children.iter().find_map(find)
-    }
-    match find(element) {
+    match element.find("FixedStepAlgorithm") {
         None => Ok(None),
         Some(algorithm) => {
             let step = number(algorithm, "baseStepSize", file)?;

@@ -6,8 +6,9 @@
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 
-/// One element.
-#[derive(Debug, Clone, PartialEq)]
+/// One element. It is neither cloned nor compared, and it is dropped without recursion (see
+/// its `Drop`), so that a tree as deep as a raised `--max-ssp-depth` allows cannot overflow
+/// the stack; every walk over it here is a loop.
 pub struct Element {
     /// The name as written, with its prefix (`ssd:Component`).
     pub qualified_name: String,
@@ -17,6 +18,28 @@ pub struct Element {
     pub children: Vec<Element>,
     /// The 1-based line of its start tag.
     pub line: usize,
+}
+
+impl std::fmt::Debug for Element {
+    /// The element itself and how many children it has, not the whole subtree.
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            formatter,
+            "{} with {} children",
+            self.describe(),
+            self.children.len()
+        )
+    }
+}
+
+impl Drop for Element {
+    /// Drops the descendants from a list of its own instead of one call deeper per level.
+    fn drop(&mut self) {
+        let mut pending = std::mem::take(&mut self.children);
+        while let Some(mut element) = pending.pop() {
+            pending.append(&mut element.children);
+        }
+    }
 }
 
 impl Element {
@@ -35,6 +58,19 @@ impl Element {
     /// The first child called `name`.
     pub fn child(&self, name: &str) -> Option<&Element> {
         self.children.iter().find(|child| child.name == name)
+    }
+
+    /// The first element called `name` among this one and its descendants, in document
+    /// order, found by a loop over a list of its own (not by recursion).
+    pub fn find(&self, name: &str) -> Option<&Element> {
+        let mut pending = vec![self];
+        while let Some(element) = pending.pop() {
+            if element.name == name {
+                return Some(element);
+            }
+            pending.extend(element.children.iter().rev());
+        }
+        None
     }
 
     /// How an error names it: `<ssd:Connection startElement="seat" …> (line 42)`.
@@ -198,6 +234,28 @@ mod tests {
         let root = parse(&text, LIMITS).unwrap();
         let lines: Vec<usize> = root.children.iter().map(|child| child.line).collect();
         assert_eq!(lines, [200_001, 200_002, 200_003]);
+    }
+
+    #[test]
+    fn a_tree_far_deeper_than_the_stack_allows_a_recursion_is_parsed_searched_and_dropped() {
+        // 200 000 levels: a recursive drop or search would overflow a test thread's stack.
+        let depth = 200_000;
+        let text = format!("{}<target/>{}", "<a>".repeat(depth), "</a>".repeat(depth));
+        let limits = TreeLimits {
+            max_depth: depth + 1,
+            max_elements: depth + 1,
+        };
+        let root = parse(&text, limits).unwrap();
+        assert_eq!(
+            root.find("target").map(|found| found.children.len()),
+            Some(0)
+        );
+        assert!(root.find("missing").is_none());
+        assert!(format!("{root:?}").contains("with 1 children"));
+        drop(root);
+        // Refused half-way, the partly built tree is dropped as safely.
+        let cut = format!("{}<b>", "<a>".repeat(depth));
+        assert!(parse(&cut, limits).is_err());
     }
 
     #[test]
