@@ -308,3 +308,108 @@ fn a_floor_record_gives_the_seat_transmissibility() {
     let refused = assess(&[&pair, &pair, "--columns", "seat_z", "--floor", &pair]);
     assert!(String::from_utf8_lossy(&refused.stderr).contains("one seat record"));
 }
+
+/// Every axis says the unit it was read in and where that came from, in the text and the
+/// JSON; a record in g read without a unit is 9.81 times low, and the data say so: a
+/// DC-coupled vertical channel's mean near 1, or an a_w too low for a seat that would be a
+/// seat's in g. A WAV export read without `--unit` is warned of the same way.
+#[test]
+fn each_axis_states_its_unit_and_an_assumed_unit_the_data_contradict_is_a_warning() {
+    // The units row, the header, --unit and nothing.
+    let headland = json(&assess(&[
+        &record("day/headland_preamble.csv"),
+        "--columns",
+        "X,Y,Z",
+        "--json",
+    ]));
+    assert_eq!(headland["units"]["z"]["unit"], "m/s^2");
+    assert_eq!(headland["units"]["z"]["from"], "units_row");
+    let road = json(&assess(&[
+        &record("day/road_in_g.csv"),
+        "--columns",
+        "X,Y,Z",
+        "--json",
+    ]));
+    assert_eq!(road["units"]["z"]["unit"], "g");
+    assert_eq!(road["units"]["z"]["from"], "header");
+    assert_eq!(road["warnings"].as_array().unwrap().len(), 0);
+
+    // The road record in g, its units taken out of the header: AC-coupled, then with
+    // gravity on z (DC-coupled).
+    let folder = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(record("day/road_in_g.csv")).unwrap();
+    let plain = text.replacen("time,X [g],Y [g],Z [g]", "time,X,Y,Z", 1);
+    let ac = folder.path().join("ac.csv");
+    std::fs::write(&ac, &plain).unwrap();
+    let dc = folder.path().join("dc.csv");
+    let with_gravity: Vec<String> = plain
+        .lines()
+        .enumerate()
+        .map(|(index, line)| {
+            if index == 0 {
+                return line.to_string();
+            }
+            let (rest, z) = line.rsplit_once(',').unwrap();
+            format!("{rest},{:.6}", z.parse::<f64>().unwrap() + 1.0)
+        })
+        .collect();
+    std::fs::write(&dc, with_gravity.join("\n") + "\n").unwrap();
+    for (file, sign) in [(&ac, "read in g it would be"), (&dc, "probably in g")] {
+        let path = file.display().to_string();
+        let output = assess(&[&path, "--columns", "X,Y,Z", "--json"]);
+        let report = json(&output);
+        assert_eq!(report["units"]["z"]["from"], "assumed", "{path}");
+        let warnings = report["warnings"].as_array().unwrap();
+        assert!(
+            warnings.iter().any(|warning| {
+                let warning = warning.as_str().unwrap();
+                warning.contains("axis z") && warning.contains(sign) && warning.contains("--unit g")
+            }),
+            "{path}: {warnings:?}"
+        );
+        let text = assess(&[&path, "--columns", "X,Y,Z"]);
+        let shown = String::from_utf8_lossy(&text.stdout);
+        assert!(
+            shown.contains("warning: axis z")
+                && shown.contains("read in                   m/s2, assumed"),
+            "{shown}"
+        );
+        // Given its unit, the same record is read as the original and warns of nothing.
+        let given = json(&assess(&[
+            &path,
+            "--columns",
+            "X,Y,Z",
+            "--unit",
+            "g",
+            "--json",
+        ]));
+        assert_eq!(given["units"]["z"]["from"], "flag");
+        assert_eq!(given["warnings"].as_array().unwrap().len(), 0, "{path}");
+        if file == &ac {
+            assert_eq!(a_w(&given, "z"), a_w(&road, "z"));
+        }
+    }
+
+    // The meter's WAV export, its calibration in g: without --unit the warning names it.
+    let wav = record("meter_4g.wav");
+    let without = json(&assess(&[&wav, "--calibration", "4", "--json"]));
+    assert_eq!(without["units"]["z"]["from"], "assumed");
+    assert!(
+        without["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|warning| warning.as_str().unwrap().contains("--unit g")),
+        "{without}"
+    );
+    let with = json(&assess(&[
+        &wav,
+        "--calibration",
+        "4",
+        "--unit",
+        "g",
+        "--json",
+    ]));
+    assert_eq!(with["units"]["z"]["unit"], "g");
+    assert_eq!(with["warnings"].as_array().unwrap().len(), 0);
+}

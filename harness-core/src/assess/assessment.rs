@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::assess::figures::{AxisFigureCollector, AxisFigures};
 use crate::record::source::RecordSource;
-use crate::record::{ReadOptions, RecordError, RecordShape};
+use crate::record::{ColumnUnit, ReadOptions, RecordError, RecordShape};
 
 use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
@@ -63,6 +63,11 @@ pub struct Assessment {
     /// Said when a weighting other than ISO 2631-1's for a seated person's health was
     /// chosen: the Directive's values assume Wd (x, y) and Wk (z).
     pub caveat: Option<String>,
+    /// Per axis, keyed `x`, `y`, `z`: the unit its record was read in and where that unit
+    /// came from (empty where the samples did not come from a record file).
+    pub units: BTreeMap<String, ColumnUnit>,
+    /// What the data say against an assumed unit (see [`super::unit_check`]).
+    pub warnings: Vec<String>,
 }
 
 /// One axis's share of the daily exposure.
@@ -245,8 +250,30 @@ pub fn assess_source(
         })
         .collect::<Result<Vec<_>, Iso2631Error>>()
         .map_err(evaluation)?;
+    let warnings = axes
+        .iter()
+        .zip(&summaries)
+        .zip(&shape.units)
+        .zip(&sums)
+        .filter_map(|(((axis, (_, _, summary)), unit), sum)| {
+            super::unit_check::unit_warning(
+                axis.axis,
+                &source.describe(&axis.column),
+                unit,
+                sum / shape.samples as f64,
+                summary.a_w,
+            )
+        })
+        .collect();
+    let mut assessment = combine(summaries, exposure_hours).map_err(evaluation)?;
+    assessment.units = axes
+        .iter()
+        .zip(&shape.units)
+        .map(|(axis, unit)| (axis.axis.to_string(), unit.clone()))
+        .collect();
+    assessment.warnings = warnings;
     Ok(SourceAssessment {
-        assessment: combine(summaries, exposure_hours).map_err(evaluation)?,
+        assessment,
         shape,
         figures: collectors.map(|collectors| {
             collectors
@@ -561,6 +588,8 @@ fn combine(
         hours_to_action: hours_to(EU_ACTION_VALUE_A8),
         hours_to_limit: hours_to(EU_LIMIT_VALUE_A8),
         caveat,
+        units: BTreeMap::new(),
+        warnings: Vec::new(),
     })
 }
 
@@ -576,6 +605,9 @@ impl Assessment {
         if let Some(caveat) = &self.caveat {
             let _ = writeln!(text, "  caveat: {caveat}");
         }
+        for warning in &self.warnings {
+            let _ = writeln!(text, "  warning: {warning}");
+        }
         for (axis, summary) in &self.axes {
             let _ = writeln!(
                 text,
@@ -585,6 +617,9 @@ impl Assessment {
                 crate::number_format::significant(summary.duration_s, 4),
                 crate::number_format::significant(summary.sample_rate_hz, 6)
             );
+            if let Some(unit) = self.units.get(axis) {
+                let _ = writeln!(text, "    read in                   {}", unit.describe());
+            }
             let _ = writeln!(
                 text,
                 "    unweighted r.m.s.         {:10.4} m/s2",

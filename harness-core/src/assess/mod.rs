@@ -10,3 +10,4 @@ pub mod daily_exposure;
 pub mod figures;
 pub mod report;
 pub mod transmissibility;
+pub mod unit_check;

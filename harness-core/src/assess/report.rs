@@ -208,7 +208,7 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
     };
     let summary = |axis: &str| &assessment.axes[axis];
     let exposure = |axis: &str| assessment.exposures[axis];
-    let mut warnings = Vec::new();
+    let mut warnings = assessment.warnings.clone();
     let flagged = |flag: &dyn Fn(&crate::iso2631::AxisSummary) -> bool| -> Vec<String> {
         names
             .iter()
@@ -240,6 +240,15 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
         RowView {
             label: "source",
             values: per_axis(&|axis| assessment.sources[axis].clone()),
+        },
+        RowView {
+            label: "read in",
+            values: per_axis(&|axis| {
+                assessment
+                    .units
+                    .get(axis)
+                    .map_or_else(|| "-".to_string(), |unit| unit.describe())
+            }),
         },
         RowView {
             label: "frequency weighting",

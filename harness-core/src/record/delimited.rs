@@ -225,7 +225,7 @@ pub fn parse_csv_with(
 }
 
 /// What a pass over a record found, without holding its samples.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RecordShape {
     pub samples: usize,
     pub first_time: f64,
@@ -233,6 +233,8 @@ pub struct RecordShape {
     /// `(samples − 1) / (last − first)`: the rate from the whole span, so rounding in the
     /// time stamps averages out.
     pub sample_rate_hz: f64,
+    /// The unit each column asked for was read in, and where it came from, in their order.
+    pub units: Vec<super::ColumnUnit>,
 }
 
 impl RecordShape {
@@ -459,7 +461,28 @@ fn scan_rows(
         .iter()
         .map(|column| index_of(column))
         .collect::<Result<_, _>>()?;
-    // Each column's factor to m/s² (seconds for the time).
+    // Each column's unit, where it came from, and its factor to m/s² (seconds for the time).
+    let units: Vec<super::ColumnUnit> = value_indices
+        .iter()
+        .map(|&index| {
+            let origin = if layout.units_from_row[index] {
+                super::UnitOrigin::UnitsRow
+            } else {
+                super::UnitOrigin::Header
+            };
+            match (&layout.units[index], &options.unit) {
+                (Some(unit), _) => super::ColumnUnit {
+                    unit: unit.clone(),
+                    from: origin,
+                },
+                (None, Some(unit)) => super::ColumnUnit {
+                    unit: unit.clone(),
+                    from: super::UnitOrigin::Flag,
+                },
+                (None, None) => super::ColumnUnit::assumed(),
+            }
+        })
+        .collect();
     let factors: Vec<f64> = value_indices
         .iter()
         .zip(columns)
@@ -628,6 +651,7 @@ fn scan_rows(
         first_time,
         last_time,
         sample_rate_hz: (samples - 1) as f64 / (last_time - first_time),
+        units,
     })
 }
 

@@ -19,6 +19,8 @@ pub struct Layout {
     pub names: Vec<String>,
     /// Each header field's unit, if the file gives one.
     pub units: Vec<Option<String>>,
+    /// Per header field, whether its unit came from the units row (not the header).
+    pub units_from_row: Vec<bool>,
 }
 
 /// The factor that takes an acceleration in `unit` to m/s², or `None` for a unit not known.
@@ -248,11 +250,13 @@ pub fn detect(lines: &[String], wanted: &[&str]) -> Layout {
         && wanted_fields
             .iter()
             .all(|field| parse_number(field, decimal_comma).is_none());
+    let mut units_from_row = vec![false; units.len()];
     if units_row {
-        for (unit, field) in units.iter_mut().zip(&next) {
+        for ((unit, from_row), field) in units.iter_mut().zip(&mut units_from_row).zip(&next) {
             let field = field.trim_matches(|c| c == '[' || c == ']' || c == '(' || c == ')');
             if unit.is_none() && !field.is_empty() {
                 *unit = Some(field.to_string());
+                *from_row = true;
             }
         }
     }
@@ -263,6 +267,7 @@ pub fn detect(lines: &[String], wanted: &[&str]) -> Layout {
         units_row,
         names,
         units,
+        units_from_row,
     }
 }
 

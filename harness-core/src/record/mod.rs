@@ -5,6 +5,8 @@
 pub mod delimited;
 pub mod layout;
 pub mod source;
+pub mod unit;
 pub mod wav;
 
 pub use delimited::*;
+pub use unit::{ColumnUnit, UnitOrigin};

@@ -181,6 +181,16 @@ pub fn scan_wav<E: From<RecordError>>(
         first_time: 0.0,
         last_time: (samples - 1) as f64 / rate,
         sample_rate_hz: rate,
+        units: vec![
+            match &options.unit {
+                Some(unit) => crate::record::ColumnUnit {
+                    unit: unit.clone(),
+                    from: crate::record::UnitOrigin::Flag,
+                },
+                None => crate::record::ColumnUnit::assumed(),
+            };
+            wanted.len()
+        ],
     })
 }
 

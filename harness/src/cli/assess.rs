@@ -458,7 +458,7 @@ fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
                         outcome.job.title.clone()
                     },
                     source: outcome.job.path.display().to_string(),
-                    shape: assessed.shape,
+                    shape: assessed.shape.clone(),
                     assessment: &assessed.assessment,
                     figures: assessed.figures.as_deref(),
                     transmissibility,
@@ -498,6 +498,8 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
         "mtvv_max_m_s2",
         "crest_factor_above_9",
         "caveat",
+        "units",
+        "unit_warnings",
         "error",
     ])?;
     let safe = |text: String| spreadsheet_safe(&text).into_owned();
@@ -507,7 +509,7 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
         match &outcome.result {
             Err(error) => {
                 let mut row = vec![name, file];
-                row.extend(std::iter::repeat_n(String::new(), 16));
+                row.extend(std::iter::repeat_n(String::new(), 18));
                 row.push(safe(format!("{error:#}")));
                 writer.write_record(&row)?;
             }
@@ -547,6 +549,15 @@ fn summary_csv(outcomes: &[Outcome]) -> Result<String> {
                     mtvv.to_string(),
                     crest.to_string(),
                     safe(assessment.caveat.clone().unwrap_or_default()),
+                    safe(
+                        assessment
+                            .units
+                            .iter()
+                            .map(|(axis, unit)| format!("{axis}: {}", unit.describe()))
+                            .collect::<Vec<_>>()
+                            .join("; "),
+                    ),
+                    safe(assessment.warnings.join(" ")),
                     String::new(),
                 ])?;
             }

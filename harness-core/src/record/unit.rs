@@ -1,0 +1,78 @@
+//! The unit each column of a record was read in, and where that unit came from, so that
+//! every output can say it and a unit nobody gave is never silent.
+
+use serde::Serialize;
+
+/// Where a column's unit came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UnitOrigin {
+    /// The header names it: `az [g]`, `az (m/s^2)`.
+    Header,
+    /// The line under the header holds the units.
+    UnitsRow,
+    /// `--unit` gave it, the file giving none.
+    Flag,
+    /// The model description declares it (an FMU's output).
+    ModelDescription,
+    /// Nothing gave it: m/s² was assumed.
+    Assumed,
+}
+
+impl UnitOrigin {
+    /// How a sentence says it: "from the units row".
+    pub fn describe(self) -> &'static str {
+        match self {
+            UnitOrigin::Header => "from the header",
+            UnitOrigin::UnitsRow => "from the units row",
+            UnitOrigin::Flag => "from --unit",
+            UnitOrigin::ModelDescription => "from the model description",
+            UnitOrigin::Assumed => "assumed: neither the file nor --unit gives one",
+        }
+    }
+}
+
+/// The unit a column was read in.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ColumnUnit {
+    /// As written (`g`, `m/s^2`), or `m/s2` when assumed.
+    pub unit: String,
+    pub from: UnitOrigin,
+}
+
+impl ColumnUnit {
+    /// The unit assumed when nothing gives one.
+    pub fn assumed() -> ColumnUnit {
+        ColumnUnit {
+            unit: "m/s2".to_string(),
+            from: UnitOrigin::Assumed,
+        }
+    }
+
+    /// "g, from the units row".
+    pub fn describe(&self) -> String {
+        format!("{}, {}", self.unit, self.from.describe())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_unit_says_where_it_came_from() {
+        let row = ColumnUnit {
+            unit: "g".into(),
+            from: UnitOrigin::UnitsRow,
+        };
+        assert_eq!(row.describe(), "g, from the units row");
+        assert_eq!(
+            ColumnUnit::assumed().describe(),
+            "m/s2, assumed: neither the file nor --unit gives one"
+        );
+        assert_eq!(
+            serde_json::to_string(&row).unwrap(),
+            r#"{"unit":"g","from":"units_row"}"#
+        );
+    }
+}
