@@ -52,7 +52,17 @@ fn the_report_gives_partial_exposures_and_the_time_to_each_value() {
     let text = assess(&[path.to_str().unwrap(), "--columns", "az"]);
     let text = String::from_utf8_lossy(&text.stdout).to_string();
     assert!(text.contains("partial A(8)"), "{text}");
-    assert!(text.contains("the action value is reached after"), "{text}");
+    assert!(
+        text.contains("the A(8) action value is reached after"),
+        "{text}"
+    );
+    // The VDV's times: the exposure VDV grows as T^¼, so the action value 9.1 is reached
+    // after 4·(9.1/VDV)⁴ h at this level.
+    let vdv = report["vdv_exposure"].as_f64().unwrap();
+    let to_vdv_action = report["hours_to_vdv_action"].as_f64().unwrap();
+    assert!((to_vdv_action - 4.0 * (9.1 / vdv).powi(4)).abs() < 1e-12 * to_vdv_action);
+    let to_vdv_limit = report["hours_to_vdv_limit"].as_f64().unwrap();
+    assert!((to_vdv_limit - 4.0 * (21.0 / vdv).powi(4)).abs() < 1e-12 * to_vdv_limit);
 
     // A weighting ISO 2631-1 does not give for this axis is said so.
     let caveat = assess(&[
@@ -87,4 +97,74 @@ fn the_exit_code_says_which_value_is_exceeded() {
         let plain = assess(&[path.to_str().unwrap(), "--columns", "az"]);
         assert!(plain.status.success());
     }
+}
+
+/// On the example day (the README's three tasks) the VDV is above its action value and A(8)
+/// below its own: every sentence names the measure it is about, the day has one headline
+/// that says which measure set it, the times to each value are given for each measure, and
+/// the health guidance gives both of Annex B's methods with the one that governs (the road
+/// record's crest factor is above 9).
+#[test]
+fn the_days_verdicts_name_their_measure_and_agree() {
+    let records = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/records/day");
+    let task = |name: &str, file: &str, hours: &str| {
+        format!("{name}={}:{hours}", records.join(file).display())
+    };
+    let tasks = [
+        task("field", "field_semicolon.csv", "5"),
+        task("headland", "headland_preamble.csv", "1.5"),
+        task("road", "road_in_g.csv", "1"),
+    ];
+    let mut arguments = vec!["--columns", "X,Y,Z"];
+    for task in &tasks {
+        arguments.extend(["--task", task.as_str()]);
+    }
+    let output = assess(&arguments);
+    assert!(output.status.success());
+    let text = String::from_utf8_lossy(&output.stdout).to_string();
+    let day = &text[text
+        .find("Daily exposure of 3 task(s)")
+        .expect("the day's part")..];
+    for line in day.lines().chain(text.lines()) {
+        if line.contains("action value") || line.contains("limit value") {
+            assert!(
+                line.contains("A(8)") || line.contains("VDV"),
+                "a verdict without its measure: {line}"
+            );
+        }
+    }
+    assert!(
+        day.contains("A(8) = 0.3379 m/s2 (axis z): at or below the A(8) action value"),
+        "{day}"
+    );
+    assert!(
+        day.contains("VDV  = 9.756 m/s1.75 (axis z): above the VDV action value"),
+        "{day}"
+    );
+    assert!(
+        day.contains("verdict: the day exceeds the EU action value, by VDV"),
+        "{day}"
+    );
+    assert!(
+        day.contains("the A(8) action value is reached after 8.9 h more")
+            && day.contains("the VDV action value is already exceeded"),
+        "{day}"
+    );
+    assert!(
+        day.contains("by r.m.s. (eq. B.1): below the caution zone")
+            && day.contains("by VDV (8.5–17 m/s1.75): in the caution zone")
+            && day.contains("the crest factor is above 9 on axis z")
+            && day.contains("so the VDV governs"),
+        "{day}"
+    );
+    // The same in the JSON: one headline, both measures' times.
+    arguments.push("--json");
+    let json: serde_json::Value = serde_json::from_slice(&assess(&arguments).stdout).unwrap();
+    let daily = &json["daily"];
+    assert_eq!(
+        daily["verdict"], "the day exceeds the EU action value, by VDV",
+        "{json}"
+    );
+    assert_eq!(daily["hours_to_vdv_action"].as_f64(), Some(0.0));
+    assert_eq!(daily["health_guidance"]["by_vdv"], "in_zone");
 }

@@ -11,11 +11,15 @@ use crate::assess::figures::{AxisFigureCollector, AxisFigures};
 use crate::record::source::RecordSource;
 use crate::record::{ColumnUnit, ReadOptions, RecordError, RecordShape};
 
+use crate::assess::verdicts::{
+    headline, hours_to_reach, vdv_caution_zone, verdict_text, HealthGuidance, Measure,
+};
 use crate::iso2631::{
     caution_zone, comfort_label, daily_exposure, dominant_axis, eu_verdict_a8, eu_verdict_vdv,
     evaluate_axis_with, exposure_vdv, vector_sum, Axis, AxisAccumulator, AxisSummary,
     CautionZoneEquation, CautionZoneVerdict, EuVerdict, EvaluationOptions, Iso2631Error, Weighting,
-    EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8, REFERENCE_DURATION_H,
+    EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV,
+    REFERENCE_DURATION_H,
 };
 
 /// One axis to assess.
@@ -50,7 +54,11 @@ pub struct Assessment {
     pub a8_verdict: EuVerdict,
     /// The exposure VDV for the day from the highest of 1.4·VDV_x, 1.4·VDV_y, VDV_z.
     pub vdv_exposure: f64,
+    /// The axis with the highest k·VDV, which sets the exposure VDV.
+    pub vdv_axis: Axis,
     pub vdv_verdict: EuVerdict,
+    /// The day's one headline: the worse of the two verdicts and the measure that set it.
+    pub verdict: String,
     /// Annex B health guidance caution zone (eq. B.1) for the dominant k·a_w and the hours;
     /// `None` for daily exposures outside Figure B.1's 10 min to 24 h.
     pub caution_zone: Option<CautionZoneVerdict>,
@@ -60,6 +68,12 @@ pub struct Assessment {
     /// and the limit value (1.15 m/s²), h; `None` when the level is zero.
     pub hours_to_action: Option<f64>,
     pub hours_to_limit: Option<f64>,
+    /// The daily exposure time at this level that reaches the EU action value for VDV
+    /// (9.1 m/s^1.75) and the limit value (21 m/s^1.75), h; `None` when the level is zero.
+    pub hours_to_vdv_action: Option<f64>,
+    pub hours_to_vdv_limit: Option<f64>,
+    /// Annex B's health guidance by the r.m.s. (eq. B.1) and by the VDV, and which governs.
+    pub health_guidance: HealthGuidance,
     /// Said when a weighting other than ISO 2631-1's for a seated person's health was
     /// chosen: the Directive's values assume Wd (x, y) and Wk (z).
     pub caveat: Option<String>,
@@ -552,7 +566,12 @@ fn combine(
     let comfort = Axis::ALL.map(Axis::comfort_factor);
     let a_v_health = vector_sum(a_w, health)?;
     let a_v_comfort = vector_sum(a_w, comfort)?;
-    let (_, dominant_vdv) = dominant_axis(vdv, health)?;
+    let (vdv_axis, dominant_vdv) = dominant_axis(vdv, health)?;
+    let crest_factor_above_9: Vec<String> = axes
+        .iter()
+        .filter(|(_, summary)| summary.crest_factor_exceeded)
+        .map(|(axis, _)| axis.clone())
+        .collect();
     let (mut dominant_axis, dominant_a_w) = dominant_axis(a_w, health)?;
     if dominant_a_w == 0.0 {
         // All zero: name an axis that was given, not the tie-breaking x.
@@ -571,6 +590,11 @@ fn combine(
         )
     });
     let vdv_exposure = exposure_vdv(dominant_vdv, duration_s, exposure_hours)?;
+    let a8_verdict = eu_verdict_a8(a8)?;
+    let vdv_verdict = eu_verdict_vdv(vdv_exposure)?;
+    let caution_zone = caution_zone(dominant_a_w, exposure_hours, CautionZoneEquation::B1).ok();
+    let vdv_hours_to =
+        |value: f64| hours_to_reach(Measure::Vdv, value, vdv_exposure, exposure_hours);
     Ok(Assessment {
         axes,
         sources,
@@ -580,13 +604,22 @@ fn combine(
         exposure_hours,
         dominant_axis,
         a8,
-        a8_verdict: eu_verdict_a8(a8)?,
+        a8_verdict,
         vdv_exposure,
-        vdv_verdict: eu_verdict_vdv(vdv_exposure)?,
-        caution_zone: caution_zone(dominant_a_w, exposure_hours, CautionZoneEquation::B1).ok(),
+        vdv_axis,
+        vdv_verdict,
+        verdict: headline(a8_verdict, vdv_verdict),
+        caution_zone,
         exposures,
         hours_to_action: hours_to(EU_ACTION_VALUE_A8),
         hours_to_limit: hours_to(EU_LIMIT_VALUE_A8),
+        hours_to_vdv_action: vdv_hours_to(EU_ACTION_VALUE_VDV),
+        hours_to_vdv_limit: vdv_hours_to(EU_LIMIT_VALUE_VDV),
+        health_guidance: HealthGuidance {
+            by_rms: caution_zone,
+            by_vdv: vdv_caution_zone(vdv_exposure),
+            crest_factor_above_9,
+        },
         caveat,
         units: BTreeMap::new(),
         warnings: Vec::new(),
@@ -691,27 +724,43 @@ impl Assessment {
             "  vibration total value a_v (comfort 1, 1, 1)      {:.4} m/s2: {}",
             self.a_v_comfort, self.comfort
         );
-        let _ = writeln!(
-            text,
-            "  daily exposure for {} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: action 0.5, limit 1.15)",
-            crate::number_format::hours(self.exposure_hours), self.a8, self.dominant_axis, self.a8_verdict
-        );
+        let day = crate::number_format::hours(self.exposure_hours);
         let hours =
             |value: Option<f64>| value.map_or("never".into(), crate::number_format::duration_h);
         let _ = writeln!(
             text,
-            "  at this level the action value is reached after {} a day, the limit value after {}",
+            "  daily exposure for {day} h: A(8) = {:.4} m/s2 (axis {}): {} (Directive 2002/44/EC: {})",
+            self.a8,
+            self.dominant_axis,
+            verdict_text(self.a8_verdict, Measure::A8),
+            Measure::A8.values()
+        );
+        let _ = writeln!(
+            text,
+            "  at this level the A(8) action value is reached after {} a day, the A(8) limit value after {}",
             hours(self.hours_to_action),
             hours(self.hours_to_limit)
         );
         let _ = writeln!(
             text,
-            "  exposure VDV = {:.3} m/s1.75: {} (action 9.1, limit 21)",
-            self.vdv_exposure, self.vdv_verdict
+            "  exposure VDV for {day} h = {:.3} m/s1.75 (axis {}): {} ({})",
+            self.vdv_exposure,
+            self.vdv_axis,
+            verdict_text(self.vdv_verdict, Measure::Vdv),
+            Measure::Vdv.values()
         );
-        if let Some(zone) = self.caution_zone {
-            let _ = writeln!(text, "  health guidance (Annex B, eq. B.1): {zone}");
-        }
+        let _ = writeln!(
+            text,
+            "  at this level the VDV action value is reached after {} a day, the VDV limit value after {}",
+            hours(self.hours_to_vdv_action),
+            hours(self.hours_to_vdv_limit)
+        );
+        let _ = writeln!(text, "  verdict: {}", self.verdict);
+        let _ = writeln!(
+            text,
+            "  health guidance (ISO 2631-1 Annex B): {}",
+            self.health_guidance.text()
+        );
         text
     }
 }

@@ -20,10 +20,14 @@ use std::fmt::Write;
 use serde::Serialize;
 
 use crate::assess::assessment::Assessment;
+use crate::assess::verdicts::{
+    headline, hours_to_reach, more_time_text, vdv_caution_zone, verdict_text, HealthGuidance,
+    Measure,
+};
 use crate::iso2631::{
     caution_zone, dominant_axis, eu_verdict_a8, eu_verdict_vdv, Axis, CautionZoneEquation,
-    CautionZoneVerdict, EuVerdict, Iso2631Error, EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8,
-    MAX_DAILY_EXPOSURE_H, REFERENCE_DURATION_H,
+    CautionZoneVerdict, EuVerdict, Iso2631Error, EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV,
+    EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV, MAX_DAILY_EXPOSURE_H, REFERENCE_DURATION_H,
 };
 
 /// One task of the day: its name, where it was measured, and its assessment for its hours.
@@ -70,6 +74,14 @@ pub struct DailyExposureOfTasks {
     /// limit value (0 when the day is already above it; `None` when the level is zero).
     pub hours_to_action: Option<f64>,
     pub hours_to_limit: Option<f64>,
+    /// The extra time that reaches the VDV action and limit values at the day's mean rate of
+    /// dose (VDV⁴ grows in proportion to the time), h; `None` when the dose is zero.
+    pub hours_to_vdv_action: Option<f64>,
+    pub hours_to_vdv_limit: Option<f64>,
+    /// The day's one headline: the worse of the two verdicts and the measure that set it.
+    pub verdict: String,
+    /// Annex B's health guidance by the r.m.s. (eq. B.1) and by the VDV, and which governs.
+    pub health_guidance: HealthGuidance,
     /// The tasks' caveats (non-standard weightings), if any.
     pub caveats: Vec<String>,
 }
@@ -169,20 +181,41 @@ pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposu
                 .max(0.0)
         })
     };
+    let a8_verdict = eu_verdict_a8(a8).map_err(combined)?;
+    let vdv_verdict = eu_verdict_vdv(vdv).map_err(combined)?;
+    let caution_zone = caution_zone(equivalent_k_a_w, exposure_hours, CautionZoneEquation::B1).ok();
+    let vdv_hours_to = |value: f64| {
+        hours_to_reach(Measure::Vdv, value, vdv, exposure_hours)
+            .map(|hours| (hours - exposure_hours).max(0.0))
+    };
+    let mut crest_factor_above_9: Vec<String> = tasks
+        .iter()
+        .flat_map(|task| task.assessment.health_guidance.crest_factor_above_9.clone())
+        .collect();
+    crest_factor_above_9.sort();
+    crest_factor_above_9.dedup();
     Ok(DailyExposureOfTasks {
         exposure_hours,
         a8_per_axis: per_axis(a8_values),
         a8,
         a8_axis,
-        a8_verdict: eu_verdict_a8(a8).map_err(combined)?,
+        a8_verdict,
         vdv_per_axis: per_axis(vdv_values),
         vdv,
         vdv_axis,
-        vdv_verdict: eu_verdict_vdv(vdv).map_err(combined)?,
+        vdv_verdict,
+        verdict: headline(a8_verdict, vdv_verdict),
         equivalent_k_a_w,
-        caution_zone: caution_zone(equivalent_k_a_w, exposure_hours, CautionZoneEquation::B1).ok(),
+        caution_zone,
         hours_to_action: hours_to(EU_ACTION_VALUE_A8),
         hours_to_limit: hours_to(EU_LIMIT_VALUE_A8),
+        hours_to_vdv_action: vdv_hours_to(EU_ACTION_VALUE_VDV),
+        hours_to_vdv_limit: vdv_hours_to(EU_LIMIT_VALUE_VDV),
+        health_guidance: HealthGuidance {
+            by_rms: caution_zone,
+            by_vdv: vdv_caution_zone(vdv),
+            crest_factor_above_9,
+        },
         caveats: tasks
             .iter()
             .filter_map(|task| {
@@ -197,11 +230,11 @@ pub fn combine_tasks(tasks: &[Task]) -> Result<DailyExposureOfTasks, DailyExposu
 }
 
 /// The extra time a day of [`DailyExposureOfTasks::hours_to_action`] (or `_limit`) in words:
-/// "2.3 h", "none (already reached)", "never".
+/// "2.3 h", "none (already exceeded)", "never".
 pub fn extra_time_text(hours: Option<f64>) -> String {
     match hours {
         None => "never".to_string(),
-        Some(0.0) => "none (already reached)".to_string(),
+        Some(0.0) => "none (already exceeded)".to_string(),
         Some(hours) => crate::number_format::duration_h(hours),
     }
 }
@@ -253,25 +286,39 @@ impl DailyExposureOfTasks {
         );
         let _ = writeln!(
             text,
-            "  A(8) = {:.4} m/s2 (axis {}): {} (action 0.5, limit 1.15)",
-            self.a8, self.a8_axis, self.a8_verdict
+            "  A(8) = {:.4} m/s2 (axis {}): {} ({})",
+            self.a8,
+            self.a8_axis,
+            verdict_text(self.a8_verdict, Measure::A8),
+            Measure::A8.values()
         );
         let _ = writeln!(
             text,
-            "  VDV  = {:.3} m/s1.75 (axis {}): {} (action 9.1, limit 21)",
-            self.vdv, self.vdv_axis, self.vdv_verdict
+            "  VDV  = {:.3} m/s1.75 (axis {}): {} ({})",
+            self.vdv,
+            self.vdv_axis,
+            verdict_text(self.vdv_verdict, Measure::Vdv),
+            Measure::Vdv.values()
         );
-        let more = extra_time_text;
         let _ = writeln!(
             text,
-            "  at the day's equivalent level (k·a_w {:.4} m/s2) the action value is reached after {} more, the limit value after {} more",
+            "  at the day's equivalent level (k·a_w {:.4} m/s2) {}, {}",
             self.equivalent_k_a_w,
-            more(self.hours_to_action),
-            more(self.hours_to_limit)
+            more_time_text("the A(8) action value", self.hours_to_action),
+            more_time_text("the A(8) limit value", self.hours_to_limit)
         );
-        if let Some(zone) = self.caution_zone {
-            let _ = writeln!(text, "  health guidance (Annex B, eq. B.1): {zone}");
-        }
+        let _ = writeln!(
+            text,
+            "  at the day's mean rate of dose {}, {}",
+            more_time_text("the VDV action value", self.hours_to_vdv_action),
+            more_time_text("the VDV limit value", self.hours_to_vdv_limit)
+        );
+        let _ = writeln!(text, "  verdict: {}", self.verdict);
+        let _ = writeln!(
+            text,
+            "  health guidance (ISO 2631-1 Annex B): {}",
+            self.health_guidance.text()
+        );
         text
     }
 }

@@ -11,3 +11,4 @@ pub mod figures;
 pub mod report;
 pub mod transmissibility;
 pub mod unit_check;
+pub mod verdicts;

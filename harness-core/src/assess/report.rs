@@ -20,6 +20,8 @@ use crate::number_format::{duration_h, hours, significant};
 use crate::plot::{Figure, PlotError};
 use crate::record::RecordShape;
 
+use crate::assess::verdicts::{verdict_text, Measure};
+
 const TEMPLATE: &str = include_str!("../../templates/exposure_report.html.j2");
 
 /// One assessed record in the report.
@@ -133,6 +135,9 @@ struct SectionView {
     vdv_class: &'static str,
     to_action: String,
     to_limit: String,
+    vdv_to_action: String,
+    vdv_to_limit: String,
+    verdict: String,
     zone: String,
     figures: Vec<FigureView>,
     /// Per axis: (axis, SEAT %).
@@ -166,6 +171,9 @@ struct DailyView {
     equivalent: String,
     to_action: String,
     to_limit: String,
+    vdv_to_action: String,
+    vdv_to_limit: String,
+    verdict: String,
     zone: String,
 }
 
@@ -191,13 +199,6 @@ fn png_data(figure: &Figure) -> Result<String, ReportError> {
         "data:image/png;base64,{}",
         base64::engine::general_purpose::STANDARD.encode(png)
     ))
-}
-
-fn zone_text(zone: Option<crate::iso2631::CautionZoneVerdict>) -> String {
-    zone.map_or(
-        "not defined for this daily duration (Figure B.1 spans 10 min to 24 h)".into(),
-        |zone| zone.to_string(),
-    )
 }
 
 fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
@@ -359,14 +360,17 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
         comfort: assessment.comfort.clone(),
         a8: value(assessment.a8),
         dominant: assessment.dominant_axis.to_string(),
-        a8_verdict: assessment.a8_verdict.to_string(),
+        a8_verdict: verdict_text(assessment.a8_verdict, Measure::A8),
         a8_class: verdict_class(assessment.a8_verdict),
         vdv: value(assessment.vdv_exposure),
-        vdv_verdict: assessment.vdv_verdict.to_string(),
+        vdv_verdict: verdict_text(assessment.vdv_verdict, Measure::Vdv),
         vdv_class: verdict_class(assessment.vdv_verdict),
         to_action: daily(assessment.hours_to_action),
         to_limit: daily(assessment.hours_to_limit),
-        zone: zone_text(assessment.caution_zone),
+        vdv_to_action: daily(assessment.hours_to_vdv_action),
+        vdv_to_limit: daily(assessment.hours_to_vdv_limit),
+        verdict: assessment.verdict.clone(),
+        zone: assessment.health_guidance.text(),
         figures,
     })
 }
@@ -413,16 +417,19 @@ fn daily_view(daily: &DailyExposureOfTasks) -> DailyView {
         axes,
         a8: value(daily.a8),
         a8_axis: daily.a8_axis.to_string(),
-        a8_verdict: daily.a8_verdict.to_string(),
+        a8_verdict: verdict_text(daily.a8_verdict, Measure::A8),
         a8_class: verdict_class(daily.a8_verdict),
         vdv: value(daily.vdv),
         vdv_axis: daily.vdv_axis.to_string(),
-        vdv_verdict: daily.vdv_verdict.to_string(),
+        vdv_verdict: verdict_text(daily.vdv_verdict, Measure::Vdv),
         vdv_class: verdict_class(daily.vdv_verdict),
         equivalent: value(daily.equivalent_k_a_w),
         to_action: more(daily.hours_to_action),
         to_limit: more(daily.hours_to_limit),
-        zone: zone_text(daily.caution_zone),
+        vdv_to_action: more(daily.hours_to_vdv_action),
+        vdv_to_limit: more(daily.hours_to_vdv_limit),
+        verdict: daily.verdict.clone(),
+        zone: daily.health_guidance.text(),
     }
 }
 
