@@ -173,3 +173,85 @@ fn an_output_too_large_to_rate_is_a_warning_not_an_infinite_vdv() {
         "{warning}"
     );
 }
+
+/// Only accelerations are rated: an output declared in m (the Oscillator's position) is
+/// refused before the run, naming its unit, by `simulate` and `optimize`; an output declared
+/// in g (through its declared type) is rated in m/s², 9.80665 times its values; the JSON
+/// says each rated output's unit and where it came from.
+#[test]
+fn only_an_acceleration_is_rated_and_in_its_declared_unit() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let fmu_path = fmu.to_str().unwrap();
+    let rate = |fmu: &str, output: &str| {
+        common::harness(&[
+            "simulate", fmu, "--stop", "5", "--step", "0.002", "--output", output, "--json",
+        ])
+    };
+    let (ok, _, stderr) = rate(fmu_path, "position");
+    assert!(!ok);
+    assert!(
+        stderr.contains("position is declared in m, which is not a unit of acceleration"),
+        "{stderr}"
+    );
+    let (ok, _, stderr) = common::harness(&[
+        "optimize",
+        fmu_path,
+        "--var",
+        "damping=1:20",
+        "--output",
+        "position",
+        "--objective",
+        "wk",
+        "--generations",
+        "1",
+        "--population",
+        "4",
+    ]);
+    assert!(!ok);
+    assert!(stderr.contains("position is declared in m"), "{stderr}");
+
+    let (ok, stdout, stderr) = rate(fmu_path, "acceleration");
+    assert!(ok, "{stderr}");
+    let in_metres: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let units = &in_metres["assessment"]["units"]["z"];
+    assert_eq!(units["unit"], "m/s2");
+    assert_eq!(units["from"], "model_description");
+
+    // The same FMU with its acceleration typed as "g" through a declared type.
+    let g_folder = folder.path().join("in_g");
+    std::fs::create_dir_all(&g_folder).unwrap();
+    let description = std::fs::read_to_string(
+        common::workspace_root().join("tests/fmus/oscillator/modelDescription.xml"),
+    )
+    .unwrap();
+    let typed = description
+        .replace(
+            "</UnitDefinitions>",
+            "<Unit name=\"g\"><BaseUnit m=\"1\" s=\"-2\" factor=\"9.80665\"/></Unit>\
+             </UnitDefinitions><TypeDefinitions><SimpleType name=\"AccelerationInG\">\
+             <Real quantity=\"Acceleration\" unit=\"g\"/></SimpleType></TypeDefinitions>",
+        )
+        .replace(
+            "<Real unit=\"m/s2\"/></ScalarVariable>",
+            "<Real declaredType=\"AccelerationInG\"/></ScalarVariable>",
+        );
+    assert_ne!(typed, description);
+    let binary = std::fs::read(folder.path().join("binaries/linux64/Oscillator.so")).unwrap();
+    let in_g = g_folder.join("Oscillator.fmu");
+    common::write_zip(
+        &in_g,
+        &[
+            ("modelDescription.xml", typed.as_bytes()),
+            ("binaries/linux64/Oscillator.so", &binary),
+        ],
+    );
+    let (ok, stdout, stderr) = rate(in_g.to_str().unwrap(), "acceleration");
+    assert!(ok, "{stderr}");
+    let in_g: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(in_g["assessment"]["units"]["z"]["unit"], "g");
+    let a_w =
+        |report: &serde_json::Value| report["assessment"]["axes"]["z"]["a_w"].as_f64().unwrap();
+    let ratio = a_w(&in_g) / a_w(&in_metres);
+    assert!((ratio - 9.80665).abs() < 1e-12 * 9.80665, "{ratio}");
+}

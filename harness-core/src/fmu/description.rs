@@ -118,6 +118,7 @@ impl ModelInfo {
     pub fn new(schema: &Fmi2ModelDescription, xml: &str) -> Result<ModelInfo, String> {
         let attributes = type_attributes(xml)?;
         let enumerations = enumeration_items(xml)?;
+        let type_units = real_type_units(xml)?;
         if attributes.len() != schema.model_variables.variables.len() {
             return Err(format!(
                 "found {} ScalarVariable type elements for {} variables",
@@ -171,7 +172,13 @@ impl ModelInfo {
                     start: schema_start.or_else(|| attributes.get("start").cloned()),
                     min: number("min"),
                     max: number("max"),
-                    unit: attributes.get("unit").cloned(),
+                    // The variable's own unit, else its declared type's (FMI 2.0 2.2.7).
+                    unit: attributes.get("unit").cloned().or_else(|| {
+                        declared_type
+                            .as_ref()
+                            .and_then(|name| type_units.get(name))
+                            .cloned()
+                    }),
                     description: variable.description.clone(),
                     declared_type,
                     items,
@@ -328,6 +335,37 @@ pub fn type_attributes(xml: &str) -> Result<Vec<HashMap<String, String>>, String
         }
     }
     Ok(all)
+}
+
+/// The unit of every Real type in `TypeDefinitions` that declares one, by type name.
+pub fn real_type_units(xml: &str) -> Result<HashMap<String, String>, String> {
+    let mut reader = Reader::from_str(xml);
+    let mut units = HashMap::new();
+    let mut current: Option<String> = None;
+    loop {
+        match reader.read_event() {
+            Err(error) => return Err(xml_error(&reader, &error)),
+            Ok(Event::Eof) => break,
+            Ok(Event::Start(element)) | Ok(Event::Empty(element)) => {
+                match element.name().as_ref() {
+                    "SimpleType" => current = attribute(&element, "name"),
+                    "Real" => {
+                        if let (Some(name), Some(unit)) =
+                            (current.as_ref(), attribute(&element, "unit"))
+                        {
+                            units.insert(name.clone(), unit);
+                        }
+                    }
+                    // Past the type definitions, a Real is a variable's.
+                    "ModelVariables" => break,
+                    _ => {}
+                }
+            }
+            Ok(Event::End(element)) if element.name().as_ref() == "SimpleType" => current = None,
+            Ok(_) => {}
+        }
+    }
+    Ok(units)
 }
 
 /// The items (name, value) of every Enumeration type in `TypeDefinitions`, by type name.

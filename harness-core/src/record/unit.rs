@@ -15,6 +15,8 @@ pub enum UnitOrigin {
     Flag,
     /// The model description declares it (an FMU's output).
     ModelDescription,
+    /// The model description declares no unit for the output: m/s² was assumed.
+    NotDeclared,
     /// Nothing gave it: m/s² was assumed.
     Assumed,
 }
@@ -27,6 +29,7 @@ impl UnitOrigin {
             UnitOrigin::UnitsRow => "from the units row",
             UnitOrigin::Flag => "from --unit",
             UnitOrigin::ModelDescription => "from the model description",
+            UnitOrigin::NotDeclared => "assumed: the model description declares no unit",
             UnitOrigin::Assumed => "assumed: neither the file nor --unit gives one",
         }
     }

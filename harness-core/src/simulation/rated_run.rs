@@ -17,6 +17,8 @@ use crate::atomic_files::write_atomically_with;
 use crate::fmu::csv_output::TraceWriter;
 use crate::fmu::Experiment;
 use crate::iso2631::{Axis, EvaluationOptions, Weighting};
+use crate::record::layout::acceleration_factor;
+use crate::record::{ColumnUnit, UnitOrigin};
 
 /// A recorded output rated as one seat axis.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +26,47 @@ pub struct RatedOutput {
     /// As in [`Simulation::recorded_names`].
     pub name: String,
     pub axis: Axis,
+    /// The unit its values are in, and where that came from.
+    pub unit: ColumnUnit,
+    /// The factor that takes its values to m/s².
+    pub factor: f64,
+}
+
+impl RatedOutput {
+    /// `name` rated as `axis`, its values in `declared_unit` (m/s² assumed when the model
+    /// description declares none); an output whose unit is not an acceleration (a
+    /// displacement in m, a force in N) is refused, naming its unit.
+    pub fn new(name: &str, axis: Axis, declared_unit: Option<&str>) -> Result<RatedOutput, String> {
+        let (unit, factor) = match declared_unit {
+            None => (
+                ColumnUnit {
+                    unit: "m/s2".to_string(),
+                    from: UnitOrigin::NotDeclared,
+                },
+                1.0,
+            ),
+            Some(declared) => {
+                let factor = acceleration_factor(declared).ok_or_else(|| {
+                    format!(
+                        "{name} is declared in {declared}, which is not a unit of acceleration:                          ISO 2631-1 rates accelerations; rate an output in m/s2 (harness info                          lists each output with its unit)"
+                    )
+                })?;
+                (
+                    ColumnUnit {
+                        unit: declared.to_string(),
+                        from: UnitOrigin::ModelDescription,
+                    },
+                    factor,
+                )
+            }
+        };
+        Ok(RatedOutput {
+            name: name.to_string(),
+            axis,
+            unit,
+            factor,
+        })
+    }
 }
 
 /// How the rated outputs are rated.
@@ -113,8 +156,10 @@ pub fn run_rated(
         samples += 1;
         last_time = time;
         if let Some(Ok(streams)) = &mut axes {
-            for (axis, &index) in streams.iter_mut().zip(&rated_indices) {
-                if let Err(error) = axis.push(values[index]) {
+            for ((axis, &index), rated) in
+                streams.iter_mut().zip(&rated_indices).zip(&rating.outputs)
+            {
+                if let Err(error) = axis.push(values[index] * rated.factor) {
                     axes = Some(Err(error));
                     return;
                 }
@@ -157,7 +202,14 @@ pub fn run_rated(
         if samples < 2 {
             return Err("the run recorded fewer than two samples".to_string());
         }
-        assess_streamed_with_figures(axes, rating.hours).map_err(|error| error.to_string())
+        let (mut assessment, figures) =
+            assess_streamed_with_figures(axes, rating.hours).map_err(|error| error.to_string())?;
+        assessment.units = rating
+            .outputs
+            .iter()
+            .map(|rated| (rated.axis.to_string(), rated.unit.clone()))
+            .collect();
+        Ok((assessment, figures))
     });
     Ok(RatedRun {
         outcome,

@@ -187,6 +187,17 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
     }
     let options = options(&arguments, &system)?;
     let rated = rated_signals(&arguments, &system)?;
+    // Refused before the run: an output that is not an acceleration.
+    let rated_units = rated
+        .iter()
+        .map(|(endpoint, axis)| {
+            let unit = system
+                .variable_info(&endpoint.name)
+                .ok()
+                .and_then(|variable| variable.unit.as_deref());
+            RatedOutput::new(&endpoint.name, *axis, unit).map_err(anyhow::Error::msg)
+        })
+        .collect::<Result<Vec<_>>>()?;
     let mut recorded: Vec<Endpoint> = Vec::new();
     let mut add = |endpoint: Endpoint| {
         if !recorded.contains(&endpoint) {
@@ -210,15 +221,7 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
         .iter()
         .map(|endpoint| endpoint.name.clone())
         .collect();
-    let rating = arguments.rating.rating(
-        rated
-            .iter()
-            .map(|(endpoint, axis)| RatedOutput {
-                name: endpoint.name.clone(),
-                axis: *axis,
-            })
-            .collect(),
-    );
+    let rating = arguments.rating.rating(rated_units);
     let step = options.experiment.step_size;
     let experiment = options.experiment;
     let mut simulation = SystemSimulation::new(&system, options.clone(), &names)?;

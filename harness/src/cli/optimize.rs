@@ -136,6 +136,12 @@ impl DesignArguments {
         } else {
             Vec::new()
         };
+        let unit_of = |name: &str| {
+            fmu.info
+                .variable(name)
+                .and_then(|variable| variable.unit.clone())
+        };
+        check_rated_units(&output, &axes, unit_of)?;
         let isolation = if self.isolate {
             Some(super::worker_command()?)
         } else {
@@ -143,6 +149,32 @@ impl DesignArguments {
         };
         Ok(self.with(variables, output, axes, isolation))
     }
+}
+
+/// The objective's outputs are accelerations in m/s²: an output declared in another unit
+/// (a displacement in m, an acceleration in g) is refused, naming its unit.
+fn check_rated_units(
+    output: &str,
+    axes: &[harness_core::optimize::objective::RatedAxis],
+    unit_of: impl Fn(&str) -> Option<String>,
+) -> Result<()> {
+    let names = std::iter::once(output).chain(axes.iter().map(|rated| rated.output.as_str()));
+    for name in names {
+        let unit = unit_of(name);
+        let rated = harness_core::simulation::rated_run::RatedOutput::new(
+            name,
+            harness_core::iso2631::Axis::Z,
+            unit.as_deref(),
+        )
+        .map_err(anyhow::Error::msg)?;
+        if rated.factor != 1.0 {
+            anyhow::bail!(
+                "{name} is declared in {}: the design objectives are computed in m/s2, so                  minimise an output in m/s2",
+                rated.unit.unit
+            );
+        }
+    }
+    Ok(())
 }
 
 /// A progress bar on standard error when it is a terminal; nothing otherwise.
@@ -217,6 +249,13 @@ impl DesignArguments {
         } else {
             Vec::new()
         };
+        let unit_of = |name: &str| {
+            system
+                .variable_info(name)
+                .ok()
+                .and_then(|variable| variable.unit.clone())
+        };
+        check_rated_units(&output, &axes, unit_of)?;
         let isolation = if self.isolate {
             Some(super::worker_command()?)
         } else {

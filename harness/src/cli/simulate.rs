@@ -127,6 +127,17 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
         .unwrap_or(0.002);
     let experiment = Experiment::new(arguments.start, stop, step)?;
     let rated = rated_outputs(&arguments, &fmu.info)?;
+    // Refused before the run: an output that is not an acceleration.
+    let rated_units = rated
+        .iter()
+        .map(|(name, axis)| {
+            let unit = fmu
+                .info
+                .variable(name)
+                .and_then(|variable| variable.unit.as_deref());
+            RatedOutput::new(name, *axis, unit).map_err(anyhow::Error::msg)
+        })
+        .collect::<Result<Vec<_>>>()?;
     let mut recorded = arguments.record.clone();
     if arguments.out.is_none() {
         // Nothing is written: only the rated outputs are read from the FMU.
@@ -155,15 +166,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
             assignment,
         })
         .collect();
-    let rating = arguments.rating.rating(
-        rated
-            .iter()
-            .map(|(name, axis)| RatedOutput {
-                name: name.clone(),
-                axis: *axis,
-            })
-            .collect(),
-    );
+    let rating = arguments.rating.rating(rated_units);
     let run = run_rated(
         &mut session,
         &settings,
