@@ -50,7 +50,7 @@ fn main() -> ExitCode {
                 // escape of theirs reaches the screen.
                 let shown = harness_core::terminal_text::printable(&format!("{error:#}"));
                 eprintln!("error: {shown}");
-                ExitCode::FAILURE
+                ExitCode::from(cli::exit_code(&error))
             }
         },
         Err(payload) if is_closed_pipe(payload.as_ref()) => ExitCode::SUCCESS,

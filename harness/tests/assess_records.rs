@@ -90,8 +90,9 @@ fn every_example_record_is_read_at_its_rate_and_in_m_per_s2() {
 #[test]
 fn a_wav_export_needs_its_calibration_and_then_reads_like_the_meter() {
     let path = record("meter_4g.wav");
+    // Without its calibration the command line is incomplete: a wrong argument.
     let refused = assess(&[&path]);
-    assert_eq!(refused.status.code(), Some(1));
+    assert_eq!(refused.status.code(), Some(2));
     let message = String::from_utf8_lossy(&refused.stderr);
     assert!(message.contains("--calibration"), "{message}");
     // Full scale 4 g, in g or in m/s²: the same numbers.

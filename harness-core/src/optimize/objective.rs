@@ -17,7 +17,7 @@ use crate::simulation::{Setting, Simulation, SimulationError, SystemSimulation, 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ObjectiveKind {
-    /// Unweighted r.m.s. acceleration over every recorded sample.
+    /// The unweighted r.m.s. of the output over every recorded sample, in its unit.
     Raw,
     /// ISO 2631-1 Wk-weighted r.m.s. acceleration a_w (the vertical seat axis).
     Wk,
@@ -29,6 +29,12 @@ pub enum ObjectiveKind {
 }
 
 impl ObjectiveKind {
+    /// Whether the objective is an ISO 2631-1 rating (a weighted acceleration), rather than
+    /// the plain r.m.s. of an output in its own unit.
+    pub fn is_rating(self) -> bool {
+        !matches!(self, ObjectiveKind::Raw)
+    }
+
     /// Whether the objective rates several axes (the spec's `axes`) rather than one output.
     pub fn is_multi_axis(self) -> bool {
         matches!(self, ObjectiveKind::A8 | ObjectiveKind::Av)

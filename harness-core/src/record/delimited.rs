@@ -31,6 +31,10 @@ fn quoted_excerpt(text: &str) -> String {
 pub enum RecordError {
     #[error("{path}: {reason}")]
     Io { path: String, reason: String },
+    /// The options given do not fit the file (a channel it lacks, calibration factors for
+    /// another number of channels).
+    #[error("{path}: {reason}")]
+    Options { path: String, reason: String },
     #[error("{path}: the file has no header line")]
     NoHeader { path: String },
     #[error("{path}: no column \"{column}\" (the header has: {available})")]
@@ -126,6 +130,19 @@ pub enum RecordError {
 /// The time column asked for when none is named: the header's column called time, t, Zeit,
 /// temps, tiempo, tempo, tid or czas, in any case, with or without a unit.
 pub const DEFAULT_TIME_COLUMN: &str = "time";
+
+impl RecordError {
+    /// Whether the options given, not the file, are wrong: a column or channel the file
+    /// does not have, calibration factors that do not fit its channels.
+    pub fn is_about_the_options(&self) -> bool {
+        matches!(
+            self,
+            RecordError::MissingColumn { .. }
+                | RecordError::Options { .. }
+                | RecordError::ConflictingUnit { .. }
+        )
+    }
+}
 
 /// How to read a record file beyond its layout, which is found from the file.
 #[derive(Debug, Clone, PartialEq)]

@@ -65,6 +65,10 @@ pub fn scan_wav<E: From<RecordError>>(
         path: shown.clone(),
         reason,
     };
+    let wrong_option = |reason: String| RecordError::Options {
+        path: shown.clone(),
+        reason,
+    };
     let mut reader = hound::WavReader::open(path)
         .map_err(|error| failed(format!("not a readable WAV file: {error}")))?;
     let spec = reader.spec();
@@ -72,12 +76,12 @@ pub fn scan_wav<E: From<RecordError>>(
     let mut wanted = Vec::with_capacity(columns.len());
     for column in columns {
         let number = channel_number(column).ok_or_else(|| {
-            failed(format!(
+            wrong_option(format!(
                 "\"{column}\" is not a channel: name the channels by number, 1 to {channels}"
             ))
         })?;
         if number > channels {
-            return Err(failed(format!(
+            return Err(wrong_option(format!(
                 "channel {number} asked for, but the file has {channels} channel(s)"
             ))
             .into());
@@ -86,13 +90,13 @@ pub fn scan_wav<E: From<RecordError>>(
     }
     let unit = options.unit.as_deref().unwrap_or("m/s2");
     let unit_factor = acceleration_factor(unit).ok_or_else(|| {
-        failed(format!(
+        wrong_option(format!(
             "unit \"{unit}\" of the calibration is not known (known: {KNOWN_ACCELERATION_UNITS})"
         ))
     })?;
     let calibration: Vec<f64> = match options.calibration.len() {
         0 => {
-            return Err(failed(
+            return Err(wrong_option(
                 "a WAV file does not say what its full scale is: give the acceleration at \
                  full scale with --calibration (from the meter's export)"
                     .into(),
@@ -102,7 +106,7 @@ pub fn scan_wav<E: From<RecordError>>(
         1 => vec![options.calibration[0]; wanted.len()],
         count if count == wanted.len() => options.calibration.clone(),
         count => {
-            return Err(failed(format!(
+            return Err(wrong_option(format!(
                 "{count} calibration factors for {} channels: give one, or one per channel",
                 wanted.len()
             ))
@@ -113,7 +117,7 @@ pub fn scan_wav<E: From<RecordError>>(
         .iter()
         .find(|value| !(value.is_finite() && **value > 0.0))
     {
-        return Err(failed(format!("calibration {bad} is not a positive number")).into());
+        return Err(wrong_option(format!("calibration {bad} is not a positive number")).into());
     }
     let scale: Vec<f64> = calibration
         .iter()

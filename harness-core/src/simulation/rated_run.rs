@@ -48,7 +48,9 @@ impl RatedOutput {
             Some(declared) => {
                 let factor = acceleration_factor(declared).ok_or_else(|| {
                     format!(
-                        "{name} is declared in {declared}, which is not a unit of acceleration:                          ISO 2631-1 rates accelerations; rate an output in m/s2 (harness info                          lists each output with its unit)"
+                        "{name} is declared in {declared}, which is not a unit of acceleration: \
+                         ISO 2631-1 rates accelerations; rate an output in m/s2 (harness info \
+                         lists each output with its unit)"
                     )
                 })?;
                 (

@@ -36,7 +36,8 @@ use serde::Serialize;
                   one column and x,y,z for three; each axis is weighted as ISO 2631-1 prescribes for a \
                   seated person (Wd for x and y, Wk for z) unless --weightings says otherwise.\n\n\
                   Exit codes: 0 done; 1 an error (with many records: any record that could not be \
-                  read, after the others were assessed); with --exit-code, 3 above an EU action value \
+                  read, after the others were assessed); 2 a wrong argument (for one record, also a \
+                  column or channel it lacks); with --exit-code, 3 above an EU action value \
                   and 4 above a limit value (the highest over the records or the day)."
 )]
 pub struct AssessArguments {
@@ -175,11 +176,21 @@ struct RecordJson<'a> {
 }
 
 pub fn run(arguments: AssessArguments) -> Result<()> {
+    if let Some(unit) = &arguments.unit {
+        if harness_core::record::layout::acceleration_factor(unit).is_none() {
+            super::wrong_argument!(
+                "--unit {unit}: not a unit of acceleration (known: {})",
+                harness_core::record::layout::KNOWN_ACCELERATION_UNITS
+            );
+        }
+    }
     let jobs: Vec<Job> = match (arguments.records.is_empty(), arguments.tasks.is_empty()) {
         (true, true) => {
-            bail!("no record given: name CSV or WAV files, a folder, or --task NAME=FILE:HOURS")
+            super::wrong_argument!(
+                "no record given: name CSV or WAV files, a folder, or --task NAME=FILE:HOURS"
+            )
         }
-        (false, false) => bail!(
+        (false, false) => super::wrong_argument!(
             "give records or --task, not both: with --task, every record of the day is a task"
         ),
         (false, true) => record_jobs(&arguments.records, arguments.evaluation.hours)?,
@@ -204,7 +215,9 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
     };
     let single = jobs.len() == 1 && arguments.tasks.is_empty();
     if arguments.floor.is_some() && !single {
-        bail!("--floor goes with one seat record, not with several records or tasks");
+        super::wrong_argument!(
+            "--floor goes with one seat record, not with several records or tasks"
+        );
     }
     let figures =
         arguments.plot.is_some() || arguments.report.is_some() || arguments.floor.is_some();
@@ -215,15 +228,18 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             Outcome { job, result }
         })
         .collect();
-    if single {
+    let outcomes = if single {
         // One record: its error is the command's.
-        if let Some(Outcome {
-            result: Err(error), ..
-        }) = outcomes.first()
-        {
-            bail!("{error:#}");
+        let mut outcomes = outcomes;
+        match outcomes.pop() {
+            Some(Outcome {
+                result: Err(error), ..
+            }) => return Err(error),
+            one => one.into_iter().collect(),
         }
-    }
+    } else {
+        outcomes
+    };
     let transmissibility = match &arguments.floor {
         None => None,
         Some(floor) => {
@@ -300,7 +316,9 @@ fn axis_columns(
 ) -> Result<Vec<AxisColumn>> {
     let columns: Vec<String> = if columns.is_empty() {
         if !is_wav(path) {
-            bail!("--columns is required for a CSV record: name its acceleration columns");
+            super::wrong_argument!(
+                "--columns is required for a CSV record: name its acceleration columns"
+            );
         }
         let channels = harness_core::record::wav::channel_count(path)?;
         (1..=channels).map(|channel| channel.to_string()).collect()
@@ -311,18 +329,22 @@ fn axis_columns(
         (0, 1) => vec![Axis::Z],
         (0, 3) => vec![Axis::X, Axis::Y, Axis::Z],
         (0, count) => {
-            bail!("{count} columns: say which axis each is with --axes (for example --axes x,z)")
+            super::wrong_argument!(
+                "{count} columns: say which axis each is with --axes (for example --axes x,z)"
+            )
         }
-        (given, count) if given != count => bail!("{count} columns but {given} axes in --axes"),
+        (given, count) if given != count => {
+            super::wrong_argument!("{count} columns but {given} axes in --axes")
+        }
         _ => arguments.axes.clone(),
     };
     for (index, axis) in axes.iter().enumerate() {
         if axes[..index].contains(axis) {
-            bail!("axis {axis} is given twice in --axes");
+            super::wrong_argument!("axis {axis} is given twice in --axes");
         }
     }
     if !arguments.weightings.is_empty() && arguments.weightings.len() != columns.len() {
-        bail!(
+        super::wrong_argument!(
             "{} columns but {} weightings in --weightings",
             columns.len(),
             arguments.weightings.len()

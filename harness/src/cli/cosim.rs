@@ -155,11 +155,12 @@ fn options(arguments: &CosimArguments, system: &cosim::System) -> Result<Options
                 .order
                 .iter()
                 .map(|name| {
-                    system.component_index(name).with_context(|| {
-                        format!(
+                    system.component_index(name).ok_or_else(|| {
+                        super::WrongArgument(format!(
                             "--order names \"{name}\", which is not a component ({})",
                             system.component_names().join(", ")
-                        )
+                        ))
+                        .into()
                     })
                 })
                 .collect::<Result<Vec<_>>>()?,
@@ -183,7 +184,7 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
     for text in &arguments.set {
         system
             .set(text)
-            .map_err(|error| anyhow::anyhow!("--set {text}: {error}"))?;
+            .map_err(|error| super::WrongArgument(format!("--set {text}: {error}")))?;
     }
     let options = options(&arguments, &system)?;
     let rated = rated_signals(&arguments, &system)?;
@@ -195,7 +196,8 @@ pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
                 .variable_info(&endpoint.name)
                 .ok()
                 .and_then(|variable| variable.unit.as_deref());
-            RatedOutput::new(&endpoint.name, *axis, unit).map_err(anyhow::Error::msg)
+            RatedOutput::new(&endpoint.name, *axis, unit)
+                .map_err(|error| super::WrongArgument(error).into())
         })
         .collect::<Result<Vec<_>>>()?;
     let mut recorded: Vec<Endpoint> = Vec::new();

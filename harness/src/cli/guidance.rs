@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use harness_core::fmu::{ArchiveLimits, Assignment, Value};
 use harness_paper::guidance::{csv, figure, guidance, markdown_table, GuidanceSettings, Task};
@@ -48,18 +48,23 @@ fn numbers(text: &str, count: usize, what: &str) -> Result<Vec<f64>> {
         .collect::<Result<Vec<_>, _>>()
         .ok()
         .filter(|values| values.len() == count && values.iter().all(|value| value.is_finite()));
-    values.with_context(|| format!("{what} \"{text}\" is not {count} numbers separated by ':'"))
+    values.ok_or_else(|| {
+        super::WrongArgument(format!(
+            "{what} \"{text}\" is not {count} numbers separated by ':'"
+        ))
+        .into()
+    })
 }
 
 fn speeds(text: &str) -> Result<Vec<f64>> {
     let values = numbers(text, 3, "--speeds")?;
     let (low, high, step) = (values[0], values[1], values[2]);
     if !(low > 0.0 && high >= low && step > 0.0) {
-        bail!("--speeds {text}: needs 0 < MIN ≤ MAX and STEP > 0");
+        super::wrong_argument!("--speeds {text}: needs 0 < MIN ≤ MAX and STEP > 0");
     }
     let count = ((high - low) / step + 1e-9).floor() as usize + 1;
     if count > 10_000 {
-        bail!("--speeds {text}: {count} speeds, more than 10 000");
+        super::wrong_argument!("--speeds {text}: {count} speeds, more than 10 000");
     }
     Ok((0..count).map(|index| low + index as f64 * step).collect())
 }
@@ -73,12 +78,12 @@ pub fn run(arguments: GuidanceArguments, limits: &ArchiveLimits) -> Result<()> {
         let value = match assignment.value {
             Value::Real(value) => value,
             Value::Integer(value) => f64::from(value),
-            _ => bail!("--set {text}: guidance takes numeric parameters only"),
+            _ => super::wrong_argument!("--set {text}: guidance takes numeric parameters only"),
         };
         values.insert(assignment.name, value);
     }
     if values["model"] != 2.0 {
-        bail!("speed guidance is for the half-car model (model=half_car)");
+        super::wrong_argument!("speed guidance is for the half-car model (model=half_car)");
     }
     let model = PaperModel::from_values(&fmu, &values)
         .context("the FMU lacks the half-car's variables: guidance needs SeatHarvester")?;

@@ -148,7 +148,10 @@ pub fn rated_assessment(
         }
         Some(Err(error)) => (
             None,
-            Some(format!("{rated} was not rated by ISO 2631-1: {error}")),
+            Some(format!(
+                "{rated} {} not rated by ISO 2631-1: {error}",
+                if rated.contains(", ") { "were" } else { "was" }
+            )),
         ),
         None => (None, None),
     })
@@ -169,6 +172,81 @@ pub fn print_run_end(
     }
     if let Some(assessment) = assessment {
         print!("{}", assessment.to_text());
+    }
+}
+
+/// A command line that is wrong: an option's value malformed, out of its range, missing,
+/// or naming what the input does not have. It ends the run with exit code 2, as the
+/// argument parser's own errors do.
+#[derive(Debug)]
+pub struct WrongArgument(pub String);
+
+impl std::fmt::Display for WrongArgument {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        formatter.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for WrongArgument {}
+
+/// Returns a [`WrongArgument`] error from the enclosing function, formatted as `format!`.
+macro_rules! wrong_argument {
+    ($($message:tt)*) => {
+        return Err($crate::cli::WrongArgument(format!($($message)*)).into())
+    };
+}
+pub(crate) use wrong_argument;
+
+/// The exit code of a failed run: 2 when the command line is wrong (a [`WrongArgument`], a
+/// `--set` or `--var` naming no variable or a value out of its range, settings that do not
+/// make an experiment or a design run, a column or channel the record does not have,
+/// calibration factors that do not fit its channels), 1 otherwise (an input that cannot be
+/// read or run, a failed write).
+pub fn exit_code(error: &anyhow::Error) -> u8 {
+    use harness_core::fmu::FmuError;
+    use harness_core::optimize::design::DesignError;
+    use harness_core::optimize::objective::ObjectiveError;
+    let wrong = error.chain().any(|cause| {
+        cause.is::<WrongArgument>()
+            || matches!(
+                cause.downcast_ref::<FmuError>(),
+                Some(
+                    FmuError::UnknownVariable { .. }
+                        | FmuError::BadValue { .. }
+                        | FmuError::Settings(_)
+                )
+            )
+            || cause
+                .downcast_ref::<harness_core::record::RecordError>()
+                .is_some_and(harness_core::record::RecordError::is_about_the_options)
+            || matches!(
+                cause.downcast_ref::<harness_core::assess::assessment::AssessError>(),
+                Some(harness_core::assess::assessment::AssessError::Record(record))
+                    if record.is_about_the_options()
+            )
+            || matches!(
+                cause.downcast_ref::<harness_core::optimize::design::DesignError>(),
+                Some(
+                    DesignError::Settings(_)
+                        | DesignError::Fmu(
+                            FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
+                        )
+                        | DesignError::Objective(ObjectiveError::Fmu(
+                            FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
+                        ))
+                )
+            )
+            || matches!(
+                cause.downcast_ref::<ObjectiveError>(),
+                Some(ObjectiveError::Fmu(
+                    FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
+                ))
+            )
+    });
+    if wrong {
+        2
+    } else {
+        1
     }
 }
 
@@ -217,7 +295,7 @@ pub fn fmu_path(given: Option<std::path::PathBuf>) -> anyhow::Result<std::path::
         &relative,
         "build it with `cargo xtask pack` or pass the path of an .fmu",
     )
-    .map_err(|missing| anyhow::anyhow!("no FMU given and {missing}"))
+    .map_err(|missing| WrongArgument(format!("no FMU given and {missing}")).into())
 }
 
 /// A file of this project the commands use by default: `relative` to the working folder, or
@@ -242,9 +320,9 @@ pub fn chosen_output(
 ) -> anyhow::Result<String> {
     use anyhow::Context;
     let name = info.output_to_rate(given).ok_or_else(|| {
-        anyhow::anyhow!(
+        WrongArgument(format!(
             "the FMU marks no output for rating: give the output to {purpose} with --output"
-        )
+        ))
     })?;
     harness_core::fmu::find_variable(info, name)
         .with_context(|| format!("give the output to {purpose} with --output"))?;

@@ -4,7 +4,7 @@
 use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use harness_core::optimize::design::{describe, optimize, write_outputs, OptimizeSettings};
 use harness_core::optimize::objective::{ObjectiveKind, PeakConstraint};
@@ -100,7 +100,7 @@ impl DesignArguments {
                 fmu.info.variable(name).is_some()
             });
             if !has_all {
-                anyhow::bail!("give the design variables with --var NAME=LOW:HIGH");
+                super::wrong_argument!("give the design variables with --var NAME=LOW:HIGH");
             }
             table_three.iter().map(|text| text.to_string()).collect()
         } else {
@@ -127,7 +127,7 @@ impl DesignArguments {
                 })
                 .collect::<Result<Vec<_>>>()?;
             if axes.is_empty() {
-                anyhow::bail!(
+                super::wrong_argument!(
                     "--objective {:?} rates the seat axes the FMU marks for rating, and this FMU marks none",
                     self.objective
                 );
@@ -141,7 +141,9 @@ impl DesignArguments {
                 .variable(name)
                 .and_then(|variable| variable.unit.clone())
         };
-        check_rated_units(&output, &axes, unit_of)?;
+        if self.objective.is_rating() {
+            check_rated_units(&output, &axes, unit_of)?;
+        }
         let isolation = if self.isolate {
             Some(super::worker_command()?)
         } else {
@@ -151,8 +153,9 @@ impl DesignArguments {
     }
 }
 
-/// The objective's outputs are accelerations in m/s²: an output declared in another unit
-/// (a displacement in m, an acceleration in g) is refused, naming its unit.
+/// A rating objective's outputs are accelerations in m/s²: an output declared in another
+/// unit (a displacement in m, an acceleration in g) is refused, naming its unit. (The raw
+/// r.m.s. takes any output, in its own unit.)
 fn check_rated_units(
     output: &str,
     axes: &[harness_core::optimize::objective::RatedAxis],
@@ -166,10 +169,11 @@ fn check_rated_units(
             harness_core::iso2631::Axis::Z,
             unit.as_deref(),
         )
-        .map_err(anyhow::Error::msg)?;
+        .map_err(super::WrongArgument)?;
         if rated.factor != 1.0 {
-            anyhow::bail!(
-                "{name} is declared in {}: the design objectives are computed in m/s2, so                  minimise an output in m/s2",
+            super::wrong_argument!(
+                "{name} is declared in {}: the design objectives are computed in m/s2, so \
+                 minimise an output in m/s2",
                 rated.unit.unit
             );
         }
@@ -208,7 +212,7 @@ impl DesignArguments {
     /// the rated axes are those the components' FMUs mark, as COMPONENT.NAME.
     fn system_settings(&self, system: &harness_core::cosim::System) -> Result<OptimizeSettings> {
         if self.variables.is_empty() {
-            anyhow::bail!("give the design variables with --var COMPONENT.NAME=LOW:HIGH");
+            super::wrong_argument!("give the design variables with --var COMPONENT.NAME=LOW:HIGH");
         }
         let mut axes: Vec<harness_core::optimize::objective::RatedAxis> = Vec::new();
         for component in &system.components {
@@ -236,10 +240,15 @@ impl DesignArguments {
                 .find(|rated| rated.axis == harness_core::iso2631::Axis::Z)
                 .or(axes.first())
                 .map(|rated| rated.output.clone())
-                .context("no component marks an output for rating: give --output COMPONENT.NAME")?,
+                .ok_or_else(|| {
+                    super::WrongArgument(
+                        "no component marks an output for rating: give --output COMPONENT.NAME"
+                            .into(),
+                    )
+                })?,
         };
         if self.objective.is_multi_axis() && axes.is_empty() {
-            anyhow::bail!(
+            super::wrong_argument!(
                 "--objective {:?} rates the marked seat axes, and no component marks one",
                 self.objective
             );
@@ -255,7 +264,9 @@ impl DesignArguments {
                 .ok()
                 .and_then(|variable| variable.unit.clone())
         };
-        check_rated_units(&output, &axes, unit_of)?;
+        if self.objective.is_rating() {
+            check_rated_units(&output, &axes, unit_of)?;
+        }
         let isolation = if self.isolate {
             Some(super::worker_command()?)
         } else {

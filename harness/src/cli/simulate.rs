@@ -135,7 +135,7 @@ pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
                 .info
                 .variable(name)
                 .and_then(|variable| variable.unit.as_deref());
-            RatedOutput::new(name, *axis, unit).map_err(anyhow::Error::msg)
+            RatedOutput::new(name, *axis, unit).map_err(|error| super::WrongArgument(error).into())
         })
         .collect::<Result<Vec<_>>>()?;
     let mut recorded = arguments.record.clone();

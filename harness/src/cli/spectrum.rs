@@ -4,7 +4,7 @@
 use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use harness_core::analysis::spectral::{
     analyse, PeakExplanations, SpectralOptions, SpectralReport,
@@ -96,10 +96,9 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
         ..SpectralOptions::default()
     };
     let (samples, sample_rate_hz, model, title) = if let Some(csv) = &arguments.csv {
-        let column = arguments
-            .column
-            .clone()
-            .context("give the acceleration column with --column")?;
+        let column = arguments.column.clone().ok_or_else(|| {
+            super::WrongArgument("give the acceleration column with --column".into())
+        })?;
         let record = harness_core::record::read_csv_with(
             csv,
             &harness_core::record::ReadOptions {
@@ -126,7 +125,9 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
         )
     } else {
         if arguments.column.is_some() {
-            bail!("--column goes with --csv; for an FMU choose the variable with --output");
+            super::wrong_argument!(
+                "--column goes with --csv; for an FMU choose the variable with --output"
+            );
         }
         let path = super::fmu_path(arguments.fmu.clone())?;
         let fmu = harness_core::fmu::open_with(&path, limits)?;

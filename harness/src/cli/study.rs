@@ -46,7 +46,7 @@ pub fn run(arguments: StudyArguments, limits: &ArchiveLimits) -> Result<()> {
             let value = match assignment.value {
                 harness_core::fmu::Value::Real(value) => value,
                 harness_core::fmu::Value::Integer(value) => f64::from(value),
-                _ => anyhow::bail!("--set {text}: the study sets numeric parameters only"),
+                _ => super::wrong_argument!("--set {text}: the study sets numeric parameters only"),
             };
             Ok((assignment.name, value))
         })

@@ -1,0 +1,148 @@
+//! One rule for the exit codes, for every command (the README's *Exit codes*): 0 done, 1 an
+//! input that cannot be read or run, 2 a wrong command line (the argument parser's own
+//! errors, and an option's value that is malformed, out of its range, or names what the
+//! input does not have).
+
+mod common;
+
+use std::path::Path;
+
+/// The exit code of `harness arguments…`, and its standard error.
+fn code(arguments: &[&str]) -> (i32, String) {
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+        .current_dir(common::workspace_root())
+        .args(arguments)
+        .output()
+        .unwrap();
+    (
+        output.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+fn one_component_system(folder: &Path) -> std::path::PathBuf {
+    let system = folder.join("system");
+    std::fs::create_dir_all(system.join("resources")).unwrap();
+    let fmu = common::oscillator(folder);
+    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    let template =
+        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
+            .unwrap();
+    let ssd = template
+        .replace("COMPONENT", "oscillator")
+        .replace("SOURCE", "resources/Oscillator.fmu")
+        .replace("PARAMETERS", "");
+    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    system
+}
+
+#[test]
+fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
+    let folder = tempfile::tempdir().unwrap();
+    let oscillator = common::oscillator(folder.path());
+    let oscillator = oscillator.to_str().unwrap();
+    let seat = common::packed_fmu().to_str().unwrap().to_string();
+    let system = one_component_system(&folder.path().join("s"));
+    let system = system.to_str().unwrap();
+    let records = common::workspace_root().join("examples/records");
+    let record = |name: &str| records.join(name).display().to_string();
+    let (road, wav) = (record("day/road_in_g.csv"), record("meter_4g.wav"));
+    let missing = folder.path().join("missing.fmu");
+    let missing = missing.to_str().unwrap();
+    let not_a_zip = folder.path().join("not_a_zip.fmu");
+    std::fs::write(&not_a_zip, "text").unwrap();
+    let not_a_zip = not_a_zip.to_str().unwrap();
+    let out = folder.path().join("out");
+    let out = out.to_str().unwrap();
+
+    let wrong: Vec<Vec<&str>> = vec![
+        // The parser's own.
+        vec!["simulate", oscillator, "--stop", "ten"],
+        vec!["frobnicate"],
+        // assess
+        vec!["assess", &road, "--columns", "X,Y,Z", "--unit", "gee"],
+        vec!["assess", &wav, "--calibration", "4,4"],
+        vec!["assess", &road, "--columns", "X,Y,Z", "--weightings", "wk"],
+        vec!["assess", &road, "--columns", "Q"],
+        vec!["assess", &road],
+        vec!["assess", &road, "--columns", "X,Y,Z", "--axes", "x,x,z"],
+        // simulate
+        vec!["simulate", oscillator, "--set", "no_such=1"],
+        vec!["simulate", oscillator, "--set", "mass=-1"],
+        vec!["simulate", oscillator, "--output", "position"],
+        vec!["simulate", oscillator, "--output", "no_such"],
+        vec!["simulate", oscillator, "--stop", "-1"],
+        // cosim
+        vec!["cosim", system, "--set", "nothing.x=1"],
+        vec!["cosim", system, "--set", "oscillator.no_such=1"],
+        vec!["cosim", system, "--order", "nothing"],
+        vec!["cosim", system, "--output", "oscillator.position"],
+        // optimize
+        vec![
+            "optimize",
+            oscillator,
+            "--var",
+            "k_2=1:2",
+            "--output",
+            "acceleration",
+            "--objective",
+            "raw",
+            "--generations",
+            "1",
+            "--population",
+            "4",
+        ],
+        vec![
+            "optimize",
+            oscillator,
+            "--var",
+            "damping=5:1",
+            "--output",
+            "acceleration",
+            "--objective",
+            "raw",
+            "--generations",
+            "1",
+            "--population",
+            "4",
+        ],
+        vec!["optimize", oscillator, "--output", "acceleration"],
+        vec![
+            "optimize",
+            oscillator,
+            "--var",
+            "damping=1:20",
+            "--output",
+            "position",
+            "--objective",
+            "wk",
+        ],
+        // study, guidance, spectrum on the seat FMU
+        vec!["study", &seat, "--set", "k_2=1", "--out", out],
+        vec!["guidance", &seat, "--speeds", "1:2", "--out", out],
+        vec!["spectrum", &seat, "--output", "no_such", "--out", out],
+        vec!["reproduce", &seat, "--seeds", "x"],
+    ];
+    for arguments in &wrong {
+        let (exit, stderr) = code(arguments);
+        assert_eq!(exit, 2, "{arguments:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{arguments:?}: {stderr}");
+    }
+
+    let unusable: Vec<Vec<&str>> = vec![
+        vec!["info", missing],
+        vec!["info", not_a_zip],
+        vec!["simulate", not_a_zip],
+        vec!["cosim", missing],
+        vec!["optimize", not_a_zip, "--var", "damping=1:2"],
+        vec!["study", not_a_zip, "--out", out],
+        vec!["guidance", not_a_zip, "--out", out],
+        vec!["spectrum", not_a_zip, "--out", out],
+        vec!["reproduce", not_a_zip, "--out", out],
+        vec!["assess", "/no/such/record.csv", "--columns", "X"],
+    ];
+    for arguments in &unusable {
+        let (exit, stderr) = code(arguments);
+        assert_eq!(exit, 1, "{arguments:?}: {stderr}");
+    }
+}
