@@ -319,3 +319,70 @@ fn an_isolated_system_optimisation_survives_its_components_crashing_aborting_and
         }
     }
 }
+
+/// What `optimize` prints is its result in words: no internal names, a compass design that
+/// beats the GA printed with its gain, and a run in which no design meets its constraint
+/// naming the constraint and the peak reached, exiting with 3.
+#[test]
+fn the_optimisers_words_follow_its_result() {
+    let folder = tempfile::tempdir().unwrap();
+    let fmu = common::oscillator(folder.path());
+    let fmu = fmu.to_str().unwrap();
+    let run = |extra: &[&str]| {
+        let mut arguments = vec![
+            "optimize",
+            fmu,
+            "--var",
+            "damping=1:40",
+            "--output",
+            "acceleration",
+            "--objective",
+            "wk",
+            "--stop",
+            "4",
+            "--threads",
+            "1",
+            "--seed",
+            "7",
+        ];
+        arguments.extend(extra);
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args(&arguments)
+            .output()
+            .unwrap();
+        (
+            output.status.code(),
+            String::from_utf8_lossy(&output.stdout).into_owned(),
+        )
+    };
+    // Two designs and one generation: the compass search finds better, and says by how much.
+    let (code, text) = run(&["--population", "4", "--generations", "1"]);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(
+        !text.contains("GenerationLimit") && !text.contains("0.000e0"),
+        "{text}"
+    );
+    assert!(
+        text.contains("its 1 generation run") && text.contains("on 1 thread in"),
+        "{text}"
+    );
+    assert!(
+        text.contains("it found a better design, damping = ") && text.contains("% lower"),
+        "{text}"
+    );
+    // A peak no design can stay under: the position starts at 0.05 m.
+    let (code, text) = run(&[
+        "--population",
+        "4",
+        "--generations",
+        "2",
+        "--constraint",
+        "position<=0.001",
+    ]);
+    assert_eq!(code, Some(3), "{text}");
+    assert!(
+        text.contains("No feasible design: no design met the constraint position <= 0.001")
+            && text.contains("the best design's peak position reaches 0.05"),
+        "{text}"
+    );
+}

@@ -12,7 +12,7 @@ use std::time::Duration;
 use super::algorithm::GeneticAlgorithm;
 use super::compass::{compass_search, SearchResult};
 use super::evaluation::Evaluation;
-use super::history::{GenerationRecord, OptimizationResult};
+use super::history::{GenerationRecord, OptimizationResult, StopReason};
 use super::objective::{
     check_design_variable, check_design_variables, DesignEvaluator, FailedDesign, FailureLog,
     IsolatedDesignEvaluator, ObjectiveError, ObjectiveKind, ObjectiveSpec, PeakConstraint,
@@ -567,15 +567,91 @@ fn optimize_target(
     })
 }
 
+/// Why the GA stopped, in words.
+fn stop_text(result: &OptimizationResult) -> String {
+    match result.stop_reason {
+        StopReason::GenerationLimit if result.generations == 1 => "its 1 generation run".into(),
+        StopReason::GenerationLimit => format!("all {} generations run", result.generations),
+        StopReason::Stalled => format!(
+            "stopped after {} of {} generations: the best had not improved for {}",
+            result.generations,
+            result.options.generations,
+            result
+                .options
+                .stall
+                .as_ref()
+                .map_or(0, |stall| stall.generations)
+        ),
+    }
+}
+
+/// The design's variables as `m2 = 40.000000, k2 = 8000.000000`.
+fn design_text(result: &OptimizationResult, values: &[f64]) -> String {
+    result
+        .variables
+        .iter()
+        .zip(values)
+        .map(|(variable, value)| {
+            format!(
+                "{} = {}",
+                variable.name(),
+                crate::number_format::significant(*value, 7)
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The compass search's gain over the GA below which the GA is said to have converged: a
+/// polish of 0.1 % is within what the GA's last generations move.
+const CONVERGED_WITHIN: f64 = 1e-3;
+
+/// Why no design met the constraints: each constraint and, for one, the peak the best
+/// design reached.
+pub fn infeasible_text(report: &OptimizeReport) -> Option<String> {
+    let result = &report.result;
+    if result.feasible || report.objective.constraints.is_empty() {
+        return None;
+    }
+    let constraints = report
+        .objective
+        .constraints
+        .iter()
+        .map(|constraint| format!("{} <= {}", constraint.output, constraint.limit))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let reached = match report.objective.constraints.as_slice() {
+        [only] if result.best_violation.is_finite() => format!(
+            "the best design's peak {} reaches {}, {} above its limit",
+            only.output,
+            crate::number_format::significant(only.limit + result.best_violation, 4),
+            crate::number_format::significant(result.best_violation, 3)
+        ),
+        _ => format!(
+            "the best design exceeds them by {} in all",
+            crate::number_format::significant(result.best_violation, 3)
+        ),
+    };
+    Some(format!(
+        "no design met the constraint{} {constraints}: {reached}; the design above is the \
+         least infeasible, not a solution",
+        if report.objective.constraints.len() == 1 {
+            ""
+        } else {
+            "s"
+        }
+    ))
+}
+
 pub fn describe(report: &OptimizeReport) -> String {
     let result = &report.result;
     let mut text = format!(
-        "Genetic algorithm: population {}, {} generations run ({:?}), {} evaluations on {} threads in {:.2} s ({:.0} evaluations/s)\n",
+        "Genetic algorithm: population {}, {}, {} evaluations on {} thread{} in {:.2} s ({:.0} evaluations/s)\n",
         result.options.population_size,
-        result.generations,
-        result.stop_reason,
+        stop_text(result),
         result.evaluations,
         report.threads,
+        if report.threads == 1 { "" } else { "s" },
         report.wall_time_s,
         report.evaluations_per_second
     );
@@ -620,34 +696,57 @@ pub fn describe(report: &OptimizeReport) -> String {
             variable.upper()
         ));
     }
-    text.push_str(&format!("  objective = {:.6} m/s2", result.best_objective));
+    // The raw r.m.s. is in the output's own unit; the ratings are in m/s².
+    let unit = match report.objective.kind {
+        ObjectiveKind::Raw => "",
+        _ => " m/s2",
+    };
+    text.push_str(&format!(
+        "  objective = {}{unit}",
+        crate::number_format::significant(result.best_objective, 7)
+    ));
     if !report.objective.constraints.is_empty() {
-        text.push_str(&format!(
-            ", constraint violation {:.3e} ({})",
-            result.best_violation,
-            if result.feasible {
-                "feasible"
-            } else {
-                "infeasible"
-            }
-        ));
+        if result.feasible {
+            text.push_str(", every constraint met");
+        } else {
+            text.push_str(", infeasible");
+        }
     }
     text.push('\n');
+    if let Some(reason) = infeasible_text(report) {
+        text.push_str(&format!("No feasible design: {reason}\n"));
+    }
     if let Some(check) = &report.check {
+        let bounds = if check.at_bounds.is_empty() {
+            String::new()
+        } else {
+            format!(", on the bounds of {}", check.at_bounds.join(", "))
+        };
+        let gain = 1.0 - check.best_objective / result.best_objective;
+        let verdict = if report.confirmed == Some(true) {
+            "the GA's answer is confirmed: no design near it is better by more than 0.01 %"
+                .to_string()
+        } else if check.best_violation < result.best_violation {
+            format!(
+                "it found a design closer to meeting the constraints: {}",
+                design_text(result, &check.best)
+            )
+        } else {
+            format!(
+                "it found a better design, {} ({} % lower{})",
+                design_text(result, &check.best),
+                crate::number_format::significant(100.0 * gain, 2),
+                if gain < CONVERGED_WITHIN {
+                    ": a polish, within what the GA's last generations move"
+                } else {
+                    ": the GA had not converged; use the compass search's design"
+                }
+            )
+        };
         text.push_str(&format!(
-            "Check by compass search from the GA's best ({} evaluations): objective {:.6} m/s2{}; {}\n",
+            "Check by compass search from the GA's best ({} evaluations): objective {}{unit}{bounds}; {verdict}\n",
             check.evaluations,
-            check.best_objective,
-            if check.at_bounds.is_empty() {
-                String::new()
-            } else {
-                format!(", at the bounds of {}", check.at_bounds.join(", "))
-            },
-            if report.confirmed == Some(true) {
-                "the GA's answer is confirmed (no better design within 0.01 %)".to_string()
-            } else {
-                "the compass search found a better design: the GA had not converged".to_string()
-            }
+            crate::number_format::significant(check.best_objective, 7),
         ));
     }
     text

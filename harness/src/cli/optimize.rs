@@ -342,14 +342,23 @@ pub fn run(arguments: OptimizeArguments, limits: &ArchiveLimits) -> Result<()> {
         write_outputs(&report, out)?;
     }
     if arguments.json {
-        return super::print_json(&report);
+        super::print_json(&report)?;
+    } else {
+        print!("{}", describe(&report));
+        if let Some(out) = &arguments.out {
+            println!(
+                "Wrote {0}/result.json, {0}/history.csv, {0}/convergence.png and .svg",
+                out.display()
+            );
+        }
     }
-    print!("{}", describe(&report));
-    if let Some(out) = &arguments.out {
-        println!(
-            "Wrote {0}/result.json, {0}/history.csv, {0}/convergence.png and .svg",
-            out.display()
-        );
+    // No design met the constraints: the run did what it was asked, but its answer is not
+    // a solution, which a script must be able to tell.
+    if harness_core::optimize::design::infeasible_text(&report).is_some() {
+        return Err(super::ExitWith(NO_FEASIBLE_DESIGN).into());
     }
     Ok(())
 }
+
+/// The exit code of an optimisation in which no design met the constraints.
+const NO_FEASIBLE_DESIGN: u8 = 3;
