@@ -17,4 +17,5 @@ pub mod report;
 pub mod reproduce;
 pub mod road_response;
 pub mod semi_active;
+pub mod sentences;
 pub mod study;

@@ -32,6 +32,8 @@ pub struct Report {
     /// The semi-active seat, when the reproduction had its system.
     pub semi_active: Option<crate::semi_active::SemiActiveSection>,
     pub flaws: FlawsSection,
+    /// Every sentence that states a result, generated from it.
+    pub sentences: crate::sentences::Sentences,
 }
 
 /// The paper's numbers, as the template sees them.
@@ -158,12 +160,14 @@ pub struct GaSection {
     pub generations: usize,
     pub runs: Vec<GaRun>,
     pub best: GaRun,
-    /// Whether the best design beats the paper's point by more than 0.01 %.
+    /// Whether our optimum beats the paper's point by more than 0.01 %.
     pub beats_paper: bool,
     pub all_at_corner: bool,
     pub all_confirmed: bool,
-    /// The best design simulated again as a study case.
+    /// Our optimum (the best checked answer: the compass search's design where it beat its
+    /// GA answer) simulated again as a study case, and its values.
     pub ours: CaseResult,
+    pub ours_values: Vec<NamedValue>,
 }
 
 #[derive(Debug, Clone, Serialize)]

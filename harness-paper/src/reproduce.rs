@@ -16,8 +16,10 @@ use harness_core::plot::PlotError;
 use crate::model::PaperModel;
 use crate::published;
 use crate::report::{
-    Comparison, FlawsSection, GaRun, GaSection, HalfCarSection, Report, SpectrumEntry, StudySection,
+    Comparison, FlawsSection, GaRun, GaSection, HalfCarSection, NamedValue, Report, SpectrumEntry,
+    StudySection,
 };
+use crate::sentences::{self, CheckedAnswer, Sentences};
 use crate::study::{
     find_case, optimum_figure, run_and_write_study, run_study, CaseKey, CaseResult, StudyCase,
     StudyError, NO_SUSPENSION_STIFFNESS,
@@ -217,14 +219,41 @@ pub fn reproduce(
         .iter()
         .min_by(|a, b| a.result.best_objective.total_cmp(&b.result.best_objective))
         .ok_or_else(|| ReproduceError::Settings("no GA seed given".into()))?;
+    // Our optimum: the best answer after its check (the compass search's design where it
+    // beat its GA answer).
+    let answers: Vec<CheckedAnswer> = ga_reports
+        .iter()
+        .map(|report| CheckedAnswer::of(&GaRun::from_report(report)))
+        .collect();
+    let best_checked = answers
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.objective.total_cmp(&b.1.objective))
+        .map(|(index, _)| index)
+        .unwrap_or(0);
+    let checked_report = &ga_reports[best_checked];
+    let ours_values: Vec<NamedValue> = {
+        let values = match (&checked_report.check, answers[best_checked].improved_by) {
+            (Some(check), Some(_)) => &check.best,
+            _ => &checked_report.result.best_values,
+        };
+        checked_report
+            .result
+            .variables
+            .iter()
+            .zip(values)
+            .map(|(variable, value)| NamedValue {
+                name: variable.name().to_string(),
+                value: *value,
+            })
+            .collect()
+    };
     let our_optimum = StudyCase {
         key: CaseKey::OurOptimum,
-        name: "our GA optimum".into(),
-        settings: best
-            .result
-            .best_by_name
+        name: "our optimum".into(),
+        settings: ours_values
             .iter()
-            .map(|(name, value)| (name.clone(), *value))
+            .map(|named| (named.name.clone(), named.value))
             .collect(),
     };
     let ours = run_study(fmu, &[our_optimum], &experiment)?.remove(0);
@@ -236,7 +265,7 @@ pub fn reproduce(
 
     progress.stage("spectra");
     let baseline_spectrum = spectrum(fmu, baseline, out, "spectrum-baseline", "Table II baseline")?;
-    let optimum_spectrum = spectrum(fmu, &ours, out, "spectrum-optimum", "our GA optimum")?;
+    let optimum_spectrum = spectrum(fmu, &ours, out, "spectrum-optimum", "our optimum")?;
 
     progress.stage("genetic algorithm on the half-car");
     let half_car = run_optimisation(fmu, &half_car_settings(settings), progress)?;
@@ -363,6 +392,60 @@ pub fn reproduce(
             + 1
     });
 
+    let sentences = {
+        let values_text = ours_values
+            .iter()
+            .map(|named| format!("{} = {:.2}", named.name, named.value))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let designed = expected.seats.get(1);
+        Sentences {
+            ours_origin: sentences::ours_origin(&answers[best_checked]),
+            confirmation: sentences::confirmation(&answers),
+            corner: sentences::corner(&answers),
+            paper_verdict: sentences::paper_verdict(ours.rms, paper.rms, &values_text),
+            optimum_rms_row: sentences::optimum_rms_row(ours.rms, published::OPTIMUM_RMS),
+            optimum_design_row: sentences::optimum_design_row(&answers[best_checked]),
+            frame_row: sentences::size_comparison(
+                paper.peak_frame_displacement,
+                published::FRAME_OSCILLATION,
+            ),
+            pitch_row: format!(
+                "{}: the pitch has no stiffness or damping and drifts (below)",
+                sentences::size_comparison(paper.final_pitch, published::PITCH_AT_OPTIMUM)
+            ),
+            seat_row: sentences::seat_row(
+                peak_after(
+                    &paper.traces.times,
+                    &paper.traces.seat_displacement,
+                    published::SEAT_SETTLING_TIME,
+                ),
+                published::SEAT_VIBRATION_TO_MM,
+            ),
+            soft_row: sentences::size_comparison(
+                soft.peak_seat_displacement,
+                published::SOFT_SEAT_DISPLACEMENT,
+            ),
+            rigid_row: sentences::rigid_row(
+                rigid.peak_seat_displacement,
+                baseline.peak_seat_displacement,
+                rigid.rms,
+                baseline.rms,
+            ),
+            seeds_agree: sentences::seeds_agree(settings.seeds.len(), expected.designs_agree),
+            half_car_check: sentences::half_car_check(&half_car_run),
+            expected_limits: match expected.seats.first() {
+                Some(baseline_seat) => sentences::expected_limits(
+                    baseline_seat,
+                    designed,
+                    HALF_CAR_TRAVEL_LIMIT,
+                    HALF_CAR_SAG_LIMIT,
+                ),
+                None => String::new(),
+            },
+        }
+    };
+
     Ok(Report {
         fmu: fmu.path.display().to_string(),
         published: crate::report::Published::new(),
@@ -391,11 +474,12 @@ pub fn reproduce(
             population: best.result.options.population_size,
             generations: best.result.options.generations,
             runs,
-            beats_paper: best.result.best_objective < paper.rms * (1.0 - 1e-4),
+            beats_paper: ours.rms < paper.rms * (1.0 - 1e-4),
             best: best_run,
             all_at_corner,
             all_confirmed,
             ours,
+            ours_values,
         },
         spectra: vec![baseline_spectrum, optimum_spectrum],
         half_car: HalfCarSection {
@@ -415,6 +499,7 @@ pub fn reproduce(
         },
         expected,
         semi_active,
+        sentences,
         flaws: FlawsSection {
             baseline_pitch: baseline.final_pitch,
             paper_pitch: paper.final_pitch,
