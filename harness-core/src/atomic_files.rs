@@ -34,7 +34,8 @@ fn umask() -> u32 {
         .unwrap_or(0o022)
 }
 
-/// Writes what `write` produces into a temporary file beside `path`, with the permissions
+/// Writes what `write` produces into a temporary file beside `path` (its folder made if
+/// missing), with the permissions
 /// `path` has (or those of a new file under the umask), flushed to disk; the file is
 /// removed if anything fails.
 fn stage(
@@ -45,6 +46,8 @@ fn stage(
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
     };
+    // A result's folder is made when it is missing, as the figures' folders are.
+    std::fs::create_dir_all(folder)?;
     let mut file = tempfile::NamedTempFile::new_in(folder)?;
     {
         let mut buffered = std::io::BufWriter::new(file.as_file_mut());

@@ -414,3 +414,54 @@ fn each_axis_states_its_unit_and_an_assumed_unit_the_data_contradict_is_a_warnin
     assert_eq!(with["units"]["z"]["unit"], "g");
     assert_eq!(with["warnings"].as_array().unwrap().len(), 0);
 }
+
+/// The small things a user meets first: a column named in another case is found (as the
+/// time column is), a record without its columns named lists its header, a record without
+/// a time column points to --rate, and an output folder that does not exist is made.
+#[test]
+fn columns_are_found_in_any_case_and_what_is_missing_is_named() {
+    let road = record("day/road_in_g.csv");
+    let exact = json(&assess(&[&road, "--columns", "X,Y,Z", "--json"]));
+    let lower = json(&assess(&[&road, "--columns", "x,y,z", "--json"]));
+    assert_eq!(a_w(&exact, "z"), a_w(&lower, "z"));
+
+    let unnamed = assess(&[&road]);
+    assert_eq!(unnamed.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&unnamed.stderr);
+    assert!(
+        message.contains("--columns is required")
+            && message.contains("(its header has: time, X, Y, Z)"),
+        "{message}"
+    );
+    // The meter's export with a preamble and a units row: its header, not its preamble.
+    let headland = assess(&[&record("day/headland_preamble.csv")]);
+    let message = String::from_utf8_lossy(&headland.stderr);
+    assert!(
+        message.contains("(its header has: Time, X, Y, Z)"),
+        "{message}"
+    );
+
+    let no_time = assess(&[&record("rate_only.csv"), "--columns", "ax,ay,az"]);
+    assert_eq!(no_time.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&no_time.stderr);
+    assert!(
+        message.contains("no time column") && message.contains("--rate HZ"),
+        "{message}"
+    );
+
+    let folder = tempfile::tempdir().unwrap();
+    let summary = folder.path().join("not/yet/made/summary.csv");
+    let written = assess(&[
+        &road,
+        "--columns",
+        "X,Y,Z",
+        "--summary",
+        summary.to_str().unwrap(),
+    ]);
+    assert!(
+        written.status.success(),
+        "{}",
+        String::from_utf8_lossy(&written.stderr)
+    );
+    assert!(summary.is_file());
+}

@@ -255,3 +255,27 @@ fn only_an_acceleration_is_rated_and_in_its_declared_unit() {
     let ratio = a_w(&in_g) / a_w(&in_metres);
     assert!((ratio - 9.80665).abs() < 1e-12 * 9.80665, "{ratio}");
 }
+
+/// The paper model's fore-aft output is zero throughout: one line says so, instead of a
+/// block of zeros and dashes; `--out` into a folder that does not exist makes it.
+#[test]
+fn a_zero_axis_is_one_line_and_a_missing_output_folder_is_made() {
+    let folder = tempfile::tempdir().unwrap();
+    let out = folder.path().join("new/folder/run.csv");
+    let (ok, stdout, stderr) = common::harness(&[
+        "simulate",
+        common::packed_fmu().to_str().unwrap(),
+        "--stop",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(out.is_file());
+    assert!(
+        stdout.contains("axis x (seat_acceleration_x): zero throughout (2 s at 500 Hz)"),
+        "{stdout}"
+    );
+    let x_block = stdout.split("axis z").next().unwrap();
+    assert!(!x_block.contains("unweighted r.m.s."), "{stdout}");
+}

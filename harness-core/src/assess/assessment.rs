@@ -642,12 +642,24 @@ impl Assessment {
             let _ = writeln!(text, "  warning: {warning}");
         }
         for (axis, summary) in &self.axes {
+            if summary.rms == 0.0 && summary.a_w == 0.0 && summary.vdv == 0.0 {
+                // A zero axis (the paper model's fore-aft output) in one line, not a block
+                // of zeros and dashes.
+                let _ = writeln!(
+                    text,
+                    "  axis {axis} ({}): zero throughout ({} s at {} Hz), so it adds nothing",
+                    self.sources[axis],
+                    crate::number_format::significant(summary.duration_s, 3),
+                    crate::number_format::significant(summary.sample_rate_hz, 6)
+                );
+                continue;
+            }
             let _ = writeln!(
                 text,
                 "  axis {axis} ({}, {}, {} s at {} Hz)",
                 self.sources[axis],
                 summary.weighting,
-                crate::number_format::significant(summary.duration_s, 4),
+                crate::number_format::significant(summary.duration_s, 3),
                 crate::number_format::significant(summary.sample_rate_hz, 6)
             );
             if let Some(unit) = self.units.get(axis) {

@@ -43,6 +43,15 @@ pub enum RecordError {
         column: String,
         available: String,
     },
+    #[error(
+        "{path}: no time column \"{column}\" (the header has: {available}): name it with \
+         --time-column, or give the sampling rate with --rate HZ"
+    )]
+    MissingTimeColumn {
+        path: String,
+        column: String,
+        available: String,
+    },
     #[error("{path}, line {line}, column \"{column}\": {text} is not a number")]
     NotANumber {
         path: String,
@@ -138,6 +147,7 @@ impl RecordError {
         matches!(
             self,
             RecordError::MissingColumn { .. }
+                | RecordError::MissingTimeColumn { .. }
                 | RecordError::Options { .. }
                 | RecordError::ConflictingUnit { .. }
         )
@@ -318,6 +328,17 @@ const LAYOUT_BYTES: usize = 4 << 20;
 /// The file's first lines (at most [`layout::LAYOUT_LINES`], within
 /// [`LAYOUT_BYTES`]), where each starts in the bytes read, those bytes, and the reader of the
 /// rest.
+/// The column names of the file's likely header (for a message that lists them), or an
+/// empty list when it has none.
+pub fn column_names(path: &Path) -> Vec<String> {
+    let shown = path.display().to_string();
+    std::fs::File::open(path)
+        .ok()
+        .and_then(|file| first_lines(file, &shown).ok())
+        .map(|(start, _)| layout::likely_names(&start.lines))
+        .unwrap_or_default()
+}
+
 fn first_lines(
     reader: impl std::io::Read,
     path: &str,
@@ -460,23 +481,37 @@ fn scan_rows(
             path: path.to_string(),
         });
     }
+    // A column is named exactly, or else in another case when that names one column alone.
     let index_of = |column: &str| {
-        names
-            .iter()
-            .position(|name| name == column)
-            .ok_or_else(|| RecordError::MissingColumn {
-                path: path.to_string(),
-                column: column.to_string(),
-                available: names.join(", "),
-            })
+        names.iter().position(|name| name == column).or_else(|| {
+            let mut matching = names
+                .iter()
+                .enumerate()
+                .filter(|(_, name)| name.eq_ignore_ascii_case(column));
+            match (matching.next(), matching.next()) {
+                (Some((index, _)), None) => Some(index),
+                _ => None,
+            }
+        })
+    };
+    let missing = |column: &str| RecordError::MissingColumn {
+        path: path.to_string(),
+        column: column.to_string(),
+        available: names.join(", "),
     };
     let time_index = match options.sample_rate_hz {
         Some(_) => None,
-        None => Some(index_of(time_column)?),
+        None => Some(
+            index_of(time_column).ok_or_else(|| RecordError::MissingTimeColumn {
+                path: path.to_string(),
+                column: time_column.to_string(),
+                available: names.join(", "),
+            })?,
+        ),
     };
     let value_indices: Vec<usize> = columns
         .iter()
-        .map(|column| index_of(column))
+        .map(|column| index_of(column).ok_or_else(|| missing(column)))
         .collect::<Result<_, _>>()?;
     // Each column's unit, where it came from, and its factor to m/s² (seconds for the time).
     let units: Vec<super::ColumnUnit> = value_indices

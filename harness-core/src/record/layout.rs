@@ -188,10 +188,48 @@ pub fn is_time_name(name: &str) -> bool {
     TIME_NAMES.contains(&name.as_str())
 }
 
-/// Whether a header field names `wanted`: the whole field or its name without the unit.
+/// Whether a header field names `wanted`: the whole field or its name without the unit, in
+/// any case (as the time column's name is matched).
 pub fn names_column(field: &str, wanted: &str) -> bool {
     let field = field.trim().trim_matches('"').trim();
-    field == wanted || split_unit(field).0 == wanted
+    field.eq_ignore_ascii_case(wanted) || split_unit(field).0.eq_ignore_ascii_case(wanted)
+}
+
+/// The column names of a file's likely header, for a message that lists them when no column
+/// was named: the line before the first line of data (numbers or clock times), or the line
+/// before that when it holds the units.
+pub fn likely_names(lines: &[String]) -> Vec<String> {
+    let probe = detect(lines, &[]);
+    let is_data = |line: &String| {
+        let fields = fields(line, probe.delimiter);
+        fields.iter().any(|field| !field.is_empty())
+            && fields.iter().all(|field| {
+                field.is_empty()
+                    || parse_number(field, probe.decimal_comma).is_some()
+                    || (field.contains(':') && field.chars().any(|c| c.is_ascii_digit()))
+            })
+    };
+    let is_units = |line: &String| {
+        fields(line, probe.delimiter).iter().all(|field| {
+            let unit = field.trim_matches(|c| c == '[' || c == ']' || c == '(' || c == ')');
+            unit.is_empty() || acceleration_factor(unit).is_some() || time_factor(unit).is_some()
+        })
+    };
+    let first_data = lines.iter().position(is_data).unwrap_or(lines.len());
+    let mut header = first_data.saturating_sub(1);
+    if header > 0 && is_units(&lines[header]) {
+        header -= 1;
+    }
+    lines
+        .get(header)
+        .map(|line| {
+            fields(line, probe.delimiter)
+                .iter()
+                .map(|field| split_unit(field).0)
+                .filter(|name| !name.is_empty())
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// The layout of a file whose first lines are `lines`, for the `wanted` columns (the time
@@ -243,7 +281,11 @@ pub fn detect(lines: &[String], wanted: &[&str]) -> Layout {
     let wanted_fields: Vec<&String> = names
         .iter()
         .zip(&next)
-        .filter(|(name, _)| wanted.contains(&name.as_str()))
+        .filter(|(name, _)| {
+            wanted
+                .iter()
+                .any(|wanted| wanted.eq_ignore_ascii_case(name))
+        })
         .map(|(_, field)| field)
         .collect();
     let units_row = !wanted_fields.is_empty()

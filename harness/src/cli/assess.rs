@@ -316,8 +316,14 @@ fn axis_columns(
 ) -> Result<Vec<AxisColumn>> {
     let columns: Vec<String> = if columns.is_empty() {
         if !is_wav(path) {
+            let names = harness_core::record::column_names(path);
             super::wrong_argument!(
-                "--columns is required for a CSV record: name its acceleration columns"
+                "--columns is required for a CSV record: name its acceleration columns{}",
+                if names.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (its header has: {})", names.join(", "))
+                }
             );
         }
         let channels = harness_core::record::wav::channel_count(path)?;
