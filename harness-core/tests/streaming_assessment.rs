@@ -80,7 +80,21 @@ fn a_streamed_assessment_equals_the_one_in_memory() {
             shape.sample_rate_hz.to_bits(),
             record.sample_rate_hz.to_bits()
         );
-        // Compared as JSON text: every number in its shortest round-trip form.
+        // The file's assessment says the unit each column was read in (none given here,
+        // so m/s² assumed) and what the data say against it; samples in memory have no
+        // unit. The rest is compared as JSON text: every number in its shortest round-trip
+        // form.
+        let mut streamed = streamed;
+        assert!(
+            streamed.units.len() == columns.len()
+                && streamed.units.values().all(|unit| {
+                    unit.from == harness_core::record::UnitOrigin::Assumed && unit.unit == "m/s2"
+                }),
+            "{:?}",
+            streamed.units
+        );
+        streamed.units.clear();
+        streamed.warnings.clear();
         assert_eq!(
             serde_json::to_string(&streamed).unwrap(),
             serde_json::to_string(&in_memory).unwrap()
