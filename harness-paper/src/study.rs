@@ -117,7 +117,13 @@ pub struct CaseResult {
     pub peak_frame_displacement: f64,
     /// Frame pitch at the end of the run, rad.
     pub final_pitch: f64,
-    /// ISO 2631-1 Annex C comfort reaction for a_w.
+    /// The vibration total value for comfort over the seat's axes, √(a_wx² + a_wz²) with
+    /// ISO 2631-1's comfort factors 1 (8.2.3); a_w for the paper's vertical model, m/s².
+    pub a_v: f64,
+    /// The largest seat travel (the seat relative to its mounting on the frame), m: what a
+    /// seat's stroke limits, unlike its displacement over the ground.
+    pub peak_seat_travel: f64,
+    /// ISO 2631-1 Annex C comfort reaction for a_v.
     pub comfort: String,
     #[serde(skip)]
     pub traces: CaseTraces,
@@ -135,9 +141,10 @@ pub enum StudyError {
     Write { path: String, reason: String },
 }
 
-const RECORDED: [&str; 7] = [
+const RECORDED: [&str; 8] = [
     "seat_acceleration",
     "seat_displacement",
+    "seat_travel",
     "frame_displacement",
     "pitch_angle",
     "seat_acceleration_x",
@@ -192,6 +199,7 @@ pub fn run_study(
             )
             .map_err(iso_error)?;
             let last = |name: &str| trace.column(name).and_then(|values| values.last().copied());
+            let a_v = (fore_aft.a_w.powi(2) + summary.a_w.powi(2)).sqrt();
             Ok(CaseResult {
                 case: case.clone(),
                 rms: root_mean_square(&traces.seat_acceleration),
@@ -207,7 +215,9 @@ pub fn run_study(
                 peak_seat_displacement: peak_magnitude(&traces.seat_displacement),
                 peak_frame_displacement: peak_magnitude(&traces.frame_displacement),
                 final_pitch: traces.pitch_angle.last().copied().unwrap_or_default(),
-                comfort: comfort_label(summary.a_w).map_err(iso_error)?,
+                a_v,
+                peak_seat_travel: peak_magnitude(&column("seat_travel")),
+                comfort: comfort_label(a_v).map_err(iso_error)?,
                 traces,
             })
         })
@@ -218,22 +228,26 @@ pub fn run_study(
 pub fn markdown_table(results: &[CaseResult]) -> String {
     // The fore-aft axis and the tyres exist in the half-car only.
     let half_car = results.iter().any(|result| result.a_w_x > 0.0);
+    // The comfort judged from a_v over the axes (a_w where the model has one axis); the
+    // half-car's seat travel beside its displacement, as its design limits are on the travel.
     let mut table = String::from(
-        "| case | unweighted RMS (m/s²) | a_w Wk (m/s²) | VDV (m/s^1.75) | peak seat displacement (m) | peak frame displacement (m) | pitch at end (rad) | comfort (Annex C, a_w) |",
+        "| case | unweighted RMS (m/s²) | a_w Wk (m/s²) | VDV (m/s^1.75) | peak seat displacement (m) | peak frame displacement (m) | pitch at end (rad) |",
     );
     if half_car {
         table.push_str(
-            " a_w Wd, fore-aft (m/s²) | A(8), 8 h (m/s²) | tyres off the road (front, rear) |",
+            " a_w Wd, fore-aft (m/s²) | a_v, comfort (m/s²) | A(8), 8 h (m/s²) | peak seat travel (m) | tyres off the road (front, rear) | comfort (Annex C, a_v) |",
         );
+    } else {
+        table.push_str(" comfort (Annex C, a_w) |");
     }
     table.push_str("\n|---|---|---|---|---|---|---|---|");
     if half_car {
-        table.push_str("---|---|---|");
+        table.push_str("---|---|---|---|---|");
     }
     table.push('\n');
     for result in results {
         table.push_str(&format!(
-            "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {} |",
+            "| {} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} |",
             result.case.name,
             result.rms,
             result.a_w,
@@ -241,16 +255,20 @@ pub fn markdown_table(results: &[CaseResult]) -> String {
             result.peak_seat_displacement,
             result.peak_frame_displacement,
             result.final_pitch,
-            result.comfort
         ));
         if half_car {
             table.push_str(&format!(
-                " {:.4} | {:.4} | {:.2} %, {:.2} % |",
+                " {:.4} | {:.4} | {:.4} | {:.4} | {:.2} %, {:.2} % | {} |",
                 result.a_w_x,
+                result.a_v,
                 result.a8,
+                result.peak_seat_travel,
                 100.0 * result.contact_loss[0],
-                100.0 * result.contact_loss[1]
+                100.0 * result.contact_loss[1],
+                result.comfort
             ));
+        } else {
+            table.push_str(&format!(" {} |", result.comfort));
         }
         table.push('\n');
     }
@@ -341,11 +359,26 @@ pub fn run_and_write_study(
         reason,
     };
     std::fs::create_dir_all(out).map_err(|error| write_error("", error.to_string()))?;
-    harness_core::atomic_files::write_atomically(
-        &out.join("study.md"),
-        markdown_table(&results).as_bytes(),
-    )
-    .map_err(|error| write_error("study.md", error.to_string()))?;
+    let model = if results.iter().any(|result| result.a_w_x > 0.0) {
+        "the half-car model on an ISO 8608 road"
+    } else {
+        "the paper's model"
+    };
+    let document = format!(
+        "# The parameter study of section III\n\nEach case of the paper's section III \
+         (Table II's seat; three seat stiffnesses, three dampings, no suspension and the \
+         paper's optimum) \
+         simulated for {} s at a step of {} s on {model}, with its seat's ride: the \
+         unweighted r.m.s. (the paper's measure) and ISO 2631-1's weighted values, its \
+         displacements and the comfort reaction of Annex C. Fig. 3 \
+         (`seat_displacement.png`) draws every case's seat displacement, Fig. 4 \
+         (`optimum.png`) the paper's optimum.\n\n{}",
+        harness_core::number_format::significant(experiment.stop_time - experiment.start_time, 6),
+        harness_core::number_format::significant(experiment.step_size, 6),
+        markdown_table(&results)
+    );
+    harness_core::atomic_files::write_atomically(&out.join("study.md"), document.as_bytes())
+        .map_err(|error| write_error("study.md", error.to_string()))?;
     let json = serde_json::to_string_pretty(&results)
         .map_err(|error| write_error("study.json", error.to_string()))?;
     harness_core::atomic_files::write_atomically(&out.join("study.json"), json.as_bytes())

@@ -244,3 +244,40 @@ fn assess_rates_a_triaxial_record_per_axis() {
     ]);
     assert!(!success && stderr.contains("no column \"aw\""), "{stderr}");
 }
+
+/// On the half-car, the study judges comfort (Annex C) from the vibration total value over
+/// both axes, and tabulates the seat travel, on which the design limits are, beside the
+/// displacement over the ground.
+#[test]
+fn the_half_car_study_rates_comfort_by_a_v_and_shows_the_seat_travel() {
+    let fmu = open(common::packed_fmu()).unwrap();
+    let experiment = Experiment::new(0.0, 10.0, 0.002).unwrap();
+    let cases: Vec<_> = paper_cases()
+        .into_iter()
+        .map(|mut case| {
+            case.settings.insert(0, ("model".to_string(), 2.0));
+            case
+        })
+        .collect();
+    let results = run_study(&fmu, &cases, &experiment).unwrap();
+    for result in &results {
+        let a_v = (result.a_w_x.powi(2) + result.a_w.powi(2)).sqrt();
+        assert_eq!(result.a_v.to_bits(), a_v.to_bits(), "{}", result.case.name);
+        assert_eq!(
+            result.comfort,
+            harness_core::iso2631::comfort_label(a_v).unwrap(),
+            "{}",
+            result.case.name
+        );
+        assert!(result.peak_seat_travel > 0.0, "{}", result.case.name);
+    }
+    // The fore-aft axis matters: on some case comfort by a_v is worse than by a_w alone.
+    assert!(results
+        .iter()
+        .any(|result| result.comfort != harness_core::iso2631::comfort_label(result.a_w).unwrap()));
+    let table = harness_paper::study::markdown_table(&results);
+    assert!(
+        table.contains("peak seat travel (m)") && table.contains("comfort (Annex C, a_v)"),
+        "{table}"
+    );
+}
