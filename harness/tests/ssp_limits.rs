@@ -377,3 +377,31 @@ fn an_ssds_terminal_escapes_do_not_reach_the_screen() {
     assert!(!stderr.contains('\u{1b}'), "{stderr:?}");
     assert!(stderr.contains("x\u{FFFD}[2J"), "{stderr:?}");
 }
+
+/// `info` on a system lists its components with their models and parameter values and its
+/// connections, reading the model descriptions only; on an FMU it lists the rated outputs
+/// and the enumerations' items.
+#[test]
+fn info_lists_a_systems_components_and_an_fmus_rated_outputs_and_items() {
+    let folder = tempfile::tempdir().unwrap();
+    let system = folder_system(
+        folder.path(),
+        "resources/Oscillator.fmu",
+        "<ssv:Parameter name=\"mass\"><ssv:Real value=\"3\"/></ssv:Parameter>",
+    );
+    let (ok, stdout, stderr) = common::harness(&["info", system.to_str().unwrap()]);
+    assert!(ok, "{stderr}");
+    assert!(
+        stdout.contains("1 component(s), 0 connection(s)")
+            && stdout.contains("component oscillator: resources/Oscillator.fmu (model Oscillator")
+            && stdout.contains("    mass = 3.0"),
+        "{stdout}"
+    );
+    let (ok, stdout, _) = common::harness(&["info", common::packed_fmu().to_str().unwrap()]);
+    assert!(ok);
+    assert!(
+        stdout.contains("seat_acceleration (z), seat_acceleration_x (x)")
+            && stdout.contains("model                paper = 1, half_car = 2"),
+        "{stdout}"
+    );
+}

@@ -9,11 +9,12 @@ use harness_core::fmu::ModelInfo;
 
 #[derive(Debug, Args)]
 #[command(
-    about = "Show an FMU's model information, capabilities and variables",
+    about = "Show an FMU's model information, capabilities and variables, or an SSP system's components, parameters and connections",
     after_help = "Example:\n  harness info dist/SeatHarvester.fmu\n  harness info model.fmu --json"
 )]
 pub struct InfoArguments {
-    /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
+    /// The .fmu file or unpacked FMU folder, or an SSP system (.ssp, its folder or .ssd)
+    /// (default: dist/SeatHarvester.fmu).
     fmu: Option<PathBuf>,
     /// Print JSON instead of text.
     #[arg(long)]
@@ -22,6 +23,9 @@ pub struct InfoArguments {
 
 pub fn run(arguments: InfoArguments, limits: &ArchiveLimits) -> Result<()> {
     let path = super::fmu_path(arguments.fmu)?;
+    if super::optimize::is_system(&path) {
+        return system_info(&path, arguments.json, limits);
+    }
     // Only the model description is read: nothing is unpacked or loaded.
     let info = harness_core::fmu::describe(&path, limits)?;
     let platforms = match &info.co_simulation {
@@ -47,6 +51,115 @@ pub fn run(arguments: InfoArguments, limits: &ArchiveLimits) -> Result<()> {
     Ok(())
 }
 
+/// An SSP system: its components (each FMU's model description read, nothing loaded),
+/// their parameter values and the connections.
+fn system_info(path: &std::path::Path, json: bool, limits: &ArchiveLimits) -> Result<()> {
+    let package = harness_core::cosim::ssp::open(path, limits)?;
+    let structure = &package.structure;
+    let mut models = Vec::new();
+    for component in &structure.components {
+        let source = package.resolve(&component.source, &component.origin)?;
+        models.push(harness_core::fmu::describe(&source, limits)?);
+    }
+    if json {
+        #[derive(serde::Serialize)]
+        struct ComponentJson<'a> {
+            name: &'a str,
+            source: &'a str,
+            model_name: &'a str,
+            parameters: Vec<(String, String)>,
+        }
+        let components: Vec<ComponentJson> = structure
+            .components
+            .iter()
+            .zip(&models)
+            .map(|(component, model)| ComponentJson {
+                name: &component.name,
+                source: &component.source,
+                model_name: &model.model_name,
+                parameters: component
+                    .parameters
+                    .iter()
+                    .map(|parameter| (parameter.name.clone(), parameter.value.text()))
+                    .collect(),
+            })
+            .collect();
+        let connections: Vec<String> = structure
+            .connections
+            .iter()
+            .map(|connection| {
+                format!(
+                    "{}.{} -> {}.{}",
+                    connection.start_element,
+                    connection.start_connector,
+                    connection.end_element,
+                    connection.end_connector
+                )
+            })
+            .collect();
+        return super::print_json(&serde_json::json!({
+            "system": structure.system_name,
+            "components": components,
+            "connections": connections,
+            "default_experiment": {
+                "start_time": structure.default_experiment.start_time,
+                "stop_time": structure.default_experiment.stop_time,
+                "step_size": structure.default_experiment.step_size,
+            },
+        }));
+    }
+    let mut text = format!(
+        "System {} ({}): {} component(s), {} connection(s)\n\n",
+        structure.system_name,
+        path.display(),
+        structure.components.len(),
+        structure.connections.len()
+    );
+    for (component, model) in structure.components.iter().zip(&models) {
+        text.push_str(&format!(
+            "  component {}: {} (model {}, FMI {})\n",
+            component.name, component.source, model.model_name, model.fmi_version
+        ));
+        let rated = rated_text(model);
+        if rated != "none" {
+            text.push_str(&format!("    rated outputs: {rated}\n"));
+        }
+        for parameter in &component.parameters {
+            text.push_str(&format!(
+                "    {} = {}\n",
+                parameter.name,
+                parameter.value.text()
+            ));
+        }
+    }
+    text.push_str("\nConnections\n\n");
+    for connection in &structure.connections {
+        text.push_str(&format!(
+            "  {}.{} -> {}.{}\n",
+            connection.start_element,
+            connection.start_connector,
+            connection.end_element,
+            connection.end_connector
+        ));
+    }
+    text.push_str("\n`harness info COMPONENT_FMU` lists a component's variables.\n");
+    print!("{}", harness_core::terminal_text::printable(&text));
+    Ok(())
+}
+
+/// The outputs the FMU marks for an ISO 2631-1 rating, with their axes: "seat_acceleration
+/// (z), seat_acceleration_x (x)", or "none".
+fn rated_text(info: &ModelInfo) -> String {
+    if info.rated_outputs.is_empty() {
+        return "none".into();
+    }
+    info.rated_outputs
+        .iter()
+        .map(|rated| format!("{} ({})", rated.variable, rated.axis))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn or_dash<T: ToString>(value: Option<T>) -> String {
     value.map_or("-".to_string(), |value| value.to_string())
 }
@@ -63,6 +176,7 @@ fn describe(info: &ModelInfo, platforms: &[String]) -> String {
     line("Default start time", or_dash(info.default_start_time));
     line("Default stop time", or_dash(info.default_stop_time));
     line("Default step size", or_dash(info.default_step_size));
+    line("Rated outputs (ISO 2631-1, axis)", rated_text(info));
     if let Some(capabilities) = &info.co_simulation {
         line(
             "Co-Simulation model identifier",
@@ -133,6 +247,22 @@ fn describe(info: &ModelInfo, platforms: &[String]) -> String {
             or_dash(variable.unit.as_ref()),
             variable.description.as_deref().unwrap_or("")
         ));
+    }
+    let enumerations: Vec<_> = info
+        .variables
+        .iter()
+        .filter(|variable| !variable.items.is_empty())
+        .collect();
+    if !enumerations.is_empty() {
+        text.push_str("\nEnumerations (the values --set takes, by name or number)\n\n");
+        for variable in enumerations {
+            let items: Vec<String> = variable
+                .items
+                .iter()
+                .map(|(name, value)| format!("{name} = {value}"))
+                .collect();
+            text.push_str(&format!("  {:<20} {}\n", variable.name, items.join(", ")));
+        }
     }
     text
 }
