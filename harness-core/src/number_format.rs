@@ -21,6 +21,40 @@ pub fn significant(value: f64, digits: usize) -> String {
     trim_zeros(&format!("{value:.decimals$}"))
 }
 
+/// `values` written at one precision, as a table's column (or row) of one quantity is: the
+/// decimals that give the largest magnitude `digits` significant digits, for every value
+/// (zeros kept: 0.1050 beside 0.3500, not 0.105 beside 0.35).
+pub fn at_one_precision(values: &[f64], digits: usize) -> Vec<String> {
+    let largest = values
+        .iter()
+        .filter(|value| value.is_finite())
+        .fold(0.0f64, |most, value| most.max(value.abs()));
+    if largest == 0.0 {
+        return values
+            .iter()
+            .map(|value| significant(*value, digits))
+            .collect();
+    }
+    let magnitude = largest.log10().floor() as i32;
+    if !(-4..9).contains(&magnitude) {
+        return values
+            .iter()
+            .map(|value| significant(*value, digits))
+            .collect();
+    }
+    let decimals = (digits.max(1) as i32 - 1 - magnitude).max(0) as usize;
+    values
+        .iter()
+        .map(|value| {
+            if value.is_finite() {
+                format!("{value:.decimals$}")
+            } else {
+                value.to_string()
+            }
+        })
+        .collect()
+}
+
 /// Hours as typed: "8", "2.5", "0.25" (at most three decimals).
 pub fn hours(value: f64) -> String {
     trim_zeros(&format!("{value:.3}"))
@@ -47,6 +81,19 @@ fn trim_zeros(text: &str) -> String {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_column_is_written_at_one_precision() {
+        assert_eq!(
+            super::at_one_precision(&[0.1225, 0.105, 0.35], 4),
+            ["0.1225", "0.1050", "0.3500"]
+        );
+        assert_eq!(
+            super::at_one_precision(&[1.816, 1.52, 2.534], 4),
+            ["1.816", "1.520", "2.534"]
+        );
+        assert_eq!(super::at_one_precision(&[0.0, 0.0], 4), ["0", "0"]);
+    }
+
     use super::*;
 
     #[test]

@@ -168,3 +168,69 @@ fn the_days_verdicts_name_their_measure_and_agree() {
     assert_eq!(daily["hours_to_vdv_action"].as_f64(), Some(0.0));
     assert_eq!(daily["health_guidance"]["by_vdv"], "in_zone");
 }
+
+/// The HTML reports: a batch opens with an overview table, a day's report carries each
+/// record's metadata from its preamble, says which tool made it and when, warns where a
+/// short record stands for many hours, and writes a quantity's values at one precision.
+#[test]
+fn the_reports_give_an_overview_the_records_metadata_and_their_extrapolation() {
+    let records = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/records/day");
+    let folder = tempfile::tempdir().unwrap();
+    let batch = folder.path().join("batch.html");
+    let output = assess(&[
+        records.to_str().unwrap(),
+        "--columns",
+        "X,Y,Z",
+        "--report",
+        batch.to_str().unwrap(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let page = std::fs::read_to_string(&batch).unwrap();
+    let overview = page.find("Overview of 3 records").expect("an overview");
+    assert!(overview < page.find("field_semicolon.csv:").unwrap());
+    assert!(page.contains("Made by harness "), "made by");
+
+    let day = folder.path().join("day.html");
+    let headland = format!(
+        "headland={}:1.5",
+        records.join("headland_preamble.csv").display()
+    );
+    let output = assess(&[
+        "--columns",
+        "X,Y,Z",
+        "--task",
+        &headland,
+        "--report",
+        day.to_str().unwrap(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let page = std::fs::read_to_string(&day).unwrap();
+    for (key, value) in [
+        ("Instrument", "Seat pad accelerometer SAE J1013"),
+        ("Serial number", "20931"),
+        ("Calibration", "2026-09-01"),
+        ("Operator", "field team"),
+    ] {
+        assert!(
+            page.contains(&format!("<tr><td>{key}</td><td>{value}</td></tr>")),
+            "{key}"
+        );
+    }
+    assert!(
+        page.contains("60 s stand for 1.5 h a day, 90 times its length"),
+        "extrapolation"
+    );
+    // The unweighted r.m.s. of the three axes (0.1225, 0.105, 0.35 m/s²) at one precision.
+    assert!(
+        page.contains("<td>0.1225</td><td>0.1050</td><td>0.3500</td>"),
+        "precision"
+    );
+}

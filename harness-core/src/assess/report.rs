@@ -34,7 +34,45 @@ pub struct RecordSection<'a> {
     pub figures: Option<&'a [AxisFigures]>,
     /// The seat's transmissibility over a floor record taken with it.
     pub transmissibility: Option<&'a SeatTransmissibility>,
+    /// What the record says of itself (a meter's preamble: instrument, serial number, date,
+    /// calibration, operator), as (key, value) pairs.
+    pub metadata: Vec<(String, String)>,
 }
+
+/// Who made the report and when, for its first lines.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReportOrigin {
+    /// The tool and its version: "harness 0.1.0".
+    pub tool: String,
+    /// When the report was made, in UTC: "2026-12-17 22:40 UTC".
+    pub made: String,
+}
+
+/// `seconds` since the Unix epoch as a UTC date and time, "2026-12-17 22:40 UTC".
+pub fn utc_text(seconds: u64) -> String {
+    let days = (seconds / 86_400) as i64;
+    let (hour, minute) = ((seconds % 86_400) / 3600, (seconds % 3600) / 60);
+    // Days to a civil date (the proleptic Gregorian calendar), after H. Hinnant's algorithm.
+    let shifted = days + 719_468;
+    let era = shifted.div_euclid(146_097);
+    let day_of_era = shifted - era * 146_097;
+    let year_of_era =
+        (day_of_era - day_of_era / 1460 + day_of_era / 36_524 - day_of_era / 146_096) / 365;
+    let day_of_year = day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
+    let month_index = (5 * day_of_year + 2) / 153;
+    let day = day_of_year - (153 * month_index + 2) / 5 + 1;
+    let month = if month_index < 10 {
+        month_index + 3
+    } else {
+        month_index - 9
+    };
+    let year = year_of_era + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02} {hour:02}:{minute:02} UTC")
+}
+
+/// How many times its own length a record may be extrapolated to the day before the report
+/// says so.
+const EXTRAPOLATION_WARNING_RATIO: f64 = 10.0;
 
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
@@ -114,6 +152,9 @@ struct FigureView {
 #[derive(Serialize)]
 struct SectionView {
     title: String,
+    metadata: Vec<(String, String)>,
+    /// a_w per axis x, y, z for the overview ("-" where absent).
+    overview_a_w: Vec<String>,
     source: String,
     samples: usize,
     rate: String,
@@ -210,6 +251,18 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
     let summary = |axis: &str| &assessment.axes[axis];
     let exposure = |axis: &str| assessment.exposures[axis];
     let mut warnings = assessment.warnings.clone();
+    let record_s = section.shape.samples as f64 / section.shape.sample_rate_hz;
+    let day_s = assessment.exposure_hours * 3600.0;
+    if day_s > EXTRAPOLATION_WARNING_RATIO * record_s {
+        warnings.push(format!(
+            "The record's {} s stand for {} h a day, {} times its length: A(8) and the VDV \
+             assume the rest of the day is like it. A longer record, or records of the \
+             day's other conditions as tasks, narrows that assumption.",
+            significant(record_s, 3),
+            hours(assessment.exposure_hours),
+            significant(day_s / record_s, 2)
+        ));
+    }
     let flagged = |flag: &dyn Fn(&crate::iso2631::AxisSummary) -> bool| -> Vec<String> {
         names
             .iter()
@@ -237,7 +290,7 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             ratios.join(", ")
         ));
     }
-    let rows = vec![
+    let mut rows = vec![
         RowView {
             label: "source",
             values: per_axis(&|axis| assessment.sources[axis].clone()),
@@ -304,6 +357,24 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             values: per_axis(&|axis| optional(summary(axis).vdv_ratio)),
         },
     ];
+    // A quantity's values across the axes at one precision (0.1050 beside 0.3500).
+    for row in &mut rows {
+        let numbers: Option<Vec<f64>> = row
+            .values
+            .iter()
+            .map(|text| text.parse::<f64>().ok())
+            .collect();
+        if let Some(numbers) = numbers {
+            let digits = row
+                .values
+                .iter()
+                .map(|text| text.chars().filter(char::is_ascii_digit).count())
+                .max()
+                .unwrap_or(4)
+                .clamp(3, 4);
+            row.values = crate::number_format::at_one_precision(&numbers, digits);
+        }
+    }
     let daily = |hours: Option<f64>| hours.map_or("never".into(), duration_h);
     let mut figures = match section.figures {
         None => Vec::new(),
@@ -338,6 +409,16 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             })
             .unwrap_or_default(),
         title: section.title.clone(),
+        metadata: section.metadata.clone(),
+        overview_a_w: ["x", "y", "z"]
+            .iter()
+            .map(|axis| {
+                assessment
+                    .axes
+                    .get(*axis)
+                    .map_or_else(|| "-".to_string(), |summary| value(summary.a_w))
+            })
+            .collect(),
         source: section.source.clone(),
         samples: section.shape.samples,
         rate: significant(section.shape.sample_rate_hz, 6),
@@ -438,6 +519,7 @@ pub fn render_html(
     title: &str,
     sections: &[RecordSection],
     daily: Option<&DailyExposureOfTasks>,
+    origin: &ReportOrigin,
 ) -> Result<String, ReportError> {
     let mut environment = minijinja::Environment::new();
     environment.add_template("exposure_report.html", TEMPLATE)?;
@@ -449,8 +531,20 @@ pub fn render_html(
         .get_template("exposure_report.html")?
         .render(minijinja::context! {
             title => title,
+            overview => sections.len() > 1 && daily.is_none(),
             sections => sections,
             daily => daily.map(daily_view),
+            origin => origin,
         })?;
     Ok(page)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_time_is_written_as_its_utc_date() {
+        assert_eq!(super::utc_text(0), "1970-01-01 00:00 UTC");
+        assert_eq!(super::utc_text(951_868_740), "2000-02-29 23:59 UTC");
+        assert_eq!(super::utc_text(1_797_547_200), "2026-12-17 22:40 UTC");
+    }
 }

@@ -339,6 +339,30 @@ pub fn column_names(path: &Path) -> Vec<String> {
         .unwrap_or_default()
 }
 
+/// The metadata a meter writes before the header (`Instrument,Seat pad accelerometer`,
+/// `Serial number,20931`, ...), as (key, value) pairs in their order: the lines before the
+/// header found for `columns`, each split at its first delimiter.
+pub fn preamble(path: &Path, columns: &[String]) -> Vec<(String, String)> {
+    let shown = path.display().to_string();
+    let Some((start, _)) = std::fs::File::open(path)
+        .ok()
+        .and_then(|file| first_lines(file, &shown).ok())
+    else {
+        return Vec::new();
+    };
+    let wanted: Vec<&str> = columns.iter().map(String::as_str).collect();
+    let layout = layout::detect(&start.lines, &wanted);
+    start.lines[..layout.preamble_lines.min(start.lines.len())]
+        .iter()
+        .filter_map(|line| {
+            let (key, value) = line.split_once(char::from(layout.delimiter))?;
+            let clean = |text: &str| text.trim().trim_matches('"').trim().to_string();
+            let (key, value) = (clean(key), clean(value));
+            (!key.is_empty() && !value.is_empty()).then_some((key, value))
+        })
+        .collect()
+}
+
 fn first_lines(
     reader: impl std::io::Read,
     path: &str,

@@ -490,6 +490,11 @@ fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
                     assessment: &assessed.assessment,
                     figures: assessed.figures.as_deref(),
                     transmissibility,
+                    metadata: if is_wav(&outcome.job.path) {
+                        Vec::new()
+                    } else {
+                        harness_core::record::preamble(&outcome.job.path, &arguments.columns)
+                    },
                 })
             })
             .collect();
@@ -498,7 +503,18 @@ fn write_outputs(arguments: &AssessArguments, results: &Results) -> Result<()> {
             None if single => format!("Whole-body vibration: {}", outcomes[0].job.title),
             None => format!("Whole-body vibration: {} records", sections.len()),
         };
-        files.add(path, render_html(&title, &sections, daily)?.as_bytes())?;
+        let origin = harness_core::assess::report::ReportOrigin {
+            tool: format!("harness {}", env!("CARGO_PKG_VERSION")),
+            made: harness_core::assess::report::utc_text(
+                std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map_or(0, |elapsed| elapsed.as_secs()),
+            ),
+        };
+        files.add(
+            path,
+            render_html(&title, &sections, daily, &origin)?.as_bytes(),
+        )?;
     }
     files.commit()?;
     Ok(())
