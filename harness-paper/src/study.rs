@@ -275,19 +275,33 @@ pub fn markdown_table(results: &[CaseResult]) -> String {
     table
 }
 
-/// Fig. 3 drawn again: seat displacement over time for every case but the optimum.
+/// Fig. 3 drawn again: seat displacement over time for every case but the optimum. Cases
+/// whose traces are the same (a case that sets Table II's own value) share one curve, named
+/// for all of them, so that none hides under another.
 pub fn seat_displacement_figure(results: &[CaseResult]) -> Figure {
-    let series = results
+    let mut series: Vec<Series> = Vec::new();
+    let mut traces: Vec<&[f64]> = Vec::new();
+    for result in results
         .iter()
         .filter(|result| result.case.key != CaseKey::PaperOptimum)
-        .map(|result| {
-            Series::new(
-                result.case.name.clone(),
-                result.traces.times.clone(),
-                result.traces.seat_displacement.clone(),
-            )
-        })
-        .collect();
+    {
+        let trace = result.traces.seat_displacement.as_slice();
+        match traces.iter().position(|earlier| *earlier == trace) {
+            Some(index) => {
+                let label = &mut series[index].label;
+                label.push_str(" = ");
+                label.push_str(&result.case.name);
+            }
+            None => {
+                traces.push(trace);
+                series.push(Series::new(
+                    result.case.name.clone(),
+                    result.traces.times.clone(),
+                    result.traces.seat_displacement.clone(),
+                ));
+            }
+        }
+    }
     Figure {
         charts: vec![Chart {
             title: "Seat displacement z2 for the cases of section III (Fig. 3)".into(),

@@ -281,3 +281,24 @@ fn the_half_car_study_rates_comfort_by_a_v_and_shows_the_seat_travel() {
         "{table}"
     );
 }
+
+/// Fig. 3 draws each distinct trace once: a case that sets Table II's own value shares the
+/// baseline's curve and its legend, so the baseline is not hidden under it.
+#[test]
+fn fig_3_draws_no_curve_under_another() {
+    let fmu = open(common::packed_fmu()).unwrap();
+    let experiment = Experiment::new(0.0, 10.0, 0.002).unwrap();
+    let results = run_study(&fmu, &paper_cases(), &experiment).unwrap();
+    let figure = harness_paper::study::seat_displacement_figure(&results);
+    let series = &figure.charts[0].series;
+    for (index, one) in series.iter().enumerate() {
+        for other in &series[..index] {
+            assert_ne!(one.y, other.y, "{} hides {}", one.label, other.label);
+        }
+    }
+    assert!(
+        series[0].label.starts_with("Table II baseline = "),
+        "{}",
+        series[0].label
+    );
+}
