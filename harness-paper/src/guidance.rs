@@ -185,13 +185,18 @@ fn highest_speed_below(points: &[SpeedPoint], value: f64) -> Option<f64> {
     }
 }
 
+/// A speed in m/s and in km/h, as an operator reads it: "1.39 m/s (5.0 km/h)".
+fn both_units(speed: f64) -> String {
+    format!("{speed:.2} m/s ({:.1} km/h)", 3.6 * speed)
+}
+
 fn speed_text(speed: Option<f64>, points: &[SpeedPoint]) -> String {
     match speed {
-        None => format!("none (≥ {:.2} m/s exceeds)", points[0].speed),
+        None => format!("none (≥ {} exceeds)", both_units(points[0].speed)),
         Some(speed) if Some(speed) == points.last().map(|point| point.speed) => {
-            format!("≥ {speed:.2} (all)")
+            format!("≥ {} (all)", both_units(speed))
         }
-        Some(speed) => format!("{speed:.2}"),
+        Some(speed) => both_units(speed),
     }
 }
 
@@ -209,7 +214,7 @@ pub fn markdown_table(classes: &[ClassGuidance], settings: &GuidanceSettings) ->
         }
     );
     text.push_str(
-        "| class | highest speed, A(8) < 0.5 m/s² (m/s) | highest speed, A(8) < 1.15 m/s² (m/s) | tyres leave the road from (m/s) |\n|---|---|---|---|\n",
+        "| class | highest speed, A(8) < 0.5 m/s² | highest speed, A(8) < 1.15 m/s² | tyres leave the road from |\n|---|---|---|---|\n",
     );
     for class in classes {
         let _ = writeln!(
@@ -218,9 +223,7 @@ pub fn markdown_table(classes: &[ClassGuidance], settings: &GuidanceSettings) ->
             class.letter,
             speed_text(class.below_action, &class.points),
             speed_text(class.below_limit, &class.points),
-            class
-                .contact_lost_from
-                .map_or("-".to_string(), |speed| format!("{speed:.2}"))
+            class.contact_lost_from.map_or("-".to_string(), both_units)
         );
     }
     text
@@ -251,27 +254,36 @@ pub fn csv(classes: &[ClassGuidance]) -> String {
 
 /// A(8) against speed, one line per class, with the action and the limit values.
 pub fn figure(classes: &[ClassGuidance], settings: &GuidanceSettings) -> Figure {
-    let speeds = settings.speeds.clone();
-    let flat = |value: f64| vec![value; speeds.len()];
+    // Speeds in km/h, as an operator reads them (the x label gives the factor to m/s).
+    let in_km_h = |speed: f64| speed * 3.6;
+    let speeds: Vec<f64> = settings
+        .speeds
+        .iter()
+        .map(|&speed| in_km_h(speed))
+        .collect();
     let mut series: Vec<Series> = classes
         .iter()
         .map(|class| {
             Series::new(
                 format!("class {}", class.letter),
-                class.points.iter().map(|point| point.speed).collect(),
+                class
+                    .points
+                    .iter()
+                    .map(|point| in_km_h(point.speed))
+                    .collect(),
                 class.points.iter().map(|point| point.a8).collect(),
             )
         })
         .collect();
-    series.push(Series::new(
+    series.push(Series::reference(
         "EU action value 0.5 m/s²",
         speeds.clone(),
-        flat(EU_ACTION_VALUE_A8),
+        EU_ACTION_VALUE_A8,
     ));
-    series.push(Series::new(
+    series.push(Series::reference(
         "EU limit value 1.15 m/s²",
-        speeds.clone(),
-        flat(EU_LIMIT_VALUE_A8),
+        speeds,
+        EU_LIMIT_VALUE_A8,
     ));
     Figure {
         charts: vec![Chart {
@@ -279,7 +291,7 @@ pub fn figure(classes: &[ClassGuidance], settings: &GuidanceSettings) -> Figure 
                 "Daily exposure A(8) against speed, {} h a day of riding, ISO 8608 classes A–H",
                 settings.hours
             ),
-            x_label: "travelling speed V (m/s)".into(),
+            x_label: "travelling speed V (km/h; 3.6 km/h = 1 m/s)".into(),
             y_label: "A(8) (m/s²)".into(),
             series,
             log_y: true,

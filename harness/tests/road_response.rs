@@ -166,3 +166,43 @@ fn three_points_of_the_speed_guidance_hold_in_the_time_domain() {
         );
     }
 }
+
+/// The guidance figure draws the EU values as reference levels (black, dashed), not as two
+/// more curves among the classes', and its speeds in km/h; its table gives each speed in
+/// both units.
+#[test]
+fn the_guidance_figure_and_table_read_as_an_operator_reads_them() {
+    use harness_paper::guidance::{figure, guidance, markdown_table, GuidanceSettings};
+    let settings = GuidanceSettings {
+        hours: 8.0,
+        other_tasks: Vec::new(),
+        speeds: vec![0.5, 1.0, 1.5],
+    };
+    let classes = guidance(&half_car(1.0), &settings).unwrap();
+    let chart = &figure(&classes, &settings).charts[0];
+    let references: Vec<&str> = chart
+        .series
+        .iter()
+        .filter(|series| series.reference)
+        .map(|series| series.label.as_str())
+        .collect();
+    assert_eq!(
+        references,
+        ["EU action value 0.5 m/s²", "EU limit value 1.15 m/s²"]
+    );
+    assert!(
+        chart
+            .series
+            .iter()
+            .filter(|series| !series.reference)
+            .count()
+            == 8
+    );
+    assert!(chart.x_label.contains("km/h"));
+    assert_eq!(chart.series[0].x, [1.8, 3.6, 5.4]);
+    let table = markdown_table(&classes, &settings);
+    assert!(
+        table.contains("m/s (") && table.contains(" km/h)"),
+        "{table}"
+    );
+}

@@ -36,6 +36,9 @@ pub struct Series {
     /// and upper x edges) from the bottom of the plotting area up to `y[i]` (one-third-octave
     /// bands, say). `None`: a line.
     pub bars: Option<Vec<(f64, f64)>>,
+    /// A reference level rather than data (a limit value, say): drawn black, dashed and
+    /// thicker, so that it is not taken for one more curve.
+    pub reference: bool,
 }
 
 impl Series {
@@ -45,6 +48,16 @@ impl Series {
             x,
             y,
             bars: None,
+            reference: false,
+        }
+    }
+
+    /// A reference level (a limit value) over `x`, drawn black and dashed.
+    pub fn reference(label: impl Into<String>, x: Vec<f64>, level: f64) -> Self {
+        let y = vec![level; x.len()];
+        Series {
+            reference: true,
+            ..Series::new(label, x, y)
         }
     }
 
@@ -58,6 +71,7 @@ impl Series {
                 .collect(),
             y,
             bars: Some(bands),
+            reference: false,
         }
     }
 }

@@ -14,6 +14,9 @@ use super::{Chart, Figure, PlotError, Series};
 
 /// Tableau 10: distinct colours, readable on white, in a fixed order (series `i` always gets
 /// colour `i mod 10`, so the same case has the same colour in every figure).
+/// The colour of a reference level (a limit value): black, unlike any data curve.
+const REFERENCE_COLOUR: RGBColor = RGBColor(0, 0, 0);
+
 pub(crate) const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -201,7 +204,8 @@ struct Layout<'a> {
 
 /// The legend: each shown entry's colour index and text, then a line for those left out.
 struct Legend {
-    entries: Vec<(usize, String)>,
+    /// Colour index, text, and whether the entry is a reference level.
+    entries: Vec<(usize, String, bool)>,
     more: Option<String>,
     width: u32,
 }
@@ -303,15 +307,15 @@ fn legend(drawn: &[Drawn], panel_w: u32, plot_h: u32) -> Legend {
     } else {
         fits.max(2) - 1
     };
-    let entries: Vec<(usize, String)> = drawn
+    let entries: Vec<(usize, String, bool)> = drawn
         .iter()
         .take(shown)
-        .map(|(i, s, _)| (*i, fit_text(&s.label, LEGEND_SIZE, text_w)))
+        .map(|(i, s, _)| (*i, fit_text(&s.label, LEGEND_SIZE, text_w), s.reference))
         .collect();
     let more = (shown < drawn.len()).then(|| format!("… {} more", drawn.len() - shown));
     let widest = entries
         .iter()
-        .map(|(_, l)| l)
+        .map(|(_, l, _)| l)
         .chain(&more)
         .map(|l| text_size(l, LEGEND_SIZE).0)
         .max()
@@ -415,8 +419,18 @@ where
                 let pts = min_max_per_column(seg, columns, |px| {
                     i64::from(ctx.backend_coord(&(px, y.lo)).0)
                 });
-                ctx.draw_series(LineSeries::new(pts, colour.stroke_width(1)))
+                if series.reference {
+                    ctx.draw_series(DashedLineSeries::new(
+                        pts,
+                        10,
+                        6,
+                        REFERENCE_COLOUR.stroke_width(2),
+                    ))
                     .map_err(draw_error)?;
+                } else {
+                    ctx.draw_series(LineSeries::new(pts, colour.stroke_width(1)))
+                        .map_err(draw_error)?;
+                }
             }
         }
     }
@@ -485,15 +499,19 @@ where
         .margin_left(LEGEND_GAP)
         .build_cartesian_2d(0.0..1.0, 0.0..1.0)
         .map_err(draw_error)?;
-    for (i, text) in &legend.entries {
-        let colour = PALETTE[i % PALETTE.len()];
+    for (i, text, reference) in &legend.entries {
+        let (colour, width) = if *reference {
+            (REFERENCE_COLOUR, 3)
+        } else {
+            (PALETTE[i % PALETTE.len()], 2)
+        };
         ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
             .map_err(draw_error)?
             .label(text.as_str())
             .legend(move |(lx, ly)| {
                 PathElement::new(
                     vec![(lx, ly), (lx + LEGEND_SAMPLE as i32 - 6, ly)],
-                    colour.stroke_width(2),
+                    colour.stroke_width(width),
                 )
             });
     }
