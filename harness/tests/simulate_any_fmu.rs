@@ -278,4 +278,22 @@ fn a_zero_axis_is_one_line_and_a_missing_output_folder_is_made() {
     );
     let x_block = stdout.split("axis z").next().unwrap();
     assert!(!x_block.contains("unweighted r.m.s."), "{stdout}");
+    // Nor is it drawn: its panels are left out of every figure.
+    let plots = folder.path().join("plots");
+    let (ok, _, stderr) = common::harness(&[
+        "simulate",
+        common::packed_fmu().to_str().unwrap(),
+        "--stop",
+        "20",
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    for figure in ["time_history.svg", "bands.svg", "spectrum.svg"] {
+        let svg = std::fs::read_to_string(plots.join(figure)).unwrap();
+        assert!(
+            svg.contains("Axis z") && !svg.contains("Axis x"),
+            "{figure}"
+        );
+    }
 }

@@ -86,6 +86,29 @@ pub struct AxisFigures {
     pub spectrum: Option<SpectrumData>,
 }
 
+impl AxisFigures {
+    /// Whether the axis is zero throughout (the paper model's fore-aft output): nothing to
+    /// draw.
+    pub fn is_zero(&self) -> bool {
+        self.mtvv == 0.0
+            && self
+                .history
+                .iter()
+                .all(|point| point.weighted_min == 0.0 && point.weighted_max == 0.0)
+            && self.bands.iter().all(|band| band.unweighted == 0.0)
+    }
+}
+
+/// The axes worth a panel: all but those zero throughout (unless every axis is).
+fn drawn(axes: &[AxisFigures]) -> Vec<&AxisFigures> {
+    let nonzero: Vec<&AxisFigures> = axes.iter().filter(|figures| !figures.is_zero()).collect();
+    if nonzero.is_empty() {
+        axes.iter().collect()
+    } else {
+        nonzero
+    }
+}
+
 /// Collects an axis's figures as its samples are evaluated.
 pub struct AxisFigureCollector {
     axis: Axis,
@@ -251,8 +274,8 @@ fn stacked(charts: Vec<Chart>) -> Figure {
 
 /// The weighted acceleration (its envelope) and the running r.m.s., with the MTVV marked.
 pub fn time_history_figure(axes: &[AxisFigures]) -> Figure {
-    let charts = axes
-        .iter()
+    let charts = drawn(axes)
+        .into_iter()
         .map(|figures| {
             let mut time = Vec::with_capacity(2 * figures.history.len());
             let mut envelope = Vec::with_capacity(2 * figures.history.len());
@@ -304,8 +327,8 @@ pub fn time_history_figure(axes: &[AxisFigures]) -> Figure {
 
 /// The one-third-octave bands, unweighted and weighted, side by side in each band.
 pub fn band_figure(axes: &[AxisFigures]) -> Figure {
-    let charts = axes
-        .iter()
+    let charts = drawn(axes)
+        .into_iter()
         .map(|figures| {
             // Each band split in two on the log axis, with a gap either side.
             let half = |band: &BandValue, second: bool| {
@@ -345,8 +368,8 @@ pub fn band_figure(axes: &[AxisFigures]) -> Figure {
 /// `None` when no axis has a spectrum. An axis whose record is zero throughout (the paper
 /// model's fore-aft seat axis) has nothing to draw on a log axis and is left out.
 pub fn spectrum_figure(axes: &[AxisFigures]) -> Option<Figure> {
-    let charts: Vec<Chart> = axes
-        .iter()
+    let charts: Vec<Chart> = drawn(axes)
+        .into_iter()
         .filter_map(|figures| {
             let spectrum = figures.spectrum.as_ref()?;
             if !spectrum.unweighted.iter().any(|&value| value > 0.0) {

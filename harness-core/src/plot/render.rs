@@ -406,7 +406,10 @@ where
                     x.holds(*lower) && x.holds(*upper) && y.holds(value)
                 })
                 .map(|((lower, upper), &value)| {
-                    Rectangle::new([(*lower, y.lo), (*upper, value)], colour.mix(0.85).filled())
+                    // From zero where the axis holds it (a bar of a negative or zero value
+                    // then points the right way), else from the bottom (a log axis).
+                    let base = if y.holds(0.0) { 0.0 } else { y.lo };
+                    Rectangle::new([(*lower, base), (*upper, value)], colour.mix(0.85).filled())
                 });
             ctx.draw_series(rectangles).map_err(draw_error)?;
             continue;
