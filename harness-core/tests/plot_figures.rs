@@ -75,6 +75,7 @@ fn two_panel_figure() -> Figure {
                 log_x: true,
                 log_y: true,
                 markers: vec![(2.5, "2.50 Hz".into()), (11.0, "11.0 Hz".into())],
+                x_range: None,
             },
         ],
         width: 1000,
@@ -407,6 +408,7 @@ fn spectrum_chart(log_y: bool) -> Chart {
         log_x: true,
         log_y,
         markers: vec![(0.0, "DC".into()), (2.5, "2.50 Hz".into())],
+        x_range: None,
     }
 }
 
@@ -496,4 +498,44 @@ fn a_failed_save_keeps_the_previous_files() {
         ["fig.png", "fig.svg"],
         "a temporary file was left behind"
     );
+}
+
+/// A chart given an x range shows that range, whatever its data span: the two panels of a
+/// spectrum share their frequencies. The data's first point (1 Hz) then lies well right of
+/// the plot's left edge (0.5 Hz), where without the range it is the edge.
+#[test]
+fn an_x_range_is_shown_whatever_the_data_span() {
+    let first_x = |x_range: Option<(f64, f64)>| -> f64 {
+        let chart = Chart {
+            title: "PSD".into(),
+            x_label: "frequency (Hz)".into(),
+            y_label: "PSD".into(),
+            series: vec![Series::new(
+                "PSD",
+                vec![1.0, 2.0, 40.0],
+                vec![1.0, 2.0, 3.0],
+            )],
+            log_x: true,
+            x_range,
+            ..Chart::default()
+        };
+        let figure = Figure {
+            charts: vec![chart],
+            width: 800,
+            height: 400,
+        };
+        let folder = tempfile::tempdir().unwrap();
+        harness_core::plot::save(&figure, &folder.path().join("range")).unwrap();
+        let svg = std::fs::read_to_string(folder.path().join("range.svg")).unwrap();
+        // The data line, in the first colour of the palette.
+        let line = svg
+            .split("<polyline")
+            .find(|element| element.contains("stroke=\"#1F77B4\""))
+            .expect("the data line");
+        let points = line.split("points=\"").nth(1).unwrap();
+        points.split(',').next().unwrap().trim().parse().unwrap()
+    };
+    let (tight, ranged) = (first_x(None), first_x(Some((0.5, 80.0))));
+    // 1 Hz on a 0.5–80 Hz log axis lies 13.7 % of the width in (log 2 / log 160).
+    assert!(ranged > tight + 60.0, "{tight} {ranged}");
 }

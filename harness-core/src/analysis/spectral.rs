@@ -320,6 +320,8 @@ impl SpectralReport {
                         .iter()
                         .map(|peak| (peak.frequency_hz, format!("{:.2} Hz", peak.frequency_hz)))
                         .collect(),
+                    // Both panels over the same frequencies, so their peaks line up.
+                    x_range: Some((low, high)),
                     ..Chart::default()
                 },
                 Chart {
@@ -341,6 +343,7 @@ impl SpectralReport {
                         (4.0, "4 Hz".into()),
                         (8.0, "8 Hz".into()),
                     ],
+                    x_range: Some((low, high)),
                 },
             ],
             width: 1100,

@@ -89,6 +89,9 @@ pub struct Chart {
     pub log_y: bool,
     /// Vertical lines at these x values, each with its label (e.g. spectral peaks).
     pub markers: Vec<(f64, String)>,
+    /// The x range to show (panels of one figure sharing their frequency range, say);
+    /// `None`: the data's and the markers'.
+    pub x_range: Option<(f64, f64)>,
 }
 
 /// Panels stacked vertically, each `height / charts.len()` pixels high.

@@ -146,6 +146,11 @@ pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), Pl
         x_min = x_min.min(*x);
         x_max = x_max.max(*x);
     }
+    if let Some((lower, upper)) = chart.x_range.filter(|(lower, upper)| {
+        lower < upper && on_x(*lower) && lower.is_finite() && upper.is_finite()
+    }) {
+        (x_min, x_max) = (lower, upper);
+    }
     let x = Axis::tight(x_min, x_max, chart.log_x);
     let y = Axis::padded(y_min, y_max, chart.log_y, Y_PADDING);
     Ok((x, y))
