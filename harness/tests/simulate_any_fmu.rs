@@ -296,4 +296,23 @@ fn a_zero_axis_is_one_line_and_a_missing_output_folder_is_made() {
             "{figure}"
         );
     }
+    // The half-car's two axes are drawn in the text's order, x before z.
+    let plots = folder.path().join("half-car");
+    let (ok, stdout, stderr) = common::harness(&[
+        "simulate",
+        common::packed_fmu().to_str().unwrap(),
+        "--set",
+        "model=half_car",
+        "--stop",
+        "20",
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.find("axis x").unwrap() < stdout.find("axis z").unwrap());
+    for figure in ["time_history.svg", "bands.svg", "spectrum.svg"] {
+        let svg = std::fs::read_to_string(plots.join(figure)).unwrap();
+        let (x, z) = (svg.find("Axis x").unwrap(), svg.find("Axis z").unwrap());
+        assert!(x < z, "{figure}");
+    }
 }

@@ -99,14 +99,17 @@ impl AxisFigures {
     }
 }
 
-/// The axes worth a panel: all but those zero throughout (unless every axis is).
+/// The axes worth a panel, in the order x, y, z the text lists them in: all but those zero
+/// throughout (unless every axis is).
 fn drawn(axes: &[AxisFigures]) -> Vec<&AxisFigures> {
     let nonzero: Vec<&AxisFigures> = axes.iter().filter(|figures| !figures.is_zero()).collect();
-    if nonzero.is_empty() {
+    let mut drawn = if nonzero.is_empty() {
         axes.iter().collect()
     } else {
         nonzero
-    }
+    };
+    drawn.sort_by_key(|figures| figures.axis.index());
+    drawn
 }
 
 /// Collects an axis's figures as its samples are evaluated.
@@ -353,7 +356,7 @@ pub fn band_figure(axes: &[AxisFigures]) -> Figure {
             );
             Chart {
                 title: format!("Axis {}: one-third-octave bands, r.m.s.", figures.axis),
-                x_label: "band mid-frequency (Hz)".into(),
+                x_label: "one-third-octave band, centre frequency (Hz)".into(),
                 y_label: "r.m.s. acceleration (m/s²)".into(),
                 series: vec![unweighted, weighted],
                 log_x: true,

@@ -121,7 +121,14 @@ pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
             samples,
             record.sample_rate_hz,
             model,
-            format!("{} column {column}", csv.display()),
+            // The file's name, not its whole path, in the figure's title.
+            format!(
+                "{} column {column}",
+                csv.file_name().map_or_else(
+                    || csv.display().to_string(),
+                    |name| name.to_string_lossy().into_owned()
+                )
+            ),
         )
     } else {
         if arguments.column.is_some() {
