@@ -618,17 +618,28 @@ fn verdicts(designs: &[DesignResult], road: &str, speed: f64) -> Vec<String> {
 /// a_w,z against the road class at each speed, and the travel at the design speed.
 fn figure(designs: &[DesignResult]) -> Figure {
     let classes: Vec<f64> = ROAD_CLASSES.iter().map(|&class| f64::from(class)).collect();
-    let x_label = "ISO 8608 road class (3 = C, 4 = D, 5 = E)";
+    let x_label = "ISO 8608 road class, one group of bars each (3 = C, 4 = D, 5 = E)";
+    // The road classes are categories: each class a group of bars, one per design, labelled
+    // by its letter; no line joins one class to the next.
+    let width = 0.8 / designs.len().max(1) as f64;
     let panel =
         |speed: f64, title: String, y_label: &str, value: &dyn Fn(&ConditionResult) -> f64| {
             let series = designs
                 .iter()
-                .map(|design| {
+                .enumerate()
+                .map(|(index, design)| {
                     let values = ROAD_CLASSES
                         .iter()
                         .map(|&class| design.at(&class_name(class), speed).map_or(f64::NAN, value))
                         .collect();
-                    Series::new(design.name.clone(), classes.clone(), values)
+                    let bands = classes
+                        .iter()
+                        .map(|&class| {
+                            let lower = class - 0.4 + index as f64 * width;
+                            (lower + 0.1 * width, lower + 0.9 * width)
+                        })
+                        .collect();
+                    Series::bars(design.name.clone(), bands, values)
                 })
                 .collect();
             Chart {
@@ -636,6 +647,15 @@ fn figure(designs: &[DesignResult]) -> Figure {
                 x_label: x_label.into(),
                 y_label: y_label.into(),
                 series,
+                markers: ROAD_CLASSES
+                    .iter()
+                    .map(|&class| {
+                        (
+                            f64::from(class) - 0.45,
+                            format!("class {}", class_name(class)),
+                        )
+                    })
+                    .collect(),
                 ..Chart::default()
             }
         };
@@ -656,10 +676,10 @@ fn figure(designs: &[DesignResult]) -> Figure {
         "peak |seat travel| (mm)",
         &|result| 1000.0 * result.travel,
     );
-    travel.series.push(Series::new(
+    travel.series.push(Series::reference(
         "travel limit (design road E)",
-        classes.clone(),
-        vec![1000.0 * TRAVEL_LIMIT; classes.len()],
+        vec![classes[0] - 0.45, classes[classes.len() - 1] + 0.45],
+        1000.0 * TRAVEL_LIMIT,
     ));
     charts.push(travel);
     Figure {

@@ -146,6 +146,11 @@ pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), Pl
         x_min = x_min.min(*x);
         x_max = x_max.max(*x);
     }
+    // Bars stand on zero on a linear axis: the range holds it.
+    if !chart.log_y && chart.series.iter().any(|series| series.bars.is_some()) {
+        y_min = y_min.min(0.0);
+        y_max = y_max.max(0.0);
+    }
     if let Some((lower, upper)) = chart.x_range.filter(|(lower, upper)| {
         lower < upper && on_x(*lower) && lower.is_finite() && upper.is_finite()
     }) {
