@@ -296,14 +296,18 @@ fn an_algebraic_loop_is_refused_for_gauss_seidel_only() {
 #[test]
 fn a_system_given_where_an_fmu_is_expected_says_to_use_cosim() {
     packed_fmu();
-    for command in [
-        ["simulate", "examples/semi-active.ssp"],
-        ["info", "examples/systems/semi-active"],
-    ] {
-        let (success, _, stderr) = harness(&command);
-        assert!(!success);
-        assert!(stderr.contains("run it with `harness cosim`"), "{stderr}");
-    }
+    let (success, _, stderr) = harness(&["simulate", "examples/semi-active.ssp"]);
+    assert!(!success);
+    assert!(stderr.contains("run it with `harness cosim`"), "{stderr}");
+    // `info` lists a system instead: its components and connections.
+    let (success, stdout, stderr) = harness(&["info", "examples/semi-active.ssp"]);
+    assert!(success, "{stderr}");
+    assert!(
+        stdout.contains("component seat: resources/SeatHarvester.fmu")
+            && stdout.contains("component controller: resources/SeatController.fmu")
+            && stdout.contains("controller.c2_command -> seat.c2_command"),
+        "{stdout}"
+    );
 }
 
 #[test]
