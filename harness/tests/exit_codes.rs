@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::path::Path;
-
 /// The exit code of `harness arguments…`, and its standard error.
 fn code(arguments: &[&str]) -> (i32, String) {
     let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
@@ -20,29 +18,13 @@ fn code(arguments: &[&str]) -> (i32, String) {
     )
 }
 
-fn one_component_system(folder: &Path) -> std::path::PathBuf {
-    let system = folder.join("system");
-    std::fs::create_dir_all(system.join("resources")).unwrap();
-    let fmu = common::oscillator(folder);
-    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    let template =
-        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
-            .unwrap();
-    let ssd = template
-        .replace("COMPONENT", "oscillator")
-        .replace("SOURCE", "resources/Oscillator.fmu")
-        .replace("PARAMETERS", "");
-    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
-    system
-}
-
 #[test]
 fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
     let folder = tempfile::tempdir().unwrap();
     let oscillator = common::oscillator(folder.path());
     let oscillator = oscillator.to_str().unwrap();
     let seat = common::packed_fmu().to_str().unwrap().to_string();
-    let system = one_component_system(&folder.path().join("s"));
+    let system = common::folder_system(&folder.path().join("s"), "resources/Oscillator.fmu", "");
     let system = system.to_str().unwrap();
     let records = common::workspace_root().join("examples/records");
     let record = |name: &str| records.join(name).display().to_string();

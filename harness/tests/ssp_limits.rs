@@ -27,28 +27,10 @@ fn cosim(system: &Path, extra: &[&str]) -> (bool, String) {
     )
 }
 
-/// A folder system of one Oscillator whose SSD is `ssd` (COMPONENT, SOURCE, PARAMETERS
-/// replaced as in `tests/fmus/one_component.ssd`).
-fn folder_system(folder: &Path, source: &str, parameters: &str) -> std::path::PathBuf {
-    let system = folder.join("system");
-    std::fs::create_dir_all(system.join("resources")).unwrap();
-    let fmu = common::oscillator(folder);
-    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    let template =
-        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
-            .unwrap();
-    let ssd = template
-        .replace("COMPONENT", "oscillator")
-        .replace("SOURCE", source)
-        .replace("PARAMETERS", parameters);
-    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
-    system
-}
-
 #[test]
 fn a_plain_folder_system_runs() {
     let folder = tempfile::tempdir().unwrap();
-    let system = folder_system(folder.path(), "resources/Oscillator.fmu", "");
+    let system = common::folder_system(folder.path(), "resources/Oscillator.fmu", "");
     let (ok, stderr) = cosim(&system, &[]);
     assert!(ok, "{stderr}");
 }
@@ -93,7 +75,7 @@ fn more_elements_than_the_limit_are_refused_and_the_flag_raises_it() {
             "<ssv:Parameter name=\"unused{index}\"><ssv:Real value=\"1\"/></ssv:Parameter>\n"
         ));
     }
-    let system = folder_system(folder.path(), "resources/Oscillator.fmu", &parameters);
+    let system = common::folder_system(folder.path(), "resources/Oscillator.fmu", &parameters);
     let (ok, stderr) = cosim(&system, &["--max-ssp-elements", "1000"]);
     assert!(!ok);
     assert!(
@@ -108,7 +90,7 @@ fn more_elements_than_the_limit_are_refused_and_the_flag_raises_it() {
 #[test]
 fn an_ssd_over_its_size_limit_is_refused_before_it_is_read() {
     let folder = tempfile::tempdir().unwrap();
-    let system = folder_system(folder.path(), "resources/Oscillator.fmu", "");
+    let system = common::folder_system(folder.path(), "resources/Oscillator.fmu", "");
     let ssd = system.join("SystemStructure.ssd");
     let mut text = std::fs::read_to_string(&ssd).unwrap();
     text.push_str(&format!("<!-- {} -->\n", "x".repeat(17 << 20)));
@@ -129,7 +111,7 @@ fn an_ssd_over_its_size_limit_is_refused_before_it_is_read() {
 fn a_folder_system_keeps_to_its_folder_and_to_regular_files() {
     let folder = tempfile::tempdir().unwrap();
     // A path out of the folder.
-    let system = folder_system(folder.path(), "../Oscillator.fmu", "");
+    let system = common::folder_system(folder.path(), "../Oscillator.fmu", "");
     let (ok, stderr) = cosim(&system, &[]);
     assert!(!ok);
     assert!(
@@ -139,7 +121,7 @@ fn a_folder_system_keeps_to_its_folder_and_to_regular_files() {
 
     // A symbolic link inside the folder that leads out of it.
     let folder = tempfile::tempdir().unwrap();
-    let system = folder_system(folder.path(), "resources/link.fmu", "");
+    let system = common::folder_system(folder.path(), "resources/link.fmu", "");
     std::os::unix::fs::symlink(
         folder.path().join("Oscillator.fmu"),
         system.join("resources/link.fmu"),
@@ -152,7 +134,7 @@ fn a_folder_system_keeps_to_its_folder_and_to_regular_files() {
     // A parameter file that is a FIFO (reading it would block) or a device.
     for (name, make) in [("fifo.ssv", true), ("zero.ssv", false)] {
         let folder = tempfile::tempdir().unwrap();
-        let system = folder_system(folder.path(), "resources/Oscillator.fmu", "");
+        let system = common::folder_system(folder.path(), "resources/Oscillator.fmu", "");
         let ssd = system.join("SystemStructure.ssd");
         let text = std::fs::read_to_string(&ssd).unwrap();
         let start = text.find("<ssd:ParameterValues>").unwrap();
@@ -384,7 +366,7 @@ fn an_ssds_terminal_escapes_do_not_reach_the_screen() {
 #[test]
 fn info_lists_a_systems_components_and_an_fmus_rated_outputs_and_items() {
     let folder = tempfile::tempdir().unwrap();
-    let system = folder_system(
+    let system = common::folder_system(
         folder.path(),
         "resources/Oscillator.fmu",
         "<ssv:Parameter name=\"mass\"><ssv:Real value=\"3\"/></ssv:Parameter>",

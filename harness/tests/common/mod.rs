@@ -103,3 +103,21 @@ pub fn oscillator_with(
     );
     fmu
 }
+
+/// A folder system of one Oscillator (built into `folder`) from `tests/fmus/one_component.ssd`,
+/// its FMU named by `source` (relative to the system's folder) and its parameter values
+/// `parameters` (ssv:Parameter elements); returns the system's folder.
+pub fn folder_system(folder: &Path, source: &str, parameters: &str) -> PathBuf {
+    let system = folder.join("system");
+    std::fs::create_dir_all(system.join("resources")).unwrap();
+    let fmu = oscillator(folder);
+    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    let template =
+        std::fs::read_to_string(workspace_root().join("tests/fmus/one_component.ssd")).unwrap();
+    let ssd = template
+        .replace("COMPONENT", "oscillator")
+        .replace("SOURCE", source)
+        .replace("PARAMETERS", parameters);
+    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    system
+}

@@ -141,11 +141,12 @@ impl Tally {
 
     fn component(&mut self, file: &Path, element: &Element) -> Result<(), SspError> {
         self.components += 1;
+        let most = self.limits.max_components;
         check(
             file,
             element,
             self.components,
-            self.limits.max_components,
+            most,
             "components",
             "--max-ssp-components",
         )
@@ -153,11 +154,12 @@ impl Tally {
 
     fn binding(&mut self, file: &Path, element: &Element) -> Result<(), SspError> {
         self.bindings += 1;
+        let most = self.limits.max_bindings;
         check(
             file,
             element,
             self.bindings,
-            self.limits.max_bindings,
+            most,
             "parameter bindings",
             "--max-ssp-bindings",
         )
@@ -165,11 +167,12 @@ impl Tally {
 
     fn parameter(&mut self, file: &Path, element: &Element) -> Result<(), SspError> {
         self.parameters += 1;
+        let most = self.limits.max_parameters;
         check(
             file,
             element,
             self.parameters,
-            self.limits.max_parameters,
+            most,
             "parameter values",
             "--max-ssp-parameters",
         )
