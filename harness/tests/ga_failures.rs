@@ -17,27 +17,10 @@ fn optimize_with(
     extra: &[&str],
 ) -> serde_json::Value {
     let mut command = Command::new(env!("CARGO_BIN_EXE_harness"));
-    command.args([
-        "optimize",
-        fmu.to_str().unwrap(),
-        "--var",
-        "damping=1:40",
-        "--var",
-        "mass=1:4",
-        "--output",
-        "position",
-        "--population",
-        "30",
-        "--generations",
-        "20",
-        "--stop",
-        "2",
-        "--step",
-        "0.01",
-        "--threads",
-        "2",
-        "--json",
-    ]);
+    command
+        .args(["optimize", fmu.to_str().unwrap()])
+        .args(common::OSCILLATOR_DESIGN)
+        .args(["--threads", "2", "--json"]);
     command.args(extra);
     // Every unpacked FMU, the children's included, must be gone afterwards.
     let temporary = tempfile::tempdir().unwrap();
@@ -82,6 +65,49 @@ fn best(report: &serde_json::Value) -> (f64, Vec<f64>) {
 /// An FMU that prints to standard output on every step (lines that read like the worker
 /// protocol's answers) gives the isolated GA the same best design, to the last digit, as
 /// the same FMU silent: the protocol does not share the FMU's standard output.
+/// Exactly the designs the FMU's rule picks failed, each for its reason.
+fn assert_failed_as_the_fmu_rules(
+    failed: &[serde_json::Value],
+    misbehaviour: &str,
+    expected: &str,
+) {
+    for design in failed {
+        let reason = design["reason"].as_str().unwrap();
+        assert!(reason.contains(expected), "{misbehaviour}: {reason}");
+        let values: Vec<f64> = design["values"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|value| value.as_f64().unwrap())
+            .collect();
+        assert!(
+            oscillator_fails(values[0], values[1]),
+            "{misbehaviour}: a design the FMU does not fail was scored failed: {values:?}"
+        );
+    }
+}
+
+/// The GA's path differs once some designs score infeasible, so its answer is compared with
+/// the clean run's at the precision of the search, not bit for bit.
+fn assert_near_the_clean_optimum(
+    report: &serde_json::Value,
+    misbehaviour: &str,
+    clean_objective: f64,
+    clean_values: &[f64],
+) {
+    let (objective, values) = best(report);
+    assert!(
+        (objective - clean_objective).abs() <= 1e-3 * clean_objective,
+        "{misbehaviour}: {objective} against {clean_objective}"
+    );
+    for (value, clean) in values.iter().zip(clean_values) {
+        assert!(
+            (value - clean).abs() <= 0.02 * clean,
+            "{misbehaviour}: {values:?} against {clean_values:?}"
+        );
+    }
+}
+
 #[test]
 fn an_fmu_printing_on_every_step_does_not_shift_or_forge_the_isolated_answers() {
     let folder = tempfile::tempdir().unwrap();
@@ -140,34 +166,8 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
             "{misbehaviour}: {} of {evaluations} designs failed",
             failed.len()
         );
-        // Exactly the designs the FMU's rule picks failed, each for its reason.
-        for design in failed {
-            let reason = design["reason"].as_str().unwrap();
-            assert!(reason.contains(expected), "{misbehaviour}: {reason}");
-            let values: Vec<f64> = design["values"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|value| value.as_f64().unwrap())
-                .collect();
-            assert!(
-                oscillator_fails(values[0], values[1]),
-                "{misbehaviour}: a design the FMU does not fail was scored failed: {values:?}"
-            );
-        }
-        // The GA's path differs once some designs score infeasible, so its answer is
-        // compared at the precision of the search, not bit for bit.
-        let (objective, values) = best(&report);
-        assert!(
-            (objective - clean_objective).abs() <= 1e-3 * clean_objective,
-            "{misbehaviour}: {objective} against {clean_objective}"
-        );
-        for (value, clean) in values.iter().zip(&clean_values) {
-            assert!(
-                (value - clean).abs() <= 0.02 * clean,
-                "{misbehaviour}: {values:?} against {clean_values:?}"
-            );
-        }
+        assert_failed_as_the_fmu_rules(failed, misbehaviour, expected);
+        assert_near_the_clean_optimum(&report, misbehaviour, clean_objective, &clean_values);
         assert_eq!(
             report["confirmed"],
             serde_json::Value::Bool(true),
@@ -186,20 +186,12 @@ fn failing_designs_are_infeasible_reported_and_leave_the_optimum_unchanged() {
 fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
     let folder = tempfile::tempdir().unwrap();
     let fmu = common::oscillator(folder.path());
-    let system = folder.path().join("slow-system");
-    std::fs::create_dir_all(system.join("resources")).unwrap();
-    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    let template =
-        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
-            .unwrap();
-    let ssd = template
-        .replace("COMPONENT", "oscillator")
-        .replace("SOURCE", "resources/Oscillator.fmu")
-        .replace(
-            "PARAMETERS",
-            r#"<ssv:Parameter name="max_step"><ssv:Real value="1e-6"/></ssv:Parameter>"#,
-        );
-    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    let system = common::one_component_system(
+        folder.path(),
+        &fmu,
+        "resources/Oscillator.fmu",
+        r#"<ssv:Parameter name="max_step"><ssv:Real value="1e-6"/></ssv:Parameter>"#,
+    );
     let temporary = tempfile::tempdir().unwrap();
     let started = std::time::Instant::now();
     let options = "--var oscillator.damping=4:12 --output oscillator.position --objective raw \
@@ -223,7 +215,7 @@ fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
     for design in failed {
         let reason = design["reason"].as_str().unwrap();
         assert!(
-            reason.contains("slow-system")
+            reason.contains(system.to_str().unwrap())
                 && reason.contains("the run took longer than its limit of 1 s"),
             "{reason}"
         );
@@ -242,17 +234,7 @@ fn a_system_whose_component_runs_on_is_stopped_at_each_designs_time_limit() {
 fn an_isolated_system_optimisation_survives_its_components_crashing_aborting_and_hanging() {
     let folder = tempfile::tempdir().unwrap();
     let fmu = common::oscillator(folder.path());
-    let system = folder.path().join("system");
-    std::fs::create_dir_all(system.join("resources")).unwrap();
-    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    let template =
-        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
-            .unwrap();
-    let ssd = template
-        .replace("COMPONENT", "oscillator")
-        .replace("SOURCE", "resources/Oscillator.fmu")
-        .replace("PARAMETERS", "");
-    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    let system = common::one_component_system(folder.path(), &fmu, "resources/Oscillator.fmu", "");
     let run = |misbehaviour: Option<&str>, extra: &[&str]| -> serde_json::Value {
         let options = "--var oscillator.damping=1:40 --var oscillator.mass=1:4 \
                        --output oscillator.position --objective raw --population 30 \
@@ -292,31 +274,8 @@ fn an_isolated_system_optimisation_survives_its_components_crashing_aborting_and
         let report = run(Some(misbehaviour), options);
         let failed = report["failed_designs"].as_array().unwrap();
         assert!(!failed.is_empty(), "{misbehaviour}");
-        for design in failed {
-            let reason = design["reason"].as_str().unwrap();
-            assert!(reason.contains(expected), "{misbehaviour}: {reason}");
-            let values: Vec<f64> = design["values"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|value| value.as_f64().unwrap())
-                .collect();
-            assert!(
-                oscillator_fails(values[0], values[1]),
-                "{misbehaviour}: {values:?}"
-            );
-        }
-        let (objective, values) = best(&report);
-        assert!(
-            (objective - clean_objective).abs() <= 1e-3 * clean_objective,
-            "{misbehaviour}: {objective} against {clean_objective}"
-        );
-        for (value, clean) in values.iter().zip(&clean_values) {
-            assert!(
-                (value - clean).abs() <= 0.02 * clean,
-                "{misbehaviour}: {values:?}"
-            );
-        }
+        assert_failed_as_the_fmu_rules(failed, misbehaviour, expected);
+        assert_near_the_clean_optimum(&report, misbehaviour, clean_objective, &clean_values);
     }
 }
 

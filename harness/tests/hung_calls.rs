@@ -5,7 +5,6 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -35,22 +34,6 @@ fn run(arguments: &[&str], misbehaviour: &str) -> (Option<i32>, String, Duration
     )
 }
 
-/// A system of one Oscillator, in `folder`.
-fn system_of_one(folder: &Path, fmu: &Path) -> PathBuf {
-    let system = folder.join("system");
-    std::fs::create_dir_all(system.join("resources")).unwrap();
-    std::fs::copy(fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    let template =
-        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
-            .unwrap();
-    let ssd = template
-        .replace("COMPONENT", "oscillator")
-        .replace("SOURCE", "resources/Oscillator.fmu")
-        .replace("PARAMETERS", "");
-    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
-    system
-}
-
 fn assert_ended_by_the_watchdog(what: &str, outcome: (Option<i32>, String, Duration)) {
     let (code, stderr, elapsed) = outcome;
     assert_eq!(code, Some(124), "{what}: {stderr}");
@@ -75,26 +58,9 @@ fn simulate_ends_a_call_that_never_returns() {
 fn optimize_ends_a_design_whose_call_never_returns() {
     let folder = tempfile::tempdir().unwrap();
     let fmu = common::oscillator(folder.path());
-    let arguments = [
-        "optimize",
-        fmu.to_str().unwrap(),
-        "--var",
-        "damping=1:40",
-        "--var",
-        "mass=1:4",
-        "--output",
-        "position",
-        "--population",
-        "30",
-        "--generations",
-        "20",
-        "--stop",
-        "2",
-        "--step",
-        "0.01",
-        "--timeout",
-        "1",
-    ];
+    let mut arguments = vec!["optimize", fmu.to_str().unwrap()];
+    arguments.extend(common::OSCILLATOR_DESIGN);
+    arguments.extend(["--timeout", "1"]);
     assert_ended_by_the_watchdog("optimize", run(&arguments, "hang-1-percent"));
 }
 
@@ -102,7 +68,7 @@ fn optimize_ends_a_design_whose_call_never_returns() {
 fn cosim_ends_a_component_whose_call_never_returns_and_isolated_it_is_an_error() {
     let folder = tempfile::tempdir().unwrap();
     let fmu = common::oscillator(folder.path());
-    let system = system_of_one(folder.path(), &fmu);
+    let system = common::one_component_system(folder.path(), &fmu, "resources/Oscillator.fmu", "");
     let system = system.to_str().unwrap();
     let arguments = ["cosim", system, "--step", "0.01", "--timeout", "1"];
     assert_ended_by_the_watchdog("cosim", run(&arguments, "hang"));

@@ -141,20 +141,12 @@ fn an_output_too_large_to_rate_is_a_warning_not_an_infinite_vdv() {
     );
     assert!(!stdout.contains("inf"), "{stdout}");
 
-    let system = folder.path().join("system");
-    std::fs::create_dir_all(system.join("resources")).unwrap();
-    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
-    let template =
-        std::fs::read_to_string(common::workspace_root().join("tests/fmus/one_component.ssd"))
-            .unwrap();
-    let ssd = template
-        .replace("COMPONENT", "oscillator")
-        .replace("SOURCE", "resources/Oscillator.fmu")
-        .replace(
-            "PARAMETERS",
-            r#"<ssv:Parameter name="position0"><ssv:Real value="1e70"/></ssv:Parameter>"#,
-        );
-    std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
+    let system = common::one_component_system(
+        folder.path(),
+        &fmu,
+        "resources/Oscillator.fmu",
+        r#"<ssv:Parameter name="position0"><ssv:Real value="1e70"/></ssv:Parameter>"#,
+    );
     let (ok, stdout, stderr) = common::harness(&[
         "cosim",
         system.to_str().unwrap(),

@@ -104,14 +104,14 @@ pub fn oscillator_with(
     fmu
 }
 
-/// A folder system of one Oscillator (built into `folder`) from `tests/fmus/one_component.ssd`,
-/// its FMU named by `source` (relative to the system's folder) and its parameter values
-/// `parameters` (ssv:Parameter elements); returns the system's folder.
-pub fn folder_system(folder: &Path, source: &str, parameters: &str) -> PathBuf {
+/// A folder system `folder/system` of one component, "oscillator", from
+/// `tests/fmus/one_component.ssd`: `fmu` copied to `resources/Oscillator.fmu`, the component's
+/// source `source` (relative to the system's folder) and its parameter values `parameters`
+/// (ssv:Parameter elements); returns the system's folder.
+pub fn one_component_system(folder: &Path, fmu: &Path, source: &str, parameters: &str) -> PathBuf {
     let system = folder.join("system");
     std::fs::create_dir_all(system.join("resources")).unwrap();
-    let fmu = oscillator(folder);
-    std::fs::copy(&fmu, system.join("resources/Oscillator.fmu")).unwrap();
+    std::fs::copy(fmu, system.join("resources/Oscillator.fmu")).unwrap();
     let template =
         std::fs::read_to_string(workspace_root().join("tests/fmus/one_component.ssd")).unwrap();
     let ssd = template
@@ -121,3 +121,27 @@ pub fn folder_system(folder: &Path, source: &str, parameters: &str) -> PathBuf {
     std::fs::write(system.join("SystemStructure.ssd"), ssd).unwrap();
     system
 }
+
+/// [`one_component_system`] of the Oscillator built into `folder`.
+pub fn folder_system(folder: &Path, source: &str, parameters: &str) -> PathBuf {
+    one_component_system(folder, &oscillator(folder), source, parameters)
+}
+
+/// The design run of the GA tests over the Oscillator: two variables, a small population,
+/// a short run.
+pub const OSCILLATOR_DESIGN: [&str; 14] = [
+    "--var",
+    "damping=1:40",
+    "--var",
+    "mass=1:4",
+    "--output",
+    "position",
+    "--population",
+    "30",
+    "--generations",
+    "20",
+    "--stop",
+    "2",
+    "--step",
+    "0.01",
+];
