@@ -159,11 +159,6 @@ pub struct GaSection {
     pub population: usize,
     pub generations: usize,
     pub runs: Vec<GaRun>,
-    pub best: GaRun,
-    /// Whether our optimum beats the paper's point by more than 0.01 %.
-    pub beats_paper: bool,
-    pub all_at_corner: bool,
-    pub all_confirmed: bool,
     /// Our optimum (the best checked answer: the compass search's design where it beat its
     /// GA answer) simulated again as a study case, and its values.
     pub ours: CaseResult,

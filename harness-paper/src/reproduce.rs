@@ -215,22 +215,16 @@ pub fn reproduce(
         write_outputs(&report, &out.join(format!("ga-seed-{seed}")))?;
         ga_reports.push(report);
     }
-    let best = ga_reports
-        .iter()
-        .min_by(|a, b| a.result.best_objective.total_cmp(&b.result.best_objective))
-        .ok_or_else(|| ReproduceError::Settings("no GA seed given".into()))?;
     // Our optimum: the best answer after its check (the compass search's design where it
     // beat its GA answer).
-    let answers: Vec<CheckedAnswer> = ga_reports
-        .iter()
-        .map(|report| CheckedAnswer::of(&GaRun::from_report(report)))
-        .collect();
+    let runs: Vec<GaRun> = ga_reports.iter().map(GaRun::from_report).collect();
+    let answers: Vec<CheckedAnswer> = runs.iter().map(CheckedAnswer::of).collect();
     let best_checked = answers
         .iter()
         .enumerate()
         .min_by(|a, b| a.1.objective.total_cmp(&b.1.objective))
         .map(|(index, _)| index)
-        .unwrap_or(0);
+        .ok_or_else(|| ReproduceError::Settings("no GA seed given".into()))?;
     let checked_report = &ga_reports[best_checked];
     let ours_values: Vec<NamedValue> = {
         let values = match (&checked_report.check, answers[best_checked].improved_by) {
@@ -354,18 +348,6 @@ pub fn reproduce(
         .and_then(|column| column.last().copied())
         .unwrap_or_default();
 
-    let runs: Vec<GaRun> = ga_reports.iter().map(GaRun::from_report).collect();
-    let best_run = GaRun::from_report(best);
-    let all_at_corner = ga_reports.iter().all(|report| {
-        report
-            .check
-            .as_ref()
-            .is_some_and(|check| check.at_bounds.len() == report.result.variables.len())
-    });
-    let all_confirmed = ga_reports
-        .iter()
-        .all(|report| report.confirmed == Some(true));
-
     let half_car_run = GaRun::from_report(&half_car);
     let interior: Vec<String> = half_car
         .result
@@ -471,13 +453,9 @@ pub fn reproduce(
             cases: study.clone(),
         },
         ga: GaSection {
-            population: best.result.options.population_size,
-            generations: best.result.options.generations,
+            population: checked_report.result.options.population_size,
+            generations: checked_report.result.options.generations,
             runs,
-            beats_paper: ours.rms < paper.rms * (1.0 - 1e-4),
-            best: best_run,
-            all_at_corner,
-            all_confirmed,
             ours,
             ours_values,
         },

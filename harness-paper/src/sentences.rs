@@ -7,8 +7,7 @@ use serde::Serialize;
 
 use crate::report::GaRun;
 
-/// The compass search's gain over the GA below which the GA is said to have converged.
-const CONVERGED_WITHIN: f64 = 1e-3;
+use harness_core::optimize::design::CONVERGED_WITHIN;
 
 /// The ratio of ours to the paper's figure within which the two are said to agree in size.
 const SAME_SIZE: (f64, f64) = (0.5, 2.0);

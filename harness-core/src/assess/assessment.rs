@@ -19,7 +19,6 @@ use crate::iso2631::{
     evaluate_axis_with, exposure_vdv, vector_sum, Axis, AxisAccumulator, AxisSummary,
     CautionZoneEquation, CautionZoneVerdict, EuVerdict, EvaluationOptions, Iso2631Error, Weighting,
     EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV,
-    REFERENCE_DURATION_H,
 };
 
 /// One axis to assess.
@@ -578,9 +577,6 @@ fn combine(
         dominant_axis = first_axis.unwrap_or(Axis::Z);
     }
     let a8 = daily_exposure(dominant_a_w, exposure_hours)?;
-    let hours_to = |value: f64| {
-        (dominant_a_w > 0.0).then(|| REFERENCE_DURATION_H * (value / dominant_a_w).powi(2))
-    };
     let caveat = (!non_standard.is_empty()).then(|| {
         format!(
             "non-standard weighting: {}; Directive 2002/44/EC's action and limit values and \
@@ -611,8 +607,8 @@ fn combine(
         verdict: headline(a8_verdict, vdv_verdict),
         caution_zone,
         exposures,
-        hours_to_action: hours_to(EU_ACTION_VALUE_A8),
-        hours_to_limit: hours_to(EU_LIMIT_VALUE_A8),
+        hours_to_action: hours_to_reach(Measure::A8, EU_ACTION_VALUE_A8, a8, exposure_hours),
+        hours_to_limit: hours_to_reach(Measure::A8, EU_LIMIT_VALUE_A8, a8, exposure_hours),
         hours_to_vdv_action: vdv_hours_to(EU_ACTION_VALUE_VDV),
         hours_to_vdv_limit: vdv_hours_to(EU_LIMIT_VALUE_VDV),
         health_guidance: HealthGuidance {

@@ -230,10 +230,6 @@ fn value(number: f64) -> String {
     significant(number, 4)
 }
 
-fn optional(number: Option<f64>) -> String {
-    number.map_or("–".into(), |number| significant(number, 3))
-}
-
 fn png_data(figure: &Figure) -> Result<String, ReportError> {
     let png = crate::plot::png_bytes(figure)?;
     Ok(format!(
@@ -290,7 +286,21 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             ratios.join(", ")
         ));
     }
-    let mut rows = vec![
+    // A quantity's values across the axes at one precision (0.1050 beside 0.3500), "–" where
+    // an axis has none.
+    let numbers = |value_of: &dyn Fn(&str) -> Option<f64>, digits: usize| -> Vec<String> {
+        let values: Vec<Option<f64>> = names.iter().map(|axis| value_of(axis)).collect();
+        let present: Vec<f64> = values.iter().flatten().copied().collect();
+        let mut written = crate::number_format::at_one_precision(&present, digits).into_iter();
+        values
+            .iter()
+            .map(|value| match value {
+                Some(_) => written.next().unwrap_or_default(),
+                None => "–".to_string(),
+            })
+            .collect()
+    };
+    let rows = vec![
         RowView {
             label: "source",
             values: per_axis(&|axis| assessment.sources[axis].clone()),
@@ -310,71 +320,53 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
         },
         RowView {
             label: "unweighted r.m.s. (m/s²)",
-            values: per_axis(&|axis| value(summary(axis).rms)),
+            values: numbers(&|axis| Some(summary(axis).rms), 4),
         },
         RowView {
             label: "weighted r.m.s. a<sub>w</sub> (m/s²)",
-            values: per_axis(&|axis| value(summary(axis).a_w)),
+            values: numbers(&|axis| Some(summary(axis).a_w), 4),
         },
         RowView {
             label: "factor k",
-            values: per_axis(&|axis| significant(exposure(axis).k, 3)),
+            values: numbers(&|axis| Some(exposure(axis).k), 3),
         },
         RowView {
             label: "k·a<sub>w</sub> (m/s²)",
-            values: per_axis(&|axis| value(exposure(axis).k_a_w)),
+            values: numbers(&|axis| Some(exposure(axis).k_a_w), 4),
         },
         RowView {
             label: "partial A(8) (m/s²)",
-            values: per_axis(&|axis| value(exposure(axis).partial_a8)),
+            values: numbers(&|axis| Some(exposure(axis).partial_a8), 4),
         },
         RowView {
             label: "MTVV, 1 s running r.m.s. (m/s²)",
-            values: per_axis(&|axis| value(summary(axis).mtvv)),
+            values: numbers(&|axis| Some(summary(axis).mtvv), 4),
         },
         RowView {
             label: "VDV of the record (m/s<sup>1.75</sup>)",
-            values: per_axis(&|axis| value(summary(axis).vdv)),
+            values: numbers(&|axis| Some(summary(axis).vdv), 4),
         },
         RowView {
             label: "k·VDV for the day (m/s<sup>1.75</sup>)",
-            values: per_axis(&|axis| value(exposure(axis).vdv_exposure)),
+            values: numbers(&|axis| Some(exposure(axis).vdv_exposure), 4),
         },
         RowView {
             label: "weighted peak (m/s²)",
-            values: per_axis(&|axis| value(summary(axis).peak)),
+            values: numbers(&|axis| Some(summary(axis).peak), 4),
         },
         RowView {
             label: "crest factor (above 9: additional methods)",
-            values: per_axis(&|axis| optional(summary(axis).crest_factor)),
+            values: numbers(&|axis| summary(axis).crest_factor, 3),
         },
         RowView {
             label: "MTVV / a<sub>w</sub> (above 1.5: additional methods)",
-            values: per_axis(&|axis| optional(summary(axis).mtvv_ratio)),
+            values: numbers(&|axis| summary(axis).mtvv_ratio, 3),
         },
         RowView {
             label: "VDV / (a<sub>w</sub>·T<sup>¼</sup>) (above 1.75: additional methods)",
-            values: per_axis(&|axis| optional(summary(axis).vdv_ratio)),
+            values: numbers(&|axis| summary(axis).vdv_ratio, 3),
         },
     ];
-    // A quantity's values across the axes at one precision (0.1050 beside 0.3500).
-    for row in &mut rows {
-        let numbers: Option<Vec<f64>> = row
-            .values
-            .iter()
-            .map(|text| text.parse::<f64>().ok())
-            .collect();
-        if let Some(numbers) = numbers {
-            let digits = row
-                .values
-                .iter()
-                .map(|text| text.chars().filter(char::is_ascii_digit).count())
-                .max()
-                .unwrap_or(4)
-                .clamp(3, 4);
-            row.values = crate::number_format::at_one_precision(&numbers, digits);
-        }
-    }
     let daily = |hours: Option<f64>| hours.map_or("never".into(), duration_h);
     let mut figures = match section.figures {
         None => Vec::new(),

@@ -604,7 +604,7 @@ fn design_text(result: &OptimizationResult, values: &[f64]) -> String {
 
 /// The compass search's gain over the GA below which the GA is said to have converged: a
 /// polish of 0.1 % is within what the GA's last generations move.
-const CONVERGED_WITHIN: f64 = 1e-3;
+pub const CONVERGED_WITHIN: f64 = 1e-3;
 
 /// Why no design met the constraints: each constraint and, for one, the peak the best
 /// design reached.

@@ -546,16 +546,12 @@ fn scan_rows(
             } else {
                 super::UnitOrigin::Header
             };
-            match (&layout.units[index], &options.unit) {
-                (Some(unit), _) => super::ColumnUnit {
+            match &layout.units[index] {
+                Some(unit) => super::ColumnUnit {
                     unit: unit.clone(),
                     from: origin,
                 },
-                (None, Some(unit)) => super::ColumnUnit {
-                    unit: unit.clone(),
-                    from: super::UnitOrigin::Flag,
-                },
-                (None, None) => super::ColumnUnit::assumed(),
+                None => super::ColumnUnit::given_or_assumed(options.unit.as_deref()),
             }
         })
         .collect();

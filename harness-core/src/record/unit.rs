@@ -52,6 +52,17 @@ impl ColumnUnit {
         }
     }
 
+    /// The unit `--unit` gives, else the assumed m/s²: a column whose file says nothing.
+    pub fn given_or_assumed(given: Option<&str>) -> ColumnUnit {
+        match given {
+            Some(unit) => ColumnUnit {
+                unit: unit.to_string(),
+                from: UnitOrigin::Flag,
+            },
+            None => ColumnUnit::assumed(),
+        }
+    }
+
     /// "g, from the units row".
     pub fn describe(&self) -> String {
         format!("{}, {}", self.unit, self.from.describe())

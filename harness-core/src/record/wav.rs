@@ -186,13 +186,7 @@ pub fn scan_wav<E: From<RecordError>>(
         last_time: (samples - 1) as f64 / rate,
         sample_rate_hz: rate,
         units: vec![
-            match &options.unit {
-                Some(unit) => crate::record::ColumnUnit {
-                    unit: unit.clone(),
-                    from: crate::record::UnitOrigin::Flag,
-                },
-                None => crate::record::ColumnUnit::assumed(),
-            };
+            crate::record::ColumnUnit::given_or_assumed(options.unit.as_deref());
             wanted.len()
         ],
     })

@@ -84,19 +84,7 @@ fn system_info(path: &std::path::Path, json: bool, limits: &ArchiveLimits) -> Re
                     .collect(),
             })
             .collect();
-        let connections: Vec<String> = structure
-            .connections
-            .iter()
-            .map(|connection| {
-                format!(
-                    "{}.{} -> {}.{}",
-                    connection.start_element,
-                    connection.start_connector,
-                    connection.end_element,
-                    connection.end_connector
-                )
-            })
-            .collect();
+        let connections: Vec<String> = structure.connections.iter().map(connection_text).collect();
         return super::print_json(&serde_json::json!({
             "system": structure.system_name,
             "components": components,
@@ -134,17 +122,22 @@ fn system_info(path: &std::path::Path, json: bool, limits: &ArchiveLimits) -> Re
     }
     text.push_str("\nConnections\n\n");
     for connection in &structure.connections {
-        text.push_str(&format!(
-            "  {}.{} -> {}.{}\n",
-            connection.start_element,
-            connection.start_connector,
-            connection.end_element,
-            connection.end_connector
-        ));
+        text.push_str(&format!("  {}\n", connection_text(connection)));
     }
     text.push_str("\n`harness info COMPONENT_FMU` lists a component's variables.\n");
     print!("{}", harness_core::terminal_text::printable(&text));
     Ok(())
+}
+
+/// A connection as `seat.seat_velocity -> controller.seat_velocity`.
+fn connection_text(connection: &harness_core::cosim::ssp::Connection) -> String {
+    format!(
+        "{}.{} -> {}.{}",
+        connection.start_element,
+        connection.start_connector,
+        connection.end_element,
+        connection.end_connector
+    )
 }
 
 /// The outputs the FMU marks for an ISO 2631-1 rating, with their axes: "seat_acceleration

@@ -206,16 +206,18 @@ pub fn exit_code(error: &anyhow::Error) -> u8 {
     use harness_core::fmu::FmuError;
     use harness_core::optimize::design::DesignError;
     use harness_core::optimize::objective::ObjectiveError;
+    // A variable named that the FMU lacks, or a value outside its domain.
+    let wrong_value = |error: &FmuError| {
+        matches!(
+            error,
+            FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
+        )
+    };
     let wrong = error.chain().any(|cause| {
         cause.is::<WrongArgument>()
-            || matches!(
-                cause.downcast_ref::<FmuError>(),
-                Some(
-                    FmuError::UnknownVariable { .. }
-                        | FmuError::BadValue { .. }
-                        | FmuError::Settings(_)
-                )
-            )
+            || cause
+                .downcast_ref::<FmuError>()
+                .is_some_and(|error| wrong_value(error) || matches!(error, FmuError::Settings(_)))
             || cause
                 .downcast_ref::<harness_core::record::RecordError>()
                 .is_some_and(harness_core::record::RecordError::is_about_the_options)
@@ -224,23 +226,15 @@ pub fn exit_code(error: &anyhow::Error) -> u8 {
                 Some(harness_core::assess::assessment::AssessError::Record(record))
                     if record.is_about_the_options()
             )
-            || matches!(
-                cause.downcast_ref::<harness_core::optimize::design::DesignError>(),
-                Some(
-                    DesignError::Settings(_)
-                        | DesignError::Fmu(
-                            FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
-                        )
-                        | DesignError::Objective(ObjectiveError::Fmu(
-                            FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
-                        ))
-                )
-            )
+            || match cause.downcast_ref::<DesignError>() {
+                Some(DesignError::Settings(_)) => true,
+                Some(DesignError::Fmu(error))
+                | Some(DesignError::Objective(ObjectiveError::Fmu(error))) => wrong_value(error),
+                _ => false,
+            }
             || matches!(
                 cause.downcast_ref::<ObjectiveError>(),
-                Some(ObjectiveError::Fmu(
-                    FmuError::UnknownVariable { .. } | FmuError::BadValue { .. }
-                ))
+                Some(ObjectiveError::Fmu(error)) if wrong_value(error)
             )
     });
     if wrong {
