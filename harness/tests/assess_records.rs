@@ -238,6 +238,54 @@ fn three_tasks_make_the_day_and_the_report_shows_it() {
     assert_eq!(bands.lines().count(), 1 + 3 * 23);
 }
 
+/// A day recorded with two meters: the road's CSV names its columns ax, ay, az, the field's
+/// X, Y, Z. The road task names its own columns after its hours and the day equals the day
+/// of the same data under one naming.
+#[test]
+fn a_task_from_another_meter_names_its_own_columns() {
+    let folder = tempfile::tempdir().unwrap();
+    let original = std::fs::read_to_string(record("day/road_in_g.csv")).unwrap();
+    let (header, rest) = original.split_once('\n').unwrap();
+    assert_eq!(header, "time,X [g],Y [g],Z [g]");
+    let renamed = folder.path().join("other_meter.csv");
+    std::fs::write(&renamed, format!("time,ax [g],ay [g],az [g]\n{rest}")).unwrap();
+    let field = format!("field={}:5", record("day/field_semicolon.csv"));
+    let day_of = |road: &str| {
+        let output = assess(&[
+            "--columns",
+            "X,Y,Z",
+            "--task",
+            &field,
+            "--task",
+            road,
+            "--json",
+        ]);
+        (output.status.code(), json(&output))
+    };
+    let (code, one_naming) = day_of(&format!("road={}:1", record("day/road_in_g.csv")));
+    assert_eq!(code, Some(0));
+    let (code, two_meters) = day_of(&format!("road={}:1:ax,ay,az", renamed.display()));
+    assert_eq!(code, Some(0));
+    for measure in ["a8", "vdv"] {
+        assert_eq!(
+            two_meters["daily"][measure], one_naming["daily"][measure],
+            "{measure}"
+        );
+    }
+    // Without its own columns the road task lacks X: the day is not combined.
+    let shared = assess(&[
+        "--columns",
+        "X,Y,Z",
+        "--task",
+        &field,
+        "--task",
+        &format!("road={}:1", renamed.display()),
+    ]);
+    assert_ne!(shared.status.code(), Some(0));
+    let stderr = String::from_utf8_lossy(&shared.stderr);
+    assert!(stderr.contains("ax"), "{stderr}");
+}
+
 #[test]
 fn task_and_record_arguments_are_checked() {
     let refused = assess(&["--columns", "X", "--task", "field.csv:5"]);

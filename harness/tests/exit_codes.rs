@@ -128,3 +128,50 @@ fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
         assert_eq!(exit, 1, "{arguments:?}: {stderr}");
     }
 }
+
+/// The limits on FMU archives and SSP systems belong to the commands that open one: `assess`
+/// reads records only, so its help leaves them out and refuses them as a wrong argument.
+#[test]
+fn only_the_commands_that_open_an_fmu_take_the_archive_limits() {
+    let help = |command: &str| {
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args([command, "--help"])
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{command} --help");
+        String::from_utf8(output.stdout).unwrap()
+    };
+    let assess = help("assess");
+    assert!(
+        !assess.contains("--max-unpacked-mib") && !assess.contains("Limits on FMU"),
+        "{assess}"
+    );
+    for command in [
+        "simulate",
+        "cosim",
+        "info",
+        "optimize",
+        "study",
+        "guidance",
+        "spectrum",
+        "reproduce",
+    ] {
+        let text = help(command);
+        assert!(
+            text.contains("Limits on FMU archives and SSP systems")
+                && text.contains("--max-unpacked-mib")
+                && text.contains("--max-ssp-parameters"),
+            "{command}: {text}"
+        );
+    }
+    let record = common::workspace_root().join("examples/records/day/road_in_g.csv");
+    let (exit, stderr) = code(&[
+        "assess",
+        record.to_str().unwrap(),
+        "--columns",
+        "X,Y,Z",
+        "--max-unpacked-mib",
+        "2",
+    ]);
+    assert_eq!(exit, 2, "{stderr}");
+}

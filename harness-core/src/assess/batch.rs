@@ -26,6 +26,9 @@ pub struct Job {
     pub title: String,
     pub path: PathBuf,
     pub hours: f64,
+    /// The record's acceleration columns when they are its own (a task's, from another
+    /// meter); empty for the columns the whole run names.
+    pub columns: Vec<String>,
 }
 
 /// The records named by `paths`: a file as it is, a folder's `.csv` and `.wav` files in
@@ -42,6 +45,7 @@ pub fn record_jobs(paths: &[PathBuf], hours: f64) -> Result<Vec<Job>, BatchError
             title: path.display().to_string(),
             path,
             hours,
+            columns: Vec::new(),
         }));
     }
     Ok(jobs)

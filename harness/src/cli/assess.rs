@@ -44,8 +44,10 @@ pub struct AssessArguments {
     /// The records: CSV or WAV files, or folders (their .csv and .wav files, in name order).
     records: Vec<PathBuf>,
     /// A task of the working day, NAME=FILE:HOURS (repeat it): each record is assessed for
-    /// its hours and the tasks are combined into the daily A(8) and VDV.
-    #[arg(long = "task", value_name = "NAME=FILE:HOURS", value_parser = parse_task)]
+    /// its hours and the tasks are combined into the daily A(8) and VDV. A task recorded by
+    /// another meter names its own columns after the hours, NAME=FILE:HOURS:COLUMNS
+    /// (comma-separated, in place of --columns).
+    #[arg(long = "task", value_name = "NAME=FILE:HOURS[:COLUMNS]", value_parser = parse_task)]
     tasks: Vec<TaskArgument>,
     /// The name of the time column of a CSV (its unit from the file, else s); by default the
     /// column called time, t, Zeit, temps, tiempo, tempo, tid or czas, in any case.
@@ -110,15 +112,38 @@ struct TaskArgument {
     name: String,
     file: PathBuf,
     hours: f64,
+    /// The task's own columns (empty: those of --columns).
+    columns: Vec<String>,
 }
 
-/// `NAME=FILE:HOURS`; the file may itself hold `:` or `=` (the name ends at the first `=`,
-/// the hours start after the last `:`).
+/// `NAME=FILE:HOURS` or `NAME=FILE:HOURS:COLUMNS`; the file may itself hold `:` or `=` (the
+/// name ends at the first `=`). The last `:`-field is the columns when the one before it is a
+/// number and it is not (a CSV's column names), or it is a number too and the file is a WAV
+/// (its channels); else it is the hours.
 fn parse_task(text: &str) -> Result<TaskArgument, String> {
-    let usage =
-        || format!("\"{text}\" is not a task: write NAME=FILE:HOURS, e.g. field=field.csv:5");
+    let usage = || {
+        format!(
+            "\"{text}\" is not a task: write NAME=FILE:HOURS or NAME=FILE:HOURS:COLUMNS, \
+             e.g. field=field.csv:5 or road=road.csv:1.5:ax,ay,az"
+        )
+    };
     let (name, rest) = text.split_once('=').ok_or_else(usage)?;
-    let (file, hours) = rest.rsplit_once(':').ok_or_else(usage)?;
+    let (before, last) = rest.rsplit_once(':').ok_or_else(usage)?;
+    let is_number = |field: &str| field.trim().parse::<f64>().is_ok();
+    let (file, hours, columns) = match before.rsplit_once(':') {
+        Some((file, hours))
+            if is_number(hours) && (!is_number(last) || is_wav(Path::new(file.trim()))) =>
+        {
+            let columns: Vec<String> = last.split(',').map(|c| c.trim().to_string()).collect();
+            if columns.iter().any(String::is_empty) {
+                return Err(format!(
+                    "task \"{name}\": \"{last}\" is not a list of columns (comma-separated names)"
+                ));
+            }
+            (file, hours, columns)
+        }
+        _ => (before, last, Vec::new()),
+    };
     let hours: f64 = hours
         .trim()
         .parse()
@@ -135,6 +160,7 @@ fn parse_task(text: &str) -> Result<TaskArgument, String> {
         name: name.trim().to_string(),
         file: PathBuf::from(file.trim()),
         hours,
+        columns,
     })
 }
 
@@ -201,6 +227,7 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
                 title: task.name.clone(),
                 path: task.file.clone(),
                 hours: task.hours,
+                columns: task.columns.clone(),
             })
             .collect(),
     };
@@ -224,7 +251,12 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
     let outcomes: Vec<Outcome> = jobs
         .into_iter()
         .map(|job| {
-            let result = assess_one(&arguments, &arguments.columns, &job, &read, &wav, figures);
+            let columns = if job.columns.is_empty() {
+                &arguments.columns
+            } else {
+                &job.columns
+            };
+            let result = assess_one(&arguments, columns, &job, &read, &wav, figures);
             Outcome { job, result }
         })
         .collect();
@@ -247,6 +279,7 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
                 title: floor.display().to_string(),
                 path: floor.clone(),
                 hours: arguments.evaluation.hours,
+                columns: Vec::new(),
             };
             let floor_columns = if arguments.floor_columns.is_empty() {
                 &arguments.columns
@@ -733,5 +766,25 @@ mod tests {
         assert!(parse_task("a=field.csv:25")
             .unwrap_err()
             .contains("(0, 24]"));
+        assert!(task.columns.is_empty());
+    }
+
+    #[test]
+    fn a_task_from_another_meter_names_its_own_columns_after_the_hours() {
+        let task = parse_task("road=C:/data/road:2.csv:1.5:ax, ay,az").unwrap();
+        assert_eq!(task.file, PathBuf::from("C:/data/road:2.csv"));
+        assert_eq!(task.hours, 1.5);
+        assert_eq!(task.columns, ["ax", "ay", "az"]);
+        let wav = parse_task("idle=idle.wav:0.5:3").unwrap();
+        assert_eq!((wav.hours, wav.columns), (0.5, vec!["3".to_string()]));
+        // Without columns, a file whose name ends in `:` and a number keeps it.
+        let plain = parse_task("a=take:2:4").unwrap();
+        assert_eq!((plain.file, plain.hours), (PathBuf::from("take:2"), 4.0));
+        assert!(parse_task("a=field.csv:5:X,,Z")
+            .unwrap_err()
+            .contains("not a list of columns"));
+        assert!(parse_task("a=field.csv:x:X")
+            .unwrap_err()
+            .contains("not a number"));
     }
 }

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use harness_core::cosim::{self, Algorithm, Endpoint, Options};
-use harness_core::fmu::{ArchiveLimits, Experiment};
+use harness_core::fmu::Experiment;
 use harness_core::iso2631::Axis;
 use harness_core::simulation::rated_run::{run_rated, RatedOutput};
 use harness_core::simulation::{Simulation, SystemSimulation};
@@ -71,6 +71,8 @@ pub struct CosimArguments {
     /// component is an error of this run (for FMUs you do not trust).
     #[arg(long)]
     isolate: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
 #[derive(Serialize)]
@@ -176,7 +178,8 @@ fn options(arguments: &CosimArguments, system: &cosim::System) -> Result<Options
     })
 }
 
-pub fn run(arguments: CosimArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: CosimArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     if arguments.isolate {
         return super::rerun_isolated(&arguments.system, arguments.timeout);
     }

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use harness_core::fmu::{ArchiveLimits, Assignment, Value};
+use harness_core::fmu::{Assignment, Value};
 use harness_paper::guidance::{csv, figure, guidance, markdown_table, GuidanceSettings, Task};
 use harness_paper::model::PaperModel;
 
@@ -39,6 +39,8 @@ pub struct GuidanceArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
 fn numbers(text: &str, count: usize, what: &str) -> Result<Vec<f64>> {
@@ -69,7 +71,8 @@ fn speeds(text: &str) -> Result<Vec<f64>> {
     Ok((0..count).map(|index| low + index as f64 * step).collect())
 }
 
-pub fn run(arguments: GuidanceArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: GuidanceArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu)?;
     let fmu = harness_core::fmu::describe(&path, limits)?;
     let mut values = BTreeMap::from([("model".to_string(), 2.0)]);

@@ -19,9 +19,12 @@ pub struct InfoArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
-pub fn run(arguments: InfoArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: InfoArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu)?;
     if super::optimize::is_system(&path) {
         return system_info(&path, arguments.json, limits);

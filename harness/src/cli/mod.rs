@@ -26,8 +26,6 @@ use harness_core::fmu::ArchiveLimits;
 pub struct Arguments {
     #[command(subcommand)]
     command: Command,
-    #[command(flatten)]
-    limits: LimitArguments,
 }
 
 impl Arguments {
@@ -40,43 +38,43 @@ impl Arguments {
 /// Bounds on what an `.fmu` may unpack to; the defaults are far above any real FMU.
 #[derive(Debug, Clone, clap::Args)]
 #[command(next_help_heading = "Limits on FMU archives and SSP systems")]
-struct LimitArguments {
+pub struct LimitArguments {
     /// Most MiB an .fmu may unpack to, all files together (for an SSP system: its archive
     /// and all its FMUs together, each distinct FMU unpacked once).
-    #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_total_bytes / MEBIBYTE)]
+    #[arg(long, value_name = "MIB", default_value_t = ArchiveLimits::default().max_total_bytes / MEBIBYTE)]
     max_unpacked_mib: u64,
     /// Most MiB of an FMU's modelDescription.xml (it is read into memory).
-    #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_description_bytes / MEBIBYTE)]
+    #[arg(long, value_name = "MIB", default_value_t = ArchiveLimits::default().max_description_bytes / MEBIBYTE)]
     max_description_mib: u64,
     /// Largest ratio of unpacked to packed size of a file over 1 MiB in an .fmu.
-    #[arg(long, global = true, value_name = "RATIO", default_value_t = ArchiveLimits::default().max_compression_ratio)]
+    #[arg(long, value_name = "RATIO", default_value_t = ArchiveLimits::default().max_compression_ratio)]
     max_compression_ratio: u64,
     /// Most files and folders in an .fmu.
-    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_entries)]
+    #[arg(long, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_entries)]
     max_archive_entries: usize,
     /// Most MiB of an SSP system's .ssd or .ssv file (it is read into memory).
-    #[arg(long, global = true, value_name = "MIB", default_value_t = ArchiveLimits::default().max_ssp_text_bytes / MEBIBYTE)]
+    #[arg(long, value_name = "MIB", default_value_t = ArchiveLimits::default().max_ssp_text_bytes / MEBIBYTE)]
     max_ssp_text_mib: u64,
     /// Deepest nesting of elements in an SSP system's .ssd or .ssv file.
-    #[arg(long, global = true, value_name = "DEPTH", default_value_t = ArchiveLimits::default().max_ssp_depth)]
+    #[arg(long, value_name = "DEPTH", default_value_t = ArchiveLimits::default().max_ssp_depth)]
     max_ssp_depth: usize,
     /// Most elements in an SSP system's .ssd or .ssv file.
-    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_elements)]
+    #[arg(long, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_elements)]
     max_ssp_elements: usize,
     /// Most components of an SSP system.
-    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_components)]
+    #[arg(long, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_components)]
     max_ssp_components: usize,
     /// Most parameter bindings of an SSP system, over all its components.
-    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_bindings)]
+    #[arg(long, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_bindings)]
     max_ssp_bindings: usize,
     /// Most parameter values of an SSP system, over all its bindings (a parameter file
     /// named by several bindings counts for each).
-    #[arg(long, global = true, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_parameters)]
+    #[arg(long, value_name = "COUNT", default_value_t = ArchiveLimits::default().max_ssp_parameters)]
     max_ssp_parameters: usize,
 }
 
 impl LimitArguments {
-    fn limits(&self) -> ArchiveLimits {
+    pub fn limits(&self) -> ArchiveLimits {
         ArchiveLimits {
             max_entries: self.max_archive_entries,
             max_total_bytes: self.max_unpacked_mib.saturating_mul(MEBIBYTE),
@@ -257,17 +255,16 @@ impl std::fmt::Display for ExitWith {
 impl std::error::Error for ExitWith {}
 
 pub fn run(arguments: Arguments) -> anyhow::Result<()> {
-    let limits = arguments.limits.limits();
     match arguments.command {
-        Command::Simulate(arguments) => simulate::run(arguments, &limits),
-        Command::Cosim(arguments) => cosim::run(arguments, &limits),
+        Command::Simulate(arguments) => simulate::run(arguments),
+        Command::Cosim(arguments) => cosim::run(arguments),
         Command::Assess(arguments) => assess::run(arguments),
-        Command::Info(arguments) => info::run(arguments, &limits),
-        Command::Optimize(arguments) => optimize::run(arguments, &limits),
-        Command::Study(arguments) => study::run(arguments, &limits),
-        Command::Guidance(arguments) => guidance::run(arguments, &limits),
-        Command::Spectrum(arguments) => spectrum::run(arguments, &limits),
-        Command::Reproduce(arguments) => reproduce::run(arguments, &limits),
+        Command::Info(arguments) => info::run(arguments),
+        Command::Optimize(arguments) => optimize::run(arguments),
+        Command::Study(arguments) => study::run(arguments),
+        Command::Guidance(arguments) => guidance::run(arguments),
+        Command::Spectrum(arguments) => spectrum::run(arguments),
+        Command::Reproduce(arguments) => reproduce::run(arguments),
         // The protocol leaves the standard streams before the FMU is loaded.
         Command::Worker => Ok(harness_core::optimize::design::serve_designs(
             harness_core::simulation::sandbox::ChildChannel::take()?,

@@ -1,7 +1,6 @@
 //! `harness optimize`: the genetic algorithm over FMU parameters, evaluated in parallel with
 //! one FMU instance per worker, then checked by an independent compass search.
 
-use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::Result;
@@ -31,6 +30,8 @@ pub struct OptimizeArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
 /// The design options.
@@ -304,7 +305,8 @@ impl DesignArguments {
     }
 }
 
-pub fn run(arguments: OptimizeArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: OptimizeArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu)?;
     let bar_for = |generations: usize| progress_bar(generations);
     let report = if is_system(&path) {

@@ -2,7 +2,6 @@
 //! report folder (Markdown and a self-contained HTML page) with every published number
 //! beside ours.
 
-use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
@@ -45,6 +44,8 @@ pub struct ReproduceArguments {
     /// Print the report's data as JSON (the files are written all the same).
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
 /// The semi-active system: the one given, else `examples/semi-active.ssp` here or in the
@@ -85,7 +86,8 @@ impl Progress for Terminal {
     }
 }
 
-pub fn run(arguments: ReproduceArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: ReproduceArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu.clone())?;
     let fmu = harness_core::fmu::open_with(&path, limits)?;
     let settings = ReproduceSettings {

@@ -2,7 +2,6 @@
 //! when asked (`--output`) or when the FMU marks one for rating. A record that cannot be
 //! rated is a warning, not a failed simulation.
 
-use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
@@ -56,6 +55,8 @@ pub struct SimulateArguments {
     /// error of this run (for FMUs you do not trust).
     #[arg(long)]
     isolate: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
 #[derive(Serialize)]
@@ -110,7 +111,8 @@ fn rated_outputs(
     Ok(rated)
 }
 
-pub fn run(arguments: SimulateArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: SimulateArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu.clone())?;
     if arguments.isolate {
         return super::rerun_isolated(&path, arguments.timeout);

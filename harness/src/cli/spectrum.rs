@@ -1,7 +1,6 @@
 //! `harness spectrum`: the frequency analysis of section IV.B on a simulated or measured
 //! acceleration record.
 
-use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
@@ -75,6 +74,8 @@ pub struct SpectrumArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
 /// What explains the peaks: the paper's model behind the FMU, if it has the paper's
@@ -85,7 +86,8 @@ fn explanations(fmu: &harness_core::fmu::Fmu, assignments: &[Assignment]) -> Pea
         .unwrap_or_default()
 }
 
-pub fn run(arguments: SpectrumArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: SpectrumArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let mut options = SpectralOptions {
         cutoff_hz: arguments.cutoff,
         segment_length: arguments.segment.unwrap_or(1024),

@@ -1,6 +1,5 @@
 //! `harness study`: the paper's section III cases, as a table and as its figures 3 and 4.
 
-use harness_core::fmu::ArchiveLimits;
 use std::path::PathBuf;
 
 use anyhow::Result;
@@ -32,9 +31,12 @@ pub struct StudyArguments {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    pub limits: super::LimitArguments,
 }
 
-pub fn run(arguments: StudyArguments, limits: &ArchiveLimits) -> Result<()> {
+pub fn run(arguments: StudyArguments) -> Result<()> {
+    let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu)?;
     let fmu = harness_core::fmu::open_with(&path, limits)?;
     let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;
