@@ -167,6 +167,23 @@ fn the_days_verdicts_name_their_measure_and_agree() {
     );
     assert_eq!(daily["hours_to_vdv_action"].as_f64(), Some(0.0));
     assert_eq!(daily["health_guidance"]["by_vdv"], "in_zone");
+    // The report's task table writes each column (an axis's A(8) or VDV over the tasks and
+    // the day) at one precision: the headland's A(8)s at four decimals as the field's.
+    let folder = tempfile::tempdir().unwrap();
+    let report = folder.path().join("day.html");
+    arguments.pop();
+    arguments.extend(["--report", report.to_str().unwrap()]);
+    assert!(assess(&arguments).status.success());
+    let page = std::fs::read_to_string(&report).unwrap();
+    assert!(
+        page.contains("<td>5</td><td>0.1953</td><td>3.816</td><td>0.1656</td>")
+            && page.contains(
+                "<td>1.5</td><td>0.0708</td><td>1.816</td><td>0.0572</td><td>1.520</td>\
+                 <td>0.0943</td><td>2.534</td>"
+            )
+            && page.contains("<th>7.5</th><th>0.2204</th><th>3.966</th>"),
+        "{page}"
+    );
 }
 
 /// The HTML reports: a batch opens with an overview table, a day's report carries each

@@ -254,9 +254,20 @@ impl DailyExposureOfTasks {
         let axes: Vec<&String> = self.a8_per_axis.keys().collect();
         let header: String = axes
             .iter()
-            .map(|axis| format!("  A_{axis}(8)   VDV_{axis}"))
+            .map(|axis| {
+                format!(
+                    " {:>9} {:>7}",
+                    format!("A_{axis}(8)"),
+                    format!("VDV_{axis}")
+                )
+            })
             .collect();
         let _ = writeln!(text, "  {:<24} {:>6}{header}", "task", "hours");
+        let units: String = axes
+            .iter()
+            .map(|_| format!(" {:>9} {:>7}", "m/s2", "m/s1.75"))
+            .collect();
+        let _ = writeln!(text, "  {:<24} {:>6}{units}", "", "h");
         for task in &self.tasks {
             let values: String = axes
                 .iter()

@@ -226,6 +226,20 @@ fn verdict_class(verdict: EuVerdict) -> &'static str {
     }
 }
 
+/// `values` at one precision of `digits` significant digits for the largest, "–" where
+/// there is none: a row or a column of a table.
+fn present_at_one_precision(values: &[Option<f64>], digits: usize) -> Vec<String> {
+    let present: Vec<f64> = values.iter().flatten().copied().collect();
+    let mut written = crate::number_format::at_one_precision(&present, digits).into_iter();
+    values
+        .iter()
+        .map(|value| match value {
+            Some(_) => written.next().unwrap_or_default(),
+            None => "–".to_string(),
+        })
+        .collect()
+}
+
 fn value(number: f64) -> String {
     significant(number, 4)
 }
@@ -290,15 +304,7 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
     // an axis has none.
     let numbers = |value_of: &dyn Fn(&str) -> Option<f64>, digits: usize| -> Vec<String> {
         let values: Vec<Option<f64>> = names.iter().map(|axis| value_of(axis)).collect();
-        let present: Vec<f64> = values.iter().flatten().copied().collect();
-        let mut written = crate::number_format::at_one_precision(&present, digits).into_iter();
-        values
-            .iter()
-            .map(|value| match value {
-                Some(_) => written.next().unwrap_or_default(),
-                None => "–".to_string(),
-            })
-            .collect()
+        present_at_one_precision(&values, digits)
     };
     let rows = vec![
         RowView {
@@ -454,6 +460,32 @@ fn daily_view(daily: &DailyExposureOfTasks) -> DailyView {
         Some(hours) if hours > 0.0 => format!("{} more", duration_h(hours)),
         other => crate::assess::daily_exposure::extra_time_text(other),
     };
+    // Each column (an axis's A(8) or VDV, over the tasks and the day) at one precision;
+    // its last value is the day's.
+    let columns: Vec<Vec<String>> = axes
+        .iter()
+        .flat_map(|axis| {
+            let a8: Vec<Option<f64>> = daily
+                .tasks
+                .iter()
+                .map(|task| task.partial_a8.get(axis).copied())
+                .chain([daily.a8_per_axis.get(axis).copied()])
+                .collect();
+            let vdv: Vec<Option<f64>> = daily
+                .tasks
+                .iter()
+                .map(|task| task.vdv_exposure.get(axis).copied())
+                .chain([daily.vdv_per_axis.get(axis).copied()])
+                .collect();
+            [
+                present_at_one_precision(&a8, 4),
+                present_at_one_precision(&vdv, 4),
+            ]
+        })
+        .collect();
+    let row = |index: usize| -> Vec<String> {
+        columns.iter().map(|column| column[index].clone()).collect()
+    };
     DailyView {
         task_count: daily.tasks.len(),
         hours: hours(daily.exposure_hours),
@@ -461,32 +493,15 @@ fn daily_view(daily: &DailyExposureOfTasks) -> DailyView {
         tasks: daily
             .tasks
             .iter()
-            .map(|task| TaskView {
+            .enumerate()
+            .map(|(index, task)| TaskView {
                 name: task.name.clone(),
                 source: task.source.clone(),
                 hours: hours(task.hours),
-                values: axes
-                    .iter()
-                    .flat_map(|axis| {
-                        [
-                            task.partial_a8.get(axis).map_or("–".into(), |v| value(*v)),
-                            task.vdv_exposure
-                                .get(axis)
-                                .map_or("–".into(), |v| value(*v)),
-                        ]
-                    })
-                    .collect(),
+                values: row(index),
             })
             .collect(),
-        totals: axes
-            .iter()
-            .flat_map(|axis| {
-                [
-                    value(daily.a8_per_axis[axis]),
-                    value(daily.vdv_per_axis[axis]),
-                ]
-            })
-            .collect(),
+        totals: row(daily.tasks.len()),
         axes,
         a8: value(daily.a8),
         a8_axis: daily.a8_axis.to_string(),
