@@ -76,6 +76,7 @@ fn two_panel_figure() -> Figure {
                 log_y: true,
                 markers: vec![(2.5, "2.50 Hz".into()), (11.0, "11.0 Hz".into())],
                 x_range: None,
+                x_ticks: Vec::new(),
             },
         ],
         width: 1000,
@@ -409,6 +410,7 @@ fn spectrum_chart(log_y: bool) -> Chart {
         log_y,
         markers: vec![(0.0, "DC".into()), (2.5, "2.50 Hz".into())],
         x_range: None,
+        x_ticks: Vec::new(),
     }
 }
 
@@ -538,4 +540,169 @@ fn an_x_range_is_shown_whatever_the_data_span() {
     let (tight, ranged) = (first_x(None), first_x(Some((0.5, 80.0))));
     // 1 Hz on a 0.5–80 Hz log axis lies 13.7 % of the width in (log 2 / log 160).
     assert!(ranged > tight + 60.0, "{tight} {ranged}");
+}
+
+/// The texts of an SVG written by the plot module: (x, y, text) of each `<text>` element.
+fn svg_texts(svg: &str) -> Vec<(f64, f64, String)> {
+    svg.split("<text")
+        .skip(1)
+        .map(|element| {
+            let attribute = |name: &str| -> f64 {
+                let start = element.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+                let end = start + element[start..].find('"').unwrap();
+                element[start..end].parse().unwrap()
+            };
+            let body = &element[element.find('>').unwrap() + 1..];
+            let text = body[..body.find("</text>").unwrap()].trim().to_string();
+            (attribute("x"), attribute("y"), text)
+        })
+        .collect()
+}
+
+/// The 23 one-third-octave bands from 0.5 to 80 Hz, as a chart of bars with their centre
+/// frequencies as the x ticks.
+fn band_chart() -> Chart {
+    let nominal = [
+        0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0, 10.0, 12.5, 16.0, 20.0,
+        25.0, 31.5, 40.0, 50.0, 63.0, 80.0,
+    ];
+    let centre = |index: usize| 10f64.powf((index as f64 - 10.0) / 10.0);
+    let edges: Vec<(f64, f64)> = (0..nominal.len())
+        .map(|index| {
+            let middle = centre(index + 7);
+            (
+                middle * 2f64.powf(-1.0 / 6.0),
+                middle * 2f64.powf(1.0 / 6.0),
+            )
+        })
+        .collect();
+    Chart {
+        title: "bands".into(),
+        x_label: "one-third-octave band, centre frequency (Hz)".into(),
+        y_label: "r.m.s. (m/s²)".into(),
+        series: vec![Series::bars(
+            "bands",
+            edges.clone(),
+            (0..nominal.len()).map(|index| 1.0 + index as f64).collect(),
+        )],
+        log_x: true,
+        x_ticks: edges
+            .iter()
+            .zip(nominal)
+            .map(|((lower, upper), nominal)| ((lower * upper).sqrt(), nominal.to_string()))
+            .collect(),
+        ..Chart::default()
+    }
+}
+
+/// A chart's own x ticks replace the axis's labels: each band is labelled by its centre
+/// frequency where there is room (all 23 at 1100 px), and where there is not the powers of
+/// ten stay and no two labels overlap.
+#[test]
+fn band_centres_label_the_axis_without_overlapping() {
+    let labels_at = |width: u32| -> Vec<(f64, String)> {
+        let figure = Figure {
+            charts: vec![band_chart()],
+            width,
+            height: 400,
+        };
+        let folder = tempfile::tempdir().unwrap();
+        save(&figure, &folder.path().join("bands")).unwrap();
+        let svg = std::fs::read_to_string(folder.path().join("bands.svg")).unwrap();
+        let texts = svg_texts(&svg);
+        // The tick labels: the texts on the lowest row but the axis's description.
+        let row = texts
+            .iter()
+            .filter(|(_, _, text)| text == "0.5" || text == "1")
+            .map(|(_, y, _)| *y)
+            .fold(f64::NAN, f64::max);
+        texts
+            .into_iter()
+            .filter(|(_, y, _)| *y == row)
+            .map(|(x, _, text)| (x, text))
+            .collect()
+    };
+    let wide = labels_at(1100);
+    let names: Vec<&str> = wide.iter().map(|(_, text)| text.as_str()).collect();
+    assert_eq!(names.len(), 23, "{names:?}");
+    for expected in ["0.5", "0.63", "1.25", "3.15", "6.3", "12.5", "31.5", "80"] {
+        assert!(names.contains(&expected), "{expected}: {names:?}");
+    }
+    // No numbers of the axis's own (0.5 Hz is a band; 2 Hz too, but 3 is not).
+    assert!(
+        !names.contains(&"3") && !names.contains(&"0.3"),
+        "{names:?}"
+    );
+
+    let narrow = labels_at(420);
+    let names: Vec<&str> = narrow.iter().map(|(_, text)| text.as_str()).collect();
+    assert!(
+        names.len() < 23 && names.contains(&"1") && names.contains(&"10"),
+        "{names:?}"
+    );
+    let mut placed = narrow.clone();
+    placed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for pair in placed.windows(2) {
+        // At least half of each label's width apart (a digit is over 6 px at 13 px).
+        let half_widths = 3.0 * (pair[0].1.len() + pair[1].1.len()) as f64;
+        assert!(
+            pair[1].0 - pair[0].0 >= half_widths,
+            "{:?} and {:?} overlap",
+            pair[0],
+            pair[1]
+        );
+    }
+}
+
+/// The panels of one figure share their plotting area's edges, with a legend or without:
+/// the same x range starts and ends at the same pixel in each.
+#[test]
+fn the_panels_of_a_figure_line_up() {
+    let chart = |series: Vec<Series>| Chart {
+        title: "panel".into(),
+        x_label: "frequency (Hz)".into(),
+        y_label: "value".into(),
+        series,
+        log_x: true,
+        x_range: Some((0.5, 80.0)),
+        ..Chart::default()
+    };
+    let line = |label: &str, scale: f64| {
+        Series::new(
+            label,
+            vec![0.5, 2.0, 80.0],
+            vec![scale, 1000.0 * scale, 2.0 * scale],
+        )
+    };
+    let figure = Figure {
+        charts: vec![
+            chart(vec![line("one line", 1.0)]),
+            chart(vec![
+                line("a curve with a long legend entry", 1.0),
+                line("and another", 0.001),
+            ]),
+        ],
+        width: 900,
+        height: 600,
+    };
+    let folder = tempfile::tempdir().unwrap();
+    save(&figure, &folder.path().join("panels")).unwrap();
+    let svg = std::fs::read_to_string(folder.path().join("panels.svg")).unwrap();
+    // The ends of each data line in the first colour, one per panel.
+    let ends: Vec<(f64, f64)> = svg
+        .split("<polyline")
+        .filter(|element| element.contains("stroke=\"#1F77B4\""))
+        .map(|element| {
+            let points = element.split("points=\"").nth(1).unwrap();
+            let points = &points[..points.find('"').unwrap()];
+            let xs: Vec<f64> = points
+                .split_whitespace()
+                .map(|point| point.split(',').next().unwrap().parse().unwrap())
+                .collect();
+            (xs[0], xs[xs.len() - 1])
+        })
+        .collect();
+    // Two data lines, then the legend's sample line.
+    assert_eq!(ends.len(), 3, "{ends:?}");
+    assert_eq!(ends[0], ends[1]);
 }

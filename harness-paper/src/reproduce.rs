@@ -154,12 +154,18 @@ fn spectrum(
     let explanations = PaperModel::from_values(&fmu.info, &values)
         .map(|model| model.peak_explanations())
         .unwrap_or_default();
-    let report: SpectralReport = analyse(
-        &case.traces.seat_acceleration,
-        500.0,
-        &SpectralOptions::default(),
-        &explanations,
-    )?;
+    let samples = &case.traces.seat_acceleration;
+    // The paper's 1024-sample segments, longer where the lowest mode needs it.
+    let options = SpectralOptions {
+        segment_length: harness_core::analysis::spectral::segment_for_modes(
+            500.0,
+            samples.len(),
+            &explanations,
+            SpectralOptions::default().segment_length,
+        ),
+        ..SpectralOptions::default()
+    };
+    let report: SpectralReport = analyse(samples, 500.0, &options, &explanations)?;
     harness_core::plot::save(
         &report.figure(&format!("Seat acceleration, {}", case.case.name)),
         &out.join(name),

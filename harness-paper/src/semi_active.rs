@@ -618,7 +618,7 @@ fn verdicts(designs: &[DesignResult], road: &str, speed: f64) -> Vec<String> {
 /// a_w,z against the road class at each speed, and the travel at the design speed.
 fn figure(designs: &[DesignResult]) -> Figure {
     let classes: Vec<f64> = ROAD_CLASSES.iter().map(|&class| f64::from(class)).collect();
-    let x_label = "ISO 8608 road class, one group of bars each (3 = C, 4 = D, 5 = E)";
+    let x_label = "ISO 8608 road class (one group of bars each)";
     // The road classes are categories: each class a group of bars, one per design, labelled
     // by its letter; no line joins one class to the next.
     let width = 0.8 / designs.len().max(1) as f64;
@@ -647,15 +647,15 @@ fn figure(designs: &[DesignResult]) -> Figure {
                 x_label: x_label.into(),
                 y_label: y_label.into(),
                 series,
-                markers: ROAD_CLASSES
+                // Each group labelled by its class's letter; all panels over the same range.
+                x_ticks: ROAD_CLASSES
                     .iter()
-                    .map(|&class| {
-                        (
-                            f64::from(class) - 0.45,
-                            format!("class {}", class_name(class)),
-                        )
-                    })
+                    .map(|&class| (f64::from(class), format!("class {}", class_name(class))))
                     .collect(),
+                x_range: Some((
+                    f64::from(ROAD_CLASSES[0]) - 0.5,
+                    f64::from(ROAD_CLASSES[ROAD_CLASSES.len() - 1]) + 0.5,
+                )),
                 ..Chart::default()
             }
         };
@@ -686,5 +686,76 @@ fn figure(designs: &[DesignResult]) -> Figure {
         charts,
         width: 1200,
         height: 1500,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn design(name: &str, scale: f64) -> DesignResult {
+        let results = SPEEDS_KMH
+            .iter()
+            .flat_map(|&speed_kmh| {
+                ROAD_CLASSES.iter().map(move |&class| ConditionResult {
+                    road_class: class_name(class),
+                    speed_kmh,
+                    a_w_z: scale * f64::from(class) * speed_kmh,
+                    a_w_x: 0.0,
+                    a8: 0.0,
+                    travel: 0.001 * scale * f64::from(class),
+                    damper_force_rms: 0.0,
+                    damper_force_peak: 0.0,
+                })
+            })
+            .collect();
+        DesignResult {
+            name: name.into(),
+            source: String::new(),
+            tuned: Vec::new(),
+            feasible: true,
+            results,
+        }
+    }
+
+    /// The road classes are categories: each panel has a group of bars per class, one bar per
+    /// design standing in its class's group, the groups labelled by their letters and every
+    /// panel over the same range; the travel panel adds the limit as a reference line.
+    #[test]
+    fn the_figure_groups_bars_by_road_class() {
+        let designs = [design("passive", 1.0), design("skyhook", 0.8)];
+        let figure = figure(&designs);
+        assert_eq!(figure.charts.len(), SPEEDS_KMH.len() + 1);
+        for chart in &figure.charts {
+            let labels: Vec<&str> = chart
+                .x_ticks
+                .iter()
+                .map(|(_, label)| label.as_str())
+                .collect();
+            assert_eq!(labels, ["class C", "class D", "class E"], "{}", chart.title);
+            assert_eq!(chart.x_range, Some((2.5, 5.5)));
+            assert!(chart.markers.is_empty(), "{}", chart.title);
+            let bars: Vec<&Series> = chart.series.iter().filter(|s| s.bars.is_some()).collect();
+            assert_eq!(bars.len(), designs.len(), "{}", chart.title);
+            for (index, series) in bars.iter().enumerate() {
+                assert_eq!(series.label, designs[index].name);
+                for (&class, &(lower, upper)) in
+                    ROAD_CLASSES.iter().zip(series.bars.as_ref().unwrap())
+                {
+                    let centre = f64::from(class);
+                    assert!(lower < upper && lower >= centre - 0.4 && upper <= centre + 0.4);
+                }
+            }
+        }
+        // The first panel's skyhook bar on class D at 3 km/h: 0.8·4·3.
+        assert_eq!(figure.charts[0].series[1].y[1], 0.8 * 4.0 * 3.0);
+        let travel = figure.charts.last().unwrap();
+        let limit = travel
+            .series
+            .iter()
+            .find(|s| s.reference)
+            .expect("the limit");
+        assert!(limit.y.iter().all(|&y| y == 1000.0 * TRAVEL_LIMIT));
+        harness_core::plot::validate(&figure).unwrap();
     }
 }

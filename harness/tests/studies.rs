@@ -149,6 +149,71 @@ fn every_dominant_peak_of_the_baseline_is_explained() {
     assert!(share > 0.5 && share <= 1.0, "{share}");
 }
 
+/// The baseline's PSD resolves its lowest mode (0.504 Hz: segments of 2048 samples, a
+/// resolution of 0.244 Hz, not the paper's 1024 and 0.488 Hz), the figure's range reaches
+/// below it, and the weighted PSD is of the same low-passed signal: above the cut-off it
+/// lies below the low-passed one, where Wk's gain is below 1. A record too short for the
+/// mode says so.
+#[test]
+fn the_spectrum_resolves_the_lowest_mode_and_weights_the_low_passed_signal() {
+    let fmu = common::packed_fmu().to_str().unwrap().to_string();
+    let (success, stdout, stderr) = common::harness(&["spectrum", &fmu, "--json"]);
+    assert!(success, "{stderr}");
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let lowest = report["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|mode| mode["damped_frequency_hz"].as_f64().unwrap())
+        .filter(|frequency| *frequency > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    assert!((lowest - 0.504).abs() < 0.001, "{lowest}");
+    let resolution = report["psd_resolution_hz"].as_f64().unwrap();
+    assert!(resolution <= 0.5 * lowest, "{resolution}");
+    assert_eq!(report["options"]["segment_length"], 2048);
+    assert!(report["notes"].as_array().unwrap().is_empty(), "{stdout}");
+    let data = &report["data"];
+    let values = |key: &str| -> Vec<f64> {
+        data[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|value| value.as_f64().unwrap())
+            .collect()
+    };
+    let (frequencies, low_passed, weighted) = (
+        values("psd_frequencies"),
+        values("psd"),
+        values("weighted_psd"),
+    );
+    let above_cutoff: Vec<usize> = (0..frequencies.len())
+        .filter(|&bin| frequencies[bin] > 40.0)
+        .collect();
+    assert!(!above_cutoff.is_empty());
+    for bin in above_cutoff {
+        assert!(
+            weighted[bin] < low_passed[bin],
+            "{} Hz: weighted {} against low-passed {}",
+            frequencies[bin],
+            weighted[bin],
+            low_passed[bin]
+        );
+    }
+
+    let folder = tempfile::tempdir().unwrap();
+    let out = folder.path().to_str().unwrap();
+    let (success, stdout, stderr) =
+        common::harness(&["spectrum", &fmu, "--stop", "4", "--out", out]);
+    assert!(success, "{stderr}");
+    assert!(
+        stdout.contains(
+            "note: the Welch PSD's resolution, 0.488 Hz, is too coarse to show mode 1 at 0.504 Hz"
+        ) && stdout.contains("segments of 2048 samples")
+            && stdout.contains("a record of at least 8.19 s"),
+        "{stdout}"
+    );
+}
+
 #[test]
 fn bad_optimisation_options_are_refused_with_a_clear_error() {
     let fmu = common::packed_fmu().to_str().unwrap().to_string();

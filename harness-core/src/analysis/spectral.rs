@@ -92,8 +92,13 @@ pub struct SpectralReport {
     /// The peaks were found in the Welch PSD (a broadband excitation: their `amplitude` is a
     /// density, (m/s²)²/Hz), not in the FFT amplitude spectrum (m/s²).
     pub broadband_peaks: bool,
+    /// The Welch PSD's resolution, Hz.
+    pub psd_resolution_hz: f64,
+    /// What the reader should know of the analysis's limits (a mode the PSD's resolution is
+    /// too coarse to show).
+    pub notes: Vec<String>,
     /// The curves behind the figure: the FFT amplitude spectrum (m/s²) and the Welch PSDs
-    /// ((m/s²)²/Hz), low-passed and weighted.
+    /// ((m/s²)²/Hz) of the low-passed record, as it is and weighted.
     pub data: SpectralData,
 }
 
@@ -104,6 +109,8 @@ pub struct SpectralData {
     pub amplitudes: Vec<f64>,
     pub psd_frequencies: Vec<f64>,
     pub psd: Vec<f64>,
+    /// The PSD of the low-passed record weighted: comparable with `psd` bin by bin (their
+    /// ratio is the weighting's gain squared).
     pub weighted_psd: Vec<f64>,
 }
 
@@ -113,6 +120,45 @@ pub enum SpectralError {
     Signal(#[from] SignalError),
     #[error(transparent)]
     Iso2631(#[from] Iso2631Error),
+}
+
+/// The lowest oscillating mode of `explanations` (damped natural frequency, Hz), if any.
+fn lowest_mode_hz(explanations: &PeakExplanations) -> Option<(usize, f64)> {
+    explanations
+        .modes
+        .iter()
+        .enumerate()
+        .filter(|(_, mode)| mode.damped_frequency_hz > 0.0)
+        .map(|(index, mode)| (index, mode.damped_frequency_hz))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// The Welch segment, samples, for `sample_count` samples taken at `sample_rate_hz`: at
+/// least `shortest`, and long enough that the PSD resolves the lowest mode of
+/// `explanations` (a resolution of half its frequency or finer, so that a bin lies near
+/// it), a power of two; at most half the record (three segments overlapping by half), and
+/// never shorter than `shortest` for that.
+pub fn segment_for_modes(
+    sample_rate_hz: f64,
+    sample_count: usize,
+    explanations: &PeakExplanations,
+    shortest: usize,
+) -> usize {
+    let Some((_, lowest_hz)) = lowest_mode_hz(explanations) else {
+        return shortest;
+    };
+    let needed = (2.0 * sample_rate_hz / lowest_hz).ceil();
+    if !needed.is_finite() || needed <= shortest as f64 {
+        return shortest;
+    }
+    let needed = (needed.min(usize::MAX as f64 / 4.0) as usize).next_power_of_two();
+    let half_record = sample_count / 2;
+    if half_record < needed {
+        // The largest power of two within half the record, if longer than `shortest`.
+        let most = 1usize << (usize::BITS - 1 - half_record.max(1).leading_zeros());
+        return most.max(shortest);
+    }
+    needed
 }
 
 /// The frequency a peak is attributed to must lie within this distance: three bins of the
@@ -167,8 +213,32 @@ pub fn analyse(
     let filtered = low_pass.filtfilt(samples)?;
     let spectrum = amplitude_spectrum(&filtered, sample_rate_hz, Window::Hann)?;
     let psd = welch_psd(&filtered, sample_rate_hz, options.segment_length)?;
-    let weighted = WeightingFilter::new(options.weighting, sample_rate_hz)?.apply(samples);
+    // The shares of the weighted energy are the record's own (the weighting band-limits
+    // it); the weighted PSD drawn beside the low-passed one is of the same low-passed signal.
+    let weighting = WeightingFilter::new(options.weighting, sample_rate_hz)?;
+    let weighted = weighting.apply(samples);
     let weighted_psd = welch_psd(&weighted, sample_rate_hz, options.segment_length)?;
+    let weighted_low_passed = welch_psd(
+        &weighting.apply(&filtered),
+        sample_rate_hz,
+        options.segment_length,
+    )?;
+    let mut notes = Vec::new();
+    if let Some((index, lowest_hz)) = lowest_mode_hz(explanations) {
+        if psd.resolution_hz > 0.5 * lowest_hz {
+            let needed = segment_for_modes(sample_rate_hz, usize::MAX, explanations, 2);
+            notes.push(format!(
+                "the Welch PSD's resolution, {} Hz, is too coarse to show mode {} at {} Hz: it \
+                 takes segments of {needed} samples (0.5·{} Hz or finer), a record of at least \
+                 {} s",
+                crate::number_format::significant(psd.resolution_hz, 3),
+                index + 1,
+                crate::number_format::significant(lowest_hz, 3),
+                crate::number_format::significant(lowest_hz, 3),
+                crate::number_format::significant(2.0 * needed as f64 / sample_rate_hz, 3),
+            ));
+        }
+    }
     let peak_options = PeakOptions {
         relative_threshold: options.relative_threshold,
         min_separation_hz: 3.0 * spectrum.resolution_hz,
@@ -214,12 +284,14 @@ pub fn analyse(
         modes: explanations.modes.clone(),
         broadband_peaks: explanations.broadband,
         peaks,
+        psd_resolution_hz: psd.resolution_hz,
+        notes,
         data: SpectralData {
             frequencies: spectrum.frequencies,
             amplitudes: spectrum.amplitudes,
             psd_frequencies: psd.frequencies.clone(),
             psd: psd.density,
-            weighted_psd: weighted_psd.density,
+            weighted_psd: weighted_low_passed.density,
         },
     })
 }
@@ -227,11 +299,15 @@ pub fn analyse(
 impl SpectralReport {
     pub fn to_text(&self) -> String {
         let mut text = format!(
-            "Spectrum: fourth-order Butterworth low-pass at {} Hz (zero phase), FFT resolution {} Hz, Welch segments of {} samples\n",
+            "Spectrum: fourth-order Butterworth low-pass at {} Hz (zero phase), FFT resolution {} Hz, Welch segments of {} samples (PSD resolution {} Hz)\n",
             crate::number_format::significant(self.options.cutoff_hz, 4),
             crate::number_format::significant(self.frequency_resolution_hz, 4),
-            self.options.segment_length
+            self.options.segment_length,
+            crate::number_format::significant(self.psd_resolution_hz, 4)
         );
+        for note in &self.notes {
+            text.push_str(&format!("  note: {note}\n"));
+        }
         for forcing in &self.forcing {
             text.push_str(&format!(
                 "  {}: {:.3} Hz\n",
@@ -292,8 +368,17 @@ impl SpectralReport {
     /// The amplitude spectrum with the peaks marked, and the PSDs on a log scale; both over a
     /// log frequency axis (the DC bin is left out).
     pub fn figure(&self, title: &str) -> Figure {
-        // ISO 2631-1's range for health, comfort and perception, 0.5 to 80 Hz.
-        let (low, high) = (0.5, 80.0f64.min(self.sample_rate_hz / 2.0));
+        // ISO 2631-1's range for health, comfort and perception, 0.5 to 80 Hz, reaching
+        // lower when a mode or a peak lies near or below 0.5 Hz.
+        let lowest = self
+            .modes
+            .iter()
+            .map(|mode| mode.damped_frequency_hz)
+            .chain(self.peaks.iter().map(|peak| peak.frequency_hz))
+            .filter(|frequency| *frequency > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        let low = 0.5f64.min(0.8 * lowest);
+        let high = 80.0f64.min(self.sample_rate_hz / 2.0);
         let clip = |x: &[f64], y: &[f64]| -> (Vec<f64>, Vec<f64>) {
             x.iter()
                 .zip(y)
@@ -331,7 +416,7 @@ impl SpectralReport {
                     series: vec![
                         Series::new("low-passed", psd_frequencies.clone(), psd),
                         Series::new(
-                            format!("{}-weighted", self.options.weighting),
+                            format!("low-passed, {}-weighted", self.options.weighting),
                             psd_frequencies,
                             weighted_psd,
                         ),
@@ -344,10 +429,66 @@ impl SpectralReport {
                         (8.0, "8 Hz".into()),
                     ],
                     x_range: Some((low, high)),
+                    ..Chart::default()
                 },
             ],
             width: 1100,
             height: 800,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with_lowest_mode(frequency_hz: f64) -> PeakExplanations {
+        PeakExplanations {
+            modes: vec![
+                Mode {
+                    damped_frequency_hz: 3.0,
+                    natural_frequency_hz: 3.1,
+                    damping_ratio: 0.3,
+                    time_constants_s: Vec::new(),
+                },
+                Mode {
+                    damped_frequency_hz: frequency_hz,
+                    natural_frequency_hz: frequency_hz,
+                    damping_ratio: 0.05,
+                    time_constants_s: Vec::new(),
+                },
+            ],
+            ..PeakExplanations::default()
+        }
+    }
+
+    /// The segment resolves the lowest mode to half its frequency, as a power of two, within
+    /// half the record; never below the shortest asked for.
+    #[test]
+    fn the_segment_is_long_enough_for_the_lowest_mode_where_the_record_allows() {
+        let rate = 500.0;
+        // 0.504 Hz: 2·500/0.504 = 1984.1 samples, so 2048 (0.244 Hz).
+        let segment = segment_for_modes(rate, 5000, &with_lowest_mode(0.504), 1024);
+        assert_eq!(segment, 2048);
+        assert!(rate / segment as f64 <= 0.5 * 0.504);
+        // A mode well resolved by the shortest keeps it.
+        assert_eq!(
+            segment_for_modes(rate, 5000, &with_lowest_mode(2.0), 1024),
+            1024
+        );
+        assert_eq!(
+            segment_for_modes(rate, 5000, &PeakExplanations::default(), 1024),
+            1024
+        );
+        // 0.1 Hz needs 16384 samples: half of 20000 allows 8192 at most.
+        assert_eq!(
+            segment_for_modes(rate, 20_000, &with_lowest_mode(0.1), 1024),
+            8192
+        );
+        // A record too short for more than the shortest keeps the shortest.
+        assert_eq!(
+            segment_for_modes(rate, 1500, &with_lowest_mode(0.1), 1024),
+            1024
+        );
     }
 }

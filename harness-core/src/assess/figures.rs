@@ -360,6 +360,17 @@ pub fn band_figure(axes: &[AxisFigures]) -> Figure {
                 y_label: "r.m.s. acceleration (m/s²)".into(),
                 series: vec![unweighted, weighted],
                 log_x: true,
+                // Each band's nominal centre frequency under the middle of its pair of bars.
+                x_ticks: figures
+                    .bands
+                    .iter()
+                    .map(|band| {
+                        (
+                            (band.lower_hz * band.upper_hz).sqrt(),
+                            band.nominal_hz.to_string(),
+                        )
+                    })
+                    .collect(),
                 ..Chart::default()
             }
         })

@@ -14,7 +14,8 @@
 //! padding on each side (5 % of the decades on a log axis). A constant series gets a flat range
 //! around its value (±5 % of it, or ±1 for zero; ±half a decade on a log axis). Points with a
 //! coordinate ≤ 0 on a log axis are not drawn (a line is broken where they are), nor are markers
-//! at x ≤ 0 on a log x axis. Long traces are thinned for drawing only: per pixel column the
+//! at x ≤ 0 on a log x axis. A chart may name its own x ticks (band centres, categories).
+//! Long traces are thinned for drawing only: per pixel column the
 //! first, last, lowest and highest points are kept, so no peak is lost.
 
 mod axis;
@@ -92,6 +93,11 @@ pub struct Chart {
     /// The x range to show (panels of one figure sharing their frequency range, say);
     /// `None`: the data's and the markers'.
     pub x_range: Option<(f64, f64)>,
+    /// Tick marks at these x values with their labels, in place of the axis's own (the
+    /// centre frequencies of one-third-octave bands, the names of categories). Every tick
+    /// gets its mark; where labels would collide, a label is left out: first the powers of
+    /// ten are placed, then the others from left to right, each where it overlaps none.
+    pub x_ticks: Vec<(f64, String)>,
 }
 
 /// Panels stacked vertically, each `height / charts.len()` pixels high.
@@ -284,7 +290,7 @@ pub fn validate(figure: &Figure) -> Result<(), PlotError> {
                 }
             }
         }
-        for (m, (x, label)) in chart.markers.iter().enumerate() {
+        for (m, (x, label)) in chart.markers.iter().chain(&chart.x_ticks).enumerate() {
             if !x.is_finite() {
                 return Err(PlotError::NonFiniteMarker {
                     chart: c,

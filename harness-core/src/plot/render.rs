@@ -192,8 +192,26 @@ where
 {
     root.fill(&WHITE).map_err(draw_error)?;
     let panels = root.split_evenly((figure.charts.len(), 1));
+    let mut layouts = Vec::with_capacity(panels.len());
     for (index, (panel, chart)) in panels.iter().zip(&figure.charts).enumerate() {
-        draw_chart(panel, index, chart)?;
+        layouts.push(layout(index, chart, panel.dim_in_pixel())?);
+    }
+    // The panels of one figure share their plotting area's left and right edges: the widest
+    // y-label area and the widest legend column of any panel serve them all, so that their
+    // x axes line up.
+    let y_area = layouts
+        .iter()
+        .map(|(layout, _)| layout.y_area)
+        .max()
+        .unwrap_or(0);
+    let legend_column = layouts
+        .iter()
+        .filter_map(|(_, legend)| legend.as_ref().map(|legend| legend.width))
+        .max()
+        .unwrap_or(0);
+    for (panel, (mut layout, legend)) in panels.iter().zip(layouts) {
+        layout.y_area = y_area;
+        draw_chart(panel, &layout, legend.as_ref(), legend_column)?;
     }
     Ok(())
 }
@@ -220,14 +238,13 @@ struct Legend {
     width: u32,
 }
 
-fn draw_chart<DB: DrawingBackend>(
-    panel: &DrawingArea<DB, Shift>,
+/// The layout of chart number `index` in a panel of `panel_w` × `panel_h` pixels, and its
+/// legend when it has more than one series to draw.
+fn layout(
     index: usize,
     chart: &Chart,
-) -> Result<(), PlotError>
-where
-    DB::ErrorType: 'static,
-{
+    (panel_w, panel_h): (u32, u32),
+) -> Result<(Layout<'_>, Option<Legend>), PlotError> {
     let (x, y) = chart_axes(index, chart)?;
     let drawn: Vec<Drawn> = chart
         .series
@@ -237,7 +254,6 @@ where
         .filter(|(_, _, segs)| !segs.is_empty())
         .collect();
 
-    let (panel_w, panel_h) = panel.dim_in_pixel();
     let top = if chart.title.is_empty() { 10 } else { 0 };
     let caption_h = if chart.title.is_empty() {
         0
@@ -272,7 +288,6 @@ where
         } else {
             DESC_SIZE as u32 + 8
         };
-
     let layout = Layout {
         chart,
         x,
@@ -284,23 +299,41 @@ where
         top,
         drawn,
     };
+    Ok((layout, legend))
+}
+
+/// Draws the chart of `layout` in `panel`, with `legend` (if any) in a column
+/// `legend_column` pixels wide on its right (kept empty when the chart has no legend).
+fn draw_chart<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    layout: &Layout,
+    legend: Option<&Legend>,
+    legend_column: u32,
+) -> Result<(), PlotError>
+where
+    DB::ErrorType: 'static,
+{
+    let (x, y) = (layout.x, layout.y);
+    let panel_w = panel.dim_in_pixel().0;
     // The legend, when there is one, has a column right of the plotting area, never over the
     // data.
-    let (plot_panel, legend_panel) = panel.split_horizontally(panel_w - legend_w);
+    let (plot_panel, legend_panel) = panel.split_horizontally(panel_w - legend_column);
+    let y_labels = layout.y_labels;
+    let x_labels = layout.x_labels;
     let plot_top = match (x.log, y.log) {
-        (false, false) => draw_on(&plot_panel, &layout, x.lo..x.hi, y.lo..y.hi),
-        (false, true) => draw_on(&plot_panel, &layout, x.lo..x.hi, y.log_coord(y_labels)),
-        (true, false) => draw_on(&plot_panel, &layout, x.log_coord(x_labels), y.lo..y.hi),
+        (false, false) => draw_on(&plot_panel, layout, x.lo..x.hi, y.lo..y.hi),
+        (false, true) => draw_on(&plot_panel, layout, x.lo..x.hi, y.log_coord(y_labels)),
+        (true, false) => draw_on(&plot_panel, layout, x.log_coord(x_labels), y.lo..y.hi),
         (true, true) => draw_on(
             &plot_panel,
-            &layout,
+            layout,
             x.log_coord(x_labels),
             y.log_coord(y_labels),
         ),
     }?;
     if let Some(legend) = legend {
         let offset = plot_top - legend_panel.get_pixel_range().1.start;
-        draw_legend(&legend_panel, &legend, offset.max(0) as u32)?;
+        draw_legend(&legend_panel, legend, offset.max(0) as u32)?;
     }
     Ok(())
 }
@@ -375,10 +408,23 @@ where
         .build_cartesian_2d(x_spec, y_spec)
         .map_err(draw_error)?;
 
-    let x_format = x.formatter(layout.x_labels);
+    let own_ticks = !chart.x_ticks.is_empty();
+    let axis_format = x.formatter(layout.x_labels);
+    // A chart with ticks of its own draws them below; the axis's are left blank.
+    let x_format = |value: &f64| {
+        if own_ticks {
+            String::new()
+        } else {
+            axis_format(value)
+        }
+    };
     let y_format = y.formatter(layout.y_labels);
-    ctx.configure_mesh()
-        .x_labels(layout.x_labels)
+    let mut mesh = ctx.configure_mesh();
+    if own_ticks {
+        mesh.disable_x_mesh()
+            .set_tick_mark_size(LabelAreaPosition::Bottom, 0);
+    }
+    mesh.x_labels(layout.x_labels)
         .y_labels(layout.y_labels)
         .x_label_formatter(&x_format)
         .y_label_formatter(&y_format)
@@ -392,6 +438,10 @@ where
         .axis_style(BLACK.mix(0.7))
         .draw()
         .map_err(draw_error)?;
+
+    if own_ticks {
+        draw_x_ticks(panel, &ctx, layout)?;
+    }
 
     // Markers behind the data.
     let markers: Vec<&(f64, String)> = chart.markers.iter().filter(|(m, _)| x.holds(*m)).collect();
@@ -495,6 +545,70 @@ where
             .map_err(draw_error)?;
     }
     Ok(y_pixels.start)
+}
+
+/// The chart's own x ticks of `layout`: a mark below the axis at each, and the labels that
+/// fit (the powers of ten first, then the others from left to right, each where it
+/// overlaps no label already placed).
+fn draw_x_ticks<DB, X, Y>(
+    panel: &DrawingArea<DB, Shift>,
+    ctx: &ChartContext<DB, Cartesian2d<X, Y>>,
+    layout: &Layout,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    DB::ErrorType: 'static,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let Layout { chart, x, y, .. } = *layout;
+    let (base_x, base_y) = panel.get_base_pixel();
+    let bottom = ctx.plotting_area().get_pixel_range().1.end - base_y;
+    let ticks: Vec<(i32, &str, bool)> = chart
+        .x_ticks
+        .iter()
+        .filter(|(value, _)| x.holds(*value))
+        .map(|(value, label)| {
+            let power_of_ten = value.log10().fract().abs() < 1e-9;
+            let (pixel, _) = ctx.backend_coord(&(*value, y.lo));
+            (pixel - base_x, label.as_str(), power_of_ten)
+        })
+        .collect();
+    let axis_style = BLACK.mix(0.7);
+    for (pixel, _, _) in &ticks {
+        panel
+            .draw(&PathElement::new(
+                vec![(*pixel, bottom), (*pixel, bottom + 5)],
+                axis_style.stroke_width(1),
+            ))
+            .map_err(draw_error)?;
+    }
+    let mut order: Vec<&(i32, &str, bool)> = ticks.iter().collect();
+    order.sort_by_key(|(pixel, _, power_of_ten)| (!power_of_ten, *pixel));
+    let mut placed: Vec<(i32, i32)> = Vec::new();
+    let style = (FAMILY, TICK_SIZE)
+        .into_font()
+        .color(&TEXT_COLOUR)
+        .pos(Pos::new(HPos::Center, VPos::Top));
+    for (pixel, label, _) in order {
+        let half = text_size(label, TICK_SIZE).0 as i32 / 2 + 3;
+        let span = (pixel - half, pixel + half);
+        if placed
+            .iter()
+            .any(|(start, end)| span.0 < *end && span.1 > *start)
+        {
+            continue;
+        }
+        placed.push(span);
+        panel
+            .draw(&Text::new(
+                label.to_string(),
+                (*pixel, bottom + 7),
+                style.clone(),
+            ))
+            .map_err(draw_error)?;
+    }
+    Ok(())
 }
 
 /// Draws `legend` in `area`, `top` pixels down: plotters' series labels, on a chart of its

@@ -62,7 +62,8 @@ pub struct SpectrumArguments {
     cutoff: f64,
     /// Welch segment length, samples (default: 1024 for a simulation, as the paper's
     /// analysis; for a CSV record about 10 s, a resolution of 0.1 Hz, at most a quarter of
-    /// the record).
+    /// the record; either longer where the FMU's lowest mode needs a resolution of half its
+    /// frequency, up to half the record).
     #[arg(long)]
     segment: Option<usize>,
     /// Number of dominant peaks.
@@ -158,9 +159,20 @@ pub fn run(arguments: SpectrumArguments) -> Result<()> {
             output,
         )
     };
-    if arguments.segment.is_none() && arguments.csv.is_some() {
-        options.segment_length =
-            harness_core::assess::figures::segment_length(sample_rate_hz, samples.len());
+    if arguments.segment.is_none() {
+        // The paper's 1024 samples for a simulation, about 10 s for a record; longer where
+        // the lowest mode needs it and the record allows.
+        let shortest = if arguments.csv.is_some() {
+            harness_core::assess::figures::segment_length(sample_rate_hz, samples.len())
+        } else {
+            1024
+        };
+        options.segment_length = harness_core::analysis::spectral::segment_for_modes(
+            sample_rate_hz,
+            samples.len(),
+            &model,
+            shortest,
+        );
     }
     let report = analyse(&samples, sample_rate_hz, &options, &model)?;
     write(&report, &title, arguments.out.as_deref())?;
