@@ -377,6 +377,21 @@ fn convergence_spectrum_and_crowded_markers_render() {
     assert_eq!(png_dimensions(&paths[0]), (1000, 900));
     let svg = std::fs::read_to_string(&paths[1]).unwrap();
     assert!(svg.contains("49.9 Hz") && svg.contains("more"));
+    // The close peaks' labels (0.4 Hz apart, a few pixels) stand in rows of their own: no
+    // two of them share a row within a label's width of each other.
+    let labels: Vec<(f64, f64, String)> = svg_texts(&svg)
+        .into_iter()
+        .filter(|(_, _, text)| text.ends_with(" Hz") && text.starts_with("10."))
+        .collect();
+    assert_eq!(labels.len(), 3, "{labels:?}");
+    for (index, first) in labels.iter().enumerate() {
+        for second in &labels[index + 1..] {
+            assert!(
+                first.1 != second.1 || (first.0 - second.0).abs() > 45.0,
+                "{first:?} and {second:?} overlap"
+            );
+        }
+    }
 }
 
 #[test]
