@@ -513,3 +513,63 @@ fn columns_are_found_in_any_case_and_what_is_missing_is_named() {
     );
     assert!(summary.is_file());
 }
+
+/// A DC-coupled vertical pad reads gravity: the same vibration with 9.81 m/s² added has the
+/// same unweighted r.m.s. (about the mean), a_w and VDV, and its mean is reported apart, in
+/// the JSON, the text and the report.
+#[test]
+fn gravity_on_a_vertical_pad_is_the_mean_not_the_rms() {
+    let folder = tempfile::tempdir().unwrap();
+    let write = |name: &str, offset: f64| {
+        let mut text = String::from("time,az\n");
+        for n in 0..20_000 {
+            let time = f64::from(n) / 500.0;
+            let value = offset
+                + 0.8 * (2.0 * std::f64::consts::PI * 4.0 * time).sin()
+                + 0.3 * (2.0 * std::f64::consts::PI * 11.0 * time).cos();
+            text.push_str(&format!("{time},{value}\n"));
+        }
+        let path = folder.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    };
+    let (plain, lifted) = (write("plain.csv", 0.0), write("gravity.csv", 9.81));
+    let axis =
+        |path: &str| json(&assess(&[path, "--columns", "az", "--json"]))["axes"]["z"].clone();
+    let (plain, lifted_axis) = (axis(&plain), axis(&lifted));
+    let value = |axis: &serde_json::Value, key: &str| axis[key].as_f64().unwrap();
+    // (0.8² + 0.3²)/2 over whole periods.
+    let expected_rms = ((0.64 + 0.09) / 2.0f64).sqrt();
+    for axis in [&plain, &lifted_axis] {
+        assert!(
+            (value(axis, "rms") / expected_rms - 1.0).abs() < 1e-6,
+            "{axis}"
+        );
+    }
+    assert!((value(&lifted_axis, "rms") / value(&plain, "rms") - 1.0).abs() < 1e-9);
+    assert!((value(&lifted_axis, "a_w") / value(&plain, "a_w") - 1.0).abs() < 1e-9);
+    assert!((value(&lifted_axis, "mean") - 9.81).abs() < 1e-9);
+    assert!(value(&plain, "mean").abs() < 1e-9);
+    let text = assess(&[&lifted, "--columns", "az"]);
+    let text = String::from_utf8_lossy(&text.stdout).to_string();
+    assert!(
+        text.contains("    mean                          9.8100 m/s2")
+            && text.contains("    unweighted r.m.s.             0.6042 m/s2 (about the mean)"),
+        "{text}"
+    );
+    let report = folder.path().join("gravity.html");
+    let output = assess(&[
+        &lifted,
+        "--columns",
+        "az",
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert!(output.status.success());
+    let page = std::fs::read_to_string(&report).unwrap();
+    assert!(
+        page.contains("<td>mean (m/s²)</td><td>9.810</td>")
+            && page.contains("<td>unweighted r.m.s. about the mean (m/s²)</td><td>0.6042</td>"),
+        "{page}"
+    );
+}

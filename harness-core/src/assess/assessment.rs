@@ -663,7 +663,12 @@ impl Assessment {
             }
             let _ = writeln!(
                 text,
-                "    unweighted r.m.s.         {:10.4} m/s2",
+                "    mean                      {:10.4} m/s2",
+                summary.mean
+            );
+            let _ = writeln!(
+                text,
+                "    unweighted r.m.s.         {:10.4} m/s2 (about the mean)",
                 summary.rms
             );
             let _ = writeln!(

@@ -325,7 +325,11 @@ fn section_view(section: &RecordSection) -> Result<SectionView, ReportError> {
             values: per_axis(&|axis| summary(axis).weighting.to_string()),
         },
         RowView {
-            label: "unweighted r.m.s. (m/s²)",
+            label: "mean (m/s²)",
+            values: numbers(&|axis| Some(summary(axis).mean), 4),
+        },
+        RowView {
+            label: "unweighted r.m.s. about the mean (m/s²)",
             values: numbers(&|axis| Some(summary(axis).rms), 4),
         },
         RowView {

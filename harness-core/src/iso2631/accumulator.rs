@@ -30,6 +30,9 @@ pub struct AxisAccumulator {
     pushed: usize,
     /// Samples evaluated (after the settling time).
     evaluated: usize,
+    /// Sums of the evaluated samples less `offset`, and of their squares: the mean and the
+    /// r.m.s. about it (`offset` near the mean keeps the difference of the two exact).
+    unweighted_sum: f64,
     unweighted_squares: f64,
     weighted_squares: f64,
     weighted_fourth_powers: f64,
@@ -84,6 +87,7 @@ impl AxisAccumulator {
             skip,
             pushed: 0,
             evaluated: 0,
+            unweighted_sum: 0.0,
             unweighted_squares: 0.0,
             weighted_squares: 0.0,
             weighted_fourth_powers: 0.0,
@@ -120,7 +124,9 @@ impl AxisAccumulator {
             });
         }
         let square = weighted * weighted;
-        self.unweighted_squares += sample * sample;
+        let centred = sample - self.offset;
+        self.unweighted_sum += centred;
+        self.unweighted_squares += centred * centred;
         self.weighted_squares += square;
         self.weighted_fourth_powers += square * square;
         self.peak = self.peak.max(weighted.abs());
@@ -189,6 +195,10 @@ impl AxisAccumulator {
         let a_w = (self.weighted_squares / count).sqrt();
         let vdv = (self.weighted_fourth_powers / self.sample_rate_hz).powf(0.25);
         let crest = (a_w > 0.0).then(|| self.peak / a_w);
+        let centred_mean = self.unweighted_sum / count;
+        let rms = (self.unweighted_squares / count - centred_mean * centred_mean)
+            .max(0.0)
+            .sqrt();
         let m_ratio = mtvv_ratio(self.mtvv, a_w);
         let v_ratio = vdv_ratio(vdv, a_w, duration_s);
         Ok(AxisSummary {
@@ -198,7 +208,8 @@ impl AxisAccumulator {
             duration_s,
             settling_s: self.settling_s,
             integration_time_s: self.integration_time_s,
-            rms: (self.unweighted_squares / count).sqrt(),
+            mean: self.offset + centred_mean,
+            rms,
             a_w,
             mtvv: self.mtvv,
             vdv,

@@ -19,7 +19,7 @@ pub struct EvaluationOptions {
     /// constant in steady state anyway (the band-limiting high-pass); removing it first keeps
     /// a constant offset, e.g. gravity in a z record, from exciting the high-pass's start-up
     /// transient, which would otherwise inflate the MTVV, VDV and peak. The unweighted `rms`
-    /// is always of the record as given.
+    /// is always about the mean (reported apart as `mean`), whatever this says.
     pub remove_mean: bool,
     /// Initial time, s, through which the filter runs but which is left out of every
     /// quantity (default 0: the whole record is evaluated, as a meter switched on at its
@@ -54,7 +54,11 @@ pub struct AxisSummary {
     pub settling_s: f64,
     /// Integration time of the running r.m.s., s.
     pub integration_time_s: f64,
-    /// Unweighted r.m.s. of the record as given (over the evaluated span), m/s².
+    /// Mean of the record as given (over the evaluated span), m/s²: gravity on a
+    /// DC-coupled vertical pad, a sensor's offset.
+    pub mean: f64,
+    /// Unweighted r.m.s. of the record about its mean (over the evaluated span), m/s²: its
+    /// standard deviation, the vibration without the offset.
     pub rms: f64,
     /// Weighted r.m.s. acceleration `a_w` (eq. (1)), m/s².
     pub a_w: f64,
@@ -302,8 +306,10 @@ mod tests {
         let offset = evaluate_axis(&lifted, fs, Weighting::Wk).unwrap();
         assert!((offset.a_w / plain.a_w - 1.0).abs() < 1e-9);
         assert!((offset.vdv / plain.vdv - 1.0).abs() < 1e-9);
-        // The unweighted r.m.s. keeps the offset: sqrt(9.81² + 0.5).
-        assert!((offset.rms - (9.81f64.powi(2) + 0.5).sqrt()).abs() < 1e-9);
+        // The unweighted r.m.s. is about the mean, the offset reported apart.
+        assert!((offset.rms / plain.rms - 1.0).abs() < 1e-9, "{offset:?}");
+        assert!((offset.mean - 9.81 - plain.mean).abs() < 1e-9);
+        assert!(plain.mean.abs() < 1e-3);
         // Without mean removal the gravity step excites the high-pass: a large MTVV.
         let options = EvaluationOptions {
             remove_mean: false,
