@@ -4,7 +4,7 @@
 //! tone's bin is |H_i|.
 
 use harness_core::assess::assessment::{assess_source, AxisColumn};
-use harness_core::assess::transmissibility::seat_transmissibility;
+use harness_core::assess::transmissibility::{seat_transmissibility, TakenRecord};
 use harness_core::iso2631::{analog_response, Axis, EvaluationOptions, Weighting};
 use harness_core::record::source::RecordSource;
 use harness_core::record::ReadOptions;
@@ -47,7 +47,28 @@ fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
         }];
         assess_source(&source, &axes, 8.0, &EvaluationOptions::default(), true).unwrap()
     };
-    let result = seat_transmissibility(&assess("seat"), &assess("floor")).unwrap();
+    let axes = |column: &str| {
+        [AxisColumn {
+            axis: Axis::Z,
+            column: column.into(),
+            weighting: None,
+        }]
+    };
+    let (seat_axes, floor_axes) = (axes("seat"), axes("floor"));
+    let (seat, floor) = (assess("seat"), assess("floor"));
+    let result = seat_transmissibility(
+        TakenRecord {
+            assessed: &seat,
+            source: &source,
+            axes: &seat_axes,
+        },
+        TakenRecord {
+            assessed: &floor,
+            source: &source,
+            axes: &floor_axes,
+        },
+    )
+    .unwrap();
     let z = &result.axes["z"];
     let weighted = |gain: bool| -> f64 {
         TONES
@@ -74,11 +95,127 @@ fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
             .position(|f| (f - frequency).abs() < 1e-9)
             .unwrap();
         let value = z.transmissibility[index];
-        // Each tone lies on a Welch bin: the PSD ratio is |H| to the rounding (4e-16 measured).
+        // Each tone lies on a Welch bin: H1 and the PSD ratio are |H| to the rounding, and
+        // the coherence is 1 (no noise).
+        let ratio = z.auto_spectrum_ratio[index];
         assert!(
-            (value / gain - 1.0).abs() < 1e-12,
-            "{frequency} Hz: {value} against {gain}: {:e}",
+            (value / gain - 1.0).abs() < 1e-12 && (ratio / gain - 1.0).abs() < 1e-12,
+            "{frequency} Hz: {value} and {ratio} against {gain}: {:e}",
             value / gain - 1.0
         );
+        assert!((z.coherence[index] - 1.0).abs() < 1e-9);
+    }
+}
+
+/// A uniform number in [−1, 1) from SplitMix64: independent white noise for the test.
+fn uniform(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    2.0 * ((z >> 11) as f64 / (1u64 << 53) as f64) - 1.0
+}
+
+/// A known linear system (a seat suspension of 1.5 Hz and damping 0.3, as a digital biquad
+/// whose response is exact) driven by white floor noise, with independent noise added to
+/// the seat channel: the ratio of the auto-spectra is biased upward where the seat's
+/// response is small (above 8 Hz, by 10 % to 50 %), while H1 recovers |H| within 5 % there,
+/// and the coherence falls where the noise takes over, as the output warns.
+#[test]
+fn h1_recovers_the_response_where_noise_biases_the_ratio_of_auto_spectra() {
+    let rate = 200.0;
+    // The bilinear transform of H(s) = (2ζω s + ω²) / (s² + 2ζω s + ω²), prewarped at ω.
+    let (natural, damping) = (2.0 * PI * 1.5, 0.3);
+    let k = natural / (natural / (2.0 * rate)).tan();
+    let (b0, b1, b2) = (
+        2.0 * damping * natural * k + natural * natural,
+        2.0 * natural * natural,
+        natural * natural - 2.0 * damping * natural * k,
+    );
+    let (a0, a1, a2) = (
+        k * k + 2.0 * damping * natural * k + natural * natural,
+        2.0 * natural * natural - 2.0 * k * k,
+        k * k - 2.0 * damping * natural * k + natural * natural,
+    );
+    let response = |frequency: f64| {
+        let z = num_complex::Complex64::from_polar(1.0, -2.0 * PI * frequency / rate);
+        ((b0 + b1 * z + b2 * z * z) / (a0 + a1 * z + a2 * z * z)).norm()
+    };
+    let folder = tempfile::tempdir().unwrap();
+    let path = folder.path().join("noisy.csv");
+    let mut text = String::from("time,floor,seat\n");
+    let (mut floor_state, mut noise_state) = (1u64, 2u64);
+    let (mut x1, mut x2, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0);
+    for n in 0..120_000 {
+        let floor = uniform(&mut floor_state);
+        let seat = (b0 * floor + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2) / a0;
+        (x2, x1, y2, y1) = (x1, floor, y1, seat);
+        let measured = seat + 0.05 * uniform(&mut noise_state);
+        text.push_str(&format!("{},{floor},{measured}\n", f64::from(n) / rate));
+    }
+    std::fs::write(&path, text).unwrap();
+    let source = RecordSource::Csv {
+        path,
+        options: ReadOptions::time("time"),
+    };
+    let axes = |column: &str| {
+        [AxisColumn {
+            axis: Axis::Z,
+            column: column.into(),
+            weighting: None,
+        }]
+    };
+    let (seat_axes, floor_axes) = (axes("seat"), axes("floor"));
+    let assess = |axes: &[AxisColumn]| {
+        assess_source(&source, axes, 8.0, &EvaluationOptions::default(), true).unwrap()
+    };
+    let (seat, floor) = (assess(&seat_axes), assess(&floor_axes));
+    let result = seat_transmissibility(
+        TakenRecord {
+            assessed: &seat,
+            source: &source,
+            axes: &seat_axes,
+        },
+        TakenRecord {
+            assessed: &floor,
+            source: &source,
+            axes: &floor_axes,
+        },
+    )
+    .unwrap();
+    let z = &result.axes["z"];
+    assert!(z.segments > 100, "{}", z.segments);
+    let band: Vec<usize> = (0..z.frequency_hz.len())
+        .filter(|&bin| (8.0..=25.0).contains(&z.frequency_hz[bin]))
+        .collect();
+    let mean = |values: &dyn Fn(usize) -> f64| {
+        band.iter().map(|&bin| values(bin)).sum::<f64>() / band.len() as f64
+    };
+    let h1 = mean(&|bin| z.transmissibility[bin] / response(z.frequency_hz[bin]));
+    let ratio = mean(&|bin| z.auto_spectrum_ratio[bin] / response(z.frequency_hz[bin]));
+    assert!(
+        ratio > 1.1,
+        "the ratio of auto-spectra is not biased here: {ratio}"
+    );
+    // Measured: H1 / |H| 0.9991 on average over 8–25 Hz, the ratio 1.381 (233 segments).
+    assert!(
+        (h1 - 1.0).abs() < 0.05,
+        "H1 / |H| = {h1} (the ratio {ratio})"
+    );
+    // Bin by bin, H1 is nearer |H| than the ratio is at most bins.
+    let nearer = band
+        .iter()
+        .filter(|&&bin| {
+            let exact = response(z.frequency_hz[bin]);
+            (z.transmissibility[bin] - exact).abs() < (z.auto_spectrum_ratio[bin] - exact).abs()
+        })
+        .count();
+    assert!(nearer * 10 > band.len() * 8, "{nearer} of {}", band.len());
+    let warning = z.low_coherence.as_deref().expect("a coherence warning");
+    assert!(warning.contains("coherence below 0.8"), "{warning}");
+    // Below 2 Hz the seat follows the floor: the coherence is near 1.
+    for bin in (0..z.frequency_hz.len()).filter(|&bin| z.frequency_hz[bin] < 2.0) {
+        assert!(z.coherence[bin] > 0.95, "{} Hz", z.frequency_hz[bin]);
     }
 }

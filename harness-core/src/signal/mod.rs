@@ -22,6 +22,7 @@
 
 mod band_energy;
 mod butterworth;
+mod cross_spectrum;
 mod error;
 mod peaks;
 pub(crate) mod sos;
@@ -34,6 +35,7 @@ mod zero_phase;
 
 pub use band_energy::band_energy_share;
 pub use butterworth::Butterworth;
+pub use cross_spectrum::{CrossSpectrum, CrossSpectrumAccumulator};
 pub use error::SignalError;
 pub(crate) use error::{check_sample_rate, InvalidSampleRate};
 pub use peaks::{find_peaks, Peak, PeakOptions};

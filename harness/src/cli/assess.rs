@@ -289,13 +289,25 @@ pub fn run(arguments: AssessArguments) -> Result<()> {
             let floor_assessed =
                 assess_one(&arguments, floor_columns, &floor_job, &read, &wav, true)
                     .with_context(|| format!("the floor record {}", floor.display()))?;
+            let seat_job = &outcomes[0].job;
             let seat = outcomes[0].result.as_ref().expect("checked above");
-            Some(
-                harness_core::assess::transmissibility::seat_transmissibility(
-                    seat,
-                    &floor_assessed,
-                )?,
-            )
+            let seat_axes = axis_columns(&arguments, &arguments.columns, &seat_job.path)?;
+            let floor_axes = axis_columns(&arguments, floor_columns, floor)?;
+            let seat_source = RecordSource::for_path(&seat_job.path, &read, &wav);
+            let floor_source = RecordSource::for_path(floor, &read, &wav);
+            use harness_core::assess::transmissibility::{seat_transmissibility, TakenRecord};
+            Some(seat_transmissibility(
+                TakenRecord {
+                    assessed: seat,
+                    source: &seat_source,
+                    axes: &seat_axes,
+                },
+                TakenRecord {
+                    assessed: &floor_assessed,
+                    source: &floor_source,
+                    axes: &floor_axes,
+                },
+            )?)
         }
     };
     let failures: Vec<&Outcome> = outcomes
