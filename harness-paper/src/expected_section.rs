@@ -118,6 +118,7 @@ pub fn expected_section(
         hours: 8.0,
         other_tasks: Vec::new(),
         speeds: (0..59).map(|index| 0.1 + 0.05 * f64::from(index)).collect(),
+        kurtosis: crate::guidance::GAUSSIAN_KURTOSIS,
     };
     let classes = guidance(&table_two, &settings)?;
     harness_core::plot::save(&figure(&classes, &settings), &out.join("guidance"))?;

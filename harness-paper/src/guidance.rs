@@ -1,18 +1,25 @@
 //! Speed guidance for the operator, the paper's "reduce speed on rough terrain" made a
 //! number: for a seat design, the hours a day spent riding and the day's other tasks, the
 //! daily exposure A(8) and VDV expected at each speed on each ISO 8608 class, and the highest
-//! speed that keeps A(8) below the EU action value and below the limit value.
+//! speed that keeps each below its EU action value and below its limit value (Directive
+//! 2002/44/EC lets a member state use either measure): the lower of the two is the speed.
 //!
 //! The expected values come from the half-car's frequency-domain response
 //! ([`crate::road_response`]); the response scales with the road's roughness, so one
-//! response per speed serves every class (a_w grows by 2 per class). Other tasks add their
-//! partial exposures: A(8) = √(Σ (k·a_w)ᵢ² Tᵢ / 8 h), VDV = (Σ VDVᵢ⁴)^¼ with each VDV of a
-//! Gaussian ride (3·(k·a_w)⁴·T)^¼. A speed where a tyre is expected off the road more than
-//! 1 % of the time is flagged: there the linear response no longer holds.
+//! response per speed serves every class (a_w grows by 2 per class). The day combines per
+//! axis as `assess --task` does: A_j(8) = √(Σ (k_j·a_wj)²·T_i / 8 h) and
+//! VDV_j = (Σ κ_i·(k_j·a_wj)⁴·T_i)^¼, each the highest over the axes. The ride's kurtosis κ
+//! is 3 (E[a⁴] = 3·a_w⁴): the half-car is linear and the ISO 8608 road Gaussian, so its seat
+//! acceleration is Gaussian and the VDV exact for the model; `kurtosis` allows for the shocks
+//! of a real ride (VDV grows by (κ/3)^¼). A task given by one dominant k·a_w counts on every
+//! axis, an upper bound. A speed where a tyre is expected off the road more than 1 % of the
+//! time is flagged: there the linear response no longer holds.
 
 use std::fmt::Write;
 
-use harness_core::iso2631::{EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8};
+use harness_core::iso2631::{
+    EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV,
+};
 use harness_core::plot::{Chart, Figure, Series};
 use serde::Serialize;
 
@@ -22,11 +29,59 @@ use crate::road_response::{class_letter, RoadResponse, RoadSpectrum};
 /// The fraction of the time off the road above which a speed is flagged.
 pub const CONTACT_LOSS_FLAG: f64 = 0.01;
 
-/// Another task of the working day: its dominant k·a_w (m/s²) and its hours.
+/// Another task of the working day: its k·a_w per axis (x, y, z; m/s²), a Gaussian ride
+/// for its VDV, and its hours.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Task {
-    pub a_w: f64,
+    pub k_a_w: [f64; 3],
     pub hours: f64,
+}
+
+impl Task {
+    /// A task known by its dominant k·a_w alone: counted on every axis (an upper bound).
+    pub fn dominant(k_a_w: f64, hours: f64) -> Task {
+        Task {
+            k_a_w: [k_a_w; 3],
+            hours,
+        }
+    }
+
+    /// A task known by its measured a_w per axis: k = 1.4 for x and y, 1 for z.
+    pub fn per_axis(a_w: [f64; 3], hours: f64) -> Task {
+        Task {
+            k_a_w: [1.4 * a_w[0], 1.4 * a_w[1], a_w[2]],
+            hours,
+        }
+    }
+}
+
+/// The daily measure a speed is limited by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Measure {
+    A8,
+    Vdv,
+}
+
+impl Measure {
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::A8 => "A(8)",
+            Measure::Vdv => "VDV",
+        }
+    }
+}
+
+/// The highest speed below a pair of values (A(8)'s and the VDV's action values, say), and
+/// the measure that sets it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SpeedLimit {
+    /// The lower of the two speeds; `None` when even the lowest speed exceeds a value.
+    pub speed: Option<f64>,
+    pub set_by: Measure,
+    /// Each measure's own highest speed.
+    pub by_a8: Option<f64>,
+    pub by_vdv: Option<f64>,
 }
 
 /// What the guidance is for.
@@ -37,7 +92,13 @@ pub struct GuidanceSettings {
     pub other_tasks: Vec<Task>,
     /// The speeds, ascending, m/s.
     pub speeds: Vec<f64>,
+    /// The ride's kurtosis E[a⁴]/a_w⁴ for its VDV: 3 for the model's Gaussian ride, more for
+    /// a ride with shocks.
+    pub kurtosis: f64,
 }
+
+/// The model's ride is Gaussian: E[a⁴] = 3·a_w⁴.
+pub const GAUSSIAN_KURTOSIS: f64 = 3.0;
 
 /// One speed on one class.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -58,11 +119,12 @@ pub struct ClassGuidance {
     pub road_class: u8,
     pub letter: char,
     pub points: Vec<SpeedPoint>,
-    /// The highest speed at which A(8) stays below the action value (0.5 m/s²), and below the
-    /// limit value (1.15 m/s²), interpolated between the speeds; `None` when even the lowest
-    /// speed exceeds it, the highest speed when none does.
-    pub below_action: Option<f64>,
-    pub below_limit: Option<f64>,
+    /// The highest speed at which A(8) and the VDV stay below their action values (0.5 m/s²,
+    /// 9.1 m/s^1.75), and below their limit values (1.15 m/s², 21 m/s^1.75), each
+    /// interpolated between the speeds, with the measure that sets it; a speed is `None`
+    /// when even the lowest speed exceeds it, the highest speed when none does.
+    pub below_action: SpeedLimit,
+    pub below_limit: SpeedLimit,
     /// The lowest speed flagged for loss of tyre contact, if any.
     pub contact_lost_from: Option<f64>,
 }
@@ -92,16 +154,22 @@ pub fn guidance(
                 .ok_or_else(|| GuidanceError::Settings(format!("speed {speed} m/s")))
         })
         .collect::<Result<_, _>>()?;
-    let other_a8_square: f64 = settings
-        .other_tasks
-        .iter()
-        .map(|task| task.a_w * task.a_w * task.hours / 8.0)
-        .sum();
-    let other_vdv_fourth: f64 = settings
-        .other_tasks
-        .iter()
-        .map(|task| 3.0 * task.a_w.powi(4) * task.hours * 3600.0)
-        .sum();
+    // The other tasks' share of each axis's A(8)² and VDV⁴.
+    let others: Vec<[f64; 2]> = (0..3)
+        .map(|axis| {
+            settings
+                .other_tasks
+                .iter()
+                .fold([0.0, 0.0], |[a8, vdv], task| {
+                    let level = task.k_a_w[axis];
+                    [
+                        a8 + level * level * task.hours / 8.0,
+                        vdv + GAUSSIAN_KURTOSIS * level.powi(4) * task.hours * 3600.0,
+                    ]
+                })
+        })
+        .collect();
+    let ride_seconds = settings.hours * 3600.0;
     Ok((1..=8u8)
         .map(|road_class| {
             let scale = 2f64.powi(i32::from(road_class) - 1);
@@ -109,14 +177,22 @@ pub fn guidance(
                 .iter()
                 .map(|response| {
                     let scaled = response.scaled(scale);
-                    let ride_a8 = scaled.a8(settings.hours);
-                    let ride_vdv = scaled.vdv(settings.hours);
+                    // The ride's k·a_w per axis: the half-car has no lateral motion.
+                    let ride = [1.4 * scaled.a_w_x, 0.0, scaled.a_w_z];
+                    let (mut a8, mut vdv) = (0.0f64, 0.0f64);
+                    for axis in 0..3 {
+                        let a8_square = ride[axis].powi(2) * settings.hours / 8.0 + others[axis][0];
+                        let vdv_fourth =
+                            settings.kurtosis * ride[axis].powi(4) * ride_seconds + others[axis][1];
+                        a8 = a8.max(a8_square.sqrt());
+                        vdv = vdv.max(vdv_fourth.powf(0.25));
+                    }
                     SpeedPoint {
                         speed: response.speed,
                         a_w_x: scaled.a_w_x,
                         a_w_z: scaled.a_w_z,
-                        a8: (ride_a8 * ride_a8 + other_a8_square).sqrt(),
-                        vdv: (ride_vdv.powi(4) + other_vdv_fourth).powf(0.25),
+                        a8,
+                        vdv,
                         contact_loss: scaled.largest_contact_loss(),
                     }
                 })
@@ -124,8 +200,8 @@ pub fn guidance(
             ClassGuidance {
                 road_class,
                 letter: class_letter(road_class),
-                below_action: highest_speed_below(&points, EU_ACTION_VALUE_A8),
-                below_limit: highest_speed_below(&points, EU_LIMIT_VALUE_A8),
+                below_action: speed_limit(&points, EU_ACTION_VALUE_A8, EU_ACTION_VALUE_VDV),
+                below_limit: speed_limit(&points, EU_LIMIT_VALUE_A8, EU_LIMIT_VALUE_VDV),
                 contact_lost_from: points
                     .iter()
                     .find(|point| point.contact_loss > CONTACT_LOSS_FLAG)
@@ -134,6 +210,24 @@ pub fn guidance(
             }
         })
         .collect())
+}
+
+/// The highest speed keeping A(8) below `a8` and the VDV below `vdv`, and which sets it.
+fn speed_limit(points: &[SpeedPoint], a8: f64, vdv: f64) -> SpeedLimit {
+    let by_a8 = highest_speed_below(points, a8, |point| point.a8);
+    let by_vdv = highest_speed_below(points, vdv, |point| point.vdv);
+    let (speed, set_by) = match (by_a8, by_vdv) {
+        (Some(a8), Some(vdv)) if vdv < a8 => (Some(vdv), Measure::Vdv),
+        (Some(_), None) => (None, Measure::Vdv),
+        (None, _) => (None, Measure::A8),
+        (a8, _) => (a8, Measure::A8),
+    };
+    SpeedLimit {
+        speed,
+        set_by,
+        by_a8,
+        by_vdv,
+    }
 }
 
 fn check(settings: &GuidanceSettings) -> Result<(), GuidanceError> {
@@ -154,9 +248,20 @@ fn check(settings: &GuidanceSettings) -> Result<(), GuidanceError> {
         return bad(format!("the day's tasks add up to {day} h, more than 24"));
     }
     for task in &settings.other_tasks {
-        if !(task.a_w >= 0.0 && task.a_w.is_finite() && task.hours >= 0.0) {
+        if !(task
+            .k_a_w
+            .iter()
+            .all(|value| *value >= 0.0 && value.is_finite())
+            && task.hours >= 0.0)
+        {
             return bad(format!("a task needs a_w ≥ 0 and hours ≥ 0, not {task:?}"));
         }
+    }
+    if !(settings.kurtosis >= 1.0 && settings.kurtosis.is_finite()) {
+        return bad(format!(
+            "--kurtosis {} must be at least 1 (3 for a Gaussian ride)",
+            settings.kurtosis
+        ));
     }
     let speeds = &settings.speeds;
     if speeds.is_empty()
@@ -170,16 +275,20 @@ fn check(settings: &GuidanceSettings) -> Result<(), GuidanceError> {
     Ok(())
 }
 
-/// The highest speed up to which A(8) stays below `value`: the crossing interpolated between
-/// the last speed below and the first above.
-fn highest_speed_below(points: &[SpeedPoint], value: f64) -> Option<f64> {
-    let first_above = points.iter().position(|point| point.a8 >= value);
+/// The highest speed up to which `measure` stays below `value`: the crossing interpolated
+/// between the last speed below and the first above.
+fn highest_speed_below(
+    points: &[SpeedPoint],
+    value: f64,
+    measure: impl Fn(&SpeedPoint) -> f64,
+) -> Option<f64> {
+    let first_above = points.iter().position(|point| measure(point) >= value);
     match first_above {
         None => points.last().map(|point| point.speed),
         Some(0) => None,
         Some(index) => {
-            let (below, above) = (points[index - 1], points[index]);
-            let fraction = (value - below.a8) / (above.a8 - below.a8);
+            let (below, above) = (&points[index - 1], &points[index]);
+            let fraction = (value - measure(below)) / (measure(above) - measure(below));
             Some(below.speed + fraction * (above.speed - below.speed))
         }
     }
@@ -205,24 +314,44 @@ fn speed_text(speed: Option<f64>, points: &[SpeedPoint]) -> String {
 pub fn markdown_table(classes: &[ClassGuidance], settings: &GuidanceSettings) -> String {
     let mut text = format!(
         "Speed guidance: {} h a day of riding{}; A(8) and VDV expected (ISO 8608 roads, \
-         frequency domain)\n\n",
+         frequency domain; the ride's kurtosis {}{}). The speed is the lower of the two \
+         measures' (Directive 2002/44/EC lets a member state use either); the measure that \
+         sets it is named.\n\n",
         settings.hours,
         if settings.other_tasks.is_empty() {
             String::new()
         } else {
             format!(", with {} other task(s)", settings.other_tasks.len())
+        },
+        settings.kurtosis,
+        if settings.kurtosis == GAUSSIAN_KURTOSIS {
+            ", exact for the model's Gaussian ride; a ride with shocks has more, and a higher VDV"
+        } else {
+            ""
         }
     );
     text.push_str(
-        "| class | highest speed, A(8) < 0.5 m/s² | highest speed, A(8) < 1.15 m/s² | tyres leave the road from |\n|---|---|---|---|\n",
+        "| class | highest speed below the action values | by A(8) < 0.5 m/s² | by VDV < 9.1 m/s^1.75 | highest speed below the limit values | by A(8) < 1.15 m/s² | by VDV < 21 m/s^1.75 | tyres leave the road from |\n|---|---|---|---|---|---|---|---|\n",
     );
     for class in classes {
+        let limited = |limit: &SpeedLimit| {
+            let speed = speed_text(limit.speed, &class.points);
+            if limit.speed.is_some() && limit.speed < class.points.last().map(|point| point.speed) {
+                format!("{speed}, set by {}", limit.set_by.name())
+            } else {
+                speed
+            }
+        };
         let _ = writeln!(
             text,
-            "| {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
             class.letter,
-            speed_text(class.below_action, &class.points),
-            speed_text(class.below_limit, &class.points),
+            limited(&class.below_action),
+            speed_text(class.below_action.by_a8, &class.points),
+            speed_text(class.below_action.by_vdv, &class.points),
+            limited(&class.below_limit),
+            speed_text(class.below_limit.by_a8, &class.points),
+            speed_text(class.below_limit.by_vdv, &class.points),
             class.contact_lost_from.map_or("-".to_string(), both_units)
         );
     }
@@ -252,7 +381,8 @@ pub fn csv(classes: &[ClassGuidance]) -> String {
     text
 }
 
-/// A(8) against speed, one line per class, with the action and the limit values.
+/// A(8) and the VDV against speed, one panel each, one line per class, with the action and
+/// the limit values.
 pub fn figure(classes: &[ClassGuidance], settings: &GuidanceSettings) -> Figure {
     // Speeds in km/h, as an operator reads them (the x label gives the factor to m/s).
     let in_km_h = |speed: f64| speed * 3.6;
@@ -261,43 +391,64 @@ pub fn figure(classes: &[ClassGuidance], settings: &GuidanceSettings) -> Figure 
         .iter()
         .map(|&speed| in_km_h(speed))
         .collect();
-    let mut series: Vec<Series> = classes
-        .iter()
-        .map(|class| {
-            Series::new(
-                format!("class {}", class.letter),
-                class
-                    .points
-                    .iter()
-                    .map(|point| in_km_h(point.speed))
-                    .collect(),
-                class.points.iter().map(|point| point.a8).collect(),
-            )
-        })
-        .collect();
-    series.push(Series::reference(
-        "EU action value 0.5 m/s²",
-        speeds.clone(),
-        EU_ACTION_VALUE_A8,
-    ));
-    series.push(Series::reference(
-        "EU limit value 1.15 m/s²",
-        speeds,
-        EU_LIMIT_VALUE_A8,
-    ));
-    Figure {
-        charts: vec![Chart {
+    let panel = |measure: Measure, values: [f64; 2], unit: &str| {
+        let mut series: Vec<Series> = classes
+            .iter()
+            .map(|class| {
+                Series::new(
+                    format!("class {}", class.letter),
+                    class
+                        .points
+                        .iter()
+                        .map(|point| in_km_h(point.speed))
+                        .collect(),
+                    class
+                        .points
+                        .iter()
+                        .map(|point| match measure {
+                            Measure::A8 => point.a8,
+                            Measure::Vdv => point.vdv,
+                        })
+                        .collect(),
+                )
+            })
+            .collect();
+        series.push(Series::reference(
+            format!("EU action value {} {unit}", values[0]),
+            speeds.clone(),
+            values[0],
+        ));
+        series.push(Series::reference(
+            format!("EU limit value {} {unit}", values[1]),
+            speeds.clone(),
+            values[1],
+        ));
+        Chart {
             title: format!(
-                "Daily exposure A(8) against speed, {} h a day of riding, ISO 8608 classes A–H",
+                "Daily {} against speed, {} h a day of riding, ISO 8608 classes A–H",
+                match measure {
+                    Measure::A8 => "exposure A(8)",
+                    Measure::Vdv => "vibration dose value VDV",
+                },
                 settings.hours
             ),
             x_label: "travelling speed V (km/h; 3.6 km/h = 1 m/s)".into(),
-            y_label: "A(8) (m/s²)".into(),
+            y_label: format!("{} ({unit})", measure.name()),
             series,
             log_y: true,
             ..Chart::default()
-        }],
+        }
+    };
+    Figure {
+        charts: vec![
+            panel(Measure::A8, [EU_ACTION_VALUE_A8, EU_LIMIT_VALUE_A8], "m/s²"),
+            panel(
+                Measure::Vdv,
+                [EU_ACTION_VALUE_VDV, EU_LIMIT_VALUE_VDV],
+                "m/s^1.75",
+            ),
+        ],
         width: 1100,
-        height: 700,
+        height: 1100,
     }
 }

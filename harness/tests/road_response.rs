@@ -15,6 +15,18 @@ use harness_paper::road_response::road_response;
 /// `road_class` at `speed`: a_w of z (Wk) and x (Wd), and the largest fraction of the run a
 /// tyre spent off the road.
 fn time_domain(road_class: u8, speed: f64, seeds: i32, seconds: f64) -> ([f64; 2], f64) {
+    let (a_w, _, contact_loss) = time_domain_moments(road_class, speed, seeds, seconds);
+    (a_w, contact_loss)
+}
+
+/// As [`time_domain`], with the mean fourth power of the weighted accelerations (z, x),
+/// (m/s²)⁴, from their VDVs: VDV⁴ / T of each run, averaged.
+fn time_domain_moments(
+    road_class: u8,
+    speed: f64,
+    seeds: i32,
+    seconds: f64,
+) -> ([f64; 2], [f64; 2], f64) {
     let fmu = open(common::packed_fmu()).unwrap();
     let recorded = [
         "seat_acceleration",
@@ -26,6 +38,7 @@ fn time_domain(road_class: u8, speed: f64, seeds: i32, seconds: f64) -> ([f64; 2
     let mut session = Session::new(&fmu, &recorded).unwrap();
     let experiment = Experiment::new(0.0, seconds, 0.002).unwrap();
     let mut squares = [0.0; 2];
+    let mut fourth_powers = [0.0; 2];
     let mut contact_loss = 0.0f64;
     for seed in 1..=seeds {
         let settings = [
@@ -50,14 +63,18 @@ fn time_domain(road_class: u8, speed: f64, seeds: i32, seconds: f64) -> ([f64; 2
             weighting: None,
         });
         let assessment = assess(&records, 500.0, 8.0, &EvaluationOptions::default()).unwrap();
-        squares[0] += assessment.axes["z"].a_w.powi(2);
-        squares[1] += assessment.axes["x"].a_w.powi(2);
+        for (index, axis) in ["z", "x"].into_iter().enumerate() {
+            let summary = &assessment.axes[axis];
+            squares[index] += summary.a_w.powi(2);
+            fourth_powers[index] += summary.vdv.powi(4) / summary.duration_s;
+        }
         for name in ["front_contact_loss_fraction", "rear_contact_loss_fraction"] {
             contact_loss = contact_loss.max(*trace.column(name).unwrap().last().unwrap());
         }
     }
     (
         squares.map(|sum| (sum / f64::from(seeds)).sqrt()),
+        fourth_powers.map(|sum| sum / f64::from(seeds)),
         contact_loss,
     )
 }
@@ -149,6 +166,7 @@ fn three_points_of_the_speed_guidance_hold_in_the_time_domain() {
             hours: 8.0,
             other_tasks: Vec::new(),
             speeds: vec![speed],
+            kurtosis: harness_paper::guidance::GAUSSIAN_KURTOSIS,
         };
         let classes = guidance(&half_car(speed), &settings).unwrap();
         let expected = classes[usize::from(road_class) - 1].points[0];
@@ -177,6 +195,7 @@ fn the_guidance_figure_and_table_read_as_an_operator_reads_them() {
         hours: 8.0,
         other_tasks: Vec::new(),
         speeds: vec![0.5, 1.0, 1.5],
+        kurtosis: harness_paper::guidance::GAUSSIAN_KURTOSIS,
     };
     let classes = guidance(&half_car(1.0), &settings).unwrap();
     let chart = &figure(&classes, &settings).charts[0];
@@ -189,6 +208,17 @@ fn the_guidance_figure_and_table_read_as_an_operator_reads_them() {
     assert_eq!(
         references,
         ["EU action value 0.5 m/s²", "EU limit value 1.15 m/s²"]
+    );
+    let vdv = &figure(&classes, &settings).charts[1];
+    let references: Vec<&str> = vdv
+        .series
+        .iter()
+        .filter(|series| series.reference)
+        .map(|series| series.label.as_str())
+        .collect();
+    assert_eq!(
+        references,
+        ["EU action value 9.1 m/s^1.75", "EU limit value 21 m/s^1.75"]
     );
     assert!(
         chart
@@ -205,4 +235,45 @@ fn the_guidance_figure_and_table_read_as_an_operator_reads_them() {
         table.contains("m/s (") && table.contains(" km/h)"),
         "{table}"
     );
+}
+
+/// `guidance --hours 4` on classes C and E: the speed is the lower of A(8)'s and the VDV's,
+/// and under 6 h a day the VDV sets it. Each measure's speed checked in the time domain,
+/// independently of the frequency domain and of its Gaussian VDV: the FMU run on 12 road
+/// samples of 60 s at that speed gives A(8) for 4 h within 5 % of 0.5 m/s² at A(8)'s speed,
+/// and the VDV for 4 h from the runs' own fourth powers, (E[a⁴]·4 h)^¼, within 5 % of
+/// 9.1 m/s^1.75 at the VDV's.
+#[test]
+fn the_guidance_speeds_for_a8_and_for_vdv_hold_in_the_time_domain() {
+    use harness_paper::guidance::{guidance, GuidanceSettings, Measure, GAUSSIAN_KURTOSIS};
+    let settings = GuidanceSettings {
+        hours: 4.0,
+        other_tasks: Vec::new(),
+        speeds: (0..59).map(|index| 0.1 + 0.05 * f64::from(index)).collect(),
+        kurtosis: GAUSSIAN_KURTOSIS,
+    };
+    let classes = guidance(&half_car(1.0), &settings).unwrap();
+    let seconds = 4.0 * 3600.0;
+    for road_class in [3u8, 5] {
+        let limit = classes[usize::from(road_class) - 1].below_action;
+        let (by_a8, by_vdv) = (limit.by_a8.unwrap(), limit.by_vdv.unwrap());
+        assert_eq!(limit.set_by, Measure::Vdv, "class {road_class}: {limit:?}");
+        assert_eq!(limit.speed, Some(by_vdv.min(by_a8)));
+        let ([z, x], _, _) = time_domain_moments(road_class, by_a8, 12, 60.0);
+        let a8 = (1.4 * x).max(z) * (4.0f64 / 8.0).sqrt();
+        let (_, [z4, x4], _) = time_domain_moments(road_class, by_vdv, 12, 60.0);
+        let vdv = ((1.4f64.powi(4) * x4).max(z4) * seconds).powf(0.25);
+        eprintln!(
+            "class {road_class}, 4 h: A(8) {a8:.4} m/s² at {by_a8:.3} m/s, VDV {vdv:.3} \
+             m/s^1.75 at {by_vdv:.3} m/s (time domain)"
+        );
+        assert!(
+            (a8 / 0.5 - 1.0).abs() < 0.05,
+            "class {road_class}: A(8) {a8}"
+        );
+        assert!(
+            (vdv / 9.1 - 1.0).abs() < 0.05,
+            "class {road_class}: VDV {vdv}"
+        );
+    }
 }

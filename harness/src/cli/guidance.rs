@@ -12,10 +12,12 @@ use harness_paper::model::PaperModel;
 
 #[derive(Debug, Args)]
 #[command(
-    about = "Speed guidance: the highest speed per ISO 8608 class keeping A(8) below the EU action and limit values",
-    after_help = "Examples:\n  harness guidance\n  harness guidance --set k2=15690 --set c2=1223 --hours 6 --task 0.3:2\n  harness guidance --speeds 0.1:2:0.05 --out guidance --json\n\nThe half-car model's expected values (frequency domain) for the seat of the --set values \
+    about = "Speed guidance: the highest speed per ISO 8608 class keeping A(8) and VDV below the EU action and limit values",
+    after_help = "Examples:\n  harness guidance\n  harness guidance --set k2=15690 --set c2=1223 --hours 6 --task x=0.2,y=0.1,z=0.3:2\n  harness guidance --speeds 0.1:2:0.05 --out guidance --json\n\nThe half-car model's expected values (frequency domain) for the seat of the --set values \
 (Table II's by default). Writes guidance.md, guidance.csv, guidance.json and guidance.png/.svg \
-(A(8) against speed) into --out."
+(A(8) and VDV against speed) into --out. The speed per class is the lower of A(8)'s and the \
+VDV's, the measure that sets it named; the VDV of a Gaussian ride, exact for the linear model \
+(--kurtosis for the shocks of a real ride)."
 )]
 pub struct GuidanceArguments {
     /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
@@ -26,10 +28,17 @@ pub struct GuidanceArguments {
     /// Hours a day of riding.
     #[arg(long, default_value_t = 8.0)]
     hours: f64,
-    /// Another task of the day: its dominant k·a_w (m/s²) and its hours, A_W:HOURS
-    /// (repeatable).
-    #[arg(long = "task", value_name = "A_W:HOURS")]
+    /// Another task of the day and its hours (repeatable): its a_w per axis as `assess`
+    /// reports them, x=A_W,y=A_W,z=A_W:HOURS (m/s², any axes; k = 1.4 for x and y is
+    /// applied), or its dominant k·a_w alone, K_A_W:HOURS (counted on every axis, an upper
+    /// bound).
+    #[arg(long = "task", value_name = "x=A_W,y=A_W,z=A_W:HOURS")]
     tasks: Vec<String>,
+    /// The ride's kurtosis E[a⁴]/a_w⁴ for its VDV: 3 (the default) for the model's Gaussian
+    /// ride; more allows for the shocks of a real one (measured rides: often 3 to 10; the VDV
+    /// grows by (kurtosis/3)^¼).
+    #[arg(long, default_value_t = harness_paper::guidance::GAUSSIAN_KURTOSIS)]
+    kurtosis: f64,
     /// The speeds, MIN:MAX:STEP in m/s.
     #[arg(long, default_value = "0.1:3:0.05", value_name = "MIN:MAX:STEP")]
     speeds: String,
@@ -56,6 +65,34 @@ fn numbers(text: &str, count: usize, what: &str) -> Result<Vec<f64>> {
         ))
         .into()
     })
+}
+
+/// A task: `K_A_W:HOURS`, or `x=A_W,y=A_W,z=A_W:HOURS` with any of the axes.
+fn task(text: &str) -> Result<Task> {
+    let Some((levels, hours)) = text.rsplit_once(':') else {
+        super::wrong_argument!(
+            "--task {text}: write x=A_W,y=A_W,z=A_W:HOURS (a_w per axis, m/s²) or K_A_W:HOURS"
+        );
+    };
+    let hours = numbers(hours, 1, "--task's hours")?[0];
+    if !levels.contains('=') {
+        return Ok(Task::dominant(
+            numbers(levels, 1, "--task's k·a_w")?[0],
+            hours,
+        ));
+    }
+    let mut a_w = [0.0; 3];
+    for part in levels.split(',') {
+        let (axis, value) = part.split_once('=').unwrap_or((part, ""));
+        let index = match axis.trim() {
+            "x" => 0,
+            "y" => 1,
+            "z" => 2,
+            other => super::wrong_argument!("--task {text}: \"{other}\" is not an axis (x, y, z)"),
+        };
+        a_w[index] = numbers(value, 1, "--task's a_w")?[0];
+    }
+    Ok(Task::per_axis(a_w, hours))
 }
 
 fn speeds(text: &str) -> Result<Vec<f64>> {
@@ -95,14 +132,10 @@ pub fn run(arguments: GuidanceArguments) -> Result<()> {
         other_tasks: arguments
             .tasks
             .iter()
-            .map(|text| {
-                numbers(text, 2, "--task").map(|values| Task {
-                    a_w: values[0],
-                    hours: values[1],
-                })
-            })
+            .map(|text| task(text))
             .collect::<Result<_>>()?,
         speeds: speeds(&arguments.speeds)?,
+        kurtosis: arguments.kurtosis,
     };
     let classes = guidance(&model, &settings)?;
     let table = markdown_table(&classes, &settings);
@@ -134,4 +167,23 @@ pub fn run(arguments: GuidanceArguments) -> Result<()> {
         arguments.out.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_task_is_its_a_w_per_axis_or_its_dominant_k_a_w() {
+        let measured = task("x=0.2,z=0.5:2").unwrap();
+        assert_eq!(measured.k_a_w, [1.4 * 0.2, 0.0, 0.5]);
+        assert_eq!(measured.hours, 2.0);
+        let dominant = task("0.3:1.5").unwrap();
+        assert_eq!((dominant.k_a_w, dominant.hours), ([0.3; 3], 1.5));
+        assert!(task("w=0.2:2")
+            .unwrap_err()
+            .to_string()
+            .contains("not an axis"));
+        assert!(task("0.3").is_err());
+    }
 }
