@@ -12,7 +12,7 @@
 //! is 3 (E[a⁴] = 3·a_w⁴): the half-car is linear and the ISO 8608 road Gaussian, so its seat
 //! acceleration is Gaussian and the VDV exact for the model; `kurtosis` allows for the shocks
 //! of a real ride (VDV grows by (κ/3)^¼). A task given by one dominant k·a_w counts on every
-//! axis, an upper bound. A speed where a tyre is expected off the road more than 1 % of the
+//! axis, an upper bound; a measured task (`assess --json`) brings its own dose rate. A speed where a tyre is expected off the road more than 1 % of the
 //! time is flagged: there the linear response no longer holds.
 
 use std::fmt::Write;
@@ -29,12 +29,14 @@ use crate::road_response::{class_letter, RoadResponse, RoadSpectrum};
 /// The fraction of the time off the road above which a speed is flagged.
 pub const CONTACT_LOSS_FLAG: f64 = 0.01;
 
-/// Another task of the working day: its k·a_w per axis (x, y, z; m/s²), a Gaussian ride
-/// for its VDV, and its hours.
+/// Another task of the working day: its k·a_w per axis (x, y, z; m/s²), its hours, and its
+/// dose rate per axis when it was measured (else its VDV is a Gaussian ride's).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Task {
     pub k_a_w: [f64; 3],
     pub hours: f64,
+    /// (k·VDV)⁴ per hour of the task, per axis, (m/s^1.75)⁴/h: a measured record's own.
+    pub vdv_fourth_per_hour: Option<[f64; 3]>,
 }
 
 impl Task {
@@ -43,6 +45,7 @@ impl Task {
         Task {
             k_a_w: [k_a_w; 3],
             hours,
+            vdv_fourth_per_hour: None,
         }
     }
 
@@ -51,6 +54,25 @@ impl Task {
         Task {
             k_a_w: [1.4 * a_w[0], 1.4 * a_w[1], a_w[2]],
             hours,
+            vdv_fourth_per_hour: None,
+        }
+    }
+
+    /// A task as `assess --json` reports a record: per axis its k·a_w and its exposure VDV
+    /// k·VDV for `hours` (the record's own fourth powers, shocks and all).
+    pub fn measured(k_a_w: [f64; 3], vdv_exposure: [f64; 3], hours: f64) -> Task {
+        Task {
+            k_a_w,
+            hours,
+            vdv_fourth_per_hour: Some(vdv_exposure.map(|vdv| vdv.powi(4) / hours)),
+        }
+    }
+
+    /// The task's (k·VDV)⁴ on axis `axis` (0, 1, 2 for x, y, z) for its hours.
+    fn vdv_fourth(&self, axis: usize) -> f64 {
+        match self.vdv_fourth_per_hour {
+            Some(rate) => rate[axis] * self.hours,
+            None => GAUSSIAN_KURTOSIS * self.k_a_w[axis].powi(4) * self.hours * 3600.0,
         }
     }
 }
@@ -164,7 +186,7 @@ pub fn guidance(
                     let level = task.k_a_w[axis];
                     [
                         a8 + level * level * task.hours / 8.0,
-                        vdv + GAUSSIAN_KURTOSIS * level.powi(4) * task.hours * 3600.0,
+                        vdv + task.vdv_fourth(axis),
                     ]
                 })
         })
@@ -248,10 +270,9 @@ fn check(settings: &GuidanceSettings) -> Result<(), GuidanceError> {
         return bad(format!("the day's tasks add up to {day} h, more than 24"));
     }
     for task in &settings.other_tasks {
-        if !(task
-            .k_a_w
-            .iter()
-            .all(|value| *value >= 0.0 && value.is_finite())
+        let finite = |values: &[f64; 3]| values.iter().all(|v| *v >= 0.0 && v.is_finite());
+        if !(finite(&task.k_a_w)
+            && task.vdv_fourth_per_hour.as_ref().is_none_or(finite)
             && task.hours >= 0.0)
         {
             return bad(format!("a task needs a_w ≥ 0 and hours ≥ 0, not {task:?}"));

@@ -17,5 +17,6 @@ pub mod report;
 pub mod reproduce;
 pub mod road_response;
 pub mod semi_active;
+pub mod sensitivity;
 pub mod sentences;
 pub mod study;

@@ -45,12 +45,16 @@ fn road_record_z_rms() -> f64 {
         .skip(1)
         .map(|line| line.rsplit(',').next().unwrap().parse::<f64>().unwrap() * 9.80665)
         .collect();
-    (values.iter().map(|v| v * v).sum::<f64>() / values.len() as f64).sqrt()
+    // About the mean, as `assess` reports the unweighted r.m.s. (the shocks are not
+    // symmetric: their mean is 0.0141 m/s²).
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / values.len() as f64).sqrt()
 }
 
 /// Each example is read at its rate and in m/s²: the script (`scripts/make_example_records.py`)
-/// scaled each seat's z noise to an r.m.s. of 0.55, 0.35, 0.5 and 0.5 m/s²; the road record
-/// adds shocks to its 0.45 m/s², so its r.m.s. is computed from the file. Read in g as if
+/// scaled each seat's z noise to an r.m.s. of 0.55, 0.35, 0.5 and 0.5 m/s² (about a mean of
+/// nought); the road record adds shocks to its 0.45 m/s², so its r.m.s. about its mean is
+/// computed from the file. Read in g as if
 /// m/s², a record would be 9.8 times lower; at the wrong rate, its a_w would move.
 #[test]
 fn every_example_record_is_read_at_its_rate_and_in_m_per_s2() {

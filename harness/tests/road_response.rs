@@ -277,3 +277,153 @@ fn the_guidance_speeds_for_a8_and_for_vdv_hold_in_the_time_domain() {
         );
     }
 }
+
+/// A measured task enters the guidance as `assess --json` reports it: the road record of the
+/// example day (6 min of it, with shocks: crest factor above 9) taken from its JSON moves A(8)'s
+/// speeds exactly as the same a_w typed per axis does, and the VDV's speeds lower, since
+/// its own fourth powers exceed a Gaussian ride's.
+#[test]
+fn a_measured_task_brings_its_own_dose() {
+    let folder = tempfile::tempdir().unwrap();
+    let road = common::workspace_root().join("examples/records/day/road_in_g.csv");
+    let (success, json, stderr) = common::harness(&[
+        "assess",
+        road.to_str().unwrap(),
+        "--columns",
+        "X,Y,Z",
+        "--hours",
+        "0.1",
+        "--json",
+    ]);
+    assert!(success, "{stderr}");
+    let measured = folder.path().join("road.json");
+    std::fs::write(&measured, &json).unwrap();
+    let assessment: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let a_w = |axis: &str| assessment["axes"][axis]["a_w"].as_f64().unwrap();
+    let typed = format!("x={},y={},z={}:0.1", a_w("x"), a_w("y"), a_w("z"));
+    let out = folder.path().join("guidance");
+    let guidance = |task: &[&str]| -> serde_json::Value {
+        let mut arguments = vec![
+            "guidance",
+            "--hours",
+            "4",
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ];
+        arguments.extend_from_slice(task);
+        let (success, stdout, stderr) = common::harness(&arguments);
+        assert!(success, "{stderr}");
+        serde_json::from_str(&stdout).unwrap()
+    };
+    let from_file = guidance(&["--task-from", measured.to_str().unwrap()]);
+    let from_values = guidance(&["--task", &typed]);
+    let alone = guidance(&[]);
+    let speed = |report: &serde_json::Value, class: usize, measure: &str| {
+        report["classes"][class]["below_action"][measure]
+            .as_f64()
+            .unwrap()
+    };
+    for class in [2, 4] {
+        let (file_a8, typed_a8) = (
+            speed(&from_file, class, "by_a8"),
+            speed(&from_values, class, "by_a8"),
+        );
+        assert!((file_a8 / typed_a8 - 1.0).abs() < 1e-9, "class {class}");
+        assert!(file_a8 < speed(&alone, class, "by_a8"), "class {class}");
+        let (file_vdv, typed_vdv) = (
+            speed(&from_file, class, "by_vdv"),
+            speed(&from_values, class, "by_vdv"),
+        );
+        assert!(
+            file_vdv < typed_vdv,
+            "class {class}: {file_vdv} against {typed_vdv}"
+        );
+    }
+    // A file that is not an assessment is refused, naming it.
+    std::fs::write(folder.path().join("other.json"), "{\"a\": 1}").unwrap();
+    let (success, _, stderr) = common::harness(&[
+        "guidance",
+        "--task-from",
+        folder.path().join("other.json").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!success && stderr.contains("not an assessment"), "{stderr}");
+}
+
+/// `guidance --sensitivity`: each assumption at both ends of its range. The answers as
+/// modelled are the guidance's own; the physics sets the directions (a higher seat above
+/// the pitch axis raises the fore-aft 1.4·a_w,x and leaves a_w,z; a shorter contact patch
+/// filters less of the road, so a_w,z rises and the speeds fall); an assumption that moves
+/// an answer by more than 20 % is warned of, in the text and the JSON; the figure is written.
+#[test]
+fn the_weight_of_each_assumption_is_stated() {
+    let folder = tempfile::tempdir().unwrap();
+    let out = folder.path().join("guidance");
+    let (success, stdout, stderr) = common::harness(&[
+        "guidance",
+        "--sensitivity",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(success, "{stderr}");
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let sensitivity = &report["sensitivity"];
+    let names: Vec<&str> = sensitivity["swings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|swing| swing["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["hs", "Lc", "I1", "kt", "ct"]);
+    for (index, class) in [2usize, 3, 4].into_iter().enumerate() {
+        assert_eq!(
+            sensitivity["nominal"]["speeds"][index],
+            report["classes"][class]["below_action"]["speed"]
+        );
+    }
+    let swing = |name: &str| {
+        sensitivity["swings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|swing| swing["name"] == name)
+            .unwrap()
+            .clone()
+    };
+    let value = |swing: &serde_json::Value, end: &str, key: &str| swing[end][key].as_f64().unwrap();
+    let hs = swing("hs");
+    assert!(value(&hs, "at_high", "k_a_w_x") > value(&hs, "at_low", "k_a_w_x"));
+    assert!((value(&hs, "at_high", "a_w_z") / value(&hs, "at_low", "a_w_z") - 1.0).abs() < 1e-9);
+    let contact = swing("Lc");
+    assert!(value(&contact, "at_low", "a_w_z") > value(&contact, "at_high", "a_w_z"));
+    let speed = |swing: &serde_json::Value, end: &str| swing[end]["speeds"][2].as_f64().unwrap();
+    assert!(speed(&contact, "at_low") < speed(&contact, "at_high"));
+    let warnings: Vec<&str> = report["assumption_warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|warning| warning.as_str().unwrap())
+        .collect();
+    assert!(
+        warnings
+            .iter()
+            .any(|warning| warning.starts_with("Lc over 0.15–0.35 m moves")),
+        "{warnings:?}"
+    );
+    for file in [
+        "sensitivity.md",
+        "sensitivity.json",
+        "sensitivity.png",
+        "sensitivity.svg",
+    ] {
+        assert!(out.join(file).is_file(), "{file}");
+    }
+    let (success, text, _) = common::harness(&["guidance", "--out", out.to_str().unwrap()]);
+    assert!(
+        success && text.contains("warning: an assumption weighs on the answer: Lc over"),
+        "{text}"
+    );
+}

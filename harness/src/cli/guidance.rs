@@ -34,6 +34,11 @@ pub struct GuidanceArguments {
     /// bound).
     #[arg(long = "task", value_name = "x=A_W,y=A_W,z=A_W:HOURS")]
     tasks: Vec<String>,
+    /// A measured task of the day: a file `assess --json` wrote, of one record (for the hours
+    /// it was assessed for) or of several or of tasks (each record a task, for its hours),
+    /// with each axis's k·a_w and its own VDV (repeatable).
+    #[arg(long = "task-from", value_name = "JSON")]
+    tasks_from: Vec<PathBuf>,
     /// The ride's kurtosis E[a⁴]/a_w⁴ for its VDV: 3 (the default) for the model's Gaussian
     /// ride; more allows for the shocks of a real one (measured rides: often 3 to 10; the VDV
     /// grows by (kurtosis/3)^¼).
@@ -45,6 +50,12 @@ pub struct GuidanceArguments {
     /// Folder for the table, the CSV, the JSON and the figure.
     #[arg(long, default_value = "guidance", value_name = "DIR")]
     out: PathBuf,
+    /// Also the weight of each assumption (hs, Lc, I1, kt, ct over stated ranges): a table
+    /// and a tornado figure, sensitivity.md/.json/.png, of how far each moves the speeds and
+    /// the expected A(8). The warnings of an assumption that moves an answer by more than
+    /// 20 % are printed either way.
+    #[arg(long)]
+    sensitivity: bool,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
@@ -95,6 +106,58 @@ fn task(text: &str) -> Result<Task> {
     Ok(Task::per_axis(a_w, hours))
 }
 
+/// Most bytes of a `--task-from` file (it is read into memory).
+const MAX_TASK_FILE_BYTES: u64 = 64 << 20;
+
+/// The tasks of a file `assess --json` wrote: one record's assessment, or each record's of a
+/// run over several records or tasks.
+fn tasks_from(path: &std::path::Path) -> Result<Vec<Task>> {
+    let size = std::fs::metadata(path)
+        .with_context(|| format!("--task-from {}", path.display()))?
+        .len();
+    if size > MAX_TASK_FILE_BYTES {
+        anyhow::bail!(
+            "--task-from {}: {size} bytes, more than an assessment's JSON ever holds",
+            path.display()
+        );
+    }
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("--task-from {}", path.display()))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .with_context(|| format!("--task-from {}: not JSON", path.display()))?;
+    let assessments: Vec<&serde_json::Value> = match json.get("records") {
+        Some(records) => records
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|record| record.get("assessment"))
+            .collect(),
+        None => vec![&json],
+    };
+    let task = |assessment: &serde_json::Value| -> Option<Task> {
+        let hours = assessment.get("exposure_hours")?.as_f64()?;
+        let exposures = assessment.get("exposures")?;
+        let mut k_a_w = [0.0; 3];
+        let mut vdv = [0.0; 3];
+        for (index, axis) in ["x", "y", "z"].into_iter().enumerate() {
+            if let Some(exposure) = exposures.get(axis) {
+                k_a_w[index] = exposure.get("k_a_w")?.as_f64()?;
+                vdv[index] = exposure.get("vdv_exposure")?.as_f64()?;
+            }
+        }
+        (hours > 0.0).then(|| Task::measured(k_a_w, vdv, hours))
+    };
+    let tasks: Option<Vec<Task>> = assessments.into_iter().map(task).collect();
+    match tasks {
+        Some(tasks) if !tasks.is_empty() => Ok(tasks),
+        _ => anyhow::bail!(
+            "--task-from {}: not an assessment as `harness assess --json` writes it (its \
+             exposures per axis and exposure_hours)",
+            path.display()
+        ),
+    }
+}
+
 fn speeds(text: &str) -> Result<Vec<f64>> {
     let values = numbers(text, 3, "--speeds")?;
     let (low, high, step) = (values[0], values[1], values[2]);
@@ -129,17 +192,29 @@ pub fn run(arguments: GuidanceArguments) -> Result<()> {
         .context("the FMU lacks the half-car's variables: guidance needs SeatHarvester")?;
     let settings = GuidanceSettings {
         hours: arguments.hours,
-        other_tasks: arguments
-            .tasks
-            .iter()
-            .map(|text| task(text))
-            .collect::<Result<_>>()?,
+        other_tasks: {
+            let mut tasks = arguments
+                .tasks
+                .iter()
+                .map(|text| task(text))
+                .collect::<Result<Vec<_>>>()?;
+            for path in &arguments.tasks_from {
+                tasks.extend(tasks_from(path)?);
+            }
+            tasks
+        },
         speeds: speeds(&arguments.speeds)?,
         kurtosis: arguments.kurtosis,
     };
     let classes = guidance(&model, &settings)?;
+    let sensitivity = harness_paper::sensitivity::sensitivity(&model, &settings)?;
     let table = markdown_table(&classes, &settings);
-    let report = serde_json::json!({ "settings": settings, "model": model, "classes": classes });
+    let mut report = serde_json::json!({
+        "settings": settings,
+        "model": model,
+        "classes": classes,
+        "assumption_warnings": sensitivity.warnings,
+    });
     let mut files = harness_core::atomic_files::FileSet::new();
     std::fs::create_dir_all(&arguments.out)
         .with_context(|| format!("creating {}", arguments.out.display()))?;
@@ -157,11 +232,38 @@ pub fn run(arguments: GuidanceArguments) -> Result<()> {
         &arguments.out.join("guidance"),
         &mut files,
     )?;
+    if arguments.sensitivity {
+        files.add(
+            &arguments.out.join("sensitivity.md"),
+            sensitivity.markdown().as_bytes(),
+        )?;
+        files.add(
+            &arguments.out.join("sensitivity.json"),
+            serde_json::to_string_pretty(&sensitivity)?.as_bytes(),
+        )?;
+        harness_core::plot::stage(
+            &sensitivity.figure(),
+            &arguments.out.join("sensitivity"),
+            &mut files,
+        )?;
+        report["sensitivity"] = serde_json::to_value(&sensitivity)?;
+    }
     files.commit()?;
     if arguments.json {
         return super::print_json(&report);
     }
     print!("{table}");
+    if arguments.sensitivity {
+        print!("\n{}", sensitivity.markdown());
+        println!(
+            "Wrote {0}/sensitivity.md, {0}/sensitivity.json, {0}/sensitivity.png/.svg",
+            arguments.out.display()
+        );
+    } else {
+        for warning in &sensitivity.warnings {
+            println!("warning: an assumption weighs on the answer: {warning} (see --sensitivity)");
+        }
+    }
     println!(
         "Wrote {0}/guidance.md, {0}/guidance.csv, {0}/guidance.json, {0}/guidance.png/.svg",
         arguments.out.display()
