@@ -57,6 +57,8 @@ pub struct ExpectedSection {
     /// Whether every GA seed found the same design (k2 and c2 within 0.1 %).
     pub designs_agree: bool,
     pub guidance_table: String,
+    /// The weight of each assumption on the guidance and the expected values (Markdown).
+    pub sensitivity_table: String,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -122,6 +124,8 @@ pub fn expected_section(
     };
     let classes = guidance(&table_two, &settings)?;
     harness_core::plot::save(&figure(&classes, &settings), &out.join("guidance"))?;
+    let sensitivity = crate::sensitivity::sensitivity(&table_two, &settings)?;
+    harness_core::plot::save(&sensitivity.figure(), &out.join("sensitivity"))?;
     let assumption = |name: &str, why: &str| Assumption {
         value: start(fmu, name),
         name: name.to_string(),
@@ -148,6 +152,7 @@ pub fn expected_section(
         designs_agree,
         designs,
         guidance_table: markdown_table(&classes, &settings),
+        sensitivity_table: sensitivity.markdown(),
     })
 }
 

@@ -30,6 +30,14 @@ fn the_reports_sentences_follow_its_results() {
     let one = reproduce(&["1"]);
     // One seed: no sentence speaks of every seed, or of the seeds agreeing.
     assert!(!one.contains("Every seed"), "{one}");
+    // The guidance comes with the weight of each assumption, its warnings and its figure.
+    assert!(
+        one.contains("#### The weight of each assumption")
+            && one.contains("| Lc low | 0.15 m (as modelled 0.25) |")
+            && one.contains("- warning: Lc over 0.15–0.35 m moves")
+            && one.contains("](sensitivity.png)"),
+        "{one}"
+    );
     assert!(
         one.contains("One seed was run, so whether the seeds agree is not known"),
         "{one}"
