@@ -19,6 +19,37 @@ const TONES: [(f64, f64, f64, f64); 3] = [
     (41.0, 0.5, 0.3, -2.4),
 ];
 
+/// The transmissibility of the record's `seat` column over its `floor` column (axis z).
+fn transmissibility(
+    source: &RecordSource,
+) -> harness_core::assess::transmissibility::SeatTransmissibility {
+    let axes = |column: &str| {
+        [AxisColumn {
+            axis: Axis::Z,
+            column: column.into(),
+            weighting: None,
+        }]
+    };
+    let (seat_axes, floor_axes) = (axes("seat"), axes("floor"));
+    let assess = |axes: &[AxisColumn]| {
+        assess_source(source, axes, 8.0, &EvaluationOptions::default(), true).unwrap()
+    };
+    let (seat, floor) = (assess(&seat_axes), assess(&floor_axes));
+    seat_transmissibility(
+        TakenRecord {
+            assessed: &seat,
+            source,
+            axes: &seat_axes,
+        },
+        TakenRecord {
+            assessed: &floor,
+            source,
+            axes: &floor_axes,
+        },
+    )
+    .unwrap()
+}
+
 #[test]
 fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
     let folder = tempfile::tempdir().unwrap();
@@ -39,36 +70,7 @@ fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
         path,
         options: ReadOptions::time("time"),
     };
-    let assess = |column: &str| {
-        let axes = [AxisColumn {
-            axis: Axis::Z,
-            column: column.into(),
-            weighting: None,
-        }];
-        assess_source(&source, &axes, 8.0, &EvaluationOptions::default(), true).unwrap()
-    };
-    let axes = |column: &str| {
-        [AxisColumn {
-            axis: Axis::Z,
-            column: column.into(),
-            weighting: None,
-        }]
-    };
-    let (seat_axes, floor_axes) = (axes("seat"), axes("floor"));
-    let (seat, floor) = (assess("seat"), assess("floor"));
-    let result = seat_transmissibility(
-        TakenRecord {
-            assessed: &seat,
-            source: &source,
-            axes: &seat_axes,
-        },
-        TakenRecord {
-            assessed: &floor,
-            source: &source,
-            axes: &floor_axes,
-        },
-    )
-    .unwrap();
+    let result = transmissibility(&source);
     let z = &result.axes["z"];
     let weighted = |gain: bool| -> f64 {
         TONES
@@ -159,31 +161,7 @@ fn h1_recovers_the_response_where_noise_biases_the_ratio_of_auto_spectra() {
         path,
         options: ReadOptions::time("time"),
     };
-    let axes = |column: &str| {
-        [AxisColumn {
-            axis: Axis::Z,
-            column: column.into(),
-            weighting: None,
-        }]
-    };
-    let (seat_axes, floor_axes) = (axes("seat"), axes("floor"));
-    let assess = |axes: &[AxisColumn]| {
-        assess_source(&source, axes, 8.0, &EvaluationOptions::default(), true).unwrap()
-    };
-    let (seat, floor) = (assess(&seat_axes), assess(&floor_axes));
-    let result = seat_transmissibility(
-        TakenRecord {
-            assessed: &seat,
-            source: &source,
-            axes: &seat_axes,
-        },
-        TakenRecord {
-            assessed: &floor,
-            source: &source,
-            axes: &floor_axes,
-        },
-    )
-    .unwrap();
+    let result = transmissibility(&source);
     let z = &result.axes["z"];
     assert!(z.segments > 100, "{}", z.segments);
     let band: Vec<usize> = (0..z.frequency_hz.len())

@@ -78,21 +78,7 @@ impl Task {
 }
 
 /// The daily measure a speed is limited by.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Measure {
-    A8,
-    Vdv,
-}
-
-impl Measure {
-    pub fn name(self) -> &'static str {
-        match self {
-            Measure::A8 => "A(8)",
-            Measure::Vdv => "VDV",
-        }
-    }
-}
+pub use harness_core::assess::verdicts::Measure;
 
 /// The highest speed below a pair of values (A(8)'s and the VDV's action values, say), and
 /// the measure that sets it.

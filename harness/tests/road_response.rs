@@ -198,28 +198,24 @@ fn the_guidance_figure_and_table_read_as_an_operator_reads_them() {
         kurtosis: harness_paper::guidance::GAUSSIAN_KURTOSIS,
     };
     let classes = guidance(&half_car(1.0), &settings).unwrap();
-    let chart = &figure(&classes, &settings).charts[0];
-    let references: Vec<&str> = chart
-        .series
-        .iter()
-        .filter(|series| series.reference)
-        .map(|series| series.label.as_str())
-        .collect();
+    let drawn = figure(&classes, &settings);
+    let references = |chart: &harness_core::plot::Chart| -> Vec<String> {
+        chart
+            .series
+            .iter()
+            .filter(|series| series.reference)
+            .map(|series| series.label.clone())
+            .collect()
+    };
     assert_eq!(
-        references,
+        references(&drawn.charts[0]),
         ["EU action value 0.5 m/s²", "EU limit value 1.15 m/s²"]
     );
-    let vdv = &figure(&classes, &settings).charts[1];
-    let references: Vec<&str> = vdv
-        .series
-        .iter()
-        .filter(|series| series.reference)
-        .map(|series| series.label.as_str())
-        .collect();
     assert_eq!(
-        references,
+        references(&drawn.charts[1]),
         ["EU action value 9.1 m/s^1.75", "EU limit value 21 m/s^1.75"]
     );
+    let chart = &drawn.charts[0];
     assert!(
         chart
             .series

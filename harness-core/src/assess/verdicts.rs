@@ -12,7 +12,8 @@ use crate::iso2631::{
 };
 
 /// A measure of Directive 2002/44/EC.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Measure {
     A8,
     Vdv,
