@@ -19,10 +19,15 @@ const TONES: [(f64, f64, f64, f64); 3] = [
     (41.0, 0.5, 0.3, -2.4),
 ];
 
-/// The transmissibility of the record's `seat` column over its `floor` column (axis z).
+/// The transmissibility of the CSV record `path`'s `seat` column over its `floor` column
+/// (axis z), both read from it with their time column.
 fn transmissibility(
-    source: &RecordSource,
+    path: std::path::PathBuf,
 ) -> harness_core::assess::transmissibility::SeatTransmissibility {
+    let source = &RecordSource::Csv {
+        path,
+        options: ReadOptions::time("time"),
+    };
     let axes = |column: &str| {
         [AxisColumn {
             axis: Axis::Z,
@@ -66,11 +71,7 @@ fn seat_percent_and_the_transmissibility_are_the_analytic_ones() {
         text.push_str(&format!("{t},{floor},{seat}\n"));
     }
     std::fs::write(&path, text).unwrap();
-    let source = RecordSource::Csv {
-        path,
-        options: ReadOptions::time("time"),
-    };
-    let result = transmissibility(&source);
+    let result = transmissibility(path);
     let z = &result.axes["z"];
     let weighted = |gain: bool| -> f64 {
         TONES
@@ -157,11 +158,7 @@ fn h1_recovers_the_response_where_noise_biases_the_ratio_of_auto_spectra() {
         text.push_str(&format!("{},{floor},{measured}\n", f64::from(n) / rate));
     }
     std::fs::write(&path, text).unwrap();
-    let source = RecordSource::Csv {
-        path,
-        options: ReadOptions::time("time"),
-    };
-    let result = transmissibility(&source);
+    let result = transmissibility(path);
     let z = &result.axes["z"];
     assert!(z.segments > 100, "{}", z.segments);
     let band: Vec<usize> = (0..z.frequency_hz.len())

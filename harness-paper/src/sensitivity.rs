@@ -370,22 +370,22 @@ impl Sensitivity {
                 .into_iter()
                 .enumerate()
                 .map(|(end, (label, offset))| {
-                    let values: Vec<f64> = self
+                    // A bar where the answer exists at both the nominal and this end (a
+                    // speed can be none); its band beside its category's other bar.
+                    let (bands, values): (Vec<(f64, f64)>, Vec<f64>) = self
                         .swings
                         .iter()
-                        .map(|swing| {
+                        .zip(&categories)
+                        .filter_map(|(swing, category)| {
                             let answers = if end == 0 {
                                 &swing.at_low
                             } else {
                                 &swing.at_high
                             };
-                            change(nominal, value(answers)).map_or(f64::NAN, |share| 100.0 * share)
+                            let share = change(nominal, value(answers))?;
+                            Some(((category + offset, category + offset + 0.36), 100.0 * share))
                         })
-                        .collect();
-                    let bands = categories
-                        .iter()
-                        .map(|category| (category + offset, category + offset + 0.36))
-                        .collect();
+                        .unzip();
                     Series::bars(label, bands, values)
                 })
                 .collect();
@@ -420,28 +420,6 @@ impl Sensitivity {
             ),
             &|answers: &Answers| Some(answers.a8),
         ));
-        // NaN bars (no speed at one end) are left out: the plot refuses non-finite values.
-        for chart in &mut charts {
-            for series in &mut chart.series {
-                let keep: Vec<bool> = series.y.iter().map(|value| value.is_finite()).collect();
-                let filter = |values: &mut Vec<f64>| {
-                    let mut index = 0;
-                    values.retain(|_| {
-                        index += 1;
-                        keep[index - 1]
-                    });
-                };
-                filter(&mut series.x);
-                filter(&mut series.y);
-                if let Some(bars) = &mut series.bars {
-                    let mut index = 0;
-                    bars.retain(|_| {
-                        index += 1;
-                        keep[index - 1]
-                    });
-                }
-            }
-        }
         Figure {
             charts,
             width: 1100,
