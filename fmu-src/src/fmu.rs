@@ -9,7 +9,7 @@ use fmi2_export::{
     CallError, Category, CheckedVariables, Experiment, Logger, MachineState, Model, ModelInfo,
 };
 
-use crate::model::road::RoadProfile;
+use crate::model::road::RoadCache;
 use crate::model::{ParameterId, Parameters, Simulation};
 use crate::variables::{Quantity, Variable};
 
@@ -23,8 +23,8 @@ pub struct SeatFmu {
     /// damper has it, bounded to [c2_min, c2_max], in place of c2.
     damper_command: Option<f64>,
     simulation: Option<Simulation>,
-    /// The last half-car road profile, kept across runs of the same seed and class.
-    road: Option<Arc<RoadProfile>>,
+    /// The last half-car road profiles, kept across runs of the same seed and class.
+    roads: RoadCache,
 }
 
 impl SeatFmu {
@@ -32,6 +32,15 @@ impl SeatFmu {
     /// coefficient in place of c2 once there is one.
     fn effective_parameters(&self) -> Parameters {
         effective(self.parameters, self.damper_command)
+    }
+
+    /// The kept road profile of `parameters`'s seed, class and contact length, if any.
+    fn kept_road(&self, parameters: &Parameters) -> Option<Arc<crate::model::road::RoadProfile>> {
+        self.roads.find(
+            parameters.seed,
+            parameters.road_class,
+            parameters.tyre_contact_length,
+        )
     }
 
     /// The parameter values as set (for the tests).
@@ -69,12 +78,12 @@ impl Model for SeatFmu {
             parameters: Parameters::default(),
             damper_command: None,
             simulation: None,
-            road: None,
+            roads: RoadCache::default(),
         }
     }
 
-    /// Keeps the road profile: it depends only on the seed, the class and the speed, and
-    /// is rebuilt when they differ.
+    /// Keeps the road profiles: each depends only on the seed, the class and the contact
+    /// length, and is made again only when none kept matches.
     fn reset(&mut self) {
         self.parameters = Parameters::default();
         self.damper_command = None;
@@ -96,9 +105,11 @@ impl Model for SeatFmu {
             let mut at_rest = Simulation::with_road(
                 effective(parameters, damper_command),
                 experiment.start_time,
-                self.road.clone(),
+                self.kept_road(&parameters),
             )?;
-            self.road = at_rest.road_profile().or(self.road.take());
+            if let Some(profile) = at_rest.road_profile() {
+                self.roads.keep(profile);
+            }
             read(&parameters, damper_command, &mut at_rest, variables, values);
             return Ok(());
         };
@@ -156,9 +167,11 @@ impl Model for SeatFmu {
         let simulation = Simulation::with_road(
             self.effective_parameters(),
             experiment.start_time,
-            self.road.clone(),
+            self.kept_road(&self.parameters),
         )?;
-        self.road = simulation.road_profile().or(self.road.take());
+        if let Some(profile) = simulation.road_profile() {
+            self.roads.keep(profile);
+        }
         self.simulation = Some(simulation);
         Ok(())
     }
@@ -302,7 +315,7 @@ impl Model for SeatFmu {
             parameters,
             damper_command,
             simulation: running.then_some(simulation),
-            road: None,
+            roads: RoadCache::default(),
         })
     }
 }

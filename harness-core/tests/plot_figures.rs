@@ -76,6 +76,7 @@ fn two_panel_figure() -> Figure {
                 log_y: true,
                 markers: vec![(2.5, "2.50 Hz".into()), (11.0, "11.0 Hz".into())],
                 x_range: None,
+                y_range: None,
                 x_ticks: Vec::new(),
             },
         ],
@@ -425,6 +426,7 @@ fn spectrum_chart(log_y: bool) -> Chart {
         log_y,
         markers: vec![(0.0, "DC".into()), (2.5, "2.50 Hz".into())],
         x_range: None,
+        y_range: None,
         x_ticks: Vec::new(),
     }
 }
@@ -720,4 +722,30 @@ fn the_panels_of_a_figure_line_up() {
     // Two data lines, then the legend's sample line.
     assert_eq!(ends.len(), 3, "{ends:?}");
     assert_eq!(ends[0], ends[1]);
+}
+
+/// Intervals are whiskers: one per point, drawn in black over the bars; a length that does
+/// not match the points is refused before anything is drawn, and the axis holds every
+/// whisker's ends.
+#[test]
+fn intervals_are_drawn_as_whiskers_and_checked() {
+    let bars = Series::bars("a", vec![(0.6, 1.4), (1.6, 2.4)], vec![1.0, 2.0]);
+    let chart = |series: Series| Chart {
+        title: "whiskers".into(),
+        x_label: "x (1)".into(),
+        y_label: "y (1)".into(),
+        series: vec![series],
+        ..Chart::default()
+    };
+    let figure = |series: Series| Figure {
+        charts: vec![chart(series)],
+        width: 600,
+        height: 400,
+    };
+    let plain = harness_core::plot::png_bytes(&figure(bars.clone())).unwrap();
+    let whiskered = bars.clone().with_intervals(vec![(0.5, 1.5), (1.0, 6.0)]);
+    let drawn = harness_core::plot::png_bytes(&figure(whiskered)).unwrap();
+    assert_ne!(plain, drawn);
+    let wrong = bars.with_intervals(vec![(0.5, 1.5)]);
+    assert!(harness_core::plot::validate(&figure(wrong)).is_err());
 }

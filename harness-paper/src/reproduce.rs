@@ -97,6 +97,7 @@ fn table_three_settings(settings: &ReproduceSettings, seed: u64) -> OptimizeSett
         axes: Vec::new(),
         constraints: Vec::new(),
         set: Vec::new(),
+        cases: Vec::new(),
         stop: 10.0,
         step: 0.002,
         threads: settings.threads,
@@ -335,10 +336,9 @@ pub fn reproduce(
                 fmu,
                 &system,
                 &crate::semi_active::SemiActiveSettings {
-                    population: settings.population,
-                    generations: settings.generations,
                     seed: settings.seeds.first().copied().unwrap_or(1),
                     threads: settings.threads,
+                    ..crate::semi_active::SemiActiveSettings::default()
                 },
                 out,
                 progress,

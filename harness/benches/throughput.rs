@@ -86,6 +86,7 @@ fn main() {
         axes: Vec::new(),
         experiment,
         fixed: Vec::new(),
+        cases: Vec::new(),
         constraints: Vec::new(),
         time_limit_s: None,
     };

@@ -117,8 +117,9 @@ fn optimize_on_a_system_says_what_is_wrong() {
     }
 }
 
-/// The report's semi-active section, with a small GA: every design, tuned on the design
-/// road and run on the six conditions, the tables and the figure.
+/// The report's semi-active section: every design, tuned on the design road's tuning samples
+/// and judged on the six conditions' own samples, the tables, the verdicts with their
+/// intervals and the figure.
 #[test]
 fn the_report_has_the_semi_active_section() {
     packed_fmu();
@@ -148,8 +149,8 @@ fn the_report_has_the_semi_active_section() {
     ] {
         assert_eq!(
             markdown.matches(design).count(),
-            3,
-            "{design} in the three tables"
+            4,
+            "{design} in the four tables"
         );
     }
     assert!(markdown.contains("Karnopp, M. J. Crosby and R. A. Harwood"));
@@ -160,7 +161,81 @@ fn the_report_has_the_semi_active_section() {
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     let designs = data["semi_active"]["designs"].as_array().unwrap();
     assert_eq!(designs.len(), 6);
+    let mut seeds = std::collections::HashSet::new();
     for design in designs {
-        assert_eq!(design["results"].as_array().unwrap().len(), 6);
+        let results = design["results"].as_array().unwrap();
+        assert_eq!(results.len(), 6);
+        for result in results {
+            let runs = result["runs"].as_array().unwrap();
+            assert_eq!(runs.len(), 10);
+            let a_w_z = &result["a_w_z"];
+            let (low, mean, high) = (
+                a_w_z["low95"].as_f64().unwrap(),
+                a_w_z["mean"].as_f64().unwrap(),
+                a_w_z["high95"].as_f64().unwrap(),
+            );
+            assert!(low < mean && mean < high, "{a_w_z}");
+            for run in runs {
+                seeds.insert(run["seed"].as_i64().unwrap());
+            }
+        }
     }
+    // Every condition on its own roads, none of them the tuning roads 1 and 2.
+    assert_eq!(seeds.len(), 60);
+    assert!(!seeds.contains(&1) && !seeds.contains(&2));
+    let change = &designs[2]["results"][5]["a_w_z_change_percent"];
+    assert!(change["low95"].as_f64().unwrap() <= change["high95"].as_f64().unwrap());
+    assert!(markdown.contains("(95 % CI"));
+}
+
+/// A design run in several cases (road seeds) is measured over all their samples together:
+/// its objective is the r.m.s. of the cases' own objectives (runs of one length), and its
+/// violation is that of the largest peak of any case.
+#[test]
+fn a_design_over_several_roads_pools_their_samples() {
+    use harness_core::optimize::design::OptimizeSettings;
+    use harness_core::optimize::objective::{DesignEvaluator, ObjectiveKind, PeakConstraint};
+    let fmu = harness_core::fmu::open(packed_fmu()).unwrap();
+    let settings = |cases: Vec<Vec<String>>| OptimizeSettings {
+        variables: vec!["c2=500:20000".into()],
+        population: 4,
+        generations: 0,
+        seed: 1,
+        stall: None,
+        objective: ObjectiveKind::Wk,
+        output: "seat_acceleration".into(),
+        axes: Vec::new(),
+        constraints: vec![PeakConstraint {
+            output: "seat_travel".into(),
+            limit: 0.001,
+        }],
+        set: vec!["model=half_car".into(), "road_class=5".into()],
+        cases,
+        stop: 2.0,
+        step: 0.002,
+        threads: 1,
+        no_check: true,
+        time_limit_s: None,
+        isolation: None,
+    };
+    let variables = settings(Vec::new()).variables().unwrap();
+    let measure = |cases: Vec<Vec<String>>| {
+        let spec = settings(cases).spec(&fmu).unwrap();
+        let mut evaluator = DesignEvaluator::new(&fmu, &spec, &variables).unwrap();
+        evaluator.measure(&[1500.0]).unwrap()
+    };
+    let first = measure(vec![vec!["seed=1".into()]]);
+    let second = measure(vec![vec!["seed=2".into()]]);
+    let both = measure(vec![vec!["seed=1".into()], vec!["seed=2".into()]]);
+    assert_ne!(first.objective, second.objective);
+    let pooled = ((first.objective.powi(2) + second.objective.powi(2)) / 2.0).sqrt();
+    assert!(
+        (both.objective - pooled).abs() <= 1e-12 * pooled,
+        "{both:?} {pooled}"
+    );
+    assert_eq!(both.violation, first.violation.max(second.violation));
+    // A case's setting is checked before any run.
+    assert!(settings(vec![vec!["no_such_variable=1".into()]])
+        .spec(&fmu)
+        .is_err());
 }

@@ -157,6 +157,42 @@ impl RoadProfile {
     }
 }
 
+/// The last few road profiles an instance made, the most recently used first. A design
+/// search that runs every design on several road samples (seeds), and an importer that
+/// runs a few seeds in turn, reuse them instead of making each again (a profile takes
+/// milliseconds to make, longer than a 10 s run of the half-car).
+#[derive(Debug, Clone, Default)]
+pub struct RoadCache {
+    profiles: Vec<std::sync::Arc<RoadProfile>>,
+}
+
+impl RoadCache {
+    /// How many profiles are kept (about 2 MiB each).
+    pub const CAPACITY: usize = 4;
+
+    /// The profile of `seed`, `road_class` and `contact_length`, if one is kept.
+    pub fn find(
+        &self,
+        seed: i32,
+        road_class: u8,
+        contact_length: f64,
+    ) -> Option<std::sync::Arc<RoadProfile>> {
+        self.profiles
+            .iter()
+            .find(|profile| profile.matches(seed, road_class, contact_length))
+            .cloned()
+    }
+
+    /// Keeps `profile` as the most recently used, dropping the least recently used beyond
+    /// [`RoadCache::CAPACITY`].
+    pub fn keep(&mut self, profile: std::sync::Arc<RoadProfile>) {
+        self.profiles
+            .retain(|kept| !std::sync::Arc::ptr_eq(kept, &profile));
+        self.profiles.insert(0, profile);
+        self.profiles.truncate(Self::CAPACITY);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -234,5 +270,32 @@ mod tests {
         assert!(
             (profile.evaluate(-3.0).0 - profile.evaluate(profile.length() - 3.0).0).abs() < 1e-12
         );
+    }
+
+    /// The cache hands back the profile it was given for the same seed, class and contact
+    /// length, keeps the four most recently used, and drops the oldest.
+    #[test]
+    fn the_cache_keeps_the_four_most_recently_used_profiles() {
+        use std::sync::Arc;
+        let mut cache = RoadCache::default();
+        let profiles: Vec<Arc<RoadProfile>> = (1..=5)
+            .map(|seed| Arc::new(RoadProfile::generate(seed, 3, 0.35)))
+            .collect();
+        for profile in &profiles[..4] {
+            cache.keep(profile.clone());
+        }
+        // Seed 1 used again: it becomes the most recent, and seed 2 the oldest.
+        cache.keep(cache.find(1, 3, 0.35).unwrap());
+        cache.keep(profiles[4].clone());
+        assert!(Arc::ptr_eq(&cache.find(1, 3, 0.35).unwrap(), &profiles[0]));
+        assert!(cache.find(2, 3, 0.35).is_none());
+        for seed in 3..=5 {
+            assert!(Arc::ptr_eq(
+                &cache.find(seed, 3, 0.35).unwrap(),
+                &profiles[seed as usize - 1]
+            ));
+        }
+        assert!(cache.find(3, 4, 0.35).is_none());
+        assert!(cache.find(3, 3, 0.30).is_none());
     }
 }

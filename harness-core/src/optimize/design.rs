@@ -46,6 +46,11 @@ pub struct OptimizeSettings {
     pub constraints: Vec<PeakConstraint>,
     /// Other parameters set in every run, NAME=VALUE each.
     pub set: Vec<String>,
+    /// The cases each design runs in, NAME=VALUE settings each after `set` (road seeds, say):
+    /// the objective pools every case's samples, the constraints take the largest peak.
+    /// Empty: one run per design.
+    #[serde(default)]
+    pub cases: Vec<Vec<String>>,
     /// Simulated time per evaluation, s.
     pub stop: f64,
     /// Communication step, s.
@@ -271,11 +276,19 @@ impl OptimizeSettings {
                 .setting(text)
                 .map_err(|reason| DesignError::Settings(format!("--set {text}: {reason}")))?;
         }
+        for text in self.cases.iter().flatten() {
+            system
+                .setting(text)
+                .map_err(|reason| DesignError::Settings(format!("a case's {text}: {reason}")))?;
+        }
         Ok(spec)
     }
 
     pub fn spec(&self, fmu: &Fmu) -> Result<ObjectiveSpec, DesignError> {
         let fixed = Assignment::parse_all(&fmu.info, &self.set)?;
+        for case in &self.cases {
+            Assignment::parse_all(&fmu.info, case)?;
+        }
         self.checked_spec(fixed, |name| {
             find_variable(&fmu.info, name)
                 .map(|_| ())
@@ -310,6 +323,7 @@ impl OptimizeSettings {
             axes: self.axes.clone(),
             experiment: Experiment::new(0.0, self.stop, self.step)?,
             fixed,
+            cases: self.cases.clone(),
             constraints: self.constraints.clone(),
             time_limit_s: self.time_limit_s,
         })

@@ -48,7 +48,7 @@ mod history;
 mod mutation;
 pub mod objective;
 mod options;
-mod random;
+pub(crate) mod random;
 mod ranking;
 mod sbx;
 mod selection;

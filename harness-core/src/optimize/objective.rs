@@ -106,6 +106,10 @@ pub struct ObjectiveSpec {
     /// Values set in every run besides the design variables (`--set`).
     #[serde(skip)]
     pub fixed: Vec<Assignment>,
+    /// The cases each design is run in, `NAME=VALUE` settings each (after the fixed values;
+    /// a road seed, say): the objective is measured over all their samples together, the
+    /// constraints on the largest peak of any. Empty: one run with the fixed values.
+    pub cases: Vec<Vec<String>>,
     pub constraints: Vec<PeakConstraint>,
     /// The longest wall-clock time one design's run may take, s.
     pub time_limit_s: Option<f64>,
@@ -191,9 +195,11 @@ pub struct DesignEvaluator<'a> {
     simulation: Box<dyn Simulation + 'a>,
     /// Each design variable's target, in the order of a design's values.
     design: Vec<Target>,
-    /// The spec's other values, then the design's (reused from design to design).
+    /// The spec's other values, then a case's, then the design's (reused from run to run).
     settings: Vec<Setting>,
     fixed: usize,
+    /// Each case's settings (one empty case when the spec has none).
+    cases: Vec<Vec<Setting>>,
     warnings: Vec<String>,
     spec: &'a ObjectiveSpec,
     filter: Option<WeightingFilter>,
@@ -298,6 +304,18 @@ impl<'a> DesignEvaluator<'a> {
             .map(|variable| simulation.target(variable.name()))
             .collect::<Result<Vec<_>, _>>()?;
         let recorded_count = simulation.recorded_names().len();
+        let mut cases = spec
+            .cases
+            .iter()
+            .map(|case| {
+                case.iter()
+                    .map(|text| simulation.parse_setting(text))
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        if cases.is_empty() {
+            cases.push(Vec::new());
+        }
         let rate = 1.0 / spec.experiment.step_size;
         let filter = match spec.kind {
             ObjectiveKind::Wk => Some(WeightingFilter::new(Weighting::Wk, rate)?),
@@ -321,6 +339,7 @@ impl<'a> DesignEvaluator<'a> {
             design,
             fixed: fixed.len(),
             settings: fixed,
+            cases,
             warnings: Vec::new(),
             spec,
             filter,
@@ -342,53 +361,64 @@ impl<'a> DesignEvaluator<'a> {
         std::mem::take(&mut self.warnings)
     }
 
-    /// Simulates the design `values` and measures its objective and constraint violation.
+    /// Simulates the design `values` in each case and measures its objective (over every
+    /// case's samples together) and constraint violation (on the largest peak of any case).
     pub fn measure(&mut self, values: &[f64]) -> Result<DesignMeasures, ObjectiveError> {
-        let mut weighting = self.filter.as_ref().map(WeightingFilter::stream);
-        let mut axis_streams: Vec<_> = self
-            .axis_filters
-            .iter()
-            .map(|(filter, _)| filter.stream())
-            .collect();
-        let mut axis_squares = vec![0.0; axis_streams.len()];
+        let mut axis_squares = vec![0.0; self.axis_filters.len()];
         let mut squares = 0.0;
         let mut samples = 0usize;
-        let peaks = &mut self.peaks;
-        peaks.iter_mut().for_each(|peak| *peak = 0.0);
-        let mut consume = |values: &[f64]| {
-            if axis_streams.is_empty() {
-                let value = match weighting.as_mut() {
-                    None => values[0],
-                    Some(stream) => stream.process(values[0]),
-                };
-                squares += value * value;
-            } else {
-                for ((stream, sum), value) in
-                    axis_streams.iter_mut().zip(&mut axis_squares).zip(values)
-                {
-                    let weighted = stream.process(*value);
-                    *sum += weighted * weighted;
+        self.peaks.iter_mut().for_each(|peak| *peak = 0.0);
+        let mut warnings = Vec::new();
+        for case in 0..self.cases.len() {
+            // Each run starts at rest, and so do its weighting filters.
+            let mut weighting = self.filter.as_ref().map(WeightingFilter::stream);
+            let mut axis_streams: Vec<_> = self
+                .axis_filters
+                .iter()
+                .map(|(filter, _)| filter.stream())
+                .collect();
+            let peaks = &mut self.peaks;
+            let mut consume = |values: &[f64]| {
+                if axis_streams.is_empty() {
+                    let value = match weighting.as_mut() {
+                        None => values[0],
+                        Some(stream) => stream.process(values[0]),
+                    };
+                    squares += value * value;
+                } else {
+                    for ((stream, sum), value) in
+                        axis_streams.iter_mut().zip(&mut axis_squares).zip(values)
+                    {
+                        let weighted = stream.process(*value);
+                        *sum += weighted * weighted;
+                    }
+                }
+                samples += 1;
+                for (peak, value) in peaks.iter_mut().zip(values) {
+                    *peak = peak.max(value.abs());
+                }
+            };
+            self.settings.truncate(self.fixed);
+            self.settings.extend(self.cases[case].iter().cloned());
+            self.settings.extend(
+                self.design
+                    .iter()
+                    .zip(values)
+                    .map(|(target, &value)| target.real(value)),
+            );
+            let outcome =
+                self.simulation
+                    .run(&self.settings, &self.spec.experiment, &mut |_, values| {
+                        consume(values);
+                        Ok(())
+                    })?;
+            for warning in outcome.warnings {
+                if !warnings.contains(&warning) {
+                    warnings.push(warning);
                 }
             }
-            samples += 1;
-            for (peak, value) in peaks.iter_mut().zip(values) {
-                *peak = peak.max(value.abs());
-            }
-        };
-        self.settings.truncate(self.fixed);
-        self.settings.extend(
-            self.design
-                .iter()
-                .zip(values)
-                .map(|(target, &value)| target.real(value)),
-        );
-        let outcome =
-            self.simulation
-                .run(&self.settings, &self.spec.experiment, &mut |_, values| {
-                    consume(values);
-                    Ok(())
-                })?;
-        self.warnings = outcome.warnings;
+        }
+        self.warnings = warnings;
         let count = samples.max(1) as f64;
         let factored: Vec<f64> = axis_squares
             .iter()

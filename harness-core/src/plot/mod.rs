@@ -40,6 +40,9 @@ pub struct Series {
     /// A reference level rather than data (a limit value, say): drawn black, dashed and
     /// thicker, so that it is not taken for one more curve.
     pub reference: bool,
+    /// An interval per point (a 95 % confidence interval, say), `(low, high)` in y, drawn as a
+    /// black whisker with caps at the point's x (a bar's centre). `None`: no whiskers.
+    pub intervals: Option<Vec<(f64, f64)>>,
 }
 
 impl Series {
@@ -50,6 +53,7 @@ impl Series {
             y,
             bars: None,
             reference: false,
+            intervals: None,
         }
     }
 
@@ -73,6 +77,15 @@ impl Series {
             y,
             bars: Some(bands),
             reference: false,
+            intervals: None,
+        }
+    }
+
+    /// The series with an interval `(low, high)` per point, drawn as whiskers.
+    pub fn with_intervals(self, intervals: Vec<(f64, f64)>) -> Self {
+        Series {
+            intervals: Some(intervals),
+            ..self
         }
     }
 }
@@ -93,6 +106,9 @@ pub struct Chart {
     /// The x range to show (panels of one figure sharing their frequency range, say);
     /// `None`: the data's and the markers'.
     pub x_range: Option<(f64, f64)>,
+    /// The y range to show (linear axes); a bar beyond it is drawn to its edge, and the
+    /// chart's title should say which are. `None`: the data's.
+    pub y_range: Option<(f64, f64)>,
     /// Tick marks at these x values with their labels, in place of the axis's own (the
     /// centre frequencies of one-third-octave bands, the names of categories). Every tick
     /// gets its mark; where labels would collide, a label is left out: first the powers of
@@ -256,16 +272,20 @@ pub fn validate(figure: &Figure) -> Result<(), PlotError> {
                     y_len: series.y.len(),
                 });
             }
-            if let Some(bars) = series
-                .bars
-                .as_ref()
-                .filter(|bars| bars.len() != series.y.len())
+            let extra_lengths = [
+                series.bars.as_ref().map(Vec::len),
+                series.intervals.as_ref().map(Vec::len),
+            ];
+            if let Some(length) = extra_lengths
+                .into_iter()
+                .flatten()
+                .find(|&length| length != series.y.len())
             {
                 return Err(PlotError::LengthMismatch {
                     chart: c,
                     series: s,
                     label: series.label.clone(),
-                    x_len: bars.len(),
+                    x_len: length,
                     y_len: series.y.len(),
                 });
             }

@@ -128,6 +128,15 @@ pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), Pl
             x_max = x_max.max(upper);
             y_min = y_min.min(y);
             y_max = y_max.max(y);
+            if let Some(&(low, high)) = s.intervals.as_ref().and_then(|all| all.get(index)) {
+                for end in [low, high]
+                    .into_iter()
+                    .filter(|&end| end.is_finite() && on_y(end))
+                {
+                    y_min = y_min.min(end);
+                    y_max = y_max.max(end);
+                }
+            }
         }
     }
     if !any_point {
@@ -155,6 +164,11 @@ pub(crate) fn chart_axes(index: usize, chart: &Chart) -> Result<(Axis, Axis), Pl
         lower < upper && on_x(*lower) && lower.is_finite() && upper.is_finite()
     }) {
         (x_min, x_max) = (lower, upper);
+    }
+    if let Some((lower, upper)) = chart.y_range.filter(|(lower, upper)| {
+        !chart.log_y && lower < upper && lower.is_finite() && upper.is_finite()
+    }) {
+        (y_min, y_max) = (lower, upper);
     }
     let x = Axis::tight(x_min, x_max, chart.log_x);
     let y = Axis::padded(y_min, y_max, chart.log_y, Y_PADDING);
@@ -466,12 +480,19 @@ where
                     x.holds(*lower) && x.holds(*upper) && y.holds(value)
                 })
                 .map(|((lower, upper), &value)| {
+                    // A bar beyond a chart's y range ends at its edge.
+                    let value = if y.log {
+                        value
+                    } else {
+                        value.clamp(y.lo, y.hi)
+                    };
                     // From zero where the axis holds it (a bar of a negative or zero value
                     // then points the right way), else from the bottom (a log axis).
                     let base = if y.holds(0.0) { 0.0 } else { y.lo };
                     Rectangle::new([(*lower, base), (*upper, value)], colour.mix(0.85).filled())
                 });
             ctx.draw_series(rectangles).map_err(draw_error)?;
+            draw_intervals(&mut ctx, series, &x, &y)?;
             continue;
         }
         for seg in segs {
@@ -496,6 +517,7 @@ where
                 }
             }
         }
+        draw_intervals(&mut ctx, series, &x, &y)?;
     }
 
     // Marker labels on top, on a light box, each in the first row where it overlaps no
@@ -545,6 +567,51 @@ where
             .map_err(draw_error)?;
     }
     Ok(y_pixels.start)
+}
+
+/// The whiskers of `series`'s intervals: a black vertical line from each interval's low to
+/// its high end at the point's x (clipped to the axis), with caps a quarter of a bar wide.
+fn draw_intervals<DB, X, Y>(
+    ctx: &mut ChartContext<DB, Cartesian2d<X, Y>>,
+    series: &Series,
+    x: &Axis,
+    y: &Axis,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    DB::ErrorType: 'static,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let Some(intervals) = &series.intervals else {
+        return Ok(());
+    };
+    let style = BLACK.stroke_width(1);
+    for (index, (&centre, &(low, high))) in series.x.iter().zip(intervals).enumerate() {
+        if !(x.holds(centre) && low.is_finite() && high.is_finite()) {
+            continue;
+        }
+        let (low, high) = (low.max(y.lo), high.min(y.hi));
+        if low > high {
+            continue;
+        }
+        ctx.draw_series(std::iter::once(PathElement::new(
+            vec![(centre, low), (centre, high)],
+            style,
+        )))
+        .map_err(draw_error)?;
+        if let Some(&(lower, upper)) = series.bars.as_ref().and_then(|bars| bars.get(index)) {
+            let half = 0.125 * (upper - lower);
+            for end in [low, high] {
+                ctx.draw_series(std::iter::once(PathElement::new(
+                    vec![(centre - half, end), (centre + half, end)],
+                    style,
+                )))
+                .map_err(draw_error)?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The chart's own x ticks of `layout`: a mark below the axis at each, and the labels that

@@ -295,6 +295,7 @@ impl DesignArguments {
             output,
             constraints: self.constraints.clone(),
             set: self.set.clone(),
+            cases: Vec::new(),
             stop: self.stop,
             step: self.step,
             threads: self.threads,
