@@ -49,6 +49,60 @@ pub enum ExpectedDesignError {
     Optimisation(String),
 }
 
+/// The objective of a design (k2, c2) of `model` on `spectrum`: the expected a_v, with the
+/// excess over `limits` as its violation.
+fn evaluate_design(
+    model: &PaperModel,
+    spectrum: &RoadSpectrum,
+    limits: DesignLimits,
+    values: &[f64],
+) -> Evaluation {
+    let terms = model.half_car.expect("checked by the caller");
+    let (k2, c2) = (values[0], values[1]);
+    match spectrum.response(&PaperModel { k2, c2, ..*model }) {
+        Some(response) => {
+            let violation = (3.0 * response.seat_travel_rms - limits.travel).max(0.0)
+                + (model.m2 * terms.g / k2 - limits.sag).max(0.0);
+            Evaluation::new(response.vibration_total_value(), violation)
+        }
+        None => Evaluation::new(f64::INFINITY, f64::INFINITY),
+    }
+}
+
+/// The objective is smooth but flat near its optimum: a compass search from `start`, down to
+/// a millionth of each range, settles it.
+fn polish(
+    model: &PaperModel,
+    spectrum: &RoadSpectrum,
+    limits: DesignLimits,
+    variables: &[harness_core::optimize::Variable],
+    start: &[f64],
+    initial_fraction: f64,
+) -> harness_core::optimize::compass::SearchResult {
+    let evaluate = |values: &[f64]| {
+        Ok::<_, std::convert::Infallible>(evaluate_design(model, spectrum, limits, values))
+    };
+    match compass_search(variables, start, initial_fraction, 1e-6, 2000, evaluate) {
+        Ok(result) => result,
+        Err(never) => match never {},
+    }
+}
+
+fn design_variables(
+    bounds: [&str; 2],
+) -> Result<Vec<harness_core::optimize::Variable>, ExpectedDesignError> {
+    bounds
+        .iter()
+        .map(|text| parse_variable(text))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|error| ExpectedDesignError::Optimisation(error.to_string()))
+}
+
+fn spectrum_of(model: &PaperModel, road_class: u8) -> Result<RoadSpectrum, ExpectedDesignError> {
+    let terms = model.half_car.ok_or(ExpectedDesignError::NotHalfCar)?;
+    RoadSpectrum::new(road_class, model.v, terms.lc).ok_or(ExpectedDesignError::NotHalfCar)
+}
+
 /// The GA over `bounds` (k2 and c2, as `name=low:high`) for `model` on `road_class` at its
 /// speed, one run per seed.
 pub fn design_on_expected_values(
@@ -59,18 +113,9 @@ pub fn design_on_expected_values(
     options: &GaOptions,
     seeds: &[u64],
 ) -> Result<Vec<ExpectedDesign>, ExpectedDesignError> {
-    let terms = model.half_car.ok_or(ExpectedDesignError::NotHalfCar)?;
-    let spectrum =
-        RoadSpectrum::new(road_class, model.v, terms.lc).ok_or(ExpectedDesignError::NotHalfCar)?;
-    let variables = bounds
-        .iter()
-        .map(|text| parse_variable(text))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|error| ExpectedDesignError::Optimisation(error.to_string()))?;
-    let designed = |k2: f64, c2: f64| PaperModel { k2, c2, ..*model };
-    let sag = |k2: f64| model.m2 * terms.g / k2;
-    let mut designs = Vec::new();
-    for &seed in seeds {
+    let spectrum = spectrum_of(model, road_class)?;
+    let variables = design_variables(bounds)?;
+    let design = |seed: u64| -> Result<ExpectedDesign, ExpectedDesignError> {
         let algorithm = GeneticAlgorithm::new(
             variables.clone(),
             GaOptions {
@@ -80,41 +125,82 @@ pub fn design_on_expected_values(
         )
         .map_err(|error| ExpectedDesignError::Optimisation(error.to_string()))?;
         let evaluate = |values: &[f64]| {
-            let (k2, c2) = (values[0], values[1]);
-            let evaluation = match spectrum.response(&designed(k2, c2)) {
-                Some(response) => {
-                    let violation = (3.0 * response.seat_travel_rms - limits.travel).max(0.0)
-                        + (sag(k2) - limits.sag).max(0.0);
-                    Evaluation::new(response.vibration_total_value(), violation)
-                }
-                None => Evaluation::new(f64::INFINITY, f64::INFINITY),
-            };
-            Ok::<_, std::convert::Infallible>(evaluation)
+            Ok::<_, std::convert::Infallible>(evaluate_design(model, &spectrum, limits, values))
         };
         let result: OptimizationResult = algorithm
             .run(&mut SerialEvaluator::new(evaluate))
             .map_err(|error| ExpectedDesignError::Optimisation(error.to_string()))?;
-        // The objective is smooth but flat near its optimum: a compass search from the GA's
-        // answer, down to a millionth of each range, settles it.
-        let polished = compass_search(&variables, &result.best_values, 0.01, 1e-6, 2000, evaluate)
-            .map_err(|never: std::convert::Infallible| match never {})?;
-        let evaluations = result.evaluations + polished.evaluations;
-        let result = OptimizationResult {
-            best_values: polished.best,
-            ..result
-        };
-        let (k2, c2) = (result.best_values[0], result.best_values[1]);
-        let response = spectrum
-            .response(&designed(k2, c2))
-            .ok_or(ExpectedDesignError::NotHalfCar)?;
-        designs.push(ExpectedDesign {
+        let polished = polish(
+            model,
+            &spectrum,
+            limits,
+            &variables,
+            &result.best_values,
+            0.01,
+        );
+        expected_design(
+            model,
+            &spectrum,
             seed,
-            k2,
-            c2,
-            response,
-            sag: sag(k2),
-            evaluations,
-        });
-    }
-    Ok(designs)
+            &polished.best,
+            result.evaluations + polished.evaluations,
+        )
+    };
+    // One thread per seed: each run is serial and deterministic, so the answers do not
+    // depend on the threads.
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = seeds
+            .iter()
+            .map(|&seed| scope.spawn(move || design(seed)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|handle| {
+                handle.join().unwrap_or_else(|_| {
+                    Err(ExpectedDesignError::Optimisation(
+                        "a GA thread panicked".into(),
+                    ))
+                })
+            })
+            .collect()
+    })
+}
+
+/// The design of `model` found by a compass search from `start` (k2, c2; a design found for
+/// another model, say), its first steps a tenth of each range.
+pub fn redesign_from(
+    model: &PaperModel,
+    road_class: u8,
+    bounds: [&str; 2],
+    limits: DesignLimits,
+    start: [f64; 2],
+) -> Result<ExpectedDesign, ExpectedDesignError> {
+    let spectrum = spectrum_of(model, road_class)?;
+    let variables = design_variables(bounds)?;
+    let polished = polish(model, &spectrum, limits, &variables, &start, 0.1);
+    expected_design(model, &spectrum, 0, &polished.best, polished.evaluations)
+}
+
+/// The expected response of `model` with the design `values` (k2, c2) on `spectrum`, as of a
+/// GA's `seed`.
+fn expected_design(
+    model: &PaperModel,
+    spectrum: &RoadSpectrum,
+    seed: u64,
+    values: &[f64],
+    evaluations: usize,
+) -> Result<ExpectedDesign, ExpectedDesignError> {
+    let terms = model.half_car.ok_or(ExpectedDesignError::NotHalfCar)?;
+    let (k2, c2) = (values[0], values[1]);
+    let response = spectrum
+        .response(&PaperModel { k2, c2, ..*model })
+        .ok_or(ExpectedDesignError::NotHalfCar)?;
+    Ok(ExpectedDesign {
+        seed,
+        k2,
+        c2,
+        response,
+        sag: model.m2 * terms.g / k2,
+        evaluations,
+    })
 }

@@ -59,6 +59,8 @@ pub struct ExpectedSection {
     pub guidance_table: String,
     /// The weight of each assumption on the guidance and the expected values (Markdown).
     pub sensitivity_table: String,
+    /// How far each assumption moves the design on expected values (Markdown).
+    pub design_sensitivity_table: String,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -125,6 +127,9 @@ pub fn expected_section(
     let classes = guidance(&table_two, &settings)?;
     harness_core::plot::save(&figure(&classes, &settings), &out.join("guidance"))?;
     let sensitivity = crate::sensitivity::sensitivity(&table_two, &settings)?;
+    let design_sensitivity = crate::design_sensitivity::design_sensitivity(
+        &table_two, road_class, bounds, limits, first,
+    )?;
     harness_core::plot::save(&sensitivity.figure(), &out.join("sensitivity"))?;
     let assumption = |name: &str, why: &str| Assumption {
         value: start(fmu, name),
@@ -153,6 +158,7 @@ pub fn expected_section(
         designs,
         guidance_table: markdown_table(&classes, &settings),
         sensitivity_table: sensitivity.markdown(),
+        design_sensitivity_table: design_sensitivity.markdown(),
     })
 }
 

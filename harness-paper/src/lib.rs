@@ -8,6 +8,7 @@
 //! - [`reproduce`]: study, GA, spectra and half-car into one typed [`report::Report`];
 //! - [`report`]: that report rendered to Markdown and to a self-contained HTML page.
 
+pub mod design_sensitivity;
 pub mod expected_design;
 pub mod expected_section;
 pub mod guidance;

@@ -50,9 +50,9 @@ pub const SPEEDS_KMH: [f64; 2] = [3.0, 5.0];
 pub const TUNING_SAMPLES: usize = 2;
 /// The road samples each design is judged on per road class and speed, none of them tuned on.
 pub const JUDGING_SAMPLES: usize = 10;
-/// The GA of each design: its population and generations (each answer then checked by a
-/// compass search). Each design has one to three variables; see the README for how close
-/// this comes to a GA ten times as long.
+/// The GA of each design: its population and generations. Each design has one or two
+/// variables, and each GA's answer is checked by a compass search from it (the report says
+/// whether that search found a better design).
 pub const POPULATION: usize = 16;
 pub const GENERATIONS: usize = 12;
 
@@ -141,6 +141,8 @@ pub struct DesignResult {
     pub feasible: bool,
     /// Its tuning objective: a_w,z pooled over the tuning samples, m/s².
     pub tuned_a_w_z: f64,
+    /// Whether the design is the compass search's, which improved on the GA's answer.
+    pub improved_by_the_compass_search: bool,
     pub results: Vec<ConditionResult>,
 }
 
@@ -312,17 +314,45 @@ fn road(road_class: u8, speed_kmh: f64, prefix: &str) -> Vec<String> {
     ]
 }
 
-fn tuned(report: &OptimizeReport) -> Vec<TunedValue> {
-    report
-        .result
-        .variables
-        .iter()
-        .zip(&report.result.best_values)
-        .map(|(variable, value)| TunedValue {
-            name: variable.name().to_string(),
-            value: *value,
-        })
-        .collect()
+/// A GA's answer: its design, or the compass search's where that search found a better one
+/// (within the limits, or nearer them).
+struct Answer {
+    tuned: Vec<TunedValue>,
+    objective: f64,
+    feasible: bool,
+    /// Whether the compass search's design replaced the GA's.
+    improved: bool,
+}
+
+fn answer(report: &OptimizeReport) -> Answer {
+    let result = &report.result;
+    let better = report.check.as_ref().filter(|check| {
+        check.best_violation < result.best_violation
+            || (check.best_violation <= result.best_violation
+                && check.best_objective < result.best_objective)
+    });
+    let (values, objective, violation) = match better {
+        Some(check) => (&check.best, check.best_objective, check.best_violation),
+        None => (
+            &result.best_values,
+            result.best_objective,
+            result.best_violation,
+        ),
+    };
+    Answer {
+        tuned: result
+            .variables
+            .iter()
+            .zip(values)
+            .map(|(variable, value)| TunedValue {
+                name: variable.name().to_string(),
+                value: *value,
+            })
+            .collect(),
+        objective,
+        feasible: violation <= 0.0,
+        improved: better.is_some(),
+    }
 }
 
 /// The seat's outputs that the runs are measured by.
@@ -526,6 +556,7 @@ struct Tuned {
     tuned: Vec<TunedValue>,
     feasible: bool,
     tuned_a_w_z: f64,
+    improved: bool,
     /// Its settings, bare names (passive) or `COMPONENT.NAME` (semi-active).
     settings: Vec<String>,
     semi_active: bool,
@@ -586,6 +617,7 @@ pub fn semi_active_section(
             .iter()
             .all(|run| run.travel <= TRAVEL_LIMIT),
         tuned_a_w_z: pooled(&table_two_tuning),
+        improved: false,
         settings: Vec::new(),
         semi_active: false,
     });
@@ -603,9 +635,10 @@ pub fn semi_active_section(
         optimize(fmu, &passive, |record| on_generation(record))?
     };
     progress.finished();
-    let best = tuned(&passive_report);
+    let best = answer(&passive_report);
     let value_of = |name: &str| {
-        best.iter()
+        best.tuned
+            .iter()
             .find(|value| value.name == name)
             .map_or(f64::NAN, |value| value.value)
     };
@@ -613,9 +646,10 @@ pub fn semi_active_section(
     designs.push(Tuned {
         name: "passive, GA's best".into(),
         source: String::new(),
-        tuned: best.clone(),
-        feasible: passive_report.result.feasible,
-        tuned_a_w_z: passive_report.result.best_objective,
+        tuned: best.tuned.clone(),
+        feasible: best.feasible,
+        tuned_a_w_z: best.objective,
+        improved: best.improved,
         settings: vec![format!("k2={spring:?}"), format!("c2={damping:?}")],
         semi_active: false,
     });
@@ -638,20 +672,21 @@ pub fn semi_active_section(
             optimize_system(system, &cosim_options, &ga, |record| on_generation(record))?
         };
         progress.finished();
-        let values = tuned(&report);
+        let best = answer(&report);
         let mut run = seat.clone();
         run.extend(fixed.iter().cloned());
         run.extend(
-            values
+            best.tuned
                 .iter()
                 .map(|value| format!("{}={:?}", value.name, value.value)),
         );
         designs.push(Tuned {
             name: format!("semi-active, {name}"),
             source: source.to_string(),
-            tuned: values,
-            feasible: report.result.feasible,
-            tuned_a_w_z: report.result.best_objective,
+            tuned: best.tuned,
+            feasible: best.feasible,
+            tuned_a_w_z: best.objective,
+            improved: best.improved,
             settings: run,
             semi_active: true,
         });
@@ -686,6 +721,7 @@ pub fn semi_active_section(
             tuned: design.tuned,
             feasible: design.feasible,
             tuned_a_w_z: design.tuned_a_w_z,
+            improved_by_the_compass_search: design.improved,
             results: conditions(&runs)?,
         });
     }
@@ -799,13 +835,13 @@ fn change_text(change: &MeanEstimate) -> String {
 /// The designs at the design condition.
 fn design_table(designs: &[DesignResult], road: &str, speed: f64) -> String {
     let mut table = String::from(
-        "| seat | tuned | a_w,z Wk (m/s²) | a_w,x Wd (m/s²) | A(8), 8 h (m/s²) | peak travel (mm) | runs over the travel limit | damper force r.m.s. (N) / largest peak (N) | a_w,z against the best passive seat |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| seat | tuned | a_w,z on its tuning roads (m/s²) | a_w,z Wk on the judging roads (m/s²) | a_w,x Wd (m/s²) | A(8), 8 h (m/s²) | peak travel (mm) | runs over the travel limit | damper force r.m.s. (N) / largest peak (N) | a_w,z against the best passive seat |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for design in designs {
         if let Some(result) = design.at(road, speed) {
             table.push_str(&format!(
-                "| {}{} | {} | {} | {} | {} | {} | {} of {} | {} / {:.0} | {} |\n",
+                "| {}{} | {} | {:.4}{} | {} | {} | {} | {} | {} of {} | {} / {:.0} | {} |\n",
                 design.name,
                 if design.feasible {
                     ""
@@ -813,6 +849,12 @@ fn design_table(designs: &[DesignResult], road: &str, speed: f64) -> String {
                     " (over the travel limit on its tuning roads)"
                 },
                 tuned_text(design),
+                design.tuned_a_w_z,
+                if design.improved_by_the_compass_search {
+                    " (the compass search's design, better than the GA's)"
+                } else {
+                    ""
+                },
                 plus_minus(&result.a_w_z, 1.0, 4),
                 plus_minus(&result.a_w_x, 1.0, 4),
                 plus_minus(&result.a8, 1.0, 4),
@@ -1272,6 +1314,7 @@ mod tests {
             tuned: Vec::new(),
             feasible: true,
             tuned_a_w_z: 0.0,
+            improved_by_the_compass_search: false,
             results,
         }
     }

@@ -131,8 +131,20 @@ fn value_of(model: &PaperModel, name: &str) -> f64 {
     }
 }
 
+/// `assumption`'s value in `model` and the ends of its range: (nominal, low, high); `None`
+/// for a model without the half-car.
+pub fn assumption_range(model: &PaperModel, assumption: &Assumption) -> Option<(f64, f64, f64)> {
+    model.half_car?;
+    let value = value_of(model, assumption.name);
+    let (low, high) = match assumption.range {
+        Range::Values(low, high) => (low, high),
+        Range::Factors(low, high) => (low * value, high * value),
+    };
+    Some((value, low, high))
+}
+
 /// `model` with assumption `name` set to `value` (kt and ct: both tyres by the same factor).
-fn with_value(model: &PaperModel, name: &str, value: f64) -> PaperModel {
+pub fn with_value(model: &PaperModel, name: &str, value: f64) -> PaperModel {
     let mut changed = *model;
     let terms = changed.half_car.as_mut().expect("checked by the caller");
     match name {
@@ -179,24 +191,39 @@ pub fn sensitivity(
         return Err(GuidanceError::NotHalfCar);
     }
     let nominal = answers(model, settings)?;
-    let mut swings = Vec::new();
-    for assumption in ASSUMPTIONS {
-        let value = value_of(model, assumption.name);
-        let (low, high) = match assumption.range {
-            Range::Values(low, high) => (low, high),
-            Range::Factors(low, high) => (low * value, high * value),
-        };
-        swings.push(Swing {
-            name: assumption.name.to_string(),
-            unit: assumption.unit.to_string(),
-            nominal: value,
-            low,
-            high,
-            reason: assumption.reason.to_string(),
-            at_low: answers(&with_value(model, assumption.name, low), settings)?,
-            at_high: answers(&with_value(model, assumption.name, high), settings)?,
-        });
-    }
+    // One thread per assumption: each answer is computed alone, so they do not depend on the
+    // threads.
+    let swings = std::thread::scope(|scope| {
+        let handles: Vec<_> = ASSUMPTIONS
+            .iter()
+            .map(|assumption| {
+                scope.spawn(move || -> Result<Swing, GuidanceError> {
+                    let (value, low, high) =
+                        assumption_range(model, assumption).ok_or(GuidanceError::NotHalfCar)?;
+                    Ok(Swing {
+                        name: assumption.name.to_string(),
+                        unit: assumption.unit.to_string(),
+                        nominal: value,
+                        low,
+                        high,
+                        reason: assumption.reason.to_string(),
+                        at_low: answers(&with_value(model, assumption.name, low), settings)?,
+                        at_high: answers(&with_value(model, assumption.name, high), settings)?,
+                    })
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|handle| {
+                handle.join().unwrap_or_else(|_| {
+                    Err(GuidanceError::Settings(
+                        "a sensitivity thread panicked".into(),
+                    ))
+                })
+            })
+            .collect::<Result<Vec<Swing>, GuidanceError>>()
+    })?;
     let warnings = warnings(&nominal, &swings);
     Ok(Sensitivity {
         hours: settings.hours,

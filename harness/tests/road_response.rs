@@ -423,3 +423,56 @@ fn the_weight_of_each_assumption_is_stated() {
         "{text}"
     );
 }
+
+/// The weight of each assumption on the seat's design: at each end of each range the design
+/// found again is at least as good there as the design as modelled (the search starts from
+/// it), and at the low end of Lc it agrees with a GA run from scratch on the changed machine
+/// (expected a_v within 0.1 %).
+#[test]
+fn the_design_found_again_at_each_assumption_end_is_the_optimum_there() {
+    use harness_core::optimize::GaOptions;
+    use harness_paper::design_sensitivity::design_sensitivity;
+    use harness_paper::expected_design::{design_on_expected_values, DesignLimits};
+    let model = half_car(5.0 / 3.6);
+    let bounds = ["k2=2000:50000", "c2=500:20000"];
+    let limits = DesignLimits {
+        travel: 0.025,
+        sag: 0.05,
+    };
+    let options = GaOptions {
+        population_size: 20,
+        generations: 40,
+        ..GaOptions::default()
+    };
+    let design = design_on_expected_values(&model, 5, bounds, limits, &options, &[1])
+        .unwrap()
+        .remove(0);
+    let sensitivity = design_sensitivity(&model, 5, bounds, limits, &design).unwrap();
+    assert_eq!(sensitivity.swings.len(), 5);
+    for swing in &sensitivity.swings {
+        for end in [&swing.at_low, &swing.at_high] {
+            eprintln!("{} at {}: {end:?}", swing.name, end.value);
+            assert!(
+                end.a_v <= end.modelled_design_a_v * (1.0 + 1e-12),
+                "{}: {end:?}",
+                swing.name
+            );
+        }
+    }
+    let lc = sensitivity
+        .swings
+        .iter()
+        .find(|swing| swing.name == "Lc")
+        .unwrap();
+    let changed = harness_paper::sensitivity::with_value(&model, "Lc", lc.at_low.value);
+    let fresh = design_on_expected_values(&changed, 5, bounds, limits, &options, &[2])
+        .unwrap()
+        .remove(0);
+    let fresh_a_v = fresh.response.vibration_total_value();
+    assert!(
+        (lc.at_low.a_v / fresh_a_v - 1.0).abs() < 1e-3,
+        "{} against {fresh_a_v}",
+        lc.at_low.a_v
+    );
+    assert!(sensitivity.markdown().contains("| Lc | low | 0.15 m |"));
+}
