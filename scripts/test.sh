@@ -20,9 +20,12 @@ else
     export SEAT_WIN64_TESTS=required
 fi
 cargo test --workspace --locked
-cargo build --release --locked -p harness
+# The fmpy tests run the harness of the test build above (the same code as the release build,
+# unoptimised: its traces are the same bits, and the 6-minute release link is saved; the
+# FMUs they load are the packed release libraries).
+cargo build --locked -p harness
 # The conftest fails the run on any skipped test (SEAT_ALLOW_SKIPS=1 lets them pass).
-.venv/bin/python -m pytest tests/fmpy -q -rs
+HARNESS_BIN="$PWD/target/debug/harness" .venv/bin/python -m pytest tests/fmpy -q -rs
 if [ "${SEAT_LINUX_ONLY:-0}" = 1 ]; then
     echo "test.sh: WIN64 LEFT OUT: SEAT_LINUX_ONLY=1 was set, so the win64 DLLs were neither" >&2
     echo "test.sh: built nor tested (tests/win64.rs passed without running). Unset it to test them." >&2
