@@ -12,7 +12,9 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::expected_design::{redesign_from, DesignLimits, ExpectedDesign, ExpectedDesignError};
+use crate::expected_design::{
+    expected_a_v, redesign_from, DesignLimits, ExpectedDesign, ExpectedDesignError,
+};
 use crate::model::PaperModel;
 use crate::sensitivity::{assumption_range, with_value, ASSUMPTIONS, WARNING_SHARE};
 
@@ -77,7 +79,7 @@ pub fn design_sensitivity(
                 k2: found.k2,
                 c2: found.c2,
                 a_v: found.response.vibration_total_value(),
-                modelled_design_a_v: a_v_of(&changed, road_class, design)?,
+                modelled_design_a_v: expected_a_v(&changed, road_class, design.k2, design.c2)?,
             })
         };
         Ok(DesignSwing {
@@ -89,22 +91,9 @@ pub fn design_sensitivity(
             at_high: at(high)?,
         })
     };
-    // One thread per assumption; each search is deterministic, whatever the threads.
-    let swings = std::thread::scope(|scope| {
-        let handles: Vec<_> = ASSUMPTIONS
-            .iter()
-            .map(|assumption| scope.spawn(move || swing(assumption)))
-            .collect();
-        handles
-            .into_iter()
-            .map(|handle| {
-                handle.join().unwrap_or_else(|_| {
-                    Err(ExpectedDesignError::Optimisation(
-                        "a search thread panicked".into(),
-                    ))
-                })
-            })
-            .collect::<Result<Vec<DesignSwing>, ExpectedDesignError>>()
+    // One thread per assumption; each search is deterministic.
+    let swings = crate::in_threads::one_thread_each(&ASSUMPTIONS, swing, || {
+        ExpectedDesignError::Optimisation("a search thread panicked".into())
     })?;
     let found = redesign_from(model, road_class, bounds, limits, [design.k2, design.c2])?;
     let again = DesignAtEnd {
@@ -123,25 +112,6 @@ pub fn design_sensitivity(
         swings,
         warnings,
     })
-}
-
-/// The expected a_v of `design` (k2, c2 unchanged) in `model`, m/s².
-fn a_v_of(
-    model: &PaperModel,
-    road_class: u8,
-    design: &ExpectedDesign,
-) -> Result<f64, ExpectedDesignError> {
-    let terms = model.half_car.ok_or(ExpectedDesignError::NotHalfCar)?;
-    let spectrum = crate::road_response::RoadSpectrum::new(road_class, model.v, terms.lc)
-        .ok_or(ExpectedDesignError::NotHalfCar)?;
-    spectrum
-        .response(&PaperModel {
-            k2: design.k2,
-            c2: design.c2,
-            ..*model
-        })
-        .map(|response| response.vibration_total_value())
-        .ok_or(ExpectedDesignError::NotHalfCar)
 }
 
 /// One value of a design (k2 or c2).

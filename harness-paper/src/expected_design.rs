@@ -146,24 +146,12 @@ pub fn design_on_expected_values(
             result.evaluations + polished.evaluations,
         )
     };
-    // One thread per seed: each run is serial and deterministic, so the answers do not
-    // depend on the threads.
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = seeds
-            .iter()
-            .map(|&seed| scope.spawn(move || design(seed)))
-            .collect();
-        handles
-            .into_iter()
-            .map(|handle| {
-                handle.join().unwrap_or_else(|_| {
-                    Err(ExpectedDesignError::Optimisation(
-                        "a GA thread panicked".into(),
-                    ))
-                })
-            })
-            .collect()
-    })
+    // One thread per seed: each run is serial and deterministic.
+    crate::in_threads::one_thread_each(
+        seeds,
+        |&seed| design(seed),
+        || ExpectedDesignError::Optimisation("a GA thread panicked".into()),
+    )
 }
 
 /// The design of `model` found by a compass search from `start` (k2, c2; a design found for
@@ -179,6 +167,19 @@ pub fn redesign_from(
     let variables = design_variables(bounds)?;
     let polished = polish(model, &spectrum, limits, &variables, &start, 0.1);
     expected_design(model, &spectrum, 0, &polished.best, polished.evaluations)
+}
+
+/// The expected a_v of `model` with the design `k2`, `c2` on `road_class` at its speed, m/s².
+pub fn expected_a_v(
+    model: &PaperModel,
+    road_class: u8,
+    k2: f64,
+    c2: f64,
+) -> Result<f64, ExpectedDesignError> {
+    let spectrum = spectrum_of(model, road_class)?;
+    Ok(expected_design(model, &spectrum, 0, &[k2, c2], 0)?
+        .response
+        .vibration_total_value())
 }
 
 /// The expected response of `model` with the design `values` (k2, c2) on `spectrum`, as of a

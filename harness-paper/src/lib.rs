@@ -12,6 +12,7 @@ pub mod design_sensitivity;
 pub mod expected_design;
 pub mod expected_section;
 pub mod guidance;
+pub mod in_threads;
 pub mod model;
 pub mod published;
 pub mod report;

@@ -191,39 +191,25 @@ pub fn sensitivity(
         return Err(GuidanceError::NotHalfCar);
     }
     let nominal = answers(model, settings)?;
-    // One thread per assumption: each answer is computed alone, so they do not depend on the
-    // threads.
-    let swings = std::thread::scope(|scope| {
-        let handles: Vec<_> = ASSUMPTIONS
-            .iter()
-            .map(|assumption| {
-                scope.spawn(move || -> Result<Swing, GuidanceError> {
-                    let (value, low, high) =
-                        assumption_range(model, assumption).ok_or(GuidanceError::NotHalfCar)?;
-                    Ok(Swing {
-                        name: assumption.name.to_string(),
-                        unit: assumption.unit.to_string(),
-                        nominal: value,
-                        low,
-                        high,
-                        reason: assumption.reason.to_string(),
-                        at_low: answers(&with_value(model, assumption.name, low), settings)?,
-                        at_high: answers(&with_value(model, assumption.name, high), settings)?,
-                    })
-                })
+    // One thread per assumption: each answer is computed alone.
+    let swings = crate::in_threads::one_thread_each(
+        &ASSUMPTIONS,
+        |assumption| -> Result<Swing, GuidanceError> {
+            let (value, low, high) =
+                assumption_range(model, assumption).ok_or(GuidanceError::NotHalfCar)?;
+            Ok(Swing {
+                name: assumption.name.to_string(),
+                unit: assumption.unit.to_string(),
+                nominal: value,
+                low,
+                high,
+                reason: assumption.reason.to_string(),
+                at_low: answers(&with_value(model, assumption.name, low), settings)?,
+                at_high: answers(&with_value(model, assumption.name, high), settings)?,
             })
-            .collect();
-        handles
-            .into_iter()
-            .map(|handle| {
-                handle.join().unwrap_or_else(|_| {
-                    Err(GuidanceError::Settings(
-                        "a sensitivity thread panicked".into(),
-                    ))
-                })
-            })
-            .collect::<Result<Vec<Swing>, GuidanceError>>()
-    })?;
+        },
+        || GuidanceError::Settings("a sensitivity thread panicked".into()),
+    )?;
     let warnings = warnings(&nominal, &swings);
     Ok(Sensitivity {
         hours: settings.hours,
