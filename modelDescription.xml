@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{f0acdd84-ee0c-5ebc-95ff-dedc71884554}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, sinusoidal plus random terrain forces, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{3177a108-8fce-5930-b2ac-bd0d0f7bd431}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1 (and roll phi1 in full_vehicle), suspended seat z2, sinusoidal terrain forces or an ISO 8608 road, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -47,6 +47,25 @@
       <Enumeration>
         <Item name="paper" value="1" description="The published model, eqs (4)-(11): frame on the seat, seat on the ground"/>
         <Item name="half_car" value="2" description="Frame on front and rear tyres over an ISO 8608 road, seat suspended on the frame"/>
+        <Item name="full_vehicle" value="3" description="Frame heaving, pitching and rolling on four tyres over two wheel tracks of an ISO 8608 road, seat suspended on the frame"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Tracks" description="How the left and right wheel tracks relate (full_vehicle)">
+      <Enumeration>
+        <Item name="isotropic" value="1" description="The coherence of an isotropic road between tracks bf apart (Dodds and Robson, 1973)"/>
+        <Item name="identical" value="2" description="Both tracks the same profile: coherence 1"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FrontAxle" description="How the front axle is carried (full_vehicle)">
+      <Enumeration>
+        <Item name="pivoting" value="1" description="Oscillating about a longitudinal pin: no roll moment, both front tyres carry the same force"/>
+        <Item name="rigid" value="2" description="Fixed to the frame"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SeatAxes" description="What the seat&apos;s x and y outputs report">
+      <Enumeration>
+        <Item name="tilting" value="1" description="What a seat-pad accelerometer on the tilting frame senses: gravity&apos;s components g theta1 and g phi1 included"/>
+        <Item name="inertial" value="2" description="The inertial acceleration alone"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="RoadClass" description="ISO 8608 road class (half_car)">
@@ -73,6 +92,7 @@
       <Ratings>
         <Rating variable="seat_acceleration" axis="z"/>
         <Rating variable="seat_acceleration_x" axis="x"/>
+        <Rating variable="seat_acceleration_y" axis="y"/>
       </Ratings>
     </Tool>
   </VendorAnnotations>
@@ -161,7 +181,7 @@
     <ScalarVariable name="rear_wheel_force" valueReference="27" description="Rear wheel excitation force Fr2 (half_car: the road term kt h + ct V h&apos;, not the tyre force)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="model" valueReference="28" description="Equations of motion: paper (published, default) or half_car" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model" valueReference="28" description="Equations of motion: paper (published, default), half_car or full_vehicle" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Model" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="road_class" valueReference="29" description="ISO 8608 road class of the half_car&apos;s road" causality="parameter" variability="fixed" initial="exact">
@@ -230,7 +250,7 @@
     <ScalarVariable name="hs" valueReference="50" description="Height of the seat above the frame&apos;s pitch axis, for the fore-aft axis (half_car)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="seat_acceleration_x" valueReference="51" description="Fore-aft seat acceleration from the frame&apos;s pitch, -hs theta1&apos;&apos; (half_car; 0 for the paper model)" causality="output" variability="continuous">
+    <ScalarVariable name="seat_acceleration_x" valueReference="51" description="Fore-aft seat acceleration from the frame&apos;s pitch, -hs theta1&apos;&apos;, plus g theta1 with seat_axes = tilting (half_car, full_vehicle; 0 for the paper model)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="c2_min" valueReference="52" description="Lowest damping coefficient the seat damper can be set to, the lower bound of c2_command (default: the lowest c2 of the paper&apos;s study)" causality="parameter" variability="tunable" initial="exact">
@@ -247,6 +267,81 @@
     </ScalarVariable>
     <ScalarVariable name="seat_damper_force" valueReference="56" description="Force of the seat damper on the seat, -c (z2&apos; - seat_mount_velocity), with the coefficient in use" causality="output" variability="continuous">
       <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="bf" valueReference="57" description="Front track width, between the front tyres&apos; centres (full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="br" valueReference="58" description="Rear track width, between the rear tyres&apos; centres (full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.5" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="I1_roll" valueReference="59" description="Roll moment of inertia of the harvester body (full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="170" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ys" valueReference="60" description="Seat mounting position left of the frame&apos;s centre line (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracks" valueReference="61" description="How the left and right wheel tracks relate: isotropic (default) or identical (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Tracks" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="s_free" valueReference="62" description="Seat travel either side of its static position before the end-stops (half_car, full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_stop" valueReference="63" description="Initial stiffness of the seat&apos;s end-stops, progressive beyond (0: no end-stops) (half_car, full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="200000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_stop" valueReference="64" description="Damping of the seat&apos;s end-stops while compressed (half_car, full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat_axes" valueReference="65" description="What the seat&apos;s x and y report: tilting (a seat-pad accelerometer on the tilting frame, gravity included; default) or inertial" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SeatAxes" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat_acceleration_y" valueReference="66" description="Lateral seat acceleration, to the left: -hs phi1&apos;&apos; from the frame&apos;s roll, plus g phi1 with seat_axes = tilting (full_vehicle; 0 otherwise)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_angle" valueReference="67" description="Frame roll angle phi1, the left side up positive (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate" valueReference="68" description="Frame roll rate phi1&apos; (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_acceleration" valueReference="69" description="Frame roll acceleration phi1&apos;&apos; (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_left_tyre_force" valueReference="70" description="Front left tyre force on the road, static load included, zero off the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_right_tyre_force" valueReference="71" description="Front right tyre force on the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_left_tyre_force" valueReference="72" description="Rear left tyre force on the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_right_tyre_force" valueReference="73" description="Rear right tyre force on the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_left_contact" valueReference="74" description="1 while the front left tyre presses on the road, 0 while it is off it (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_right_contact" valueReference="75" description="1 while the front right tyre presses on the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_left_contact" valueReference="76" description="1 while the rear left tyre presses on the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_right_contact" valueReference="77" description="1 while the rear right tyre presses on the road (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_right_road_height" valueReference="78" description="Road height under the front right tyre, on the right track (full_vehicle; front_road_height is the left track&apos;s)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_right_road_height" valueReference="79" description="Road height under the rear right tyre (full_vehicle)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat_end_stop_force" valueReference="80" description="Force of the seat&apos;s end-stops on the seat, up positive; zero inside the free stroke s_free (half_car, full_vehicle)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_axle" valueReference="81" description="How the front axle is carried: pivoting about a longitudinal pin (an oscillating axle; default) or rigid (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrontAxle" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -274,6 +369,21 @@
       <Unknown index="52" dependencies="55"/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies="55"/>
+      <Unknown index="67" dependencies="55"/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies="55"/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18"/>
@@ -302,6 +412,21 @@
       <Unknown index="52"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,8 +2,6 @@
 //! state as bytes. The C boundary, the state machine and the checks of every call are the
 //! layer's.
 
-use std::sync::Arc;
-
 use fmi2_export::state_bytes::{optional_real_at, push_optional_real, real_at};
 use fmi2_export::{
     CallError, Category, CheckedVariables, Experiment, Logger, MachineState, Model, ModelInfo,
@@ -35,14 +33,6 @@ impl SeatFmu {
     }
 
     /// The kept road profile of `parameters`'s seed, class and contact length, if any.
-    fn kept_road(&self, parameters: &Parameters) -> Option<Arc<crate::model::road::RoadProfile>> {
-        self.roads.find(
-            parameters.seed,
-            parameters.road_class,
-            parameters.tyre_contact_length,
-        )
-    }
-
     /// The parameter values as set (for the tests).
     pub fn parameters(&self) -> &Parameters {
         &self.parameters
@@ -105,9 +95,9 @@ impl Model for SeatFmu {
             let mut at_rest = Simulation::with_road(
                 effective(parameters, damper_command),
                 experiment.start_time,
-                self.kept_road(&parameters),
+                &self.roads,
             )?;
-            if let Some(profile) = at_rest.road_profile() {
+            for profile in at_rest.road_profiles() {
                 self.roads.keep(profile);
             }
             read(&parameters, damper_command, &mut at_rest, variables, values);
@@ -167,9 +157,9 @@ impl Model for SeatFmu {
         let simulation = Simulation::with_road(
             self.effective_parameters(),
             experiment.start_time,
-            self.kept_road(&self.parameters),
+            &self.roads,
         )?;
-        if let Some(profile) = simulation.road_profile() {
+        for profile in simulation.road_profiles() {
             self.roads.keep(profile);
         }
         self.simulation = Some(simulation);
@@ -355,7 +345,7 @@ fn value_of(
         Quantity::DamperCommand => damper_command.unwrap_or(parameters.seat_damping),
         Quantity::Time => simulation.time(),
         Quantity::Output(output) => simulation.output(output),
-        Quantity::Static(deflection) => deflection.value(simulation.static_deflections()),
+        Quantity::Static(deflection) => deflection.value(&simulation.static_deflections()),
     }
 }
 

@@ -32,8 +32,8 @@ const GUID_NAMESPACE: u128 = 0x5e2a7c1d_93b4_4f0e_a8d6_2c71f0b9e3a5;
 pub static INFO: ModelInfo<Quantity> = ModelInfo {
     model_name: MODEL_NAME,
     model_identifier: MODEL_IDENTIFIER,
-    description: "Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1, suspended seat z2, \
-                  sinusoidal plus random terrain forces, fixed-step RK4",
+    description: "Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1 (and roll phi1 in \
+                  full_vehicle), suspended seat z2, sinusoidal terrain forces or an ISO 8608 road, fixed-step RK4",
     version: env!("CARGO_PKG_VERSION"),
     generation_tool: concat!("seat-harvester-fmu ", env!("CARGO_PKG_VERSION")),
     guid_namespace: GUID_NAMESPACE,
@@ -53,6 +53,7 @@ pub static INFO: ModelInfo<Quantity> = ModelInfo {
         entries: &[
             &[("variable", "seat_acceleration"), ("axis", "z")],
             &[("variable", "seat_acceleration_x"), ("axis", "x")],
+            &[("variable", "seat_acceleration_y"), ("axis", "y")],
         ],
     }],
 };

@@ -24,6 +24,47 @@ pub const ENUMERATIONS: &[Enumeration] = &[
                 2,
                 "Frame on front and rear tyres over an ISO 8608 road, seat suspended on the frame",
             ),
+            (
+                "full_vehicle",
+                3,
+                "Frame heaving, pitching and rolling on four tyres over two wheel tracks of an ISO 8608 road, seat suspended on the frame",
+            ),
+        ],
+    },
+    Enumeration {
+        name: "Tracks",
+        description: "How the left and right wheel tracks relate (full_vehicle)",
+        items: &[
+            (
+                "isotropic",
+                1,
+                "The coherence of an isotropic road between tracks bf apart (Dodds and Robson, 1973)",
+            ),
+            ("identical", 2, "Both tracks the same profile: coherence 1"),
+        ],
+    },
+    Enumeration {
+        name: "FrontAxle",
+        description: "How the front axle is carried (full_vehicle)",
+        items: &[
+            (
+                "pivoting",
+                1,
+                "Oscillating about a longitudinal pin: no roll moment, both front tyres carry the same force",
+            ),
+            ("rigid", 2, "Fixed to the frame"),
+        ],
+    },
+    Enumeration {
+        name: "SeatAxes",
+        description: "What the seat's x and y outputs report",
+        items: &[
+            (
+                "tilting",
+                1,
+                "What a seat-pad accelerometer on the tilting frame senses: gravity's components g theta1 and g phi1 included",
+            ),
+            ("inertial", 2, "The inertial acceleration alone"),
         ],
     },
     Enumeration {
@@ -105,6 +146,8 @@ impl QuantityOfModel for Quantity {
                     | Output::FrameAcceleration
                     | Output::PitchAcceleration
                     | Output::SeatAccelerationX
+                    | Output::SeatAccelerationY
+                    | Output::RollAcceleration
                     | Output::SeatDamperForce
             )
         )
@@ -338,7 +381,7 @@ const OTHER_VARIABLES: &[(u32, Variable)] = &[
         Output::SeatAccelerationX,
         "seat_acceleration_x",
         "m/s2",
-        "Fore-aft seat acceleration from the frame's pitch, -hs theta1'' (half_car; 0 for the paper model)",
+        "Fore-aft seat acceleration from the frame's pitch, -hs theta1'', plus g theta1 with seat_axes = tilting (half_car, full_vehicle; 0 for the paper model)",
     ),
     (
         54,
@@ -365,6 +408,111 @@ const OTHER_VARIABLES: &[(u32, Variable)] = &[
         "seat_damper_force",
         "N",
         "Force of the seat damper on the seat, -c (z2' - seat_mount_velocity), with the coefficient in use",
+    ),
+    output(
+        66,
+        Output::SeatAccelerationY,
+        "seat_acceleration_y",
+        "m/s2",
+        "Lateral seat acceleration, to the left: -hs phi1'' from the frame's roll, plus g phi1 with seat_axes = tilting (full_vehicle; 0 otherwise)",
+    ),
+    output(
+        67,
+        Output::RollAngle,
+        "roll_angle",
+        "rad",
+        "Frame roll angle phi1, the left side up positive (full_vehicle)",
+    ),
+    output(
+        68,
+        Output::RollRate,
+        "roll_rate",
+        "rad/s",
+        "Frame roll rate phi1' (full_vehicle)",
+    ),
+    output(
+        69,
+        Output::RollAcceleration,
+        "roll_acceleration",
+        "rad/s2",
+        "Frame roll acceleration phi1'' (full_vehicle)",
+    ),
+    output(
+        70,
+        Output::FrontLeftTyreForce,
+        "front_left_tyre_force",
+        "N",
+        "Front left tyre force on the road, static load included, zero off the road (full_vehicle)",
+    ),
+    output(
+        71,
+        Output::FrontRightTyreForce,
+        "front_right_tyre_force",
+        "N",
+        "Front right tyre force on the road (full_vehicle)",
+    ),
+    output(
+        72,
+        Output::RearLeftTyreForce,
+        "rear_left_tyre_force",
+        "N",
+        "Rear left tyre force on the road (full_vehicle)",
+    ),
+    output(
+        73,
+        Output::RearRightTyreForce,
+        "rear_right_tyre_force",
+        "N",
+        "Rear right tyre force on the road (full_vehicle)",
+    ),
+    output(
+        74,
+        Output::FrontLeftContact,
+        "front_left_contact",
+        "1",
+        "1 while the front left tyre presses on the road, 0 while it is off it (full_vehicle)",
+    ),
+    output(
+        75,
+        Output::FrontRightContact,
+        "front_right_contact",
+        "1",
+        "1 while the front right tyre presses on the road (full_vehicle)",
+    ),
+    output(
+        76,
+        Output::RearLeftContact,
+        "rear_left_contact",
+        "1",
+        "1 while the rear left tyre presses on the road (full_vehicle)",
+    ),
+    output(
+        77,
+        Output::RearRightContact,
+        "rear_right_contact",
+        "1",
+        "1 while the rear right tyre presses on the road (full_vehicle)",
+    ),
+    output(
+        78,
+        Output::FrontRightRoadHeight,
+        "front_right_road_height",
+        "m",
+        "Road height under the front right tyre, on the right track (full_vehicle; front_road_height is the left track's)",
+    ),
+    output(
+        79,
+        Output::RearRightRoadHeight,
+        "rear_right_road_height",
+        "m",
+        "Road height under the rear right tyre (full_vehicle)",
+    ),
+    output(
+        80,
+        Output::SeatEndStopForce,
+        "seat_end_stop_force",
+        "N",
+        "Force of the seat's end-stops on the seat, up positive; zero inside the free stroke s_free (half_car, full_vehicle)",
     ),
     static_deflection(
         41,

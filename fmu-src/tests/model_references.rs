@@ -21,7 +21,7 @@ fn run_to(parameters: Parameters, stop_time: f64) -> Simulation {
 }
 
 fn state_vector(simulation: &Simulation) -> Vec<f64> {
-    let state = simulation.state();
+    let state = simulation.planar_state().unwrap();
     state
         .displacement
         .iter()

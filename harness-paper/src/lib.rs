@@ -11,6 +11,7 @@
 pub mod design_sensitivity;
 pub mod expected_design;
 pub mod expected_section;
+pub mod full_vehicle_response;
 pub mod guidance;
 pub mod in_threads;
 pub mod model;

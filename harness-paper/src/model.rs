@@ -45,6 +45,29 @@ pub struct HalfCarTerms {
     pub lc: f64,
     /// The ISO 8608 road class, 1 (A) to 8 (H).
     pub road_class: u8,
+    /// Whether the seat's x (and y) report what an accelerometer on the tilting frame
+    /// senses, gravity's component g·θ1 (g·φ1) included (`seat_axes = tilting`).
+    pub tilting: bool,
+    /// The full vehicle's roll terms, when `model = full_vehicle`.
+    pub roll: Option<RollTerms>,
+}
+
+/// What the full vehicle adds to the half-car: two wheel tracks, the frame's roll.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RollTerms {
+    /// Front and rear track widths, m.
+    pub bf: f64,
+    pub br: f64,
+    /// The frame's roll moment of inertia, kg·m².
+    pub i1_roll: f64,
+    /// The seat mounting's position left of the centre line, m.
+    pub ys: f64,
+    /// Whether both tracks are the same profile (`tracks = identical`); otherwise they have
+    /// an isotropic road's coherence.
+    pub identical_tracks: bool,
+    /// Whether the front axle pivots about a longitudinal pin (`front_axle = pivoting`): it
+    /// passes no roll moment.
+    pub front_pivots: bool,
 }
 
 impl PaperModel {
@@ -57,7 +80,20 @@ impl PaperModel {
                 .copied()
                 .or_else(|| info.variable(name)?.start.as_ref()?.parse().ok())
         };
-        let half_car = if value("model")? == 2.0 {
+        let model = value("model")?;
+        let roll = if model == 3.0 {
+            Some(RollTerms {
+                bf: value("bf")?,
+                br: value("br")?,
+                i1_roll: value("I1_roll")?,
+                ys: value("ys")?,
+                identical_tracks: value("tracks")? == 2.0,
+                front_pivots: value("front_axle")? == 1.0,
+            })
+        } else {
+            None
+        };
+        let half_car = if model == 2.0 || model == 3.0 {
             Some(HalfCarTerms {
                 kt1: value("kt1")?,
                 kt2: value("kt2")?,
@@ -70,6 +106,9 @@ impl PaperModel {
                 hs: value("hs")?,
                 lc: value("Lc")?,
                 road_class: value("road_class")? as u8,
+                // An FMU from before `seat_axes` reported the inertial x alone.
+                tilting: value("seat_axes").unwrap_or(2.0) == 1.0,
+                roll,
             })
         } else {
             None

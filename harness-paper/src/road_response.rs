@@ -42,10 +42,13 @@ pub struct RoadResponse {
     pub speed: f64,
     /// Unweighted r.m.s. of the seat's vertical acceleration, m/s².
     pub rms_z: f64,
-    /// Weighted r.m.s.: z with Wk, x with Wd (ISO 2631-1 seated), m/s².
+    /// Weighted r.m.s.: z with Wk, x and y with Wd (ISO 2631-1 seated), m/s² (y is zero
+    /// for the half-car, which does not roll).
     pub a_w_z: f64,
     pub a_w_x: f64,
-    /// R.m.s. of the tyres' dynamic forces (front, rear), N.
+    pub a_w_y: f64,
+    /// R.m.s. of the tyres' dynamic forces (front, rear; the full vehicle's: the tyre of
+    /// each axle likeliest to leave the road), N.
     pub tyre_force_rms: [f64; 2],
     /// The tyres' static loads, N.
     pub static_loads: [f64; 2],
@@ -57,16 +60,17 @@ pub struct RoadResponse {
 }
 
 impl RoadResponse {
-    /// The dominant k·a_w (health factors: 1.4 for x, 1 for z), m/s².
+    /// The dominant k·a_w (health factors: 1.4 for x and y, 1 for z), m/s².
     pub fn dominant_a_w(&self) -> f64 {
-        (1.4 * self.a_w_x).max(self.a_w_z)
+        (1.4 * self.a_w_x).max(1.4 * self.a_w_y).max(self.a_w_z)
     }
 
-    /// The vibration total value with the health factors, √((1.4·a_wx)² + a_wz²), m/s²: it
-    /// counts both axes, where the dominant one alone does not see the seat's suspension
-    /// when the fore-aft axis, which the suspension does not isolate, dominates.
+    /// The vibration total value with the health factors, √((1.4·a_wx)² + (1.4·a_wy)² +
+    /// a_wz²), m/s²: it counts every axis, where the dominant one alone does not see the
+    /// seat's suspension when a horizontal axis, which the suspension does not isolate,
+    /// dominates.
     pub fn vibration_total_value(&self) -> f64 {
-        (1.4 * self.a_w_x).hypot(self.a_w_z)
+        (1.4 * self.a_w_x).hypot(1.4 * self.a_w_y).hypot(self.a_w_z)
     }
 
     /// A(8) for `hours` a day of this ride, m/s².
@@ -78,7 +82,7 @@ impl RoadResponse {
     /// E[a⁴] = 3·a_w⁴, so VDV = (3·(k·a_w)⁴·T)^¼ (the larger of 1.4·x and z).
     pub fn vdv(&self, hours: f64) -> f64 {
         let duration = hours * 3600.0;
-        [1.4 * self.a_w_x, self.a_w_z]
+        [1.4 * self.a_w_x, 1.4 * self.a_w_y, self.a_w_z]
             .map(|a_w| (3.0 * a_w.powi(4) * duration).powf(0.25))
             .into_iter()
             .fold(0.0, f64::max)
@@ -99,6 +103,7 @@ impl RoadResponse {
             rms_z: self.rms_z * scale,
             a_w_z: self.a_w_z * scale,
             a_w_x: self.a_w_x * scale,
+            a_w_y: self.a_w_y * scale,
             seat_travel_rms: self.seat_travel_rms * scale,
             tyre_force_rms,
             contact_loss_probability: contact_loss_probabilities(self.static_loads, tyre_force_rms),
@@ -118,6 +123,8 @@ struct HalfCar {
     wheel_positions: [f64; 2],
     seat_position: f64,
     seat_height: f64,
+    /// g while the seat's x senses gravity's component g·θ1, zero otherwise, m/s².
+    sensed_gravity: f64,
     static_loads: [f64; 2],
 }
 
@@ -136,6 +143,7 @@ impl HalfCar {
             wheel_positions: [terms.l1, -terms.l2],
             seat_position: terms.ls,
             seat_height: terms.hs,
+            sensed_gravity: if terms.tilting { terms.g } else { 0.0 },
             static_loads: [
                 -terms.kt1 * frame_at(terms.l1),
                 -terms.kt2 * frame_at(-terms.l2),
@@ -168,14 +176,26 @@ pub struct RoadSpectrum {
 }
 
 #[derive(Debug, Clone, Copy)]
-struct SpectrumPoint {
-    omega: f64,
-    height_square: f64,
-    wk_square: f64,
-    wd_square: f64,
+pub(crate) struct SpectrumPoint {
+    pub omega: f64,
+    pub height_square: f64,
+    pub wk_square: f64,
+    pub wd_square: f64,
 }
 
 impl RoadSpectrum {
+    pub(crate) fn points(&self) -> &[SpectrumPoint] {
+        &self.points
+    }
+
+    pub fn road_class(&self) -> u8 {
+        self.road_class
+    }
+
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
     /// The spectrum of `road_class` at `speed` (m/s) for `contact_length` (m); `None` for a
     /// speed that is not positive.
     pub fn new(road_class: u8, speed: f64, contact_length: f64) -> Option<RoadSpectrum> {
@@ -215,6 +235,9 @@ impl RoadSpectrum {
     /// The expected response of the half-car `model` (its own speed and class aside: this
     /// spectrum's); `None` for the paper's model.
     pub fn response(&self, model: &PaperModel) -> Option<RoadResponse> {
+        if model.half_car?.roll.is_some() {
+            return crate::full_vehicle_response::response(self, model);
+        }
         let car = HalfCar::of(model)?;
         let delay = (car.wheel_positions[0] - car.wheel_positions[1]) / self.speed;
         let mut sums = [0.0f64; 6];
@@ -239,6 +262,7 @@ impl RoadSpectrum {
             rms_z,
             a_w_z,
             a_w_x,
+            a_w_y: 0.0,
             tyre_force_rms,
             static_loads: car.static_loads,
             contact_loss_probability,
@@ -249,7 +273,7 @@ impl RoadSpectrum {
 
 /// The probability that each tyre's Gaussian force, about its static load with r.m.s.
 /// `force_rms`, is below zero: Φ(−S/σ).
-fn contact_loss_probabilities(static_loads: [f64; 2], force_rms: [f64; 2]) -> [f64; 2] {
+pub(crate) fn contact_loss_probabilities(static_loads: [f64; 2], force_rms: [f64; 2]) -> [f64; 2] {
     std::array::from_fn(|wheel| {
         let sigma = force_rms[wheel];
         if sigma > 0.0 {
@@ -297,7 +321,7 @@ fn unit_height_response(car: &HalfCar, omega: f64, delay: f64) -> Option<Gains> 
     Some(Gains {
         seat_z: -q[2] * (omega * omega),
         seat_travel: q[2] - frame_at(car.seat_position),
-        seat_x: q[1] * (car.seat_height * omega * omega),
+        seat_x: q[1] * (car.seat_height * omega * omega + car.sensed_gravity),
         tyre_forces: [
             tyre(0) * (heights[0] - frame_at(l1)),
             tyre(1) * (heights[1] - frame_at(minus_l2)),

@@ -4,12 +4,18 @@
 //! carry each tyre's force as the static load S plus kt·(h − y) + ct·(V·h′ − ẏ), with y the
 //! frame's height over the wheel and h the road's. That sum T can turn negative on a rough
 //! road at speed: the tyre would pull the machine down. A real tyre leaves the road instead:
-//! its force is max(0, T). In the equations this is the linear model with, at each wheel,
-//! the pull it cannot exert, max(0, −T), added back to the road's force, which keeps every
-//! step that stays in contact the linear map it was.
+//! its force is max(0, T). Nor can it push across a gap: while its spring is not compressed
+//! (S + kt·(h − y) ≤ 0, the tyre above the road) its force is zero, whatever its damper
+//! would give (a tyre falling back fast onto the road would otherwise push from
+//! (ct/kt)·|δ̇| above it). This is a deflection-gated spring–damper, the unilateral
+//! Kelvin–Voigt contact law (Gilardi and Sharf, "Literature survey of contact dynamics
+//! modelling", Mechanism and Machine Theory 37 (2002) 1213–1239). In the equations it is
+//! the linear model with, at each wheel, the difference between the true force and T added
+//! back to the road's force, which keeps every step that stays in contact the linear map it
+//! was.
 
 use super::dynamics::{State, FRAME_DISPLACEMENT, PITCH_ANGLE};
-use super::excitation::WheelForces;
+use super::excitation::{WheelForces, WheelInput};
 use super::parameters::{ModelKind, Parameters};
 
 /// The tyres' coefficients, lever arms and static loads.
@@ -27,7 +33,7 @@ impl Contact {
     /// The half-car's tyres, with their static deflections (compression positive); `None`
     /// for the paper's model, whose forces act on a frame without tyres.
     pub fn new(parameters: &Parameters, static_deflections: [f64; 2]) -> Option<Contact> {
-        if parameters.model != ModelKind::HalfCar {
+        if parameters.model == ModelKind::Paper {
             return None;
         }
         let stiffness = [
@@ -63,26 +69,52 @@ impl Contact {
         })
     }
 
-    /// Each tyre's force, max(0, T), N.
-    pub fn tyre_forces(&self, state: &State, road: WheelForces) -> [f64; 2] {
-        self.linear_tyre_forces(state, road)
-            .map(|force| force.max(0.0))
+    /// The tyres' springs' forces S + kt·(h − y), N: positive while the tyre is compressed.
+    fn spring_forces(&self, state: &State, input: &WheelInput) -> [f64; 2] {
+        std::array::from_fn(|wheel| {
+            let position = self.positions[wheel];
+            let height =
+                state.displacement[FRAME_DISPLACEMENT] + position * state.displacement[PITCH_ANGLE];
+            self.static_loads[wheel] + input.spring_forces[wheel] - self.stiffness[wheel] * height
+        })
     }
 
-    /// Whether both tyres press on the road.
-    pub fn in_contact(&self, state: &State, road: WheelForces) -> bool {
-        self.linear_tyre_forces(state, road)
-            .iter()
-            .all(|&force| force > 0.0)
+    /// Each tyre's force, N: max(0, T) while its spring is compressed, zero otherwise.
+    pub fn tyre_forces(&self, state: &State, input: WheelInput) -> [f64; 2] {
+        let linear = self.linear_tyre_forces(state, input.forces);
+        let springs = self.spring_forces(state, &input);
+        std::array::from_fn(|wheel| {
+            if springs[wheel] > 0.0 {
+                linear[wheel].max(0.0)
+            } else {
+                0.0
+            }
+        })
     }
 
-    /// The forces the linear equations need for the tyres' true force max(0, T): the road's,
-    /// plus at each wheel the pull max(0, −T) the tyre cannot exert.
-    pub fn effective_forces(&self, state: &State, road: WheelForces) -> WheelForces {
-        let [front, rear] = self.linear_tyre_forces(state, road);
+    /// Whether both tyres press on the road: compressed, and with a positive force.
+    pub fn in_contact(&self, state: &State, input: WheelInput) -> bool {
+        let linear = self.linear_tyre_forces(state, input.forces);
+        let springs = self.spring_forces(state, &input);
+        (0..2).all(|wheel| linear[wheel] > 0.0 && springs[wheel] > 0.0)
+    }
+
+    /// The forces the linear equations need for the tyres' true forces: the road's, plus at
+    /// each wheel the true force less T (the pull max(0, −T) the tyre cannot exert while
+    /// compressed, −T while it is off the road).
+    pub fn effective_forces(&self, state: &State, input: WheelInput) -> WheelForces {
+        let [front, rear] = self.linear_tyre_forces(state, input.forces);
+        let springs = self.spring_forces(state, &input);
+        let correction = |linear: f64, spring: f64| {
+            if spring > 0.0 {
+                (-linear).max(0.0)
+            } else {
+                -linear
+            }
+        };
         WheelForces {
-            front: road.front + (-front).max(0.0),
-            rear: road.rear + (-rear).max(0.0),
+            front: input.forces.front + correction(front, springs[0]),
+            rear: input.forces.rear + correction(rear, springs[1]),
         }
     }
 }
@@ -120,5 +152,53 @@ impl AirborneSteps {
                 && self.longest[wheel] <= self.total[wheel]
                 && self.total[wheel] <= steps
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::half_car::static_deflections;
+    use crate::model::LinearSystem;
+
+    fn half_car() -> Contact {
+        let parameters = Parameters {
+            model: ModelKind::HalfCar,
+            ..Parameters::default()
+        };
+        let deflections = static_deflections(&parameters, &LinearSystem::new(&parameters));
+        Contact::new(&parameters, [deflections.front_tyre, deflections.rear_tyre]).unwrap()
+    }
+
+    /// A tyre falling fast onto a flat road, its spring still 10 mm short of the road: the
+    /// spring–damper sum kt·(−0.01) + ct·2 m/s would push with 1500 N, the tyre pushes with
+    /// nothing until it touches.
+    #[test]
+    fn a_tyre_above_the_road_pushes_with_nothing_however_fast_it_falls() {
+        let contact = half_car();
+        let parameters = Parameters::default();
+        let front_static = contact.static_loads[0] / contact.stiffness[0];
+        let mut state = State::default();
+        // The frame over the front tyre 10 mm above the unloaded tyre, falling at 2 m/s.
+        state.displacement[FRAME_DISPLACEMENT] = front_static + 0.01;
+        state.displacement[PITCH_ANGLE] = 0.0;
+        state.velocity[FRAME_DISPLACEMENT] = -2.0;
+        let road = WheelInput::default();
+        let linear = contact.linear_tyre_forces(&state, road.forces)[0];
+        let expected_linear = -parameters.front_tyre_stiffness * 0.01 + 1500.0 * 2.0;
+        assert!((linear - expected_linear).abs() < 1e-6, "{linear} N");
+        assert!(linear > 0.0);
+        assert_eq!(contact.tyre_forces(&state, road)[0], 0.0);
+        assert!(!contact.in_contact(&state, road));
+        // The linear equations are given the force that cancels T: the tyre's true force 0.
+        let effective = contact.effective_forces(&state, road);
+        assert!((effective.front + linear).abs() < 1e-9);
+        // 1 mm into the road it pushes with the whole sum.
+        state.displacement[FRAME_DISPLACEMENT] = front_static - 0.001;
+        let pushing = contact.tyre_forces(&state, road)[0];
+        let sum = contact.linear_tyre_forces(&state, road.forces)[0];
+        assert!(pushing > 0.0 && pushing == sum);
+        // At the static equilibrium both tyres press on the road.
+        assert!(contact.in_contact(&State::default(), road));
     }
 }

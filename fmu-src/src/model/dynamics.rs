@@ -59,6 +59,7 @@ pub struct LinearSystem {
     inverse_mass_stiffness: Matrix3<f64>,
     front_wheel_distance: f64,
     rear_wheel_distance: f64,
+    seat_position: f64,
 }
 
 impl LinearSystem {
@@ -73,7 +74,9 @@ impl LinearSystem {
                 paper_matrix(parameters.frame_damping, parameters.seat_damping),
                 paper_matrix(parameters.frame_stiffness, parameters.seat_stiffness),
             ),
-            ModelKind::HalfCar => (
+            // The full vehicle's heave and pitch with each axle's tyres taken together: what
+            // it is when nothing rolls.
+            ModelKind::HalfCar | ModelKind::FullVehicle => (
                 half_car_matrix(
                     parameters,
                     parameters.front_tyre_damping,
@@ -98,6 +101,7 @@ impl LinearSystem {
             inverse_mass,
             front_wheel_distance: parameters.front_wheel_distance,
             rear_wheel_distance: parameters.rear_wheel_distance,
+            seat_position: parameters.seat_position,
         }
     }
 
@@ -161,6 +165,24 @@ impl LinearSystem {
             velocity: state.velocity,
             acceleration: self.acceleration(state, forces),
         }
+    }
+
+    /// The derivative with, besides the wheel forces, a force `seat_force` (N, up on the
+    /// seat) between the seat and its mounting on the frame at ls (the end-stops'); the
+    /// frame feels the opposite. Zero gives [`LinearSystem::rate`] exactly.
+    pub fn rate_with_seat_force(
+        &self,
+        state: &State,
+        forces: WheelForces,
+        seat_force: f64,
+    ) -> StateRate {
+        let mut rate = self.rate(state, forces);
+        if seat_force != 0.0 {
+            let generalised =
+                Vector3::new(-seat_force, -self.seat_position * seat_force, seat_force);
+            rate.acceleration += self.inverse_mass * generalised;
+        }
+        rate
     }
 }
 

@@ -90,12 +90,31 @@ fn rotate((sine, cosine): (f64, f64), (rotation_sine, rotation_cosine): (f64, f6
 }
 
 /// The two wheel forces at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelForces {
     /// F_r1, front wheel, N.
     pub front: f64,
     /// F_r2, rear wheel, N.
     pub rear: f64,
+}
+
+/// What the excitation does at the wheels at one instant: the forces of the linear
+/// equations and, on a road, the tyre springs' part kt·h of them alone, N (zero for the
+/// paper's force excitation), which tells whether a tyre is compressed.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelInput {
+    pub forces: WheelForces,
+    pub spring_forces: [f64; 2],
+}
+
+impl WheelInput {
+    /// The input of a force excitation, which has no tyres.
+    pub fn of_forces(forces: WheelForces) -> WheelInput {
+        WheelInput {
+            forces,
+            spring_forces: [0.0, 0.0],
+        }
+    }
 }
 
 /// The terrain excitation of eqs (10)–(11).
@@ -384,9 +403,9 @@ pub struct RoadExcitation {
     stiffness: [f64; 2],
     damping: [f64; 2],
     solver_step: f64,
-    /// The last grid point whose forces were computed, and the forces there (the end of one
+    /// The last grid point whose inputs were computed, and the inputs there (the end of one
     /// step is the start of the next).
-    last_grid_forces: Option<(u64, WheelForces)>,
+    last_grid_input: Option<(u64, WheelInput)>,
 }
 
 impl RoadExcitation {
@@ -402,7 +421,7 @@ impl RoadExcitation {
             ],
             damping: [parameters.front_tyre_damping, parameters.rear_tyre_damping],
             solver_step: parameters.solver_step,
-            last_grid_forces: None,
+            last_grid_input: None,
         }
     }
 
@@ -410,26 +429,38 @@ impl RoadExcitation {
         self.start_time + count_as_real(interval) * self.solver_step
     }
 
+    /// The inputs at the grid point t0 + n·Δt (n = `interval`).
+    #[inline]
+    pub fn grid_input(&mut self, interval: u64) -> WheelInput {
+        match self.last_grid_input {
+            Some((last, input)) if last == interval => input,
+            _ => {
+                let input = self.input(self.grid_time(interval));
+                self.last_grid_input = Some((interval, input));
+                input
+            }
+        }
+    }
+
     /// The forces at the grid point t0 + n·Δt (n = `interval`).
     #[inline]
     pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
-        match self.last_grid_forces {
-            Some((last, forces)) if last == interval => forces,
-            _ => {
-                let forces = self.forces(self.grid_time(interval));
-                self.last_grid_forces = Some((interval, forces));
-                forces
-            }
-        }
+        self.grid_input(interval).forces
+    }
+
+    /// The inputs at the three RK4 stage instants of the grid step from t0 + n·Δt.
+    #[inline]
+    pub fn grid_stage_inputs(&mut self, interval: u64) -> [WheelInput; 3] {
+        let start = self.grid_input(interval);
+        let middle = self.input(self.grid_time(interval) + 0.5 * self.solver_step);
+        let end = self.grid_input(interval.saturating_add(1));
+        [start, middle, end]
     }
 
     /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt.
     #[inline]
     pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
-        let start = self.grid_forces(interval);
-        let middle = self.forces(self.grid_time(interval) + 0.5 * self.solver_step);
-        let end = self.grid_forces(interval.saturating_add(1));
-        [start, middle, end]
+        self.grid_stage_inputs(interval).map(|input| input.forces)
     }
 
     /// The tyres' stiffness forces kt·h on the road at t0, and their rates kt·V·h′: what the
@@ -467,14 +498,25 @@ impl RoadExcitation {
     }
 
     pub fn forces(&self, time: f64) -> WheelForces {
+        self.input(time).forces
+    }
+
+    /// The forces kt·h + ct·V·h′ at `time`, and their springs' part kt·h.
+    pub fn input(&self, time: f64) -> WheelInput {
         let front = self.speed * (time - self.start_time);
-        let force = |wheel: usize, distance: f64| {
+        let wheel = |wheel: usize, distance: f64| {
             let (height, slope) = self.profile.evaluate(distance);
-            self.stiffness[wheel] * height + self.damping[wheel] * self.speed * slope
+            let spring = self.stiffness[wheel] * height;
+            (spring + self.damping[wheel] * self.speed * slope, spring)
         };
-        WheelForces {
-            front: force(0, front),
-            rear: force(1, front - self.wheelbase),
+        let (front_force, front_spring) = wheel(0, front);
+        let (rear_force, rear_spring) = wheel(1, front - self.wheelbase);
+        WheelInput {
+            forces: WheelForces {
+                front: front_force,
+                rear: rear_force,
+            },
+            spring_forces: [front_spring, rear_spring],
         }
     }
 }
@@ -497,7 +539,7 @@ impl Excitation {
     pub fn new(parameters: &Parameters, start_time: f64, road: Option<Arc<RoadProfile>>) -> Self {
         match parameters.model {
             ModelKind::Paper => Excitation::Terrain(TerrainExcitation::new(parameters, start_time)),
-            ModelKind::HalfCar => {
+            ModelKind::HalfCar | ModelKind::FullVehicle => {
                 let (seed, class, contact) = (
                     parameters.seed,
                     parameters.road_class,
@@ -568,6 +610,28 @@ impl Excitation {
         }
     }
 
+    /// The inputs at the three RK4 stage instants of the grid step from t0 + n·Δt.
+    #[inline]
+    pub fn grid_stage_inputs(&mut self, interval: u64) -> [WheelInput; 3] {
+        match self {
+            Excitation::Terrain(terrain) => terrain
+                .grid_stage_forces(interval)
+                .map(WheelInput::of_forces),
+            Excitation::Road(road) => road.grid_stage_inputs(interval),
+        }
+    }
+
+    /// The inputs at the grid point t0 + n·Δt, or at `time` between grid points of
+    /// interval `interval`.
+    pub fn input_at(&mut self, time: f64, interval: u64, on_grid: bool) -> WheelInput {
+        match (self, on_grid) {
+            (Excitation::Road(road), true) => road.grid_input(interval),
+            (Excitation::Road(road), false) => road.input(time),
+            (excitation, true) => WheelInput::of_forces(excitation.grid_forces(interval)),
+            (excitation, false) => WheelInput::of_forces(excitation.forces(time, interval)),
+        }
+    }
+
     /// The forces of a partial step from the grid point `start` (interval `interval`).
     #[inline]
     pub fn stage_forces(
@@ -583,6 +647,26 @@ impl Excitation {
                 road.forces(start),
                 road.forces(start + 0.5 * step),
                 road.forces(end),
+            ],
+        }
+    }
+
+    /// The inputs of a partial step from the grid point `start` (interval `interval`).
+    pub fn stage_inputs(
+        &mut self,
+        start: f64,
+        end: f64,
+        step: f64,
+        interval: u64,
+    ) -> [WheelInput; 3] {
+        match self {
+            Excitation::Terrain(terrain) => terrain
+                .stage_forces(start, end, step, interval)
+                .map(WheelInput::of_forces),
+            Excitation::Road(road) => [
+                road.input(start),
+                road.input(start + 0.5 * step),
+                road.input(end),
             ],
         }
     }

@@ -4,11 +4,15 @@
 
 pub mod contact;
 pub mod dynamics;
+pub mod end_stops;
 pub mod excitation;
+pub mod full_vehicle;
 mod half_car;
 mod inverse_fft;
 pub mod outputs;
+pub mod parallel_tracks;
 pub mod parameters;
+pub mod planar;
 pub mod propagator;
 pub mod road;
 pub mod simulation;
@@ -20,7 +24,10 @@ pub use dynamics::{LinearSystem, State};
 pub use excitation::{Excitation, RoadExcitation, TerrainExcitation, WheelForces};
 pub use half_car::StaticDeflections;
 pub use outputs::{Output, Outputs};
-pub use parameters::{InvalidParameter, ModelKind, ParameterId, Parameters, ROAD_CLASSES};
+pub use parameters::{
+    FrontAxle, InvalidParameter, ModelKind, ParallelTracks, ParameterId, Parameters, SeatAxes,
+    ROAD_CLASSES,
+};
 pub use simulation::Simulation;
 pub use simulation_error::SimulationError;
 pub use snapshot::SnapshotError;

@@ -26,10 +26,25 @@ pub enum Output {
     SeatAccelerationX,
     SeatMountVelocity,
     SeatDamperForce,
+    SeatAccelerationY,
+    RollAngle,
+    RollRate,
+    RollAcceleration,
+    FrontLeftTyreForce,
+    FrontRightTyreForce,
+    RearLeftTyreForce,
+    RearRightTyreForce,
+    FrontLeftContact,
+    FrontRightContact,
+    RearLeftContact,
+    RearRightContact,
+    FrontRightRoadHeight,
+    RearRightRoadHeight,
+    SeatEndStopForce,
 }
 
 impl Output {
-    pub const ALL: [Output; 23] = [
+    pub const ALL: [Output; 38] = [
         Output::SeatAcceleration,
         Output::SeatDisplacement,
         Output::SeatVelocity,
@@ -53,6 +68,21 @@ impl Output {
         Output::SeatAccelerationX,
         Output::SeatMountVelocity,
         Output::SeatDamperForce,
+        Output::SeatAccelerationY,
+        Output::RollAngle,
+        Output::RollRate,
+        Output::RollAcceleration,
+        Output::FrontLeftTyreForce,
+        Output::FrontRightTyreForce,
+        Output::RearLeftTyreForce,
+        Output::RearRightTyreForce,
+        Output::FrontLeftContact,
+        Output::FrontRightContact,
+        Output::RearLeftContact,
+        Output::RearRightContact,
+        Output::FrontRightRoadHeight,
+        Output::RearRightRoadHeight,
+        Output::SeatEndStopForce,
     ];
 }
 
@@ -84,13 +114,44 @@ pub struct Outputs {
     /// The longest interval so far with the tyre off the road, s.
     pub front_longest_airborne_time: f64,
     pub rear_longest_airborne_time: f64,
-    /// The half-car seat's fore-aft acceleration from the frame's pitch, −hs·θ̈1, m/s².
+    /// The seat's fore-aft acceleration from the frame's pitch, −hs·θ̈1, and with
+    /// `seat_axes` tilting the gravity component g·θ1 (half_car, full_vehicle), m/s².
     pub seat_acceleration_x: f64,
     /// The velocity of the seat damper's lower end: the ground for the paper's model (0),
     /// the frame at the seat mounting, z1' + ls·θ1', for the half-car, m/s.
     pub seat_mount_velocity: f64,
     /// The seat damper's force on the seat, −c2·(z2' − the mounting's velocity), N.
     pub seat_damper_force: f64,
+    /// The seat's lateral acceleration (to the left) from the frame's roll, −hs·φ̈1, and with `seat_axes` tilting the gravity component g·φ1 (full_vehicle), m/s².
+    pub seat_acceleration_y: f64,
+    /// The frame's roll angle φ1, the left side up positive (full_vehicle), rad.
+    pub roll_angle: f64,
+    /// The frame's roll rate φ̇1 (full_vehicle), rad/s.
+    pub roll_rate: f64,
+    /// The frame's roll acceleration φ̈1 (full_vehicle), rad/s².
+    pub roll_acceleration: f64,
+    /// The front left tyre's force on the road, static load included, never negative (full_vehicle), N.
+    pub front_left_tyre_force: f64,
+    /// The front right tyre's force (full_vehicle), N.
+    pub front_right_tyre_force: f64,
+    /// The rear left tyre's force (full_vehicle), N.
+    pub rear_left_tyre_force: f64,
+    /// The rear right tyre's force (full_vehicle), N.
+    pub rear_right_tyre_force: f64,
+    /// 1 while the front left tyre presses on the road, 0 while it is off it (full_vehicle).
+    pub front_left_contact: f64,
+    /// 1 while the front right tyre presses on the road (full_vehicle).
+    pub front_right_contact: f64,
+    /// 1 while the rear left tyre presses on the road (full_vehicle).
+    pub rear_left_contact: f64,
+    /// 1 while the rear right tyre presses on the road (full_vehicle).
+    pub rear_right_contact: f64,
+    /// The road's height under the front right tyre, on the right track (full_vehicle; `front_road_height` is the left track's), m.
+    pub front_right_road_height: f64,
+    /// The road's height under the rear right tyre (full_vehicle), m.
+    pub rear_right_road_height: f64,
+    /// The end-stops' force on the seat, up positive: zero inside the free stroke (half_car, full_vehicle), N.
+    pub seat_end_stop_force: f64,
 }
 
 impl Outputs {
@@ -120,6 +181,21 @@ impl Outputs {
             seat_acceleration_x: value(Output::SeatAccelerationX),
             seat_mount_velocity: value(Output::SeatMountVelocity),
             seat_damper_force: value(Output::SeatDamperForce),
+            seat_acceleration_y: value(Output::SeatAccelerationY),
+            roll_angle: value(Output::RollAngle),
+            roll_rate: value(Output::RollRate),
+            roll_acceleration: value(Output::RollAcceleration),
+            front_left_tyre_force: value(Output::FrontLeftTyreForce),
+            front_right_tyre_force: value(Output::FrontRightTyreForce),
+            rear_left_tyre_force: value(Output::RearLeftTyreForce),
+            rear_right_tyre_force: value(Output::RearRightTyreForce),
+            front_left_contact: value(Output::FrontLeftContact),
+            front_right_contact: value(Output::FrontRightContact),
+            rear_left_contact: value(Output::RearLeftContact),
+            rear_right_contact: value(Output::RearRightContact),
+            front_right_road_height: value(Output::FrontRightRoadHeight),
+            rear_right_road_height: value(Output::RearRightRoadHeight),
+            seat_end_stop_force: value(Output::SeatEndStopForce),
         }
     }
 
@@ -148,6 +224,21 @@ impl Outputs {
             Output::SeatAccelerationX => self.seat_acceleration_x,
             Output::SeatMountVelocity => self.seat_mount_velocity,
             Output::SeatDamperForce => self.seat_damper_force,
+            Output::SeatAccelerationY => self.seat_acceleration_y,
+            Output::RollAngle => self.roll_angle,
+            Output::RollRate => self.roll_rate,
+            Output::RollAcceleration => self.roll_acceleration,
+            Output::FrontLeftTyreForce => self.front_left_tyre_force,
+            Output::FrontRightTyreForce => self.front_right_tyre_force,
+            Output::RearLeftTyreForce => self.rear_left_tyre_force,
+            Output::RearRightTyreForce => self.rear_right_tyre_force,
+            Output::FrontLeftContact => self.front_left_contact,
+            Output::FrontRightContact => self.front_right_contact,
+            Output::RearLeftContact => self.rear_left_contact,
+            Output::RearRightContact => self.rear_right_contact,
+            Output::FrontRightRoadHeight => self.front_right_road_height,
+            Output::RearRightRoadHeight => self.rear_right_road_height,
+            Output::SeatEndStopForce => self.seat_end_stop_force,
         }
     }
 }

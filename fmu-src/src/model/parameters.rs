@@ -16,6 +16,62 @@ pub enum ModelKind {
     Paper = 1,
     /// The frame on front and rear tyres over an ISO 8608 road, the seat suspended on the frame.
     HalfCar = 2,
+    /// The frame's heave, pitch and roll on four tyres over two wheel tracks of an ISO 8608
+    /// road, the seat suspended on the frame.
+    FullVehicle = 3,
+}
+
+impl ModelKind {
+    /// Whether the model runs on an ISO 8608 road (on tyres): all but the paper's.
+    pub fn runs_on_a_road(self) -> bool {
+        self != ModelKind::Paper
+    }
+}
+
+/// How the road's two wheel tracks relate (the full vehicle's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParallelTracks {
+    /// The coherence of an isotropic road between tracks a track width apart (the default).
+    Isotropic = 1,
+    /// Both tracks the same profile (a coherence of 1: no roll from the road).
+    Identical = 2,
+}
+
+/// How the full vehicle's front axle is carried.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FrontAxle {
+    /// Pivoting about a longitudinal pin at the frame's centre line (an oscillating axle,
+    /// as tractors' front axles and harvesters' steering axles are): it passes no roll
+    /// moment, so both its tyres carry the same force, and four tyres keep the ground where
+    /// a rigid frame would lift one (the default).
+    Pivoting = 1,
+    /// Fixed to the frame: both axles resist roll.
+    Rigid = 2,
+}
+
+impl ParameterValue for FrontAxle {
+    fn to_real(self) -> f64 {
+        f64::from(self as u8)
+    }
+
+    fn from_real(value: f64) -> Self {
+        if value == 2.0 {
+            FrontAxle::Rigid
+        } else {
+            FrontAxle::Pivoting
+        }
+    }
+}
+
+/// What the seat's horizontal axes report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SeatAxes {
+    /// What a seat-pad accelerometer fixed to the tilting frame senses: the inertial
+    /// acceleration plus the components of gravity along its tilted axes, g·θ1 and g·φ1
+    /// (the default).
+    Tilting = 1,
+    /// The inertial acceleration alone, −hs·θ̈1 and −hs·φ̈1.
+    Inertial = 2,
 }
 
 /// The ISO 8608 road classes A to H.
@@ -67,8 +123,38 @@ impl ParameterValue for ModelKind {
     fn from_real(value: f64) -> Self {
         if value == 1.0 {
             ModelKind::Paper
-        } else {
+        } else if value == 2.0 {
             ModelKind::HalfCar
+        } else {
+            ModelKind::FullVehicle
+        }
+    }
+}
+
+impl ParameterValue for ParallelTracks {
+    fn to_real(self) -> f64 {
+        f64::from(self as u8)
+    }
+
+    fn from_real(value: f64) -> Self {
+        if value == 2.0 {
+            ParallelTracks::Identical
+        } else {
+            ParallelTracks::Isotropic
+        }
+    }
+}
+
+impl ParameterValue for SeatAxes {
+    fn to_real(self) -> f64 {
+        f64::from(self as u8)
+    }
+
+    fn from_real(value: f64) -> Self {
+        if value == 2.0 {
+            SeatAxes::Inertial
+        } else {
+            SeatAxes::Tilting
         }
     }
 }
@@ -282,8 +368,8 @@ parameter_table! {
         "seed", 16, Integer, -, fixed, Integer { min: i32::MIN, max: i32::MAX },
         "Seed of the random terrain force (ChaCha20)";
     Model: model: ModelKind = ModelKind::Paper,
-        "model", 28, Enumeration("Model"), -, fixed, Integer { min: 1, max: 2 },
-        "Equations of motion: paper (published, default) or half_car";
+        "model", 28, Enumeration("Model"), -, fixed, Integer { min: 1, max: 3 },
+        "Equations of motion: paper (published, default), half_car or full_vehicle";
     RoadClass: road_class: u8 = 3,
         "road_class", 29, Enumeration("RoadClass"), -, fixed, Integer { min: 1, max: 8 },
         "ISO 8608 road class of the half_car's road";
@@ -320,6 +406,36 @@ parameter_table! {
     SeatDamperMaximum: seat_damper_maximum: f64 = 20_000.0,
         "c2_max", 53, Real, "N.s/m", tunable, NonNegative,
         "Highest damping coefficient the seat damper can be set to, the upper bound of c2_command (default: Table III's upper bound of c2)";
+    FrontTrackWidth: front_track_width: f64 = 1.5,
+        "bf", 57, Real, "m", fixed, Positive,
+        "Front track width, between the front tyres' centres (full_vehicle; assumed, see the README)";
+    RearTrackWidth: rear_track_width: f64 = 1.5,
+        "br", 58, Real, "m", fixed, Positive,
+        "Rear track width, between the rear tyres' centres (full_vehicle; assumed, see the README)";
+    FrameRollInertia: frame_roll_inertia: f64 = 170.0,
+        "I1_roll", 59, Real, "kg.m2", fixed, Positive,
+        "Roll moment of inertia of the harvester body (full_vehicle; assumed, see the README)";
+    SeatLateralPosition: seat_lateral_position: f64 = 0.0,
+        "ys", 60, Real, "m", fixed, Any,
+        "Seat mounting position left of the frame's centre line (full_vehicle)";
+    Tracks: tracks: ParallelTracks = ParallelTracks::Isotropic,
+        "tracks", 61, Enumeration("Tracks"), -, fixed, Integer { min: 1, max: 2 },
+        "How the left and right wheel tracks relate: isotropic (default) or identical (full_vehicle)";
+    SeatFreeStroke: seat_free_stroke: f64 = 0.05,
+        "s_free", 62, Real, "m", fixed, Positive,
+        "Seat travel either side of its static position before the end-stops (half_car, full_vehicle)";
+    EndStopStiffness: end_stop_stiffness: f64 = 200_000.0,
+        "k_stop", 63, Real, "N/m", fixed, NonNegative,
+        "Initial stiffness of the seat's end-stops, progressive beyond (0: no end-stops) (half_car, full_vehicle)";
+    EndStopDamping: end_stop_damping: f64 = 1_000.0,
+        "c_stop", 64, Real, "N.s/m", fixed, NonNegative,
+        "Damping of the seat's end-stops while compressed (half_car, full_vehicle)";
+    SeatAxes: seat_axes: SeatAxes = SeatAxes::Tilting,
+        "seat_axes", 65, Enumeration("SeatAxes"), -, fixed, Integer { min: 1, max: 2 },
+        "What the seat's x and y report: tilting (a seat-pad accelerometer on the tilting frame, gravity included; default) or inertial";
+    FrontAxleMounting: front_axle: FrontAxle = FrontAxle::Pivoting,
+        "front_axle", 81, Enumeration("FrontAxle"), -, fixed, Integer { min: 1, max: 2 },
+        "How the front axle is carried: pivoting about a longitudinal pin (an oscillating axle; default) or rigid (full_vehicle)";
 }
 
 impl fmt::Display for ParameterId {
@@ -436,8 +552,11 @@ mod tests {
             (ParameterId::SolverStep, 0.0),
             (ParameterId::Seed, 1.5),
             (ParameterId::Seed, 1e12),
-            (ParameterId::Model, 3.0),
+            (ParameterId::Model, 4.0),
             (ParameterId::Model, 1.5),
+            (ParameterId::Tracks, 3.0),
+            (ParameterId::SeatAxes, 0.0),
+            (ParameterId::SeatFreeStroke, 0.0),
             (ParameterId::RoadClass, 0.0),
             (ParameterId::RoadClass, 9.0),
             (ParameterId::FrontTyreStiffness, -1.0),
@@ -456,6 +575,7 @@ mod tests {
             let value = match parameter {
                 ParameterId::Model => 2.0,
                 ParameterId::RoadClass => 5.0,
+                ParameterId::Tracks | ParameterId::SeatAxes | ParameterId::FrontAxleMounting => 2.0,
                 _ => 1.0 + index as f64,
             };
             parameters.set(parameter, value).unwrap();

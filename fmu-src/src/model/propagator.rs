@@ -124,24 +124,28 @@ pub fn rk4_staged(
     forces: [WheelForces; 3],
     step: f64,
 ) -> State {
-    rk4_staged_by(system, state, forces, step, |_, forces| forces)
+    rk4_staged_by(system, state, forces, step, |_, forces| (forces, 0.0))
 }
 
-/// [`rk4_staged`] with each stage's forces adjusted to the stage's state by `adjust` (the
-/// tyres' loss of contact, see [`super::contact`]).
-pub fn rk4_staged_by(
+/// [`rk4_staged`] with each stage's forces made from the stage's input and state by
+/// `forces_of`: the wheel forces (the tyres' loss of contact, see [`super::contact`]) and a
+/// force between the seat and its mounting (the end-stops', see [`super::end_stops`]).
+pub fn rk4_staged_by<I: Copy>(
     system: &LinearSystem,
     state: State,
-    [start_forces, middle_forces, end_forces]: [WheelForces; 3],
+    [start_input, middle_input, end_input]: [I; 3],
     step: f64,
-    adjust: impl Fn(&State, WheelForces) -> WheelForces,
+    forces_of: impl Fn(&State, I) -> (WheelForces, f64),
 ) -> State {
     let half = 0.5 * step;
-    let rate = |state: &State, forces: WheelForces| system.rate(state, adjust(state, forces));
-    let rate1 = rate(&state, start_forces);
-    let rate2 = rate(&state.advanced(&rate1, half), middle_forces);
-    let rate3 = rate(&state.advanced(&rate2, half), middle_forces);
-    let rate4 = rate(&state.advanced(&rate3, step), end_forces);
+    let rate = |state: &State, input: I| {
+        let (forces, seat_force) = forces_of(state, input);
+        system.rate_with_seat_force(state, forces, seat_force)
+    };
+    let rate1 = rate(&state, start_input);
+    let rate2 = rate(&state.advanced(&rate1, half), middle_input);
+    let rate3 = rate(&state.advanced(&rate2, half), middle_input);
+    let rate4 = rate(&state.advanced(&rate3, step), end_input);
     let sixth = step / 6.0;
     State {
         displacement: state.displacement

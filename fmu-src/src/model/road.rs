@@ -67,6 +67,9 @@ pub struct RoadProfile {
     seed: i32,
     road_class: u8,
     contact_length: f64,
+    /// The distance (m) to the track this profile is the parallel, right-hand one of (see
+    /// [`RoadProfile::generate_right_track`]); `None` for the left (or only) track.
+    right_track_width: Option<f64>,
     heights: Vec<f64>,
     slopes: Vec<f64>,
 }
@@ -74,8 +77,40 @@ pub struct RoadProfile {
 impl RoadProfile {
     /// The profile of `seed` and `road_class` (1 to 8), enveloped over `contact_length` (m).
     pub fn generate(seed: i32, road_class: u8, contact_length: f64) -> RoadProfile {
+        RoadProfile::synthesise(seed, road_class, contact_length, None)
+    }
+
+    /// The track parallel to [`RoadProfile::generate`]'s, `track_width` (m) to its right, on
+    /// an isotropic road: each line of spatial frequency n is γ(n) times the left track's
+    /// line plus √(1 − γ²) times a line of independent phase (ChaCha20 stream 2 of the seed),
+    /// with γ the isotropic coherence of [`super::parallel_tracks::isotropic_coherence`]. So
+    /// the track has the same spectrum, and its cross-spectrum with the left one is γ times
+    /// it, in expectation.
+    pub fn generate_right_track(
+        seed: i32,
+        road_class: u8,
+        contact_length: f64,
+        track_width: f64,
+    ) -> RoadProfile {
+        RoadProfile::synthesise(seed, road_class, contact_length, Some(track_width))
+    }
+
+    fn synthesise(
+        seed: i32,
+        road_class: u8,
+        contact_length: f64,
+        right_track_width: Option<f64>,
+    ) -> RoadProfile {
         let mut generator = ChaCha20Rng::seed_from_u64(i64::from(seed) as u64);
         generator.set_stream(1);
+        let mut other_generator = right_track_width.map(|_| {
+            let mut other = ChaCha20Rng::seed_from_u64(i64::from(seed) as u64);
+            other.set_stream(2);
+            other
+        });
+        let draw_phase = |generator: &mut ChaCha20Rng| {
+            2.0 * std::f64::consts::PI * ((generator.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+        };
         let length = ROAD_POINTS as f64 * ROAD_SPACING;
         let line_spacing = 1.0 / length;
         let reference = class_value(road_class);
@@ -90,9 +125,8 @@ impl RoadProfile {
         {
             // One phase per line, drawn in order whether or not the line is used, so the
             // phases do not depend on the frequency range.
-            let phase = 2.0
-                * std::f64::consts::PI
-                * ((generator.next_u64() >> 11) as f64 / (1u64 << 53) as f64);
+            let phase = draw_phase(&mut generator);
+            let other_phase = other_generator.as_mut().map(draw_phase);
             let frequency = line as f64 * line_spacing;
             if frequency < SPATIAL_FREQUENCY_RANGE.0 || frequency > SPATIAL_FREQUENCY_RANGE.1 {
                 continue;
@@ -102,7 +136,19 @@ impl RoadProfile {
                 (2.0 * density * line_spacing).sqrt() * enveloping(frequency, contact_length);
             // libm's sine and cosine, the same on every platform (see excitation.rs).
             let (sine, cosine) = libm::sincos(phase);
-            *height = Complex64::new(amplitude * cosine, amplitude * sine);
+            *height = match (right_track_width, other_phase) {
+                (Some(track_width), Some(other_phase)) => {
+                    let coherence =
+                        super::parallel_tracks::isotropic_coherence(frequency, track_width);
+                    let independent = libm::sqrt(1.0 - coherence * coherence);
+                    let (other_sine, other_cosine) = libm::sincos(other_phase);
+                    Complex64::new(
+                        amplitude * (coherence * cosine + independent * other_cosine),
+                        amplitude * (coherence * sine + independent * other_sine),
+                    )
+                }
+                _ => Complex64::new(amplitude * cosine, amplitude * sine),
+            };
             *slope = *height * Complex64::new(0.0, 2.0 * std::f64::consts::PI * frequency);
         }
         super::inverse_fft::inverse_in_place(&mut height_spectrum);
@@ -111,12 +157,32 @@ impl RoadProfile {
             seed,
             road_class,
             contact_length,
+            right_track_width,
             heights: height_spectrum.iter().map(|value| value.re).collect(),
             slopes: slope_spectrum.iter().map(|value| value.re).collect(),
         }
     }
 
+    /// Whether this is the (left) profile of `seed`, `road_class` and `contact_length`.
     pub fn matches(&self, seed: i32, road_class: u8, contact_length: f64) -> bool {
+        self.right_track_width.is_none() && self.has_road(seed, road_class, contact_length)
+    }
+
+    /// Whether this is the right track `track_width` (m) from the profile of `seed`,
+    /// `road_class` and `contact_length`.
+    pub fn matches_right_track(
+        &self,
+        seed: i32,
+        road_class: u8,
+        contact_length: f64,
+        track_width: f64,
+    ) -> bool {
+        self.right_track_width
+            .is_some_and(|width| width.to_bits() == track_width.to_bits())
+            && self.has_road(seed, road_class, contact_length)
+    }
+
+    fn has_road(&self, seed: i32, road_class: u8, contact_length: f64) -> bool {
         self.seed == seed
             && self.road_class == road_class
             && self.contact_length.to_bits() == contact_length.to_bits()
@@ -169,6 +235,23 @@ pub struct RoadCache {
 impl RoadCache {
     /// How many profiles are kept (about 2 MiB each).
     pub const CAPACITY: usize = 4;
+
+    /// The right track `track_width` (m) from the profile of `seed`, `road_class` and
+    /// `contact_length`, if one is kept.
+    pub fn find_right_track(
+        &self,
+        seed: i32,
+        road_class: u8,
+        contact_length: f64,
+        track_width: f64,
+    ) -> Option<std::sync::Arc<RoadProfile>> {
+        self.profiles
+            .iter()
+            .find(|profile| {
+                profile.matches_right_track(seed, road_class, contact_length, track_width)
+            })
+            .cloned()
+    }
 
     /// The profile of `seed`, `road_class` and `contact_length`, if one is kept.
     pub fn find(
@@ -297,5 +380,70 @@ mod tests {
         }
         assert!(cache.find(3, 4, 0.35).is_none());
         assert!(cache.find(3, 3, 0.30).is_none());
+    }
+
+    /// The right track has the left one's spectrum, and their cross-spectrum is the
+    /// isotropic coherence times it: in bands of lines, mean(R·L̄)/mean(|L|²) is the band's
+    /// mean coherence, and mean(|R|²)/mean(|L|²) is 1, within four standard deviations of
+    /// the random phases' scatter.
+    #[test]
+    fn the_right_track_has_the_isotropic_coherence_with_the_left_one() {
+        let width = 1.5;
+        let left = RoadProfile::generate(12, 5, 0.25);
+        let right = RoadProfile::generate_right_track(12, 5, 0.25, width);
+        assert_eq!(
+            right,
+            RoadProfile::generate_right_track(12, 5, 0.25, width),
+            "reproducible"
+        );
+        assert!(right.matches_right_track(12, 5, 0.25, width) && !right.matches(12, 5, 0.25));
+        let spectrum = |profile: &RoadProfile| {
+            let mut values: Vec<Complex64> = profile
+                .grid_heights()
+                .iter()
+                .map(|&height| Complex64::new(height, 0.0))
+                .collect();
+            rustfft::FftPlanner::new()
+                .plan_fft_forward(ROAD_POINTS)
+                .process(&mut values);
+            values
+        };
+        let (left, right) = (spectrum(&left), spectrum(&right));
+        let length = ROAD_POINTS as f64 * ROAD_SPACING;
+        let mut bands = 0;
+        let mut band_start = 0.011;
+        while band_start < 3.0 {
+            let band_end = band_start * 1.5;
+            let lines: Vec<usize> = ((band_start * length).ceil() as usize
+                ..(band_end * length).ceil() as usize)
+                .collect();
+            let count = lines.len() as f64;
+            let (mut cross, mut left_power, mut right_power, mut coherence) = (0.0, 0.0, 0.0, 0.0);
+            let mut independence = 0.0;
+            for &line in &lines {
+                let frequency = line as f64 / length;
+                let gamma = super::super::parallel_tracks::isotropic_coherence(frequency, width);
+                cross += (right[line] * left[line].conj()).re;
+                left_power += left[line].norm_sqr();
+                right_power += right[line].norm_sqr();
+                coherence += gamma;
+                independence += (1.0 - gamma * gamma).sqrt();
+            }
+            let (measured, expected) = (cross / left_power, coherence / count);
+            // The scatter of a mean of s·cos(uniform phase) over the band's lines.
+            let scatter = (independence / count) / (2.0 * count).sqrt();
+            assert!(
+                (measured - expected).abs() < 4.0 * scatter + 1e-12,
+                "{band_start:.3}-{band_end:.3} cycles/m: {measured:.4} against {expected:.4}"
+            );
+            let power = right_power / left_power;
+            assert!(
+                (power - 1.0).abs() < 8.0 * scatter + 1e-12,
+                "{band_start:.3} cycles/m: power ratio {power:.4}"
+            );
+            bands += 1;
+            band_start = band_end;
+        }
+        assert!(bands > 10);
     }
 }

@@ -1,26 +1,89 @@
 //! A byte encoding of a [`Simulation`], for FMI's serialized FMU state.
 //!
 //! Layout (little-endian): the 8-byte tag, every parameter in table order as f64, the
-//! start time, the step count (u64), the grid state (6 × f64), the current instant and the
-//! state there (7 × f64), and the tyres' steps off the road: total, current and longest
-//! interval, front then rear (6 × u64). The random sequence and the matrices are rebuilt from the
+//! start time, the step count (u64), the grid state (6 × f64; 8 for the full vehicle), the
+//! current instant and the state there (7 × f64; 9), and the tyres' steps off the road:
+//! total, current and longest interval, front then rear axle (6 × u64). The random sequence and the matrices are rebuilt from the
 //! parameters, so a restored run continues bit for bit as the original would. Decoding
 //! replays nothing (the random sequence seeks to any step count at once) and refuses bytes
 //! that are not the state of a run: parameters out of their domains, non-finite numbers, a
 //! time that does not follow from the start time and the step count.
 
-use nalgebra::Vector3;
+use nalgebra::{Vector3, Vector4};
 
 use super::contact::AirborneSteps;
 use super::dynamics::State;
+use super::full_vehicle::dynamics::FullState;
 use super::parameters::{ParameterId, Parameters};
-use super::simulation::Simulation;
 use super::simulation_error::{number, SimulationError};
 use super::time_grid::{count_as_real, resolves_step, time_tolerance};
 
-/// The tag, with the layout's version (04: the tyres' counts off the road joined).
-const TAG: &[u8; 8] = b"SEATHV04";
-const ENCODED_LENGTH: usize = 8 + 8 * ParameterId::ALL.len() + 8 + 8 + 6 * 8 + 8 + 6 * 8 + 6 * 8;
+/// The tag of the paper's model and the half-car, with the layout's version (05: the
+/// parameters of the full vehicle, the end-stops and the seat's axes joined).
+pub(super) const PLANAR_TAG: &[u8; 8] = b"SEATHV05";
+/// The tag of the full vehicle, whose states have four coordinates.
+pub(super) const FULL_VEHICLE_TAG: &[u8; 8] = b"SEATFV01";
+
+/// A state as the reals of a snapshot: its displacements, then its velocities.
+pub(super) trait SnapshotState: Copy + PartialEq + std::fmt::Debug {
+    /// The number of reals.
+    const REALS: usize;
+    fn reals(&self) -> Vec<f64>;
+    /// The state of [`SnapshotState::REALS`] reals.
+    fn from_reals(reals: &[f64]) -> Self;
+    fn is_finite(&self) -> bool;
+}
+
+impl SnapshotState for State {
+    const REALS: usize = 6;
+
+    fn reals(&self) -> Vec<f64> {
+        self.displacement
+            .iter()
+            .chain(self.velocity.iter())
+            .copied()
+            .collect()
+    }
+
+    fn from_reals(reals: &[f64]) -> Self {
+        State {
+            displacement: Vector3::new(reals[0], reals[1], reals[2]),
+            velocity: Vector3::new(reals[3], reals[4], reals[5]),
+        }
+    }
+
+    fn is_finite(&self) -> bool {
+        State::is_finite(self)
+    }
+}
+
+impl SnapshotState for FullState {
+    const REALS: usize = 8;
+
+    fn reals(&self) -> Vec<f64> {
+        self.displacement
+            .iter()
+            .chain(self.velocity.iter())
+            .copied()
+            .collect()
+    }
+
+    fn from_reals(reals: &[f64]) -> Self {
+        FullState {
+            displacement: Vector4::new(reals[0], reals[1], reals[2], reals[3]),
+            velocity: Vector4::new(reals[4], reals[5], reals[6], reals[7]),
+        }
+    }
+
+    fn is_finite(&self) -> bool {
+        FullState::is_finite(self)
+    }
+}
+
+/// The length of a snapshot whose states are `S`.
+pub(super) fn encoded_length<S: SnapshotState>() -> usize {
+    8 + 8 * ParameterId::ALL.len() + 8 + 8 + S::REALS * 8 + 8 + S::REALS * 8 + 6 * 8
+}
 
 /// Why bytes could not be decoded into a simulation.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,18 +113,18 @@ impl std::fmt::Display for SnapshotError {
 impl std::error::Error for SnapshotError {}
 
 /// The persistent part of a simulation.
-pub(super) struct SnapshotParts {
+pub(crate) struct SnapshotParts<S = State> {
     pub parameters: Parameters,
     pub start_time: f64,
     pub step_count: u64,
-    pub grid_state: State,
+    pub grid_state: S,
     pub time: f64,
-    pub state: State,
+    pub state: S,
     pub airborne: AirborneSteps,
 }
 
-fn push_state(bytes: &mut Vec<u8>, state: &State) {
-    for value in state.displacement.iter().chain(state.velocity.iter()) {
+fn push_state<S: SnapshotState>(bytes: &mut Vec<u8>, state: &S) {
+    for value in state.reals() {
         bytes.extend_from_slice(&value.to_le_bytes());
     }
 }
@@ -81,17 +144,15 @@ impl Reader<'_> {
         f64::from_le_bytes(self.take8())
     }
 
-    fn state(&mut self) -> State {
-        State {
-            displacement: Vector3::new(self.real(), self.real(), self.real()),
-            velocity: Vector3::new(self.real(), self.real(), self.real()),
-        }
+    fn state<S: SnapshotState>(&mut self) -> S {
+        let reals: Vec<f64> = (0..S::REALS).map(|_| self.real()).collect();
+        S::from_reals(&reals)
     }
 }
 
-pub(super) fn encode(parts: &SnapshotParts) -> Vec<u8> {
-    let mut bytes = Vec::with_capacity(ENCODED_LENGTH);
-    bytes.extend_from_slice(TAG);
+pub(super) fn encode<S: SnapshotState>(parts: &SnapshotParts<S>, tag: &[u8; 8]) -> Vec<u8> {
+    let mut bytes = Vec::with_capacity(encoded_length::<S>());
+    bytes.extend_from_slice(tag);
     for parameter in ParameterId::ALL {
         bytes.extend_from_slice(&parts.parameters.get(parameter).to_le_bytes());
     }
@@ -107,19 +168,25 @@ pub(super) fn encode(parts: &SnapshotParts) -> Vec<u8> {
     {
         bytes.extend_from_slice(&count.to_le_bytes());
     }
-    debug_assert_eq!(bytes.len(), ENCODED_LENGTH);
+    debug_assert_eq!(bytes.len(), encoded_length::<S>());
     bytes
 }
 
-pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
-    if bytes.len() != ENCODED_LENGTH {
+/// The parts of `bytes`, a snapshot with `tag` whose states are `S`, after checking them
+/// (see [`check_snapshot`]).
+pub(super) fn decode<S: SnapshotState>(
+    bytes: &[u8],
+    tag: &[u8; 8],
+) -> Result<SnapshotParts<S>, SnapshotError> {
+    let expected = encoded_length::<S>();
+    if bytes.len() != expected {
         return Err(SnapshotError::WrongLength {
-            expected: ENCODED_LENGTH,
+            expected,
             found: bytes.len(),
         });
     }
     let mut reader = Reader { bytes };
-    if &reader.take8() != TAG {
+    if &reader.take8() != tag {
         return Err(SnapshotError::WrongTag);
     }
     let mut parameters = Parameters::default();
@@ -141,7 +208,7 @@ pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
         current: pair(),
         longest: pair(),
     };
-    Ok(SnapshotParts {
+    let parts = SnapshotParts {
         parameters,
         start_time,
         step_count,
@@ -149,24 +216,13 @@ pub(super) fn decode(bytes: &[u8]) -> Result<SnapshotParts, SnapshotError> {
         time,
         state,
         airborne,
-    })
-}
-
-impl Simulation {
-    /// The run as bytes (see the module documentation).
-    pub fn to_bytes(&self) -> Vec<u8> {
-        encode(&self.snapshot_parts())
-    }
-
-    /// A run restored from [`Simulation::to_bytes`]. Bytes that are not the state of a run
-    /// (see `Simulation::from_snapshot_parts` for the checks) are refused, in bounded time.
-    pub fn from_bytes(bytes: &[u8]) -> Result<Simulation, SnapshotError> {
-        Simulation::from_snapshot_parts(decode(bytes)?)
-    }
+    };
+    check_snapshot(&parts).map_err(SnapshotError::Invalid)?;
+    Ok(parts)
 }
 
 /// Why the parts of a snapshot are not those of a run, if they are not.
-pub(super) fn check_snapshot(parts: &SnapshotParts) -> Result<(), String> {
+pub(super) fn check_snapshot<S: SnapshotState>(parts: &SnapshotParts<S>) -> Result<(), String> {
     parts
         .parameters
         .validate()
