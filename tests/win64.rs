@@ -5,7 +5,8 @@
 //!   importers (GUID, parameters, initialisation, 10 s of steps, outputs, FMU state
 //!   get/set/serialize/deserialize, reset, terminate, free, wrong-order calls refused) on the
 //!   DLL, and the same source built with gcc runs them on the linux64 library: the traces of
-//!   Table II, the paper's optimum and the half-car must be equal bit for bit;
+//!   Table II, the paper's optimum, the half-car and the full vehicle (its lateral axis, which
+//!   its right wheel track drives) must be equal bit for bit;
 //! - in the probe build (feature `panic-probe`, never packed) a panic inside the DLL is
 //!   caught at the C boundary: the call returns fmi2Error and the process goes on.
 //!
@@ -214,7 +215,7 @@ fn under_wine_the_dll_passes_the_lifecycle_checks_with_the_linux_traces_bit_for_
         .any(|line| line == "all checks passed"));
     // The same checks passed, with the same r.m.s. values printed.
     assert_eq!(windows_checks, linux_checks);
-    assert_eq!(windows_traces.len(), 3 * 5001);
+    assert_eq!(windows_traces.len(), 4 * 5001);
     let differing: Vec<(&String, &String)> = windows_traces
         .iter()
         .zip(&linux_traces)

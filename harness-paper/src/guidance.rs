@@ -113,6 +113,8 @@ pub const GAUSSIAN_KURTOSIS: f64 = 3.0;
 pub struct SpeedPoint {
     pub speed: f64,
     pub a_w_x: f64,
+    /// The lateral axis's (zero for the half-car, which does not roll), m/s².
+    pub a_w_y: f64,
     pub a_w_z: f64,
     /// The day's A(8) and VDV, the other tasks included.
     pub a8: f64,
@@ -185,8 +187,8 @@ pub fn guidance(
                 .iter()
                 .map(|response| {
                     let scaled = response.scaled(scale);
-                    // The ride's k·a_w per axis: the half-car has no lateral motion.
-                    let ride = [1.4 * scaled.a_w_x, 0.0, scaled.a_w_z];
+                    // The ride's k·a_w per axis (the half-car has no lateral motion).
+                    let ride = [1.4 * scaled.a_w_x, 1.4 * scaled.a_w_y, scaled.a_w_z];
                     let (mut a8, mut vdv) = (0.0f64, 0.0f64);
                     for axis in 0..3 {
                         let a8_square = ride[axis].powi(2) * settings.hours / 8.0 + others[axis][0];
@@ -198,6 +200,7 @@ pub fn guidance(
                     SpeedPoint {
                         speed: response.speed,
                         a_w_x: scaled.a_w_x,
+                        a_w_y: scaled.a_w_y,
                         a_w_z: scaled.a_w_z,
                         a8,
                         vdv,

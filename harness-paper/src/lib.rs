@@ -23,3 +23,4 @@ pub mod semi_active;
 pub mod sensitivity;
 pub mod sentences;
 pub mod study;
+pub mod three_axes_section;

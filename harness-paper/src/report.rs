@@ -29,6 +29,8 @@ pub struct Report {
     pub spectra: Vec<SpectrumEntry>,
     pub half_car: HalfCarSection,
     pub expected: crate::expected_section::ExpectedSection,
+    /// The machine in three dimensions: the three models side by side.
+    pub three_axes: crate::three_axes_section::ThreeAxesSection,
     /// The semi-active seat, when the reproduction had its system.
     pub semi_active: Option<crate::semi_active::SemiActiveSection>,
     pub flaws: FlawsSection,

@@ -68,6 +68,8 @@ pub enum ReproduceError {
     #[error(transparent)]
     SemiActive(#[from] crate::semi_active::SemiActiveError),
     #[error(transparent)]
+    ThreeAxes(#[from] crate::three_axes_section::ThreeAxesError),
+    #[error(transparent)]
     Ssp(#[from] harness_core::cosim::ssp::SspError),
     #[error("{0}")]
     Settings(String),
@@ -327,6 +329,9 @@ pub fn reproduce(
         out,
     )?;
 
+    progress.stage("the machine in three dimensions: three models, three axes, end-stops");
+    let three_axes = crate::three_axes_section::three_axes_section(fmu, baseline.a_w)?;
+
     let semi_active = match &settings.semi_active_system {
         None => None,
         Some(path) => {
@@ -482,6 +487,7 @@ pub fn reproduce(
             spectrum: half_car_spectrum,
         },
         expected,
+        three_axes,
         semi_active,
         sentences,
         flaws: FlawsSection {

@@ -104,20 +104,26 @@ pub struct CaseResult {
     pub a_w: f64,
     /// Vibration dose value of the Wk-weighted seat acceleration, m/s^1.75.
     pub vdv: f64,
-    /// Wd-weighted r.m.s. fore-aft seat acceleration (the half-car; 0 for the paper's model,
-    /// which is vertical), m/s².
+    /// Wd-weighted r.m.s. fore-aft seat acceleration (the half-car and the full vehicle; 0
+    /// for the paper's model, which is vertical), m/s².
     pub a_w_x: f64,
-    /// A(8) for 8 h a day of the run: the larger of 1.4·a_wx and a_wz, m/s².
+    /// Wd-weighted r.m.s. lateral seat acceleration (the full vehicle; 0 for the models that
+    /// do not roll), m/s².
+    pub a_w_y: f64,
+    /// A(8) for 8 h a day of the run: the largest of 1.4·a_wx, 1.4·a_wy and a_wz, m/s².
     pub a8: f64,
     /// The fraction of the run each tyre spent off the road (front, rear; the half-car).
     pub contact_loss: [f64; 2],
+    /// The fraction of the run the seat spent on its end-stops (the half-car and the full
+    /// vehicle).
+    pub time_on_end_stops: f64,
     /// What the FMU warned of during the case's run, each once.
     pub warnings: Vec<String>,
     pub peak_seat_displacement: f64,
     pub peak_frame_displacement: f64,
     /// Frame pitch at the end of the run, rad.
     pub final_pitch: f64,
-    /// The vibration total value for comfort over the seat's axes, √(a_wx² + a_wz²) with
+    /// The vibration total value for comfort over the seat's axes, √(a_wx² + a_wy² + a_wz²) with
     /// ISO 2631-1's comfort factors 1 (8.2.3); a_w for the paper's vertical model, m/s².
     pub a_v: f64,
     /// The largest seat travel (the seat relative to its mounting on the frame), m: what a
@@ -141,8 +147,10 @@ pub enum StudyError {
     Write { path: String, reason: String },
 }
 
-const RECORDED: [&str; 8] = [
+const RECORDED: [&str; 10] = [
     "seat_acceleration",
+    "seat_end_stop_force",
+    "seat_acceleration_y",
     "seat_displacement",
     "seat_travel",
     "frame_displacement",
@@ -198,19 +206,31 @@ pub fn run_study(
                 Weighting::Wd,
             )
             .map_err(iso_error)?;
+            let lateral = evaluate_axis(
+                &column("seat_acceleration_y"),
+                sample_rate_hz,
+                Weighting::Wd,
+            )
+            .map_err(iso_error)?;
             let last = |name: &str| trace.column(name).and_then(|values| values.last().copied());
-            let a_v = (fore_aft.a_w.powi(2) + summary.a_w.powi(2)).sqrt();
+            let a_v = (fore_aft.a_w.powi(2) + lateral.a_w.powi(2) + summary.a_w.powi(2)).sqrt();
             Ok(CaseResult {
                 case: case.clone(),
                 rms: root_mean_square(&traces.seat_acceleration),
                 a_w: summary.a_w,
                 vdv: summary.vdv,
                 a_w_x: fore_aft.a_w,
-                a8: (1.4 * fore_aft.a_w).max(summary.a_w),
+                a_w_y: lateral.a_w,
+                a8: (1.4 * fore_aft.a_w).max(1.4 * lateral.a_w).max(summary.a_w),
                 contact_loss: [
                     last("front_contact_loss_fraction").unwrap_or_default(),
                     last("rear_contact_loss_fraction").unwrap_or_default(),
                 ],
+                time_on_end_stops: {
+                    let forces = column("seat_end_stop_force");
+                    let on = forces.iter().filter(|force| **force != 0.0).count();
+                    on as f64 / forces.len().max(1) as f64
+                },
                 warnings: trace.warnings.clone(),
                 peak_seat_displacement: peak_magnitude(&traces.seat_displacement),
                 peak_frame_displacement: peak_magnitude(&traces.frame_displacement),
@@ -226,23 +246,31 @@ pub fn run_study(
 
 /// The study table as Markdown.
 pub fn markdown_table(results: &[CaseResult]) -> String {
-    // The fore-aft axis and the tyres exist in the half-car only.
+    // The fore-aft axis and the tyres exist in the half-car and the full vehicle only, the
+    // lateral axis in the full vehicle.
     let half_car = results.iter().any(|result| result.a_w_x > 0.0);
+    let lateral = results.iter().any(|result| result.a_w_y > 0.0);
     // The comfort judged from a_v over the axes (a_w where the model has one axis); the
     // half-car's seat travel beside its displacement, as its design limits are on the travel.
     let mut table = String::from(
         "| case | unweighted RMS (m/s²) | a_w Wk (m/s²) | VDV (m/s^1.75) | peak seat displacement (m) | peak frame displacement (m) | pitch at end (rad) |",
     );
+    if lateral {
+        table.push_str(" a_w Wd, lateral (m/s²) |");
+    }
     if half_car {
         table.push_str(
-            " a_w Wd, fore-aft (m/s²) | a_v, comfort (m/s²) | A(8), 8 h (m/s²) | peak seat travel (m) | tyres off the road (front, rear) | comfort (Annex C, a_v) |",
+            " a_w Wd, fore-aft (m/s²) | a_v, comfort (m/s²) | A(8), 8 h (m/s²) | peak seat travel (m) | tyres off the road (front, rear) | seat on its end-stops | comfort (Annex C, a_v) |",
         );
     } else {
         table.push_str(" comfort (Annex C, a_w) |");
     }
     table.push_str("\n|---|---|---|---|---|---|---|---|");
+    if lateral {
+        table.push_str("---|");
+    }
     if half_car {
-        table.push_str("---|---|---|---|---|");
+        table.push_str("---|---|---|---|---|---|");
     }
     table.push('\n');
     for result in results {
@@ -256,15 +284,19 @@ pub fn markdown_table(results: &[CaseResult]) -> String {
             result.peak_frame_displacement,
             result.final_pitch,
         ));
+        if lateral {
+            table.push_str(&format!(" {:.4} |", result.a_w_y));
+        }
         if half_car {
             table.push_str(&format!(
-                " {:.4} | {:.4} | {:.4} | {:.4} | {:.2} %, {:.2} % | {} |",
+                " {:.4} | {:.4} | {:.4} | {:.4} | {:.2} %, {:.2} % | {:.2} % of the run | {} |",
                 result.a_w_x,
                 result.a_v,
                 result.a8,
                 result.peak_seat_travel,
                 100.0 * result.contact_loss[0],
                 100.0 * result.contact_loss[1],
+                100.0 * result.time_on_end_stops,
                 result.comfort
             ));
         } else {
@@ -373,7 +405,9 @@ pub fn run_and_write_study(
         reason,
     };
     std::fs::create_dir_all(out).map_err(|error| write_error("", error.to_string()))?;
-    let model = if results.iter().any(|result| result.a_w_x > 0.0) {
+    let model = if results.iter().any(|result| result.a_w_y > 0.0) {
+        "the full vehicle (heave, pitch and roll on two wheel tracks) on an ISO 8608 road"
+    } else if results.iter().any(|result| result.a_w_x > 0.0) {
         "the half-car model on an ISO 8608 road"
     } else {
         "the paper's model"

@@ -30,7 +30,11 @@ def read_csv(path):
     return header, data
 
 
-@pytest.mark.parametrize("settings", [[], ["k2=5000"], ["m2=40.05", "k2=18726.12", "c2=19940.5", "V=2.48"]])
+@pytest.mark.parametrize(
+    "settings",
+    [[], ["k2=5000"], ["m2=40.05", "k2=18726.12", "c2=19940.5", "V=2.48"], ["model=3", "road_class=5"]],
+    ids=["table-2", "soft-seat", "paper-optimum", "full-vehicle"],
+)
 def test_harness_trace_equals_fmpy(fmu_path, harness_bin, tmp_path, settings):
     out = tmp_path / "harness.csv"
     arguments = [harness_bin, "simulate", fmu_path, "--stop", "10", "--step", "0.002", "--out", str(out)]

@@ -145,5 +145,22 @@ def test_model_description_declares_the_model_enumeration(fmu_path):
     variables = {variable.name: variable for variable in description.modelVariables}
     assert variables["model"].type == "Enumeration"
     items = {item.name: item.value for item in variables["model"].declaredType.items}
-    assert items == {"paper": "1", "half_car": "2"} or items == {"paper": 1, "half_car": 2}
+    assert {name: int(value) for name, value in items.items()} == {"paper": 1, "half_car": 2, "full_vehicle": 3}
     assert variables["model"].start in ("1", 1)
+
+
+def test_full_vehicle_simulates_in_fmpy(fmu_path):
+    """The full vehicle on a class E road: the frame rolls and the seat moves sideways; on a
+    pivoting front axle (the default) both front tyres carry the same force, the rear ones
+    not; with identical tracks nothing rolls."""
+    result = simulate(fmu_path, model=3, road_class=5)
+    assert len(result) == 5001
+    for name in result.dtype.names:
+        assert np.all(np.isfinite(result[name])), name
+    assert np.sqrt(np.mean(result["roll_angle"] ** 2)) > 1e-4
+    assert np.sqrt(np.mean(result["seat_acceleration_y"] ** 2)) > 0.01
+    assert np.array_equal(result["front_left_tyre_force"], result["front_right_tyre_force"])
+    assert not np.array_equal(result["rear_left_tyre_force"], result["rear_right_tyre_force"])
+    identical = simulate(fmu_path, model=3, road_class=5, tracks=2)
+    assert np.all(identical["roll_angle"] == 0.0)
+    assert np.all(identical["seat_acceleration_y"] == 0.0)

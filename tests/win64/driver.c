@@ -70,7 +70,10 @@ static struct {
     SetDebugLogging set_debug_logging;
 } fmi;
 
-enum { M2 = 7, K2 = 8, C2 = 9, V = 10, SEAT_ACCELERATION = 17, MODEL = 28, ROAD_CLASS = 29 };
+enum {
+    M2 = 7, K2 = 8, C2 = 9, V = 10, SEAT_ACCELERATION = 17, MODEL = 28, ROAD_CLASS = 29,
+    SEAT_ACCELERATION_Y = 66
+};
 #define STEP 0.002
 #define STEPS 5000
 
@@ -102,11 +105,12 @@ static fmi2Component instantiate(const char *guid) {
     return fmi.instantiate("driver", fmi2CoSimulation, guid, NULL, &callbacks, 0, 0);
 }
 
-/* Sets the Real parameters (or none), initialises, and records the seat acceleration at every
+/* Sets the Real parameters (or none), initialises, and records the seat acceleration (the
+ * lateral one for the full vehicle, which rolls on its two wheel tracks) at every
  * communication point of STEPS steps into `trace` (STEPS + 1 values). */
 static int run(fmi2Component c, const fmi2ValueReference *refs, const double *values, size_t n,
                int model, double *trace) {
-    fmi2ValueReference seat = SEAT_ACCELERATION;
+    fmi2ValueReference seat = model == 3 ? SEAT_ACCELERATION_Y : SEAT_ACCELERATION;
     if (n > 0 && fmi.set_real(c, refs, n, values) != 0) return 0;
     if (model != 0) {
         fmi2ValueReference which[2] = {MODEL, ROAD_CLASS};
@@ -215,7 +219,8 @@ int main(int argc, char **argv) {
     }
 
     /* Table II (the defaults) for 10 s. */
-    static double table_two[STEPS + 1], optimum[STEPS + 1], again[STEPS + 1], half_car[STEPS + 1];
+    static double table_two[STEPS + 1], optimum[STEPS + 1], again[STEPS + 1], half_car[STEPS + 1],
+        full_vehicle[STEPS + 1];
     check(run(c, NULL, NULL, 0, 0, table_two), "Table II runs 10 s");
 
     /* FMU state: taken at 10 s, stepped on, restored, and through serialisation. */
@@ -273,12 +278,16 @@ int main(int argc, char **argv) {
     check(memcmp(table_two, again, sizeof again) == 0, "after a reset the run is the same, bit for bit");
     check(fmi.reset(c) == 0, "fmi2Reset for the half-car");
     check(run(c, NULL, NULL, 0, 2, half_car), "the half-car on a class C road runs 10 s");
+    check(fmi.reset(c) == 0, "fmi2Reset for the full vehicle");
+    check(run(c, NULL, NULL, 0, 3, full_vehicle),
+          "the full vehicle on two tracks of a class C road runs 10 s");
     check(fmi.terminate(c) == 0, "fmi2Terminate");
     fmi.free_instance(c);
 
     print_trace("table_two", table_two);
     print_trace("optimum", optimum);
     print_trace("half_car", half_car);
+    print_trace("full_vehicle", full_vehicle);
     printf("%s\n", failures == 0 ? "all checks passed" : "some checks failed");
     return failures == 0 ? 0 : 1;
 }
