@@ -1,7 +1,14 @@
 """The seat FMU with nothing connected to its damper input gives the results it gave before
 the input existed, bit for bit: the digests below are SHA-256 of the traces (float64,
 little-endian, in the order of OUTPUTS) that fmpy recorded from the FMU packed at commit
-1e96283, the last one without c2_command."""
+1e96283, the last one without c2_command.
+
+The half-car's cases set `seat_axes = inertial`, the fore-aft axis those releases reported
+(the default now adds gravity's component g·theta1 a tilted seat-pad accelerometer senses).
+Class E at 3 m/s throws the tyres off the road 5 % of the time: since commit 5fd2df8 a tyre
+above the road pushes with nothing (its old law pushed across a gap of (ct/kt)·|dy/dt|), so
+that case's digest is the one fmpy recorded from the FMU of that commit; the cases in contact
+keep the digests of 1e96283."""
 
 import hashlib
 
@@ -21,12 +28,12 @@ CASES = {
         "7a94d4df47ef202b9b8e0d468dc300c6d55676c816fabe03768a929c06de7aba",
     ),
     "half-car-C": (
-        {"model": 2, "road_class": 3},
+        {"model": 2, "road_class": 3, "seat_axes": 2},
         "f1f7c1aed6d27268e28ac6890059f61727073c8cd66ebe3ffa910b54d5f60957",
     ),
     "half-car-E-3mps": (
-        {"model": 2, "road_class": 5, "V": 3.0},
-        "7264658285267e61099cb1e249eb2c36c816a3645afafd92d598ca430bc92f47",
+        {"model": 2, "road_class": 5, "V": 3.0, "seat_axes": 2},
+        "8708e3bf8ebe0631c272a43124ee4bceeccd9aac98c7641b2014835a4686722d",
     ),
 }
 
