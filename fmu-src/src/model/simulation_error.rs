@@ -52,7 +52,7 @@ impl std::fmt::Display for SimulationError {
             ),
             SimulationError::InvalidParameter(error) => error.fmt(formatter),
             SimulationError::SpeedFixedForHalfCar => formatter.write_str(
-                "V cannot change during a half_car run (the wheels' road position is V·(t − t0)); set it before initialisation",
+                "V cannot change during a run on a road (half_car, full_vehicle: the wheels' road position is V·(t − t0)); set it before initialisation",
             ),
             SimulationError::UnresolvedStep { time, solver_step } => write!(
                 formatter,
