@@ -141,7 +141,7 @@ pub struct ClassGuidance {
 
 #[derive(Debug, thiserror::Error)]
 pub enum GuidanceError {
-    #[error("speed guidance needs the half-car model (--set model=half_car)")]
+    #[error("speed guidance needs a model on a road (--set model=half_car or model=full_vehicle)")]
     NotHalfCar,
     #[error("{0}")]
     Settings(String),

@@ -13,7 +13,8 @@ use harness_paper::model::PaperModel;
 #[derive(Debug, Args)]
 #[command(
     about = "Speed guidance: the highest speed per ISO 8608 class keeping A(8) and VDV below the EU action and limit values",
-    after_help = "Examples:\n  harness guidance\n  harness guidance --set k2=15690 --set c2=1223 --hours 6 --task x=0.2,y=0.1,z=0.3:2\n  harness guidance --speeds 0.1:2:0.05 --out guidance --json\n\nThe half-car model's expected values (frequency domain) for the seat of the --set values \
+    after_help = "Examples:\n  harness guidance\n  harness guidance --set k2=15690 --set c2=1223 --hours 6 --task x=0.2,y=0.1,z=0.3:2\n  harness guidance --speeds 0.1:2:0.05 --out guidance --json\n  harness guidance --set model=full_vehicle\n\nThe half-car model's expected values (frequency domain; \
+--set model=full_vehicle for the full vehicle's, its lateral axis counted) for the seat of the --set values \
 (Table II's by default). Writes guidance.md, guidance.csv, guidance.json and guidance.png/.svg \
 (A(8) and VDV against speed) into --out. The speed per class is the lower of A(8)'s and the \
 VDV's, the measure that sets it named; the VDV of a Gaussian ride, exact for the linear model \
@@ -22,7 +23,8 @@ VDV's, the measure that sets it named; the VDV of a Gaussian ride, exact for the
 pub struct GuidanceArguments {
     /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
     fmu: Option<PathBuf>,
-    /// A parameter of the half-car, NAME=VALUE (repeatable), e.g. k2=15690.
+    /// A parameter of the half-car (or, with model=full_vehicle, the full vehicle),
+    /// NAME=VALUE (repeatable), e.g. k2=15690.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Hours a day of riding.
@@ -185,11 +187,14 @@ pub fn run(arguments: GuidanceArguments) -> Result<()> {
         };
         values.insert(assignment.name, value);
     }
-    if values["model"] != 2.0 {
-        super::wrong_argument!("speed guidance is for the half-car model (model=half_car)");
+    if values["model"] != 2.0 && values["model"] != 3.0 {
+        super::wrong_argument!(
+            "speed guidance is for the models on a road (model=half_car, the default here, or \
+             model=full_vehicle)"
+        );
     }
     let model = PaperModel::from_values(&fmu, &values)
-        .context("the FMU lacks the half-car's variables: guidance needs SeatHarvester")?;
+        .context("the FMU lacks the road models' variables: guidance needs SeatHarvester")?;
     let settings = GuidanceSettings {
         hours: arguments.hours,
         other_tasks: {
