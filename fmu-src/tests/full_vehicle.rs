@@ -256,6 +256,17 @@ fn a_restored_full_vehicle_continues_bit_for_bit() {
             );
         }
     }
+    // A fresh run is at rest at its start; one whose state was moved there is not.
+    let fresh = Simulation::new(parameters, 0.0).unwrap();
+    assert!(fresh.is_at_rest_at_start());
+    let mut moved = fresh.to_bytes();
+    let grid_state = 8 + 8 * seat_harvester::model::ParameterId::ALL.len() + 8 + 8;
+    moved[grid_state..grid_state + 8].copy_from_slice(&0.01f64.to_le_bytes());
+    let state = grid_state + 8 * 8 + 8;
+    moved[state..state + 8].copy_from_slice(&0.01f64.to_le_bytes());
+    assert!(!Simulation::from_bytes(&moved)
+        .unwrap()
+        .is_at_rest_at_start());
     // A full vehicle's bytes with another model's parameters are refused.
     let mut bytes = original.to_bytes();
     let model_offset = 8 + 8 * 16;

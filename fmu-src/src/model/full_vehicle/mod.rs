@@ -101,9 +101,16 @@ impl FullVehicleSimulation {
         }
     }
 
-    /// Whether the run is where [`FullVehicleSimulation::new`] put it.
+    /// Whether the run is where [`FullVehicleSimulation::new`] put it: at its start time in
+    /// the static equilibrium on the road there (the road at t0 is the grid input of step 0).
     pub fn is_at_rest_at_start(&self) -> bool {
-        self.step_count == 0 && self.time == self.start_time && self.grid_state == self.state
+        let initial = self
+            .vehicle
+            .equilibrium_on(&self.tracks.input(self.start_time));
+        self.step_count == 0
+            && self.time == self.start_time
+            && self.grid_state == initial
+            && self.state == initial
     }
 
     /// The static deflections: each axle's tyres' mean, and the seat's.
