@@ -54,67 +54,61 @@ impl Contact {
         })
     }
 
-    /// T of each tyre: the force it would carry if it could pull (compression positive), N,
-    /// for the state and the road's forces kt·h + ct·V·h′.
-    pub fn linear_tyre_forces(&self, state: &State, road: WheelForces) -> [f64; 2] {
-        let road = [road.front, road.rear];
+    /// Each tyre's T, the force it would carry if it could pull (compression positive), and
+    /// its spring's part S + kt·(h − y), positive while the tyre is compressed, N, for the
+    /// state and the road's input.
+    pub fn linear_tyre_forces(&self, state: &State, input: &WheelInput) -> [(f64, f64); 2] {
+        let road = [input.forces.front, input.forces.rear];
         std::array::from_fn(|wheel| {
             let position = self.positions[wheel];
             let height =
                 state.displacement[FRAME_DISPLACEMENT] + position * state.displacement[PITCH_ANGLE];
             let speed = state.velocity[FRAME_DISPLACEMENT] + position * state.velocity[PITCH_ANGLE];
-            self.static_loads[wheel] + road[wheel]
+            let linear = self.static_loads[wheel] + road[wheel]
                 - self.stiffness[wheel] * height
-                - self.damping[wheel] * speed
-        })
-    }
-
-    /// The tyres' springs' forces S + kt·(h − y), N: positive while the tyre is compressed.
-    fn spring_forces(&self, state: &State, input: &WheelInput) -> [f64; 2] {
-        std::array::from_fn(|wheel| {
-            let position = self.positions[wheel];
-            let height =
-                state.displacement[FRAME_DISPLACEMENT] + position * state.displacement[PITCH_ANGLE];
-            self.static_loads[wheel] + input.spring_forces[wheel] - self.stiffness[wheel] * height
+                - self.damping[wheel] * speed;
+            let spring = self.static_loads[wheel] + input.spring_forces[wheel]
+                - self.stiffness[wheel] * height;
+            (linear, spring)
         })
     }
 
     /// Each tyre's force, N: max(0, T) while its spring is compressed, zero otherwise.
     pub fn tyre_forces(&self, state: &State, input: WheelInput) -> [f64; 2] {
-        let linear = self.linear_tyre_forces(state, input.forces);
-        let springs = self.spring_forces(state, &input);
-        std::array::from_fn(|wheel| {
-            if springs[wheel] > 0.0 {
-                linear[wheel].max(0.0)
-            } else {
-                0.0
-            }
-        })
+        self.linear_tyre_forces(state, &input).map(
+            |(linear, spring)| {
+                if spring > 0.0 {
+                    linear.max(0.0)
+                } else {
+                    0.0
+                }
+            },
+        )
     }
 
     /// Whether both tyres press on the road: compressed, and with a positive force.
     pub fn in_contact(&self, state: &State, input: WheelInput) -> bool {
-        let linear = self.linear_tyre_forces(state, input.forces);
-        let springs = self.spring_forces(state, &input);
-        (0..2).all(|wheel| linear[wheel] > 0.0 && springs[wheel] > 0.0)
+        self.linear_tyre_forces(state, &input)
+            .iter()
+            .all(|&(linear, spring)| linear > 0.0 && spring > 0.0)
     }
 
     /// The forces the linear equations need for the tyres' true forces: the road's, plus at
     /// each wheel the true force less T (the pull max(0, −T) the tyre cannot exert while
     /// compressed, −T while it is off the road).
     pub fn effective_forces(&self, state: &State, input: WheelInput) -> WheelForces {
-        let [front, rear] = self.linear_tyre_forces(state, input.forces);
-        let springs = self.spring_forces(state, &input);
-        let correction = |linear: f64, spring: f64| {
-            if spring > 0.0 {
-                (-linear).max(0.0)
-            } else {
-                -linear
-            }
-        };
+        let [front, rear] = self
+            .linear_tyre_forces(state, &input)
+            .map(|(linear, spring)| {
+                if spring > 0.0 {
+                    (-linear).max(0.0)
+                } else {
+                    -linear
+                }
+            });
         WheelForces {
-            front: input.forces.front + correction(front, springs[0]),
-            rear: input.forces.rear + correction(rear, springs[1]),
+            front: input.forces.front + front,
+            rear: input.forces.rear + rear,
         }
     }
 }
@@ -184,7 +178,7 @@ mod tests {
         state.displacement[PITCH_ANGLE] = 0.0;
         state.velocity[FRAME_DISPLACEMENT] = -2.0;
         let road = WheelInput::default();
-        let linear = contact.linear_tyre_forces(&state, road.forces)[0];
+        let linear = contact.linear_tyre_forces(&state, &road)[0].0;
         let expected_linear = -parameters.front_tyre_stiffness * 0.01 + 1500.0 * 2.0;
         assert!((linear - expected_linear).abs() < 1e-6, "{linear} N");
         assert!(linear > 0.0);
@@ -196,7 +190,7 @@ mod tests {
         // 1 mm into the road it pushes with the whole sum.
         state.displacement[FRAME_DISPLACEMENT] = front_static - 0.001;
         let pushing = contact.tyre_forces(&state, road)[0];
-        let sum = contact.linear_tyre_forces(&state, road.forces)[0];
+        let sum = contact.linear_tyre_forces(&state, &road)[0].0;
         assert!(pushing > 0.0 && pushing == sum);
         // At the static equilibrium both tyres press on the road.
         assert!(contact.in_contact(&State::default(), road));

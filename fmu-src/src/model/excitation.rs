@@ -442,12 +442,6 @@ impl RoadExcitation {
         }
     }
 
-    /// The forces at the grid point t0 + n·Δt (n = `interval`).
-    #[inline]
-    pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
-        self.grid_input(interval).forces
-    }
-
     /// The inputs at the three RK4 stage instants of the grid step from t0 + n·Δt.
     #[inline]
     pub fn grid_stage_inputs(&mut self, interval: u64) -> [WheelInput; 3] {
@@ -455,12 +449,6 @@ impl RoadExcitation {
         let middle = self.input(self.grid_time(interval) + 0.5 * self.solver_step);
         let end = self.grid_input(interval.saturating_add(1));
         [start, middle, end]
-    }
-
-    /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt.
-    #[inline]
-    pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
-        self.grid_stage_inputs(interval).map(|input| input.forces)
     }
 
     /// The tyres' stiffness forces kt·h on the road at t0, and their rates kt·V·h′: what the
@@ -495,10 +483,6 @@ impl RoadExcitation {
             self.profile.evaluate(front).0,
             self.profile.evaluate(front - self.wheelbase).0,
         ]
-    }
-
-    pub fn forces(&self, time: f64) -> WheelForces {
-        self.input(time).forces
     }
 
     /// The forces kt·h + ct·V·h′ at `time`, and their springs' part kt·h.
@@ -575,38 +559,12 @@ impl Excitation {
         }
     }
 
-    #[inline]
-    pub fn forces(&mut self, time: f64, interval: u64) -> WheelForces {
-        match self {
-            Excitation::Terrain(terrain) => terrain.forces(time, interval),
-            Excitation::Road(road) => road.forces(time),
-        }
-    }
-
     /// The terrain's [`TerrainExcitation::stage_force_map`]; zero for the road, whose steps
     /// take the forces themselves.
     pub fn stage_force_map(&self) -> StageForceMap {
         match self {
             Excitation::Terrain(terrain) => terrain.stage_force_map(),
             Excitation::Road(_) => StageForceMap::zeros(),
-        }
-    }
-
-    /// The forces at the grid point t0 + n·Δt (n = `interval`).
-    #[inline]
-    pub fn grid_forces(&mut self, interval: u64) -> WheelForces {
-        match self {
-            Excitation::Terrain(terrain) => terrain.grid_forces(interval),
-            Excitation::Road(road) => road.grid_forces(interval),
-        }
-    }
-
-    /// The forces at the three RK4 stage instants of the grid step from t0 + n·Δt.
-    #[inline]
-    pub fn grid_stage_forces(&mut self, interval: u64) -> [WheelForces; 3] {
-        match self {
-            Excitation::Terrain(terrain) => terrain.grid_stage_forces(interval),
-            Excitation::Road(road) => road.grid_stage_forces(interval),
         }
     }
 
@@ -625,29 +583,14 @@ impl Excitation {
     /// interval `interval`.
     pub fn input_at(&mut self, time: f64, interval: u64, on_grid: bool) -> WheelInput {
         match (self, on_grid) {
+            (Excitation::Terrain(terrain), true) => {
+                WheelInput::of_forces(terrain.grid_forces(interval))
+            }
+            (Excitation::Terrain(terrain), false) => {
+                WheelInput::of_forces(terrain.forces(time, interval))
+            }
             (Excitation::Road(road), true) => road.grid_input(interval),
             (Excitation::Road(road), false) => road.input(time),
-            (excitation, true) => WheelInput::of_forces(excitation.grid_forces(interval)),
-            (excitation, false) => WheelInput::of_forces(excitation.forces(time, interval)),
-        }
-    }
-
-    /// The forces of a partial step from the grid point `start` (interval `interval`).
-    #[inline]
-    pub fn stage_forces(
-        &mut self,
-        start: f64,
-        end: f64,
-        step: f64,
-        interval: u64,
-    ) -> [WheelForces; 3] {
-        match self {
-            Excitation::Terrain(terrain) => terrain.stage_forces(start, end, step, interval),
-            Excitation::Road(road) => [
-                road.forces(start),
-                road.forces(start + 0.5 * step),
-                road.forces(end),
-            ],
         }
     }
 

@@ -22,10 +22,10 @@ use super::half_car::{
     StaticDeflections,
 };
 use super::outputs::{Output, Outputs};
-use super::parameters::{ModelKind, ParameterId, Parameters, SeatAxes};
+use super::parameters::{ModelKind, Parameters, SeatAxes};
 use super::propagator::{rk4_staged, rk4_staged_by, Propagator};
 use super::road::RoadProfile;
-use super::simulation_error::SimulationError;
+use super::simulation_error::{check_retuning, SimulationError};
 use super::snapshot::{SnapshotError, SnapshotParts};
 use super::time_grid::{check_start, count_as_real, time_tolerance, Clock};
 
@@ -357,18 +357,7 @@ impl PlanarSimulation {
     /// ones; they act from the current grid point t_n on (at most one Δt before the current
     /// instant when it lies between grid points).
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), SimulationError> {
-        parameters.validate()?;
-        for parameter in ParameterId::ALL {
-            let changed =
-                parameters.get(parameter).to_bits() != self.parameters.get(parameter).to_bits();
-            if changed && !parameter.is_tunable() {
-                return Err(SimulationError::FixedParameterChanged { parameter });
-            }
-            if changed && parameter == ParameterId::TravelSpeed && parameters.model.runs_on_a_road()
-            {
-                return Err(SimulationError::SpeedFixedForHalfCar);
-            }
-        }
+        check_retuning(&self.parameters, &parameters)?;
         self.parameters = parameters;
         self.system = LinearSystem::new(&parameters);
         self.excitation.retune(&parameters);

@@ -1,6 +1,6 @@
 //! Why a simulation request failed, and the numbers its messages show.
 
-use super::parameters::{InvalidParameter, ParameterId};
+use super::parameters::{InvalidParameter, ParameterId, Parameters};
 use super::time_grid::step_count_text;
 
 /// Why a simulation request failed.
@@ -99,4 +99,23 @@ impl From<InvalidParameter> for SimulationError {
     fn from(error: InvalidParameter) -> Self {
         SimulationError::InvalidParameter(error)
     }
+}
+
+/// Whether a run of `current` parameters may take `next`: valid, and differing only in
+/// tunable parameters, the speed excepted on a road (the wheels' position is V·(t − t0)).
+pub(crate) fn check_retuning(
+    current: &Parameters,
+    next: &Parameters,
+) -> Result<(), SimulationError> {
+    next.validate()?;
+    for parameter in ParameterId::ALL {
+        let changed = next.get(parameter).to_bits() != current.get(parameter).to_bits();
+        if changed && !parameter.is_tunable() {
+            return Err(SimulationError::FixedParameterChanged { parameter });
+        }
+        if changed && parameter == ParameterId::TravelSpeed && next.model.runs_on_a_road() {
+            return Err(SimulationError::SpeedFixedForHalfCar);
+        }
+    }
+    Ok(())
 }

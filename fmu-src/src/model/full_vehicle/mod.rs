@@ -12,9 +12,9 @@ use tracks::TrackExcitation;
 use super::contact::AirborneSteps;
 use super::half_car::StaticDeflections;
 use super::outputs::Output;
-use super::parameters::{ParameterId, Parameters, SeatAxes};
+use super::parameters::{Parameters, SeatAxes};
 use super::road::{RoadCache, RoadProfile};
-use super::simulation_error::SimulationError;
+use super::simulation_error::{check_retuning, SimulationError};
 use super::time_grid::{check_start, count_as_real, time_tolerance, Clock};
 use std::sync::Arc;
 
@@ -174,17 +174,7 @@ impl FullVehicleSimulation {
 
     /// Changes the tunable parameters, from the current grid point on.
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), SimulationError> {
-        parameters.validate()?;
-        for parameter in ParameterId::ALL {
-            let changed =
-                parameters.get(parameter).to_bits() != self.parameters.get(parameter).to_bits();
-            if changed && !parameter.is_tunable() {
-                return Err(SimulationError::FixedParameterChanged { parameter });
-            }
-            if changed && parameter == ParameterId::TravelSpeed {
-                return Err(SimulationError::SpeedFixedForHalfCar);
-            }
-        }
+        check_retuning(&self.parameters, &parameters)?;
         self.parameters = parameters;
         self.vehicle = FullVehicle::new(&parameters);
         Ok(())
