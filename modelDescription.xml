@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{3177a108-8fce-5930-b2ac-bd0d0f7bd431}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1 (and roll phi1 in full_vehicle), suspended seat z2, sinusoidal terrain forces or an ISO 8608 road, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatHarvester" guid="{1cf9469b-e69e-5fc2-b015-5d978d6919d5}" description="Seat vibration of a purple onion harvester: frame heave z1 and pitch theta1 (and roll phi1 in full_vehicle), suspended seat z2, sinusoidal terrain forces or an ISO 8608 road, fixed-step RK4" version="0.1.0" generationTool="seat-harvester-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SeatHarvester" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -40,6 +40,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -343,6 +346,39 @@
     <ScalarVariable name="front_axle" valueReference="81" description="How the front axle is carried: pivoting about a longitudinal pin (an oscillating axle; default) or rigid (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FrontAxle" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="hf" valueReference="82" description="Height of the floor at the seat mounting above the frame&apos;s pitch axis, for the floor&apos;s fore-aft and lateral axes (half_car, full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="xd" valueReference="83" description="Position of the second frame measurement point (the digging unit) ahead of the frame&apos;s centre of mass (assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="yd" valueReference="84" description="Position of the second frame measurement point left of the frame&apos;s centre line (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hd" valueReference="85" description="Height of the second frame measurement point above the frame&apos;s pitch axis (half_car, full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="Gd0" valueReference="86" description="Road roughness Gd(n0), the displacement PSD at n0 = 0.1 cycles/m; 0 (the default): the road class&apos;s value (half_car, full_vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="floor_acceleration_x" valueReference="87" description="Fore-aft acceleration of the floor at the seat mounting (ISO 10326-1&apos;s floor), -hf theta1&apos;&apos;, plus g theta1 with seat_axes = tilting (half_car, full_vehicle; 0 for the paper model)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="floor_acceleration_y" valueReference="88" description="Lateral acceleration of the floor at the seat mounting, to the left: -hf phi1&apos;&apos;, plus g phi1 with seat_axes = tilting (full_vehicle; 0 otherwise)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="floor_acceleration_z" valueReference="89" description="Vertical acceleration of the frame at the seat mounting, z1&apos;&apos; + ls theta1&apos;&apos; + ys phi1&apos;&apos; (the paper model: z1&apos;&apos;)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="digging_unit_acceleration_x" valueReference="90" description="Fore-aft acceleration of the frame at the digging unit (xd, yd, hd), -hd theta1&apos;&apos;, plus g theta1 with seat_axes = tilting (half_car, full_vehicle; 0 for the paper model)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="digging_unit_acceleration_y" valueReference="91" description="Lateral acceleration of the frame at the digging unit, -hd phi1&apos;&apos;, plus g phi1 with seat_axes = tilting (full_vehicle; 0 otherwise)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="digging_unit_acceleration_z" valueReference="92" description="Vertical acceleration of the frame at the digging unit, z1&apos;&apos; + xd theta1&apos;&apos; + yd phi1&apos;&apos;" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -384,6 +420,12 @@
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
+      <Unknown index="88" dependencies="55"/>
+      <Unknown index="89" dependencies="55"/>
+      <Unknown index="90" dependencies="55"/>
+      <Unknown index="91" dependencies="55"/>
+      <Unknown index="92" dependencies="55"/>
+      <Unknown index="93" dependencies="55"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18"/>
@@ -427,6 +469,12 @@
       <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

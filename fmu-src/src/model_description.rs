@@ -23,6 +23,7 @@ const UNITS: &[Unit] = &[
     ("N.s/m", [1, 0, -1, 0]),
     ("1", [0, 0, 0, 0]),
     ("N", [1, 1, -2, 0]),
+    ("m3", [0, 3, 0, 0]),
 ];
 
 /// The namespace of the name-based GUID: the GUID the FMU had while it was set by hand.

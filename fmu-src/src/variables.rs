@@ -149,6 +149,12 @@ impl QuantityOfModel for Quantity {
                     | Output::SeatAccelerationY
                     | Output::RollAcceleration
                     | Output::SeatDamperForce
+                    | Output::FloorAccelerationX
+                    | Output::FloorAccelerationY
+                    | Output::FloorAccelerationZ
+                    | Output::DiggingUnitAccelerationX
+                    | Output::DiggingUnitAccelerationY
+                    | Output::DiggingUnitAccelerationZ
             )
         )
     }
@@ -513,6 +519,48 @@ const OTHER_VARIABLES: &[(u32, Variable)] = &[
         "seat_end_stop_force",
         "N",
         "Force of the seat's end-stops on the seat, up positive; zero inside the free stroke s_free (half_car, full_vehicle)",
+    ),
+    output(
+        87,
+        Output::FloorAccelerationX,
+        "floor_acceleration_x",
+        "m/s2",
+        "Fore-aft acceleration of the floor at the seat mounting (ISO 10326-1's floor), -hf theta1'', plus g theta1 with seat_axes = tilting (half_car, full_vehicle; 0 for the paper model)",
+    ),
+    output(
+        88,
+        Output::FloorAccelerationY,
+        "floor_acceleration_y",
+        "m/s2",
+        "Lateral acceleration of the floor at the seat mounting, to the left: -hf phi1'', plus g phi1 with seat_axes = tilting (full_vehicle; 0 otherwise)",
+    ),
+    output(
+        89,
+        Output::FloorAccelerationZ,
+        "floor_acceleration_z",
+        "m/s2",
+        "Vertical acceleration of the frame at the seat mounting, z1'' + ls theta1'' + ys phi1'' (the paper model: z1'')",
+    ),
+    output(
+        90,
+        Output::DiggingUnitAccelerationX,
+        "digging_unit_acceleration_x",
+        "m/s2",
+        "Fore-aft acceleration of the frame at the digging unit (xd, yd, hd), -hd theta1'', plus g theta1 with seat_axes = tilting (half_car, full_vehicle; 0 for the paper model)",
+    ),
+    output(
+        91,
+        Output::DiggingUnitAccelerationY,
+        "digging_unit_acceleration_y",
+        "m/s2",
+        "Lateral acceleration of the frame at the digging unit, -hd phi1'', plus g phi1 with seat_axes = tilting (full_vehicle; 0 otherwise)",
+    ),
+    output(
+        92,
+        Output::DiggingUnitAccelerationZ,
+        "digging_unit_acceleration_z",
+        "m/s2",
+        "Vertical acceleration of the frame at the digging unit, z1'' + xd theta1'' + yd phi1''",
     ),
     static_deflection(
         41,

@@ -101,16 +101,9 @@ struct Gains {
 
 fn gains(vehicle: &Vehicle, omega: f64, heights: [Complex<f64>; 4]) -> Option<Gains> {
     let i = Complex::new(0.0, 1.0);
-    let real = |matrix: &Matrix4<f64>| matrix.map(|value| Complex::new(value, 0.0));
-    let impedance = real(&(vehicle.stiffness - vehicle.mass * (omega * omega)))
-        + real(&vehicle.damping) * (i * omega);
     let tyre =
         |index: usize| vehicle.tyre_stiffness[index] + i * omega * vehicle.tyre_damping[index];
-    let mut force = Vector4::<Complex<f64>>::zeros();
-    for (index, height) in heights.iter().enumerate() {
-        force += real_vector(&vehicle.levers[index]) * (tyre(index) * height);
-    }
-    let q = impedance.lu().solve(&force)?;
+    let q = solve(vehicle, omega, heights)?;
     let horizontal = vehicle.seat_height * omega * omega + vehicle.sensed_gravity;
     let mut tyre_forces: [Complex<f64>; 4] = std::array::from_fn(|index| {
         tyre(index) * (heights[index] - real_vector(&vehicle.levers[index]).dot(&q))
@@ -134,6 +127,54 @@ fn gains(vehicle: &Vehicle, omega: f64, heights: [Complex<f64>; 4]) -> Option<Ga
 
 fn real_vector(vector: &Vector4<f64>) -> Vector4<Complex<f64>> {
     vector.map(|value| Complex::new(value, 0.0))
+}
+
+/// The full vehicle's coordinates [z1, θ1, φ1, z2] in response to each independent source of
+/// road heights at angular frequency `omega` and `speed` (m/s), for a unit height PSD of
+/// the left track: the left track (the right one following it by the coherence γ), then the
+/// right track's independent part. `None` for a model without roll or a singular system.
+pub(crate) fn source_coordinates(
+    model: &PaperModel,
+    speed: f64,
+    omega: f64,
+) -> Option<[Vector4<Complex<f64>>; 2]> {
+    let terms = model.half_car?;
+    let roll = terms.roll?;
+    let vehicle = Vehicle::of(model, &terms, &roll)?;
+    let delay = (terms.l1 + terms.l2) / speed;
+    let gamma = coherence(&vehicle, omega / (2.0 * std::f64::consts::PI * speed));
+    let independent = (1.0 - gamma * gamma).sqrt();
+    let one = Complex::new(1.0, 0.0);
+    let zero = Complex::new(0.0, 0.0);
+    let rear = (-Complex::new(0.0, 1.0) * omega * delay).exp();
+    let sources = [
+        [one, one * gamma, rear, rear * gamma],
+        [zero, one * independent, zero, rear * independent],
+    ];
+    let mut coordinates = [Vector4::zeros(); 2];
+    for (slot, heights) in coordinates.iter_mut().zip(sources) {
+        *slot = solve(&vehicle, omega, heights)?;
+    }
+    Some(coordinates)
+}
+
+/// q = (K − ω²M + iωC)⁻¹ F for the road heights `heights` under the four tyres.
+fn solve(
+    vehicle: &Vehicle,
+    omega: f64,
+    heights: [Complex<f64>; 4],
+) -> Option<Vector4<Complex<f64>>> {
+    let i = Complex::new(0.0, 1.0);
+    let real = |matrix: &Matrix4<f64>| matrix.map(|value| Complex::new(value, 0.0));
+    let impedance = real(&(vehicle.stiffness - vehicle.mass * (omega * omega)))
+        + real(&vehicle.damping) * (i * omega);
+    let tyre =
+        |index: usize| vehicle.tyre_stiffness[index] + i * omega * vehicle.tyre_damping[index];
+    let mut force = Vector4::<Complex<f64>>::zeros();
+    for (index, height) in heights.iter().enumerate() {
+        force += real_vector(&vehicle.levers[index]) * (tyre(index) * height);
+    }
+    impedance.lu().solve(&force)
 }
 
 /// The coherence of the two tracks at spatial frequency `frequency` (cycles/m).

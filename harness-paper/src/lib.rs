@@ -8,12 +8,14 @@
 //! - [`reproduce`]: study, GA, spectra and half-car into one typed [`report::Report`];
 //! - [`report`]: that report rendered to Markdown and to a self-contained HTML page.
 
+pub mod calibration;
 pub mod design_sensitivity;
 pub mod expected_design;
 pub mod expected_section;
 pub mod full_vehicle_response;
 pub mod guidance;
 pub mod in_threads;
+pub mod measurement_points;
 pub mod model;
 pub mod published;
 pub mod report;

@@ -45,11 +45,32 @@ pub struct HalfCarTerms {
     pub lc: f64,
     /// The ISO 8608 road class, 1 (A) to 8 (H).
     pub road_class: u8,
+    /// The road's Gd(n0) when set apart from the class (`Gd0`), m³; 0: the class's value.
+    pub road_roughness: f64,
     /// Whether the seat's x (and y) report what an accelerometer on the tilting frame
     /// senses, gravity's component g·θ1 (g·φ1) included (`seat_axes = tilting`).
     pub tilting: bool,
     /// The full vehicle's roll terms, when `model = full_vehicle`.
     pub roll: Option<RollTerms>,
+    /// The frame's measurement points: the floor at the seat mounting and the digging unit.
+    pub points: MeasurementPoints,
+}
+
+/// Where the frame's accelerometers sit: the floor under the seat (at the seat mounting, ls
+/// and ys, at height hf) and a second frame point, the digging unit (xd, yd, hd); heights
+/// above the pitch axis, m.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeasurementPoints {
+    pub floor_height: f64,
+    pub digging_unit: [f64; 3],
+}
+
+impl MeasurementPoints {
+    /// The FMU's defaults, for an FMU from before the measurement points.
+    pub const DEFAULT: MeasurementPoints = MeasurementPoints {
+        floor_height: 0.5,
+        digging_unit: [1.2, 0.0, -0.3],
+    };
 }
 
 /// What the full vehicle adds to the half-car: two wheel tracks, the frame's roll.
@@ -109,6 +130,15 @@ impl PaperModel {
                 // An FMU from before `seat_axes` reported the inertial x alone.
                 tilting: value("seat_axes").unwrap_or(2.0) == 1.0,
                 roll,
+                points: MeasurementPoints {
+                    floor_height: value("hf").unwrap_or(MeasurementPoints::DEFAULT.floor_height),
+                    digging_unit: [
+                        value("xd").unwrap_or(MeasurementPoints::DEFAULT.digging_unit[0]),
+                        value("yd").unwrap_or(MeasurementPoints::DEFAULT.digging_unit[1]),
+                        value("hd").unwrap_or(MeasurementPoints::DEFAULT.digging_unit[2]),
+                    ],
+                },
+                road_roughness: value("Gd0").unwrap_or(0.0),
             })
         } else {
             None

@@ -22,8 +22,15 @@ use serde::Serialize;
 use crate::model::PaperModel;
 
 /// The spatial frequencies of the FMU's road, cycles/m.
-const SPATIAL_FREQUENCY_RANGE: (f64, f64) = (0.011, 10.0);
-const REFERENCE_SPATIAL_FREQUENCY: f64 = 0.1;
+pub(crate) const SPATIAL_FREQUENCY_RANGE: (f64, f64) = (0.011, 10.0);
+pub(crate) const REFERENCE_SPATIAL_FREQUENCY: f64 = 0.1;
+
+/// The ISO 8608 class whose range (half to twice its value) holds `roughness` (Gd(n0),
+/// m³), 1 (A) to 8 (H), the nearest for values beyond A's or H's.
+pub fn class_of_roughness(roughness: f64) -> u8 {
+    let steps = (roughness / class_value(1)).log(4.0).round();
+    (steps.clamp(0.0, 7.0) as u8) + 1
+}
 
 /// Gd(n0) of an ISO 8608 class, 1 (A) to 8 (H), m³ (the geometric mean of its range).
 pub fn class_value(road_class: u8) -> f64 {
@@ -199,12 +206,21 @@ impl RoadSpectrum {
     /// The spectrum of `road_class` at `speed` (m/s) for `contact_length` (m); `None` for a
     /// speed that is not positive.
     pub fn new(road_class: u8, speed: f64, contact_length: f64) -> Option<RoadSpectrum> {
-        if !(speed > 0.0 && speed.is_finite()) {
+        RoadSpectrum::with_roughness(class_value(road_class), road_class, speed, contact_length)
+    }
+
+    /// The spectrum of a road of Gd(n0) = `reference` (m³), reported as of `road_class`.
+    pub fn with_roughness(
+        reference: f64,
+        road_class: u8,
+        speed: f64,
+        contact_length: f64,
+    ) -> Option<RoadSpectrum> {
+        if !(speed > 0.0 && speed.is_finite() && reference.is_finite() && reference >= 0.0) {
             return None;
         }
         let (low, high) = SPATIAL_FREQUENCY_RANGE;
         let log_step = (high / low).ln() / GRID_POINTS as f64;
-        let reference = class_value(road_class);
         let points = (0..GRID_POINTS)
             .map(|index| {
                 // The midpoint of each log band, and the band's width in cycles/m.
@@ -285,7 +301,7 @@ pub(crate) fn contact_loss_probabilities(static_loads: [f64; 2], force_rms: [f64
 }
 
 /// The contact patch's moving average over `contact_length` at spatial frequency `n`.
-fn enveloping(n: f64, contact_length: f64) -> f64 {
+pub(crate) fn enveloping(n: f64, contact_length: f64) -> f64 {
     let argument = std::f64::consts::PI * n * contact_length;
     if argument == 0.0 {
         1.0
@@ -294,8 +310,21 @@ fn enveloping(n: f64, contact_length: f64) -> f64 {
     }
 }
 
+/// The half-car's coordinates [z1, θ1, z2] in response to a unit road height under the front
+/// wheel at angular frequency `omega` and `speed` (m/s); `None` for the paper's model.
+pub(crate) fn half_car_coordinates(
+    model: &PaperModel,
+    speed: f64,
+    omega: f64,
+) -> Option<Vector3<Complex<f64>>> {
+    let car = HalfCar::of(model)?;
+    let delay = (car.wheel_positions[0] - car.wheel_positions[1]) / speed;
+    Some(unit_height_response(&car, omega, delay)?.coordinates)
+}
+
 /// The responses to a unit road height under the front wheel at angular frequency `omega`.
 struct Gains {
+    coordinates: Vector3<Complex<f64>>,
     seat_z: Complex<f64>,
     seat_travel: Complex<f64>,
     seat_x: Complex<f64>,
@@ -319,6 +348,7 @@ fn unit_height_response(car: &HalfCar, omega: f64, delay: f64) -> Option<Gains> 
     let q = impedance.lu().solve(&force)?;
     let frame_at = |position: f64| q[0] + q[1] * position;
     Some(Gains {
+        coordinates: q,
         seat_z: -q[2] * (omega * omega),
         seat_travel: q[2] - frame_at(car.seat_position),
         seat_x: q[1] * (car.seat_height * omega * omega + car.sensed_gravity),

@@ -403,6 +403,9 @@ pub struct RoadExcitation {
     stiffness: [f64; 2],
     damping: [f64; 2],
     solver_step: f64,
+    /// The factor on the profile's heights that gives the run's roughness (`Gd0`); 1 for
+    /// the road class's.
+    height_scale: f64,
     /// The last grid point whose inputs were computed, and the inputs there (the end of one
     /// step is the start of the next).
     last_grid_input: Option<(u64, WheelInput)>,
@@ -421,8 +424,15 @@ impl RoadExcitation {
             ],
             damping: [parameters.front_tyre_damping, parameters.rear_tyre_damping],
             solver_step: parameters.solver_step,
+            height_scale: parameters.road_height_scale(),
             last_grid_input: None,
         }
+    }
+
+    /// The road's height and slope at `distance`, at the run's roughness.
+    fn road_at(&self, distance: f64) -> (f64, f64) {
+        let (height, slope) = self.profile.evaluate(distance);
+        (self.height_scale * height, self.height_scale * slope)
     }
 
     fn grid_time(&self, interval: u64) -> f64 {
@@ -456,7 +466,7 @@ impl RoadExcitation {
     pub fn start_forces(&self) -> (WheelForces, WheelForces) {
         let front = 0.0;
         let wheel = |wheel: usize, distance: f64| {
-            let (height, slope) = self.profile.evaluate(distance);
+            let (height, slope) = self.road_at(distance);
             (
                 self.stiffness[wheel] * height,
                 self.stiffness[wheel] * self.speed * slope,
@@ -480,8 +490,8 @@ impl RoadExcitation {
     pub fn heights(&self, time: f64) -> [f64; 2] {
         let front = self.speed * (time - self.start_time);
         [
-            self.profile.evaluate(front).0,
-            self.profile.evaluate(front - self.wheelbase).0,
+            self.road_at(front).0,
+            self.road_at(front - self.wheelbase).0,
         ]
     }
 
@@ -489,7 +499,7 @@ impl RoadExcitation {
     pub fn input(&self, time: f64) -> WheelInput {
         let front = self.speed * (time - self.start_time);
         let wheel = |wheel: usize, distance: f64| {
-            let (height, slope) = self.profile.evaluate(distance);
+            let (height, slope) = self.road_at(distance);
             let spring = self.stiffness[wheel] * height;
             (spring + self.damping[wheel] * self.speed * slope, spring)
         };

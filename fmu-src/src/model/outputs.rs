@@ -41,10 +41,16 @@ pub enum Output {
     FrontRightRoadHeight,
     RearRightRoadHeight,
     SeatEndStopForce,
+    FloorAccelerationX,
+    FloorAccelerationY,
+    FloorAccelerationZ,
+    DiggingUnitAccelerationX,
+    DiggingUnitAccelerationY,
+    DiggingUnitAccelerationZ,
 }
 
 impl Output {
-    pub const ALL: [Output; 38] = [
+    pub const ALL: [Output; 44] = [
         Output::SeatAcceleration,
         Output::SeatDisplacement,
         Output::SeatVelocity,
@@ -83,6 +89,12 @@ impl Output {
         Output::FrontRightRoadHeight,
         Output::RearRightRoadHeight,
         Output::SeatEndStopForce,
+        Output::FloorAccelerationX,
+        Output::FloorAccelerationY,
+        Output::FloorAccelerationZ,
+        Output::DiggingUnitAccelerationX,
+        Output::DiggingUnitAccelerationY,
+        Output::DiggingUnitAccelerationZ,
     ];
 }
 
@@ -152,6 +164,16 @@ pub struct Outputs {
     pub rear_right_road_height: f64,
     /// The end-stops' force on the seat, up positive: zero inside the free stroke (half_car, full_vehicle), N.
     pub seat_end_stop_force: f64,
+    /// The frame's acceleration at the seat mounting, the floor a seat test measures
+    /// (ISO 10326-1): fore-aft −hf·θ̈1 (+ g·θ1 tilting), lateral −hf·φ̈1 (+ g·φ1), vertical
+    /// z̈1 + ls·θ̈1 + ys·φ̈1 (the paper's model: its frame's z̈1, no horizontal axes), m/s².
+    pub floor_acceleration_x: f64,
+    pub floor_acceleration_y: f64,
+    pub floor_acceleration_z: f64,
+    /// The same at the second frame point (xd, yd, hd), the digging unit, m/s².
+    pub digging_unit_acceleration_x: f64,
+    pub digging_unit_acceleration_y: f64,
+    pub digging_unit_acceleration_z: f64,
 }
 
 impl Outputs {
@@ -196,6 +218,12 @@ impl Outputs {
             front_right_road_height: value(Output::FrontRightRoadHeight),
             rear_right_road_height: value(Output::RearRightRoadHeight),
             seat_end_stop_force: value(Output::SeatEndStopForce),
+            floor_acceleration_x: value(Output::FloorAccelerationX),
+            floor_acceleration_y: value(Output::FloorAccelerationY),
+            floor_acceleration_z: value(Output::FloorAccelerationZ),
+            digging_unit_acceleration_x: value(Output::DiggingUnitAccelerationX),
+            digging_unit_acceleration_y: value(Output::DiggingUnitAccelerationY),
+            digging_unit_acceleration_z: value(Output::DiggingUnitAccelerationZ),
         }
     }
 
@@ -239,6 +267,12 @@ impl Outputs {
             Output::FrontRightRoadHeight => self.front_right_road_height,
             Output::RearRightRoadHeight => self.rear_right_road_height,
             Output::SeatEndStopForce => self.seat_end_stop_force,
+            Output::FloorAccelerationX => self.floor_acceleration_x,
+            Output::FloorAccelerationY => self.floor_acceleration_y,
+            Output::FloorAccelerationZ => self.floor_acceleration_z,
+            Output::DiggingUnitAccelerationX => self.digging_unit_acceleration_x,
+            Output::DiggingUnitAccelerationY => self.digging_unit_acceleration_y,
+            Output::DiggingUnitAccelerationZ => self.digging_unit_acceleration_z,
         }
     }
 }

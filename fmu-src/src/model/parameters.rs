@@ -436,6 +436,21 @@ parameter_table! {
     FrontAxleMounting: front_axle: FrontAxle = FrontAxle::Pivoting,
         "front_axle", 81, Enumeration("FrontAxle"), -, fixed, Integer { min: 1, max: 2 },
         "How the front axle is carried: pivoting about a longitudinal pin (an oscillating axle; default) or rigid (full_vehicle)";
+    FloorHeight: floor_height: f64 = 0.5,
+        "hf", 82, Real, "m", fixed, Any,
+        "Height of the floor at the seat mounting above the frame's pitch axis, for the floor's fore-aft and lateral axes (half_car, full_vehicle; assumed, see the README)";
+    DiggingUnitPosition: digging_unit_position: f64 = 1.2,
+        "xd", 83, Real, "m", fixed, Any,
+        "Position of the second frame measurement point (the digging unit) ahead of the frame's centre of mass (assumed, see the README)";
+    DiggingUnitLateralPosition: digging_unit_lateral_position: f64 = 0.0,
+        "yd", 84, Real, "m", fixed, Any,
+        "Position of the second frame measurement point left of the frame's centre line (full_vehicle)";
+    DiggingUnitHeight: digging_unit_height: f64 = -0.3,
+        "hd", 85, Real, "m", fixed, Any,
+        "Height of the second frame measurement point above the frame's pitch axis (half_car, full_vehicle; assumed, see the README)";
+    RoadRoughness: road_roughness: f64 = 0.0,
+        "Gd0", 86, Real, "m3", fixed, NonNegative,
+        "Road roughness Gd(n0), the displacement PSD at n0 = 0.1 cycles/m; 0 (the default): the road class's value (half_car, full_vehicle)";
 }
 
 impl fmt::Display for ParameterId {
@@ -513,6 +528,25 @@ impl Parameters {
     /// ω = 2πV/λ, rad/s.
     pub fn angular_frequency(&self) -> f64 {
         2.0 * std::f64::consts::PI * self.travel_speed / self.terrain_wavelength
+    }
+
+    /// The road's Gd(n0), m³: `Gd0` when it is set, the road class's value otherwise.
+    pub fn road_reference_roughness(&self) -> f64 {
+        if self.road_roughness > 0.0 {
+            self.road_roughness
+        } else {
+            super::road::class_value(self.road_class)
+        }
+    }
+
+    /// The factor on the road class's profile heights that gives `Gd0`'s roughness: 1
+    /// exactly when `Gd0` is not set.
+    pub fn road_height_scale(&self) -> f64 {
+        if self.road_roughness > 0.0 {
+            (self.road_roughness / super::road::class_value(self.road_class)).sqrt()
+        } else {
+            1.0
+        }
     }
 
     /// The distance between the wheels, l1 + l2, m.

@@ -187,8 +187,24 @@ impl PlanarSimulation {
                 }
             },
             Output::SeatEndStopForce => self.end_stop_force(),
+            Output::FloorAccelerationZ => {
+                let at = match self.parameters.model {
+                    ModelKind::Paper => 0.0,
+                    _ => self.parameters.seat_position,
+                };
+                self.frame_point_acceleration(at)
+            }
+            Output::DiggingUnitAccelerationZ => {
+                self.frame_point_acceleration(self.parameters.digging_unit_position)
+            }
+            Output::FloorAccelerationX => self.frame_point_fore_aft(self.parameters.floor_height),
+            Output::DiggingUnitAccelerationX => {
+                self.frame_point_fore_aft(self.parameters.digging_unit_height)
+            }
             // What only the full vehicle has.
-            Output::SeatAccelerationY
+            Output::FloorAccelerationY
+            | Output::DiggingUnitAccelerationY
+            | Output::SeatAccelerationY
             | Output::RollAngle
             | Output::RollRate
             | Output::RollAcceleration
@@ -202,6 +218,29 @@ impl PlanarSimulation {
             | Output::RearRightContact
             | Output::FrontRightRoadHeight
             | Output::RearRightRoadHeight => 0.0,
+        }
+    }
+
+    /// The vertical acceleration of the frame at `position` ahead of its centre of mass,
+    /// z̈1 + x·θ̈1, m/s².
+    fn frame_point_acceleration(&mut self, position: f64) -> f64 {
+        let heave = self.acceleration(FRAME_DISPLACEMENT);
+        heave + position * self.acceleration(PITCH_ANGLE)
+    }
+
+    /// The fore-aft acceleration of a frame point `height` above the pitch axis: −h·θ̈1,
+    /// with gravity's component g·θ1 when tilting (zero in the paper's model, whose seat
+    /// has no fore-aft axis), m/s².
+    fn frame_point_fore_aft(&mut self, height: f64) -> f64 {
+        if self.parameters.model == ModelKind::Paper {
+            return 0.0;
+        }
+        let inertial = -height * self.acceleration(PITCH_ANGLE);
+        match self.parameters.seat_axes {
+            SeatAxes::Inertial => inertial,
+            SeatAxes::Tilting => {
+                inertial + self.parameters.gravity * self.state.displacement[PITCH_ANGLE]
+            }
         }
     }
 

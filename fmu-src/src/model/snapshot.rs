@@ -18,11 +18,12 @@ use super::parameters::{ParameterId, Parameters};
 use super::simulation_error::{number, SimulationError};
 use super::time_grid::{count_as_real, resolves_step, time_tolerance};
 
-/// The tag of the paper's model and the half-car, with the layout's version (05: the
-/// parameters of the full vehicle, the end-stops and the seat's axes joined).
-pub(super) const PLANAR_TAG: &[u8; 8] = b"SEATHV05";
-/// The tag of the full vehicle, whose states have four coordinates.
-pub(super) const FULL_VEHICLE_TAG: &[u8; 8] = b"SEATFV01";
+/// The tag of the paper's model and the half-car, with the layout's version (06: the
+/// measurement points' positions and the road's roughness joined the parameters).
+pub(super) const PLANAR_TAG: &[u8; 8] = b"SEATHV06";
+/// The tag of the full vehicle, whose states have four coordinates (02: as the planar
+/// layout's 06).
+pub(super) const FULL_VEHICLE_TAG: &[u8; 8] = b"SEATFV02";
 
 /// A state as the reals of a snapshot: its displacements, then its velocities.
 pub(super) trait SnapshotState: Copy + PartialEq + std::fmt::Debug {

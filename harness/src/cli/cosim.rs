@@ -33,6 +33,11 @@ enum AlgorithmName {
 pub struct CosimArguments {
     /// The system: an .ssp archive, a folder holding SystemStructure.ssd, or an .ssd file.
     system: PathBuf,
+    /// A parameter file (.ssv, as `calibrate` writes it): each of its values is set on every
+    /// component whose FMU has a variable of that name (COMPONENT.NAME names one), after the
+    /// SSD's values and before --set.
+    #[arg(long, value_name = "FILE.ssv")]
+    params: Option<PathBuf>,
     /// Set a component's parameter or input before initialisation, after the SSD's values:
     /// COMPONENT.NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "COMPONENT.NAME=VALUE")]
@@ -184,6 +189,35 @@ pub fn run(arguments: CosimArguments) -> Result<()> {
         return super::rerun_isolated(&arguments.system, arguments.timeout);
     }
     let mut system = cosim::load(&arguments.system, limits)?;
+    if let Some(params) = &arguments.params {
+        for text in super::parameter_file_settings(params, limits)? {
+            let (name, value) = text.split_once('=').unwrap_or((&text, ""));
+            let targets: Vec<String> = if name.contains('.') {
+                vec![name.to_string()]
+            } else {
+                system
+                    .components
+                    .iter()
+                    .filter(|component| component.fmu.info.variable(name).is_some())
+                    .map(|component| format!("{}.{name}", component.name))
+                    .collect()
+            };
+            if targets.is_empty() {
+                super::wrong_argument!(
+                    "--params {}: no component of the system has a variable {name}",
+                    params.display()
+                );
+            }
+            for target in targets {
+                system.set(&format!("{target}={value}")).map_err(|error| {
+                    super::WrongArgument(format!(
+                        "--params {}: {target}: {error}",
+                        params.display()
+                    ))
+                })?;
+            }
+        }
+    }
     for text in &arguments.set {
         system
             .set(text)

@@ -23,6 +23,10 @@ VDV's, the measure that sets it named; the VDV of a Gaussian ride, exact for the
 pub struct GuidanceArguments {
     /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
     fmu: Option<PathBuf>,
+    /// A parameter file (.ssv, as `calibrate` writes it): its values are set first, --set
+    /// after them.
+    #[arg(long, value_name = "FILE.ssv")]
+    params: Option<PathBuf>,
     /// A parameter of the half-car (or, with model=full_vehicle, the full vehicle),
     /// NAME=VALUE (repeatable), e.g. k2=15690.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -173,8 +177,10 @@ fn speeds(text: &str) -> Result<Vec<f64>> {
     Ok((0..count).map(|index| low + index as f64 * step).collect())
 }
 
-pub fn run(arguments: GuidanceArguments) -> Result<()> {
+pub fn run(mut arguments: GuidanceArguments) -> Result<()> {
     let limits = &arguments.limits.limits();
+    arguments.set =
+        super::with_parameter_file(arguments.params.as_deref(), &arguments.set, limits)?;
     let path = super::fmu_path(arguments.fmu)?;
     let fmu = harness_core::fmu::describe(&path, limits)?;
     let mut values = BTreeMap::from([("model".to_string(), 2.0)]);

@@ -1,6 +1,7 @@
 //! The command line: one subcommand per module.
 
 mod assess;
+mod calibrate;
 mod cosim;
 mod guidance;
 mod info;
@@ -99,6 +100,7 @@ enum Command {
     Optimize(optimize::OptimizeArguments),
     Study(study::StudyArguments),
     Guidance(guidance::GuidanceArguments),
+    Calibrate(calibrate::CalibrateArguments),
     Spectrum(spectrum::SpectrumArguments),
     Reproduce(reproduce::ReproduceArguments),
     /// Answers designs for `optimize --isolate` (started by the harness, not by users).
@@ -263,6 +265,7 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
         Command::Optimize(arguments) => optimize::run(arguments),
         Command::Study(arguments) => study::run(arguments),
         Command::Guidance(arguments) => guidance::run(arguments),
+        Command::Calibrate(arguments) => calibrate::run(arguments),
         Command::Spectrum(arguments) => spectrum::run(arguments),
         Command::Reproduce(arguments) => reproduce::run(arguments),
         // The protocol leaves the standard streams before the FMU is loaded.
@@ -270,6 +273,34 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
             harness_core::simulation::sandbox::ChildChannel::take()?,
         )?),
     }
+}
+
+/// The parameters of an SSP parameter file (`--params FILE.ssv`, as `calibrate` writes
+/// it) as `--set` writes them, `NAME=VALUE`, in the file's order.
+pub fn parameter_file_settings(
+    path: &std::path::Path,
+    limits: &ArchiveLimits,
+) -> anyhow::Result<Vec<String>> {
+    let parameters = harness_core::cosim::ssp::parameter_file::read_parameter_file(path, limits)
+        .map_err(|error| WrongArgument(format!("--params {}: {error}", path.display())))?;
+    Ok(parameters
+        .iter()
+        .map(|parameter| format!("{}={}", parameter.name, parameter.value.text()))
+        .collect())
+}
+
+/// `--params` then `--set`: the file's values first, so that `--set` overrides them.
+pub fn with_parameter_file(
+    params: Option<&std::path::Path>,
+    set: &[String],
+    limits: &ArchiveLimits,
+) -> anyhow::Result<Vec<String>> {
+    let mut settings = match params {
+        Some(path) => parameter_file_settings(path, limits)?,
+        None => Vec::new(),
+    };
+    settings.extend(set.iter().cloned());
+    Ok(settings)
 }
 
 /// The seat-harvester FMU that the commands use when no FMU is given: `dist/` of the working

@@ -65,6 +65,10 @@ pub struct DesignArguments {
     /// seat_displacement<=0.02.
     #[arg(long = "constraint", value_name = "NAME<=LIMIT")]
     pub constraints: Vec<PeakConstraint>,
+    /// A parameter file (.ssv, as `calibrate` writes it): its values are set first, --set
+    /// after them.
+    #[arg(long, value_name = "FILE.ssv")]
+    pub params: Option<PathBuf>,
     /// Another parameter set in every run, NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -306,8 +310,13 @@ impl DesignArguments {
     }
 }
 
-pub fn run(arguments: OptimizeArguments) -> Result<()> {
+pub fn run(mut arguments: OptimizeArguments) -> Result<()> {
     let limits = &arguments.limits.limits();
+    arguments.settings.set = super::with_parameter_file(
+        arguments.settings.params.as_deref(),
+        &arguments.settings.set,
+        limits,
+    )?;
     let path = super::fmu_path(arguments.fmu)?;
     let bar_for = |generations: usize| progress_bar(generations);
     let report = if is_system(&path) {

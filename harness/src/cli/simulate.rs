@@ -25,6 +25,10 @@ use serde::Serialize;
 pub struct SimulateArguments {
     /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
     fmu: Option<PathBuf>,
+    /// A parameter file (.ssv, as `calibrate` writes it): its values are set first, --set
+    /// after them.
+    #[arg(long, value_name = "FILE.ssv")]
+    params: Option<PathBuf>,
     /// Set a parameter or input before initialisation: NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
@@ -111,8 +115,10 @@ fn rated_outputs(
     Ok(rated)
 }
 
-pub fn run(arguments: SimulateArguments) -> Result<()> {
+pub fn run(mut arguments: SimulateArguments) -> Result<()> {
     let limits = &arguments.limits.limits();
+    arguments.set =
+        super::with_parameter_file(arguments.params.as_deref(), &arguments.set, limits)?;
     let path = super::fmu_path(arguments.fmu.clone())?;
     if arguments.isolate {
         return super::rerun_isolated(&path, arguments.timeout);

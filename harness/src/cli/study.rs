@@ -15,6 +15,10 @@ use harness_paper::study::{markdown_table, run_and_write_study};
 pub struct StudyArguments {
     /// The .fmu file or unpacked FMU folder (default: dist/SeatHarvester.fmu).
     fmu: Option<PathBuf>,
+    /// A parameter file (.ssv, as `calibrate` writes it): its values are set first, --set
+    /// after them.
+    #[arg(long, value_name = "FILE.ssv")]
+    params: Option<PathBuf>,
     /// Set a parameter in every case before the case's own changes, NAME=VALUE (repeatable),
     /// e.g. model=half_car.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -35,8 +39,10 @@ pub struct StudyArguments {
     pub limits: super::LimitArguments,
 }
 
-pub fn run(arguments: StudyArguments) -> Result<()> {
+pub fn run(mut arguments: StudyArguments) -> Result<()> {
     let limits = &arguments.limits.limits();
+    arguments.set =
+        super::with_parameter_file(arguments.params.as_deref(), &arguments.set, limits)?;
     let path = super::fmu_path(arguments.fmu)?;
     let fmu = harness_core::fmu::open_with(&path, limits)?;
     let experiment = Experiment::new(0.0, arguments.stop, arguments.step)?;

@@ -293,6 +293,31 @@ impl FullVehicleSimulation {
             Output::SeatAccelerationY => {
                 -parameters.seat_height * self.acceleration()[ROLL] + gravity(q[ROLL])
             }
+            // The frame's points: the floor at the seat mounting and the digging unit.
+            Output::FloorAccelerationX => {
+                -parameters.floor_height * self.acceleration()[PITCH] + gravity(q[PITCH])
+            }
+            Output::FloorAccelerationY => {
+                -parameters.floor_height * self.acceleration()[ROLL] + gravity(q[ROLL])
+            }
+            Output::FloorAccelerationZ => {
+                let a = self.acceleration();
+                a[HEAVE]
+                    + parameters.seat_position * a[PITCH]
+                    + parameters.seat_lateral_position * a[ROLL]
+            }
+            Output::DiggingUnitAccelerationX => {
+                -parameters.digging_unit_height * self.acceleration()[PITCH] + gravity(q[PITCH])
+            }
+            Output::DiggingUnitAccelerationY => {
+                -parameters.digging_unit_height * self.acceleration()[ROLL] + gravity(q[ROLL])
+            }
+            Output::DiggingUnitAccelerationZ => {
+                let a = self.acceleration();
+                a[HEAVE]
+                    + parameters.digging_unit_position * a[PITCH]
+                    + parameters.digging_unit_lateral_position * a[ROLL]
+            }
         }
     }
 

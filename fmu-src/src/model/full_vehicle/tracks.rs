@@ -20,6 +20,8 @@ pub struct TrackExcitation {
     start_time: f64,
     wheelbase: f64,
     solver_step: f64,
+    /// The factor on the profiles' heights that gives the run's roughness (`Gd0`).
+    height_scale: f64,
     /// The last grid point whose inputs were computed, and the inputs there.
     last_grid_input: Option<(u64, TyreInputs)>,
 }
@@ -55,6 +57,7 @@ impl TrackExcitation {
             start_time,
             wheelbase: parameters.wheelbase(),
             solver_step: parameters.solver_step,
+            height_scale: parameters.road_height_scale(),
             last_grid_input: None,
         }
     }
@@ -81,8 +84,8 @@ impl TrackExcitation {
         let mut input = TyreInputs::default();
         for (tyre, (profile, distance)) in points.into_iter().enumerate() {
             let (height, slope) = profile.evaluate(distance);
-            input.heights[tyre] = height;
-            input.rates[tyre] = self.speed * slope;
+            input.heights[tyre] = self.height_scale * height;
+            input.rates[tyre] = self.speed * (self.height_scale * slope);
         }
         input
     }

@@ -564,3 +564,16 @@ fn parameter_set(
     }
     Ok(())
 }
+
+/// The parameters of a standalone parameter file (`.ssv`, an `ssv:ParameterSet`), as
+/// `--params` reads it, within `limits`.
+pub fn parse_parameter_file(
+    file: &Path,
+    text: &str,
+    limits: SystemLimits,
+) -> Result<Vec<Parameter>, SspError> {
+    let root = tree::parse(text, limits.tree).map_err(|message| SspError::new(file, message))?;
+    let mut parameters = Vec::new();
+    parameter_set(&root, file, &mut parameters, &mut Tally::new(limits))?;
+    Ok(parameters)
+}

@@ -7,6 +7,7 @@
 
 pub mod document;
 pub mod package;
+pub mod parameter_file;
 pub mod tree;
 
 pub use document::{
