@@ -36,6 +36,8 @@ fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
     let not_a_zip = not_a_zip.to_str().unwrap();
     let out = folder.path().join("out");
     let out = out.to_str().unwrap();
+    let campaign = common::workspace_root().join("examples/campaign/CAMPAIGN.toml");
+    let campaign = campaign.to_str().unwrap().to_string();
 
     let wrong: Vec<Vec<&str>> = vec![
         // The parser's own.
@@ -104,6 +106,24 @@ fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
         vec!["guidance", &seat, "--speeds", "1:2", "--out", out],
         vec!["spectrum", &seat, "--output", "no_such", "--out", out],
         vec!["reproduce", &seat, "--seeds", "x"],
+        // calibrate: no campaign, no --fit, a parameter the FMU lacks, --validate alone,
+        // the paper's model (no road to fit)
+        vec!["calibrate", "--fmu", &seat],
+        vec!["calibrate", &campaign, "--fmu", &seat],
+        vec!["calibrate", &campaign, "--fmu", &seat, "--fit", "k_2=1:2"],
+        vec!["calibrate", "--validate", &campaign, "--fmu", &seat],
+        vec![
+            "calibrate",
+            &campaign,
+            "--fmu",
+            &seat,
+            "--fit",
+            "k2=1:2",
+            "--set",
+            "model=paper",
+            "--out",
+            out,
+        ],
     ];
     for arguments in &wrong {
         let (exit, stderr) = code(arguments);
@@ -122,6 +142,16 @@ fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
         vec!["spectrum", not_a_zip, "--out", out],
         vec!["reproduce", not_a_zip, "--out", out],
         vec!["assess", "/no/such/record.csv", "--columns", "X"],
+        vec![
+            "calibrate",
+            missing,
+            "--fmu",
+            &seat,
+            "--fit",
+            "k2=1:2",
+            "--out",
+            out,
+        ],
     ];
     for arguments in &unusable {
         let (exit, stderr) = code(arguments);

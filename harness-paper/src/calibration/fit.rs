@@ -11,8 +11,8 @@
 //! that under another. Each bootstrap sample draws, per run, blocks of two consecutive
 //! segments (one half-overlapping pair, so the overlap's dependence stays inside a block)
 //! with replacement, forms the estimates again and refits from the fitted values (one
-//! Gauss–Newton step: see [`bootstrap`]); the 2.5 and 97.5 percentiles of the refitted
-//! values are the 95 % interval, their correlation the parameters' correlation.
+//! Gauss–Newton step, see `bootstrap`); the refitted values' spread gives the 95 %
+//! interval (see `outcome`'s `BootstrapInterval`), their correlation the parameters'.
 
 use std::collections::BTreeMap;
 
@@ -322,19 +322,6 @@ fn jacobian(
         }
     }
     Some(matrix)
-}
-
-/// The `fraction` quantile of `values` (linear between order statistics).
-pub fn quantile(values: &[f64], fraction: f64) -> f64 {
-    let mut sorted = values.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    if sorted.is_empty() {
-        return f64::NAN;
-    }
-    let position = fraction * (sorted.len() - 1) as f64;
-    let below = position.floor() as usize;
-    let above = position.ceil() as usize;
-    sorted[below] + (sorted[above] - sorted[below]) * (position - below as f64)
 }
 
 /// The correlation of two equally long series.

@@ -114,10 +114,11 @@ pub struct RunFit {
     pub residuals: Vec<f64>,
     /// ln of the fitted Gd(n0), m³.
     pub log_roughness: f64,
-    /// The transmissibility residuals (ln measured − ln modelled) per axis, in bin order.
-    pub transmissibility_log_ratios: Vec<(Axis, Vec<f64>)>,
-    /// The band residuals (ln measured − ln modelled at the fitted roughness) per channel.
-    pub band_log_ratios: Vec<(Channel, Vec<f64>)>,
+    /// The transmissibility's ln(measured/modelled) per axis, in bin order, each with its
+    /// standard error.
+    pub transmissibility_log_ratios: Vec<(Axis, Vec<(f64, f64)>)>,
+    /// The bands' ln(measured/modelled at the fitted roughness) per channel, with theirs.
+    pub band_log_ratios: Vec<(Channel, Vec<(f64, f64)>)>,
 }
 
 /// The misfit of `model` to a run's `estimates`.
@@ -136,7 +137,7 @@ pub fn run_fit(
                 continue;
             }
             let ratio = (measured / modelled[*bin]).ln();
-            ratios.push(ratio);
+            ratios.push((ratio, *error));
             residuals.push(ratio / error);
         }
         transmissibility_log_ratios.push((entry.axis, ratios));
@@ -173,7 +174,7 @@ pub fn run_fit(
     for (channel, terms) in band_terms {
         let mut ratios = Vec::with_capacity(terms.len());
         for (ratio, error) in terms {
-            ratios.push(ratio - log_roughness);
+            ratios.push((ratio - log_roughness, error));
             residuals.push((ratio - log_roughness) / error);
         }
         band_log_ratios.push((channel, ratios));

@@ -23,6 +23,9 @@ use crate::measurement_points::{expected_a_w, Point};
 use crate::model::PaperModel;
 use crate::road_response::{class_letter, class_of_roughness};
 
+/// A value of one point's axis (an a_w, m/s²).
+pub type PointAxisValue = (Point, Axis, f64);
+
 /// A run read and analysed.
 pub struct PreparedRun {
     pub spec: RunSpec,
@@ -30,7 +33,7 @@ pub struct PreparedRun {
     pub spectra: SegmentSpectra,
     pub estimates: Estimates,
     /// Per point and axis, the record's a_w (ISO 2631-1 seated weightings), m/s².
-    pub measured_a_w: Vec<(Point, Axis, f64)>,
+    pub measured_a_w: Vec<PointAxisValue>,
 }
 
 /// A run that could not be used, and why.
@@ -123,12 +126,10 @@ pub struct ParameterCorrelation {
 pub struct AxisGoodness {
     pub point: String,
     pub axis: String,
-    /// The r.m.s. of ln(measured/fitted) transmissibility over the bins fitted, as a
-    /// percentage (100·(e^rms − 1)), and the bins' number (the seat's axes).
-    pub transmissibility_error_percent: Option<f64>,
-    pub transmissibility_bins: usize,
-    /// The same over the one-third-octave bands (the frame's points).
-    pub band_error_percent: Option<f64>,
+    /// The misfit of the transmissibility over the bins fitted (the seat's axes).
+    pub transmissibility: Option<Misfit>,
+    /// The misfit of the one-third-octave bands (the frame's points).
+    pub bands: Option<Misfit>,
     /// a_w measured, fitted (expected, frequency domain) and simulated (the FMU on one road
     /// sample of the run's roughness and length), m/s², and the errors, %.
     pub measured_a_w: f64,
@@ -136,6 +137,17 @@ pub struct AxisGoodness {
     pub fitted_error_percent: f64,
     pub simulated_a_w: Option<f64>,
     pub simulated_error_percent: Option<f64>,
+}
+
+/// How far a fitted spectrum is from the measured one.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Misfit {
+    /// 100·(e^rms − 1) of ln(measured/fitted), %.
+    pub percent: f64,
+    /// The r.m.s. of ln(measured/fitted) over each point's standard error.
+    pub standard_errors: f64,
+    /// Bins or bands.
+    pub points: usize,
 }
 
 /// A run's outcome.
@@ -149,6 +161,8 @@ pub struct RunOutcome {
     pub roughness: Interval,
     pub roughness_class: String,
     pub duration_s: f64,
+    /// The length of the time-domain confirmation's road sample, s.
+    pub simulated_s: f64,
     pub segments: usize,
     pub segments_left_out: usize,
     /// How long before the seat's each other record started, s.
@@ -383,7 +397,7 @@ pub fn calibrate(
             .collect();
         let roughness = run_fit.log_roughness.exp();
         let half = interval.half_width(&samples);
-        let simulated = simulate_run(fmu, &fitted_settings, run, roughness)?;
+        let (simulated, simulated_s) = simulate_run(fmu, &fitted_settings, run, roughness)?;
         runs.push(run_outcome(
             run,
             &model,
@@ -393,6 +407,7 @@ pub fn calibrate(
                 high95: (run_fit.log_roughness + half).exp(),
             },
             &simulated,
+            simulated_s,
         ));
     }
     Ok(Calibration {
@@ -426,7 +441,7 @@ fn simulate_run(
     settings: &[String],
     run: &PreparedRun,
     roughness: f64,
-) -> Result<Vec<(Point, Axis, f64)>, CalibrationError> {
+) -> Result<(Vec<PointAxisValue>, f64), CalibrationError> {
     let failure =
         |error: String| CalibrationError::Simulation(format!("run \"{}\": {error}", run.spec.name));
     let mut texts = settings.to_vec();
@@ -440,7 +455,9 @@ fn simulate_run(
         .map(|(point, axis, _)| (*point, *axis, output_name(*point, *axis)))
         .collect();
     let outputs: Vec<String> = channels.iter().map(|(_, _, name)| name.clone()).collect();
-    let duration = run.records.duration_s().max(10.0);
+    // Four times the record, two minutes at least: one road sample's a_w scatters about the
+    // expected value by several per cent over a record's 30 s to 60 s.
+    let duration = (4.0 * run.records.duration_s()).max(120.0);
     let experiment =
         Experiment::new(0.0, duration, 0.002).map_err(|error| failure(error.to_string()))?;
     let trace = simulate(fmu, &assignments, &experiment, &outputs)
@@ -462,7 +479,7 @@ fn simulate_run(
         .map_err(|error| failure(error.to_string()))?;
         values.push((point, axis, assessed.axes[&axis.to_string()].a_w));
     }
-    Ok(values)
+    Ok((values, duration))
 }
 
 /// The FMU's output for a point's axis.
@@ -491,20 +508,37 @@ fn point_index(point: Point) -> usize {
     }
 }
 
-fn error_percent(log_ratios: &[f64]) -> Option<f64> {
+/// A spectrum's misfit: the r.m.s. of ln(measured/fitted) as a percentage, 100·(e^rms − 1),
+/// and the r.m.s. of the same over each point's standard error (about 1 where the model
+/// explains the data to within their sampling error).
+fn misfit(log_ratios: &[(f64, f64)]) -> Option<Misfit> {
     if log_ratios.is_empty() {
         return None;
     }
-    let mean_square =
-        log_ratios.iter().map(|value| value * value).sum::<f64>() / log_ratios.len() as f64;
-    Some(100.0 * (mean_square.sqrt().exp() - 1.0))
+    let count = log_ratios.len() as f64;
+    let mean_square = log_ratios
+        .iter()
+        .map(|(ratio, _)| ratio * ratio)
+        .sum::<f64>()
+        / count;
+    let normalised = log_ratios
+        .iter()
+        .map(|(ratio, error)| (ratio / error).powi(2))
+        .sum::<f64>()
+        / count;
+    Some(Misfit {
+        percent: 100.0 * (mean_square.sqrt().exp() - 1.0),
+        standard_errors: normalised.sqrt(),
+        points: log_ratios.len(),
+    })
 }
 
 fn run_outcome(
     run: &PreparedRun,
     model: &PaperModel,
     roughness: Interval,
-    simulated: &[(Point, Axis, f64)],
+    simulated: &[PointAxisValue],
+    simulated_s: f64,
 ) -> RunOutcome {
     let speed = run.spec.speed;
     let expected = expected_a_w(model, roughness.value, speed).unwrap_or([[0.0; 3]; 3]);
@@ -516,22 +550,20 @@ fn run_outcome(
     let mut goodness = Vec::new();
     for (point, axis, measured) in &run.measured_a_w {
         let fitted = expected[point_index(*point)][axis_index(*axis)];
-        let (transmissibility, bins) = run_fit
-            .as_ref()
-            .and_then(|fit| {
-                (*point == Point::Seat).then(|| {
-                    fit.transmissibility_log_ratios
-                        .iter()
-                        .find(|(each, _)| each == axis)
-                        .map(|(_, ratios)| (error_percent(ratios), ratios.len()))
-                })?
-            })
-            .unwrap_or((None, 0));
-        let band = run_fit.as_ref().and_then(|fit| {
+        let transmissibility = run_fit.as_ref().and_then(|fit| {
+            if *point != Point::Seat {
+                return None;
+            }
+            fit.transmissibility_log_ratios
+                .iter()
+                .find(|(each, _)| each == axis)
+                .and_then(|(_, ratios)| misfit(ratios))
+        });
+        let bands = run_fit.as_ref().and_then(|fit| {
             fit.band_log_ratios
                 .iter()
                 .find(|(channel, _)| *channel == (*point, *axis))
-                .and_then(|(_, ratios)| error_percent(ratios))
+                .and_then(|(_, ratios)| misfit(ratios))
         });
         let simulated_a_w = simulated
             .iter()
@@ -547,9 +579,8 @@ fn run_outcome(
         goodness.push(AxisGoodness {
             point: point.name().into(),
             axis: axis.to_string(),
-            transmissibility_error_percent: transmissibility,
-            transmissibility_bins: bins,
-            band_error_percent: band,
+            transmissibility,
+            bands,
             measured_a_w: *measured,
             fitted_a_w: fitted,
             fitted_error_percent: percent(fitted),
@@ -625,6 +656,7 @@ fn run_outcome(
         roughness,
         roughness_class: class_letter(class_of_roughness(roughness.value)).to_string(),
         duration_s: run.records.duration_s(),
+        simulated_s,
         segments: run.spectra.segments.len(),
         segments_left_out: run.spectra.left_out,
         lags_s: run

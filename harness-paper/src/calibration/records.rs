@@ -346,11 +346,26 @@ pub fn run_records(run: &RunSpec) -> Result<RunRecords, String> {
         let seconds = lag as f64 / rate;
         lags.push((other.point, seconds));
         let clock = other.first_time - seat.first_time;
+        if lag == 0 && clock.abs() < 0.5 / rate {
+            notes.push(format!(
+                "the {} record starts with the seat's (the cross-correlation of their {axis} axes peaks at no lag)",
+                other.point.name()
+            ));
+            continue;
+        }
+        let when = |lead: f64| {
+            let size = harness_core::number_format::significant(lead.abs(), 4);
+            if lead >= 0.0 {
+                format!("{size} s before")
+            } else {
+                format!("{size} s after")
+            }
+        };
         notes.push(format!(
-            "the {} record was aligned to the seat's by the cross-correlation of their {axis} axes: it started {} s before the seat's (its time stamps say {} s){}",
+            "the {} record was aligned to the seat's by the cross-correlation of their {axis} axes: it started {} the seat's (its time stamps say {}){}",
             other.point.name(),
-            harness_core::number_format::significant(seconds, 4),
-            harness_core::number_format::significant(-clock, 4),
+            when(seconds),
+            when(-clock),
             if axis == Axis::Z {
                 "; z's correlation peaks late by the suspension's delay"
             } else {

@@ -106,7 +106,10 @@ pub fn calibration_text(calibration: &Calibration) -> String {
         for warning in &run.warnings {
             text.push_str(&format!("  warning: {warning}\n"));
         }
-        text.push_str("  point, axis: a_w measured, fitted (expected), simulated (one road sample) in m/s²; fit of the spectra\n");
+        text.push_str(&format!(
+            "  point, axis: a_w measured, fitted (expected), simulated (the FMU on one road sample of {} s) in m/s²; fit of the spectra\n",
+            significant(run.simulated_s, 3)
+        ));
         for axis in &run.goodness {
             let simulated = match (axis.simulated_a_w, axis.simulated_error_percent) {
                 (Some(value), Some(error)) => {
@@ -114,12 +117,19 @@ pub fn calibration_text(calibration: &Calibration) -> String {
                 }
                 _ => "–".into(),
             };
-            let spectra = match (axis.transmissibility_error_percent, axis.band_error_percent) {
-                (Some(error), _) => format!(
-                    "transmissibility within {:.1} % r.m.s. over {} bins",
-                    error, axis.transmissibility_bins
+            let spectra = match (&axis.transmissibility, &axis.bands) {
+                (Some(misfit), _) => format!(
+                    "transmissibility {:.1} % r.m.s. from the model over {} bins ({} standard errors)",
+                    misfit.percent,
+                    misfit.points,
+                    significant(misfit.standard_errors, 2)
                 ),
-                (None, Some(error)) => format!("bands within {error:.1} % r.m.s."),
+                (None, Some(misfit)) => format!(
+                    "bands {:.1} % r.m.s. from the model over {} bands ({} standard errors)",
+                    misfit.percent,
+                    misfit.points,
+                    significant(misfit.standard_errors, 2)
+                ),
                 _ => "not fitted".into(),
             };
             text.push_str(&format!(

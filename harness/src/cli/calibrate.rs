@@ -6,10 +6,11 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 use harness_core::atomic_files::FileSet;
+use harness_core::fmu::Assignment;
 use harness_core::optimize::parse_variable;
 use harness_paper::calibration::campaign::read_campaign;
 use harness_paper::calibration::fit::FitOptions;
-use harness_paper::calibration::outcome::{calibrate, validate};
+use harness_paper::calibration::outcome::{calibrate, validate, CalibrationError};
 use harness_paper::calibration::report::{
     calibration_text, figures, parameter_file, validation_text,
 };
@@ -80,6 +81,14 @@ pub struct CalibrateArguments {
     pub limits: super::LimitArguments,
 }
 
+/// Settings that give no model to fit are a wrong command line (exit 2); the rest is not.
+fn wrong_settings(error: CalibrationError) -> anyhow::Error {
+    match error {
+        CalibrationError::Settings(message) => super::WrongArgument(message).into(),
+        other => other.into(),
+    }
+}
+
 pub fn run(arguments: CalibrateArguments) -> Result<()> {
     let limits = &arguments.limits.limits();
     let path = super::fmu_path(arguments.fmu.clone())?;
@@ -89,8 +98,7 @@ pub fn run(arguments: CalibrateArguments) -> Result<()> {
         let Some(params) = &arguments.params else {
             super::wrong_argument!("--validate needs --params FILE.ssv, the fitted machine");
         };
-        let runs = read_campaign(validate_path)
-            .map_err(|error| super::WrongArgument(error.to_string()))?;
+        let runs = read_campaign(validate_path)?;
         settings.extend(
             runs.settings
                 .iter()
@@ -98,7 +106,8 @@ pub fn run(arguments: CalibrateArguments) -> Result<()> {
         );
         settings.extend(super::parameter_file_settings(params, limits)?);
         settings.extend(arguments.set.iter().cloned());
-        let validation = validate(&fmu, &runs, &settings)?;
+        Assignment::parse_all(&fmu.info, &settings)?;
+        let validation = validate(&fmu, &runs, &settings).map_err(wrong_settings)?;
         if arguments.json {
             return super::print_json(&validation);
         }
@@ -135,8 +144,7 @@ pub fn run(arguments: CalibrateArguments) -> Result<()> {
             );
         }
     }
-    let campaign =
-        read_campaign(campaign_path).map_err(|error| super::WrongArgument(error.to_string()))?;
+    let campaign = read_campaign(campaign_path)?;
     settings.extend(
         campaign
             .settings
@@ -152,7 +160,9 @@ pub fn run(arguments: CalibrateArguments) -> Result<()> {
         bootstrap_samples: arguments.bootstrap,
         ..FitOptions::default()
     };
-    let calibration = calibrate(&fmu, &campaign, &settings, variables, options)?;
+    Assignment::parse_all(&fmu.info, &settings)?;
+    let calibration =
+        calibrate(&fmu, &campaign, &settings, variables, options).map_err(wrong_settings)?;
     let mut files = FileSet::new();
     let out = &arguments.out;
     files.add(
