@@ -164,6 +164,35 @@ fn the_help_example_runs_and_its_parameter_file_drives_guidance() {
     );
     assert!(String::from_utf8_lossy(&refused.stderr)
         .contains("no component of the system has a variable no_such"));
+    // So do optimize and study (a short search and short cases: that they run on the
+    // fitted machine's model).
+    success(&harness(&[
+        "optimize",
+        &fmu,
+        "--params",
+        parameters,
+        "--var",
+        "k2=8000:20000",
+        "--generations",
+        "1",
+        "--population",
+        "4",
+        "--stop",
+        "2",
+        "--no-check",
+        "--out",
+        folder.path().join("ga").to_str().unwrap(),
+    ]));
+    success(&harness(&[
+        "study",
+        &fmu,
+        "--params",
+        parameters,
+        "--stop",
+        "2",
+        "--out",
+        folder.path().join("study").to_str().unwrap(),
+    ]));
     // simulate takes the file too.
     success(&harness(&[
         "simulate", &fmu, "--params", parameters, "--stop", "2", "--json",

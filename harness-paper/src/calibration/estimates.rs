@@ -44,6 +44,39 @@ pub struct Band {
     pub power: f64,
     /// Standard error of ln(power).
     pub error: f64,
+    /// E[ln(estimate/power)]: the log of a Welch estimate, χ² with ν degrees of freedom, is
+    /// low on average by ψ(ν/2) − ln(ν/2) (8.6 % in power for one bin over six segments).
+    pub log_bias: f64,
+}
+
+/// The degrees of freedom of a band's power summed over `bins` Hann-windowed bins and
+/// averaged over `segments` half-overlapping segments: 2 per independent periodogram value.
+/// Adjacent bins of a Hann window are correlated (their powers by 4/9, bins two apart by
+/// 1/36), so m bins count as m²/(m + 2(m − 1)·4/9 + 2(m − 2)·1/36); segments overlapping by
+/// half count as n/1.056 (Welch, 1967).
+pub fn band_degrees_of_freedom(bins: usize, segments: f64) -> f64 {
+    let m = bins as f64;
+    let variance = m + 2.0 * (m - 1.0).max(0.0) * 4.0 / 9.0 + 2.0 * (m - 2.0).max(0.0) / 36.0;
+    2.0 * (m * m / variance) * (segments / 1.056)
+}
+
+/// ψ′(x), the trigamma function, for x > 0: the recurrence ψ′(x) = ψ′(x + 1) + 1/x² up to
+/// x ≥ 10, then its asymptotic series 1/x + 1/(2x²) + 1/(6x³) − 1/(30x⁵) + 1/(42x⁷) −
+/// 1/(30x⁹) (the next term, 5/(66x¹¹), is below 1e-11 there). The variance of ln of a gamma
+/// variable of shape x.
+pub fn trigamma(mut x: f64) -> f64 {
+    let mut sum = 0.0;
+    while x < 10.0 {
+        sum += 1.0 / (x * x);
+        x += 1.0;
+    }
+    let inverse = 1.0 / x;
+    let square = inverse * inverse;
+    sum + inverse
+        + 0.5 * square
+        + inverse
+            * square
+            * (1.0 / 6.0 - square * (1.0 / 30.0 - square * (1.0 / 42.0 - square / 30.0)))
 }
 
 /// One frame channel's bands.
@@ -160,7 +193,7 @@ pub fn estimates(
                     entry.magnitude.push(magnitude);
                     entry.coherence.push(coherence);
                     entry.error.push(
-                        ((1.0 - typical) / (2.0 * typical * segments))
+                        ((1.0 - typical) / (2.0 * typical * segments / 1.056))
                             .sqrt()
                             .max(SMALLEST_TRANSMISSIBILITY_ERROR),
                     );
@@ -229,12 +262,12 @@ pub fn estimates(
                         let noise = noise_power(&bins);
                         // The scatter is that of the power read, noise and all, relative
                         // to the power left when the noise is taken out.
+                        let half_dof = 0.5 * band_degrees_of_freedom(bins.len(), segments);
                         (value > noise).then(|| Band {
                             centre_hz: *centre,
-                            error: ((1.0 / (bins.len() as f64 * segments)).sqrt()
-                                * (value + noise)
-                                / value)
+                            error: (trigamma(half_dof).sqrt() * (value + noise) / value)
                                 .max(SMALLEST_BAND_ERROR),
+                            log_bias: statrs::function::gamma::digamma(half_dof) - half_dof.ln(),
                             bins,
                             power: value,
                         })
@@ -247,5 +280,31 @@ pub fn estimates(
     Estimates {
         transmissibility,
         bands,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trigamma_meets_its_known_values() {
+        // ψ′(1) = π²/6, ψ′(1/2) = π²/2, ψ′(6) = π²/6 − Σ 1/k² for k = 1..5.
+        let pi_square = std::f64::consts::PI * std::f64::consts::PI;
+        assert!((trigamma(1.0) - pi_square / 6.0).abs() < 1e-10);
+        assert!((trigamma(0.5) - pi_square / 2.0).abs() < 1e-10);
+        let partial: f64 = (1..=5).map(|k| 1.0 / (k * k) as f64).sum();
+        assert!((trigamma(6.0) - (pi_square / 6.0 - partial)).abs() < 1e-10);
+    }
+
+    #[test]
+    fn a_band_of_one_bin_has_two_degrees_of_freedom_a_segment() {
+        assert!((band_degrees_of_freedom(1, 1.056) - 2.0).abs() < 1e-12);
+        // Many bins count about half: 1 + 8/9 + 1/18 per bin.
+        let wide = band_degrees_of_freedom(1000, 1.056) / 2000.0;
+        assert!(
+            (wide - 1.0 / (1.0 + 8.0 / 9.0 + 1.0 / 18.0)).abs() < 2e-3,
+            "{wide}"
+        );
     }
 }

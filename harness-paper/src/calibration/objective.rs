@@ -152,7 +152,7 @@ pub fn run_fit(
             let modelled: f64 =
                 density[band.bins.clone()].iter().sum::<f64>() * spectra.resolution_hz;
             if modelled > 0.0 {
-                terms.push(((band.power / modelled).ln(), band.error));
+                terms.push(((band.power / modelled).ln() - band.log_bias, band.error));
             }
         }
         if !terms.is_empty() {

@@ -27,8 +27,8 @@ The campaign file lists the runs: for each, name, seat (the seat-pad record), fl
 floor at the seat mounting) and optionally digging_unit (a second frame point), the speed \
 (speed in m/s or speed_kmh) and optionally road_class (A to H). [records] says how records \
 are read, as assess reads them (columns = [\"ax\", \"ay\", \"az\"] in x, y, z order, unit, \
-time_column or rate, calibration for WAV files, range: the sensor's range in m/s2); a run \
-may override any of them (seat's columns, floor_columns, digging_unit_columns). [settings] \
+time_column or rate, calibration for WAV files, range: the sensor's range in m/s2, noise: \
+its noise in m/s2 r.m.s., taken out of the spectra); a run may override any of them (seat's columns, floor_columns, digging_unit_columns). [settings] \
 holds the FMU parameters every run shares (model = \"full_vehicle\"; what is known of the \
 machine).\n\n\
 The fit matches, per run, the floor-to-seat transmissibility per axis (H1, weighted by its \

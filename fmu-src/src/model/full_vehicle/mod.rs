@@ -219,10 +219,21 @@ impl FullVehicleSimulation {
                 0.0
             }
         };
-        let gravity = |angle: f64| match parameters.seat_axes {
-            SeatAxes::Tilting => parameters.gravity * angle,
-            SeatAxes::Inertial => 0.0,
-        };
+        let seat_pad = (
+            parameters.seat_position,
+            parameters.seat_lateral_position,
+            parameters.seat_height,
+        );
+        let floor = (
+            parameters.seat_position,
+            parameters.seat_lateral_position,
+            parameters.floor_height,
+        );
+        let digging_unit = (
+            parameters.digging_unit_position,
+            parameters.digging_unit_lateral_position,
+            parameters.digging_unit_height,
+        );
         match output {
             Output::SeatAcceleration => self.acceleration()[SEAT],
             Output::SeatDisplacement => q[SEAT],
@@ -284,40 +295,36 @@ impl FullVehicleSimulation {
             Output::SeatMountVelocity => self.vehicle.mounting_height(&v),
             Output::SeatDamperForce => self.vehicle.damper_force(&self.state),
             Output::SeatEndStopForce => self.vehicle.end_stop_force(&self.state),
-            // A point hs above the frame's axes moves back by hs·θ1 when the nose rises and
-            // to the right by hs·φ1 when the left side rises; tilted, an accelerometer there
-            // senses g·θ1 and g·φ1 of gravity along its x and y axes.
-            Output::SeatAccelerationX => {
-                -parameters.seat_height * self.acceleration()[PITCH] + gravity(q[PITCH])
-            }
-            Output::SeatAccelerationY => {
-                -parameters.seat_height * self.acceleration()[ROLL] + gravity(q[ROLL])
-            }
-            // The frame's points: the floor at the seat mounting and the digging unit.
-            Output::FloorAccelerationX => {
-                -parameters.floor_height * self.acceleration()[PITCH] + gravity(q[PITCH])
-            }
-            Output::FloorAccelerationY => {
-                -parameters.floor_height * self.acceleration()[ROLL] + gravity(q[ROLL])
-            }
-            Output::FloorAccelerationZ => {
-                let a = self.acceleration();
-                a[HEAVE]
-                    + parameters.seat_position * a[PITCH]
-                    + parameters.seat_lateral_position * a[ROLL]
-            }
-            Output::DiggingUnitAccelerationX => {
-                -parameters.digging_unit_height * self.acceleration()[PITCH] + gravity(q[PITCH])
-            }
-            Output::DiggingUnitAccelerationY => {
-                -parameters.digging_unit_height * self.acceleration()[ROLL] + gravity(q[ROLL])
-            }
-            Output::DiggingUnitAccelerationZ => {
-                let a = self.acceleration();
-                a[HEAVE]
-                    + parameters.digging_unit_position * a[PITCH]
-                    + parameters.digging_unit_lateral_position * a[ROLL]
-            }
+            // The seat pad, rigid on the frame in x and y at its height hs; the floor at the
+            // seat mounting; the digging unit.
+            Output::SeatAccelerationX => self.frame_point_acceleration(seat_pad, 0),
+            Output::SeatAccelerationY => self.frame_point_acceleration(seat_pad, 1),
+            Output::FloorAccelerationX => self.frame_point_acceleration(floor, 0),
+            Output::FloorAccelerationY => self.frame_point_acceleration(floor, 1),
+            Output::FloorAccelerationZ => self.frame_point_acceleration(floor, 2),
+            Output::DiggingUnitAccelerationX => self.frame_point_acceleration(digging_unit, 0),
+            Output::DiggingUnitAccelerationY => self.frame_point_acceleration(digging_unit, 1),
+            Output::DiggingUnitAccelerationZ => self.frame_point_acceleration(digging_unit, 2),
+        }
+    }
+
+    /// The acceleration along `axis` (0 fore-aft, 1 lateral, 2 vertical) of the frame point
+    /// `(x, y, h)`: x ahead of the centre of mass, y left of the centre line, h above the
+    /// frame's axes. It moves up by z1 + x·θ1 + y·φ1, back by h·θ1 when the nose rises and to
+    /// the right by h·φ1 when the left side rises; tilted, an accelerometer there senses
+    /// g·θ1 and g·φ1 of gravity along its x and y axes (`seat_axes = tilting`).
+    fn frame_point_acceleration(&mut self, (x, y, height): (f64, f64, f64), axis: usize) -> f64 {
+        let parameters = self.parameters;
+        let q = self.state.displacement;
+        let gravity = |angle: f64| match parameters.seat_axes {
+            SeatAxes::Tilting => parameters.gravity * angle,
+            SeatAxes::Inertial => 0.0,
+        };
+        let a = self.acceleration();
+        match axis {
+            0 => -height * a[PITCH] + gravity(q[PITCH]),
+            1 => -height * a[ROLL] + gravity(q[ROLL]),
+            _ => a[HEAVE] + x * a[PITCH] + y * a[ROLL],
         }
     }
 

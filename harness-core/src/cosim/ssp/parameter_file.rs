@@ -114,7 +114,8 @@ pub fn parameter_set_text(
     text
 }
 
-/// The SI base-unit exponents (kg, m, s) of the units the seat FMU uses.
+/// The SI base-unit exponents (kg, m, s) of the common mechanical units, as FMI writes
+/// them (`N.s/m`, `kg.m2`); `None` for another.
 pub fn base_unit_exponents(unit: &str) -> Option<[i32; 3]> {
     Some(match unit {
         "kg" => [1, 0, 0],
@@ -144,15 +145,15 @@ mod tests {
             "made by a test -- with dashes",
             &[
                 (
-                    "k2".into(),
+                    "stiffness".into(),
                     WrittenValue::Real {
                         value: 12_345.678_9,
                         unit: Some(("N/m".into(), [1, 0, -2])),
                     },
                 ),
-                ("model".into(), WrittenValue::Integer(3)),
+                ("variant".into(), WrittenValue::Integer(3)),
                 (
-                    "c2".into(),
+                    "gain".into(),
                     WrittenValue::Real {
                         value: 0.1,
                         unit: None,
@@ -171,9 +172,9 @@ mod tests {
         assert_eq!(
             values,
             vec![
-                ("k2".into(), ParameterValue::Real(12_345.678_9)),
-                ("model".into(), ParameterValue::Integer(3)),
-                ("c2".into(), ParameterValue::Real(0.1)),
+                ("stiffness".into(), ParameterValue::Real(12_345.678_9)),
+                ("variant".into(), ParameterValue::Integer(3)),
+                ("gain".into(), ParameterValue::Real(0.1)),
             ]
         );
     }
