@@ -22,8 +22,10 @@ fi
 cargo test --workspace --locked
 # The fmpy tests run the harness of the test build above (the same code as the release build,
 # unoptimised: its traces are the same bits, and the 6-minute release link is saved; the
-# FMUs they load are the packed release libraries).
-cargo build --locked -p harness
+# FMUs they load are the packed release libraries). `cargo test` built it for the harness's
+# own integration tests; building it again alone would rebuild its crates with other
+# features, for nothing.
+test -x target/debug/harness || cargo build --locked -p harness
 # The conftest fails the run on any skipped test (SEAT_ALLOW_SKIPS=1 lets them pass).
 HARNESS_BIN="$PWD/target/debug/harness" .venv/bin/python -m pytest tests/fmpy -q -rs
 if [ "${SEAT_LINUX_ONLY:-0}" = 1 ]; then
