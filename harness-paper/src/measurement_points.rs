@@ -36,8 +36,18 @@ impl Point {
         }
     }
 
-    fn index(self) -> usize {
+    /// The point's place in [`Point::ALL`].
+    pub fn index(self) -> usize {
         self as usize
+    }
+}
+
+/// An axis's index in the gains: 0 x, 1 y, 2 z.
+pub fn axis_index(axis: harness_core::iso2631::Axis) -> usize {
+    match axis {
+        harness_core::iso2631::Axis::X => 0,
+        harness_core::iso2631::Axis::Y => 1,
+        harness_core::iso2631::Axis::Z => 2,
     }
 }
 

@@ -10,7 +10,7 @@ use nalgebra::Complex;
 
 use super::estimates::Estimates;
 use super::segments::{Channel, SegmentSpectra, KERNEL_REACH, KERNEL_STEPS};
-use crate::measurement_points::{road_height_density, source_gains, Point};
+use crate::measurement_points::{axis_index, road_height_density, source_gains, Point};
 use crate::model::PaperModel;
 
 /// The model's spectra at a run's bins, for a road of unit roughness (Gd(n0) = 1 m³).
@@ -20,14 +20,6 @@ pub struct ModelSpectra {
     pub transmissibility: [Vec<f64>; 3],
     /// PSD per channel of the run (the order of the segment spectra's channels), (m/s²)²/Hz.
     pub density: Vec<Vec<f64>>,
-}
-
-fn axis_index(axis: Axis) -> usize {
-    match axis {
-        Axis::X => 0,
-        Axis::Y => 1,
-        Axis::Z => 2,
-    }
 }
 
 /// The spectra of `model` at `speed` (m/s) over the bins of `spectra`, as the Welch

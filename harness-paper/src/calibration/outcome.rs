@@ -16,10 +16,10 @@ use serde::Serialize;
 use super::campaign::{Campaign, RunSpec};
 use super::estimates::{estimates, Estimates};
 use super::fit::{correlation, fit, FitOptions, FitRun, ModelBuilder};
-use super::objective::model_spectra;
+use super::objective::{model_spectra, RunFit};
 use super::records::{run_records, RunRecords};
 use super::segments::{segment_spectra, SegmentSpectra};
-use crate::measurement_points::{expected_a_w, Point};
+use crate::measurement_points::{axis_index, expected_a_w, Point};
 use crate::model::PaperModel;
 use crate::road_response::{class_letter, class_of_roughness};
 
@@ -401,6 +401,7 @@ pub fn calibrate(
         runs.push(run_outcome(
             run,
             &model,
+            run_fit,
             Interval {
                 value: roughness,
                 low95: (run_fit.log_roughness - half).exp(),
@@ -492,22 +493,6 @@ pub fn output_name(point: Point, axis: Axis) -> String {
     }
 }
 
-fn axis_index(axis: Axis) -> usize {
-    match axis {
-        Axis::X => 0,
-        Axis::Y => 1,
-        Axis::Z => 2,
-    }
-}
-
-fn point_index(point: Point) -> usize {
-    match point {
-        Point::Seat => 0,
-        Point::Floor => 1,
-        Point::DiggingUnit => 2,
-    }
-}
-
 /// A spectrum's misfit: the r.m.s. of ln(measured/fitted) as a percentage, 100·(e^rms − 1),
 /// and the r.m.s. of the same over each point's standard error (about 1 where the model
 /// explains the data to within their sampling error).
@@ -536,20 +521,19 @@ fn misfit(log_ratios: &[(f64, f64)]) -> Option<Misfit> {
 fn run_outcome(
     run: &PreparedRun,
     model: &PaperModel,
+    run_fit: &RunFit,
     roughness: Interval,
     simulated: &[PointAxisValue],
     simulated_s: f64,
 ) -> RunOutcome {
     let speed = run.spec.speed;
     let expected = expected_a_w(model, roughness.value, speed).unwrap_or([[0.0; 3]; 3]);
+    // The model's spectra again, for the figures; the misfits are the fit's own.
     let spectra = model_spectra(model, speed, &run.spectra);
-    let fit_of = super::objective::run_fit;
-    let run_fit = spectra
-        .as_ref()
-        .and_then(|modelled| fit_of(modelled, &run.spectra, &run.estimates));
+    let run_fit = Some(run_fit);
     let mut goodness = Vec::new();
     for (point, axis, measured) in &run.measured_a_w {
-        let fitted = expected[point_index(*point)][axis_index(*axis)];
+        let fitted = expected[point.index()][axis_index(*axis)];
         let transmissibility = run_fit.as_ref().and_then(|fit| {
             if *point != Point::Seat {
                 return None;

@@ -135,10 +135,7 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
         )
     };
     let text = read_text(&ssd, limits)?;
-    let tree_limits = super::tree::TreeLimits {
-        max_depth: limits.max_ssp_depth,
-        max_elements: limits.max_ssp_elements,
-    };
+    let tree_limits = system_limits(limits).tree;
     // Each parameter file is read and parsed once, however many bindings name it.
     let parsed: std::cell::RefCell<std::collections::HashMap<PathBuf, Rc<Element>>> =
         Default::default();
@@ -160,12 +157,7 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
     } else {
         ssd.clone()
     };
-    let system_limits = document::SystemLimits {
-        tree: tree_limits,
-        max_components: limits.max_ssp_components,
-        max_bindings: limits.max_ssp_bindings,
-        max_parameters: limits.max_ssp_parameters,
-    };
+    let system_limits = system_limits(limits);
     let structure = document::parse(&shown, &text, &read, system_limits)?;
     let (unpacked, unpacked_bytes) = match unpacked {
         Some((folder, bytes)) => (Some(folder), bytes),
@@ -183,7 +175,20 @@ pub fn open(path: &Path, limits: &ArchiveLimits) -> Result<Package, SspError> {
 
 /// A text file of the system: a regular file (never a device or a FIFO, which could be
 /// endless or block), within the limit of an SSP text file's size, read no further than it.
-fn read_text(path: &Path, limits: &ArchiveLimits) -> Result<String, SspError> {
+/// The bounds on an SSP system's text files and what they add up to, from `limits`.
+pub(crate) fn system_limits(limits: &ArchiveLimits) -> document::SystemLimits {
+    document::SystemLimits {
+        tree: super::tree::TreeLimits {
+            max_depth: limits.max_ssp_depth,
+            max_elements: limits.max_ssp_elements,
+        },
+        max_components: limits.max_ssp_components,
+        max_bindings: limits.max_ssp_bindings,
+        max_parameters: limits.max_ssp_parameters,
+    }
+}
+
+pub(crate) fn read_text(path: &Path, limits: &ArchiveLimits) -> Result<String, SspError> {
     use std::io::Read;
     let metadata =
         std::fs::metadata(path).map_err(|error| SspError::new(path, error.to_string()))?;

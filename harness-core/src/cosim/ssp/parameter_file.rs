@@ -2,39 +2,17 @@
 
 use std::path::Path;
 
-use super::document::{parse_parameter_file, Parameter, SspError, SystemLimits};
-use super::tree::TreeLimits;
+use super::document::{parse_parameter_file, Parameter, SspError};
 use crate::fmu::ArchiveLimits;
 
-/// Reads the parameter file at `path` within `limits` (those of SSP text files).
+/// Reads the parameter file at `path` within `limits` (those of SSP text files), as a
+/// system's parameter files are read.
 pub fn read_parameter_file(
     path: &Path,
     limits: &ArchiveLimits,
 ) -> Result<Vec<Parameter>, SspError> {
-    let size = std::fs::metadata(path)
-        .map_err(|error| SspError::new(path, error.to_string()))?
-        .len();
-    if size > limits.max_ssp_text_bytes {
-        return Err(SspError::new(
-            path,
-            format!(
-                "the file is {size} bytes, more than the {} an SSP text file may have (raise --max-ssp-text-mib)",
-                limits.max_ssp_text_bytes
-            ),
-        ));
-    }
-    let text =
-        std::fs::read_to_string(path).map_err(|error| SspError::new(path, error.to_string()))?;
-    let system_limits = SystemLimits {
-        tree: TreeLimits {
-            max_depth: limits.max_ssp_depth,
-            max_elements: limits.max_ssp_elements,
-        },
-        max_components: limits.max_ssp_components,
-        max_bindings: limits.max_ssp_bindings,
-        max_parameters: limits.max_ssp_parameters,
-    };
-    parse_parameter_file(path, &text, system_limits)
+    let text = super::package::read_text(path, limits)?;
+    parse_parameter_file(path, &text, super::package::system_limits(limits))
 }
 
 /// One value to write: a real with its unit (SI base-unit exponents kg, m, s, when known),
