@@ -25,6 +25,8 @@
 //! - [`cosim`]: SSP 1.0 systems of FMUs and the master that runs them;
 //! - [`simulation`]: one interface to an FMU and to a system (the [`simulation::Simulation`]
 //!   trait), and the child processes that run untrusted FMUs ([`simulation::sandbox`]);
+//! - [`monitor`]: a shift watched live from a stream of samples: the running figures, the
+//!   dose's projection to the shift's end, warnings, the saved state and the dashboard;
 //! - [`optimize`]: the genetic algorithm, an output of a simulation as its objective, the
 //!   compass search that checks it, and a design run from start to end.
 
@@ -34,6 +36,7 @@ pub mod atomic_files;
 pub mod cosim;
 pub mod fmu;
 pub mod iso2631;
+pub mod monitor;
 pub mod number_format;
 pub mod optimize;
 pub mod plot;

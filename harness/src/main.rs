@@ -80,6 +80,11 @@ fn scratch_folder(watch_calls: bool) -> anyhow::Result<tempfile::TempDir> {
     }
     let interrupted = path.clone();
     ctrlc::set_handler(move || {
+        use std::sync::atomic::Ordering;
+        if cli::GRACEFUL_STOP.load(Ordering::SeqCst) && !cli::STOP.swap(true, Ordering::SeqCst) {
+            eprintln!("stopping: the totals follow (interrupt again to end at once)");
+            return;
+        }
         let _ = std::fs::remove_dir_all(&interrupted);
         eprintln!("interrupted");
         std::process::exit(INTERRUPTED);

@@ -174,25 +174,42 @@ pub fn assess_source(
     let path = source.path();
     let columns: Vec<String> = axes.iter().map(|axis| axis.column.clone()).collect();
     let mut sums = vec![0.0; columns.len()];
+    // With a leading span for the removed mean, its samples are summed in a pass of their
+    // own, once the first has found the rate (the pass stops adding after them).
+    let mut leading_sums = vec![0.0; columns.len()];
+    let mut rows = 0usize;
     let shape = source.scan(&columns, |_, values| {
         for (sum, value) in sums.iter_mut().zip(values) {
             *sum += value;
         }
         Ok::<(), RecordError>(())
     })?;
+    if let Some(count) = options.mean_samples(shape.sample_rate_hz) {
+        let limit = count.min(shape.samples);
+        source.scan(&columns, |_, values| {
+            if rows < limit {
+                for (sum, value) in leading_sums.iter_mut().zip(values) {
+                    *sum += value;
+                }
+                rows += 1;
+            }
+            Ok::<(), RecordError>(())
+        })?;
+    }
     let evaluation = |source: Iso2631Error| AssessError::Evaluation {
         path: path.display().to_string(),
         source,
     };
     let offsets: Vec<f64> = sums
         .iter()
-        .map(|sum| {
-            if options.remove_mean {
-                sum / shape.samples as f64
-            } else {
-                0.0
-            }
-        })
+        .zip(&leading_sums)
+        .map(
+            |(sum, leading)| match (options.remove_mean, options.mean_samples(1.0)) {
+                (false, _) => 0.0,
+                (true, None) => sum / shape.samples as f64,
+                (true, Some(_)) => leading / rows.max(1) as f64,
+            },
+        )
         .collect();
     let weightings: Vec<Weighting> = axes
         .iter()
@@ -320,6 +337,8 @@ pub struct StreamedAxis {
     sample_rate_hz: f64,
     options: EvaluationOptions,
     sum: f64,
+    /// How many samples `sum` holds: every one, or the leading ones the options name.
+    summed: usize,
     count: usize,
     /// The first non-finite sample, by index, reported before anything else.
     non_finite: Option<(usize, f64)>,
@@ -366,6 +385,7 @@ impl StreamedAxis {
             options: *options,
             // The sum [`assess`] takes of the stored samples, in the same order.
             sum: -0.0,
+            summed: 0,
             count: 0,
             non_finite: None,
             state,
@@ -394,7 +414,14 @@ impl StreamedAxis {
         if unusable && self.non_finite.is_none() {
             self.non_finite = Some((self.count, sample));
         }
-        self.sum += sample;
+        if self
+            .options
+            .mean_samples(self.sample_rate_hz)
+            .is_none_or(|leading| self.count < leading)
+        {
+            self.sum += sample;
+            self.summed += 1;
+        }
         self.count += 1;
         match &mut self.state {
             StreamState::Weighting(accumulator) => {
@@ -438,10 +465,10 @@ impl StreamedAxis {
         let summary = match self.state {
             StreamState::Weighting(accumulator) => accumulator.finish()?,
             StreamState::Spooling(file) => {
-                let mean = if self.count == 0 {
+                let mean = if self.summed == 0 {
                     0.0
                 } else {
-                    self.sum / self.count as f64
+                    self.sum / self.summed as f64
                 };
                 let mut accumulator =
                     AxisAccumulator::new(self.weighting, self.sample_rate_hz, &self.options, mean)?;
@@ -522,8 +549,9 @@ pub fn assess_streamed_with_figures(
     Ok((combine(summaries, exposure_hours)?, figures))
 }
 
-/// The assessment built on the axes' summaries.
-fn combine(
+/// The assessment built on the axes' summaries (each axis, the source it came from, its
+/// summary) for a daily exposure of `exposure_hours`.
+pub fn combine(
     summaries: Vec<(Axis, String, AxisSummary)>,
     exposure_hours: f64,
 ) -> Result<Assessment, Iso2631Error> {

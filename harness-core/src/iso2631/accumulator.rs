@@ -14,6 +14,7 @@ use super::metrics::{
 };
 use super::summary::{AxisSummary, EvaluationOptions};
 use super::weighting::Weighting;
+use serde::{Deserialize, Serialize};
 
 /// The running evaluation of one axis.
 pub struct AxisAccumulator {
@@ -164,6 +165,96 @@ impl AxisAccumulator {
         Ok(())
     }
 
+    /// Everything the evaluation has gathered, to be carried on later by
+    /// [`AxisAccumulator::resume`] with the same numbers, bit for bit, as if it had never
+    /// stopped.
+    pub fn state(&self) -> AccumulatorState {
+        AccumulatorState {
+            offset: self.offset,
+            filter: self.stream.state().to_vec(),
+            pushed: self.pushed,
+            evaluated: self.evaluated,
+            unweighted_sum: self.unweighted_sum,
+            unweighted_squares: self.unweighted_squares,
+            weighted_squares: self.weighted_squares,
+            weighted_fourth_powers: self.weighted_fourth_powers,
+            peak: self.peak,
+            window: self.window.clone(),
+            window_sum: self.window_sum,
+            mtvv: self.mtvv,
+        }
+    }
+
+    /// An accumulator as [`AxisAccumulator::new`] makes it for `w`, `sample_rate_hz` and
+    /// `options`, carried on from `state`.
+    ///
+    /// # Errors
+    /// As [`AxisAccumulator::new`], and [`Iso2631Error::StateMismatch`] for a state whose
+    /// filter or window does not fit these settings or which holds a value no evaluation
+    /// gives (a count backwards, a non-finite or negative sum).
+    pub fn resume(
+        w: Weighting,
+        sample_rate_hz: f64,
+        options: &EvaluationOptions,
+        state: &AccumulatorState,
+    ) -> Result<AxisAccumulator, Iso2631Error> {
+        let mut accumulator = AxisAccumulator::new(w, sample_rate_hz, options, state.offset)?;
+        let mismatch = |what: &str| Err(Iso2631Error::StateMismatch(what.to_string()));
+        if !state.offset.is_finite() {
+            return mismatch("its offset is not a number");
+        }
+        if !accumulator.stream.set_state(&state.filter) {
+            return mismatch(
+                "its weighting filter has another order, or a value that is not finite",
+            );
+        }
+        if state.window.len() != accumulator.window.len() {
+            return mismatch(&format!(
+                "its running r.m.s. window holds {} samples, these settings {}",
+                state.window.len(),
+                accumulator.window.len()
+            ));
+        }
+        let sums = [
+            state.unweighted_squares,
+            state.weighted_squares,
+            state.weighted_fourth_powers,
+            state.peak,
+            state.mtvv,
+        ];
+        if sums
+            .iter()
+            .any(|value| !(value.is_finite() && *value >= 0.0))
+            || !state.unweighted_sum.is_finite()
+            || !state.window_sum.is_finite()
+            || state
+                .window
+                .iter()
+                .any(|value| !(value.is_finite() && *value >= 0.0))
+        {
+            return mismatch("a sum is negative or not finite");
+        }
+        if state.evaluated > state.pushed {
+            return mismatch("it evaluated more samples than it took");
+        }
+        accumulator.pushed = state.pushed;
+        accumulator.evaluated = state.evaluated;
+        accumulator.unweighted_sum = state.unweighted_sum;
+        accumulator.unweighted_squares = state.unweighted_squares;
+        accumulator.weighted_squares = state.weighted_squares;
+        accumulator.weighted_fourth_powers = state.weighted_fourth_powers;
+        accumulator.peak = state.peak;
+        accumulator.window.copy_from_slice(&state.window);
+        accumulator.window_sum = state.window_sum;
+        accumulator.mtvv = state.mtvv;
+        Ok(accumulator)
+    }
+
+    /// The samples taken so far, the settling ones included.
+    pub fn pushed(&self) -> usize {
+        self.pushed
+    }
+
     /// The weighted value and running r.m.s. of the last sample pushed, `None` while the
     /// settling time lasts.
     pub fn latest(&self) -> Option<WeightedSample> {
@@ -224,6 +315,81 @@ impl AxisAccumulator {
     }
 }
 
+/// What an [`AxisAccumulator`] has gathered ([`AxisAccumulator::state`]); its settings
+/// (weighting, rate, options) are not in it: they are given again to resume.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AccumulatorState {
+    pub offset: f64,
+    pub filter: Vec<[f64; 2]>,
+    pub pushed: usize,
+    pub evaluated: usize,
+    pub unweighted_sum: f64,
+    pub unweighted_squares: f64,
+    pub weighted_squares: f64,
+    pub weighted_fourth_powers: f64,
+    pub peak: f64,
+    pub window: Vec<f64>,
+    pub window_sum: f64,
+    pub mtvv: f64,
+}
+
 /// The longest integration window held, in samples (an hour at 10 kHz): the window is the
 /// accumulator's only memory that grows with the settings.
 const MAX_WINDOW_SAMPLES: usize = 36_000_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn signal(count: usize) -> Vec<f64> {
+        (0..count)
+            .map(|k| {
+                let t = k as f64 / 400.0;
+                9.81 + 0.7 * (2.0 * std::f64::consts::PI * 2.3 * t).sin() + 0.2 * (41.0 * t).cos()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_resumed_evaluation_gives_the_same_bits_as_one_that_never_stopped() {
+        let samples = signal(4000);
+        let options = EvaluationOptions {
+            settling_s: 0.5,
+            ..EvaluationOptions::default()
+        };
+        let offset = options.offset_of(&samples, 400.0);
+        let mut whole = AxisAccumulator::new(Weighting::Wk, 400.0, &options, offset).unwrap();
+        for &sample in &samples {
+            whole.push(sample).unwrap();
+        }
+        // Stopped at a point that is neither a window's end nor the settling time's.
+        let mut first = AxisAccumulator::new(Weighting::Wk, 400.0, &options, offset).unwrap();
+        for &sample in &samples[..1733] {
+            first.push(sample).unwrap();
+        }
+        let saved = serde_json::to_string(&first.state()).unwrap();
+        let state: AccumulatorState = serde_json::from_str(&saved).unwrap();
+        let mut resumed = AxisAccumulator::resume(Weighting::Wk, 400.0, &options, &state).unwrap();
+        for &sample in &samples[1733..] {
+            resumed.push(sample).unwrap();
+        }
+        assert_eq!(resumed.finish().unwrap(), whole.finish().unwrap());
+    }
+
+    #[test]
+    fn a_state_of_other_settings_is_refused() {
+        let options = EvaluationOptions::default();
+        let mut accumulator = AxisAccumulator::new(Weighting::Wd, 400.0, &options, 0.0).unwrap();
+        for sample in signal(500) {
+            accumulator.push(sample).unwrap();
+        }
+        let state = accumulator.state();
+        let other_rate = AxisAccumulator::resume(Weighting::Wd, 500.0, &options, &state);
+        assert!(matches!(other_rate, Err(Iso2631Error::StateMismatch(_))));
+        let mut broken = state.clone();
+        broken.weighted_squares = -1.0;
+        let refused = AxisAccumulator::resume(Weighting::Wd, 400.0, &options, &broken);
+        assert!(matches!(refused, Err(Iso2631Error::StateMismatch(_))));
+    }
+}

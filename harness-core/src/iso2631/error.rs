@@ -34,6 +34,10 @@ pub enum Iso2631Error {
     #[error("record is empty")]
     EmptyRecord,
 
+    /// A saved evaluation state does not fit the evaluation it was to continue.
+    #[error("the saved evaluation does not fit this one: {0}")]
+    StateMismatch(String),
+
     /// The record is shorter than one integration window of the running r.m.s.
     #[error(
         "record has {len} samples, at least {required} needed (one {integration_time_s} s \

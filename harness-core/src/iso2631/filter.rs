@@ -198,6 +198,22 @@ impl WeightingStream {
         step_cascade(&self.sections, &mut self.state, x)
     }
 
+    /// The state of each section (its two delay elements), to carry the filter on later.
+    pub fn state(&self) -> &[[f64; 2]] {
+        &self.state
+    }
+
+    /// Takes up a state [`WeightingStream::state`] gave, one pair per section; `false` (and
+    /// the state unchanged) when its length or a value does not fit this filter.
+    pub fn set_state(&mut self, state: &[[f64; 2]]) -> bool {
+        let fits = state.len() == self.state.len()
+            && state.iter().flatten().all(|value| value.is_finite());
+        if fits {
+            self.state.copy_from_slice(state);
+        }
+        fits
+    }
+
     /// Returns the filter to rest.
     pub fn reset(&mut self) {
         self.state.iter_mut().for_each(|z| *z = [0.0; 2]);

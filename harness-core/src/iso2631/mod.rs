@@ -87,7 +87,7 @@ mod reference;
 pub mod summary;
 pub mod weighting;
 
-pub use accumulator::AxisAccumulator;
+pub use accumulator::{AccumulatorState, AxisAccumulator};
 pub use axes::{dominant_axis, vector_sum, Axis, SEATED_COMFORT_FACTORS, SEATED_HEALTH_FACTORS};
 pub use comfort::{comfort_label, comfort_reactions, ComfortReaction};
 pub use error::{Iso2631Error, MAX_SAMPLE_MAGNITUDE};

@@ -1,7 +1,7 @@
 //! Evaluation of acceleration records: one axis ([`evaluate_axis`]) or the three axes of a
 //! seated person ([`evaluate_seated`]), from raw (unweighted) samples at a fixed rate.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::accumulator::AxisAccumulator;
 use super::axes::{dominant_axis, vector_sum, Axis, SEATED_COMFORT_FACTORS, SEATED_HEALTH_FACTORS};
@@ -10,7 +10,7 @@ use super::metrics::DEFAULT_INTEGRATION_TIME_S;
 use super::weighting::Weighting;
 
 /// Options of [`evaluate_axis_with`] and [`evaluate_seated_with`].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EvaluationOptions {
     /// Integration time τ of the running r.m.s. behind the MTVV, s (ISO 2631-1 6.3.1
     /// recommends 1 s).
@@ -27,6 +27,10 @@ pub struct EvaluationOptions {
     /// transient of the model and of the weighting filter. The remaining record must still
     /// hold one integration window.
     pub settling_s: f64,
+    /// With `remove_mean`, the mean removed is that of the record's first this many seconds
+    /// (a live monitor's zeroing, which cannot wait for the record's end), not the whole
+    /// record's; `None` (the default) removes the whole record's.
+    pub mean_of_first_s: Option<f64>,
 }
 
 impl Default for EvaluationOptions {
@@ -35,7 +39,31 @@ impl Default for EvaluationOptions {
             integration_time_s: DEFAULT_INTEGRATION_TIME_S,
             remove_mean: true,
             settling_s: 0.0,
+            mean_of_first_s: None,
         }
+    }
+}
+
+impl EvaluationOptions {
+    /// How many leading samples at `sample_rate_hz` the removed mean is taken over: `None`
+    /// for every sample of the record (or none at all without `remove_mean`), else at least
+    /// one.
+    pub fn mean_samples(&self, sample_rate_hz: f64) -> Option<usize> {
+        self.mean_of_first_s
+            .map(|seconds| ((seconds * sample_rate_hz).round() as usize).max(1))
+    }
+
+    /// The offset removed from a record whose samples are `samples`, as every evaluation
+    /// removes it: 0 without `remove_mean`, else the mean of the leading samples
+    /// [`EvaluationOptions::mean_samples`] names, summed in order.
+    pub fn offset_of(&self, samples: &[f64], sample_rate_hz: f64) -> f64 {
+        if !self.remove_mean || samples.is_empty() {
+            return 0.0;
+        }
+        let count = self
+            .mean_samples(sample_rate_hz)
+            .map_or(samples.len(), |count| count.min(samples.len()));
+        samples[..count].iter().sum::<f64>() / count as f64
     }
 }
 
@@ -134,11 +162,7 @@ pub fn evaluate_axis_with(
 ) -> Result<AxisSummary, Iso2631Error> {
     // A non-finite sample is reported by its index, before it can spoil the mean.
     check_finite(samples)?;
-    let offset = if options.remove_mean && !samples.is_empty() {
-        samples.iter().sum::<f64>() / samples.len() as f64
-    } else {
-        0.0
-    };
+    let offset = options.offset_of(samples, sample_rate_hz);
     let mut accumulator = AxisAccumulator::new(w, sample_rate_hz, options, offset)?;
     for &sample in samples {
         accumulator.push(sample)?;

@@ -1,10 +1,10 @@
 //! The unit each column of a record was read in, and where that unit came from, so that
 //! every output can say it and a unit nobody gave is never silent.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Where a column's unit came from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum UnitOrigin {
     /// The header names it: `az [g]`, `az (m/s^2)`.
@@ -36,7 +36,7 @@ impl UnitOrigin {
 }
 
 /// The unit a column was read in.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ColumnUnit {
     /// As written (`g`, `m/s^2`), or `m/s2` when assumed.
     pub unit: String,

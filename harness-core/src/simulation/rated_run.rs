@@ -110,14 +110,20 @@ pub enum RatedRunError {
     Write { path: String, reason: String },
 }
 
+/// What sees every sample of a run as it is made (a live stream of it): the time and the
+/// recorded values; an error stops the run.
+pub type Observer<'a> = &'a mut dyn FnMut(f64, &[f64]) -> Result<(), String>;
+
 /// Runs `simulation` once with `settings`, writing every sample to `out` (atomically: the
-/// file appears whole, or not at all) and rating `rating`'s outputs.
+/// file appears whole, or not at all), handing it to `observer`, and rating `rating`'s
+/// outputs.
 pub fn run_rated(
     simulation: &mut dyn Simulation,
     settings: &[Setting],
     experiment: &Experiment,
     rating: &Rating,
     out: Option<&Path>,
+    mut observer: Option<Observer>,
 ) -> Result<RatedRun, RatedRunError> {
     let names = simulation.recorded_names();
     let rated_indices = rating
@@ -171,7 +177,10 @@ pub fn run_rated(
     let outcome = match out {
         None => simulation.run(settings, experiment, &mut |time, values| {
             keep(time, values);
-            Ok(())
+            match observer.as_mut() {
+                Some(observe) => observe(time, values),
+                None => Ok(()),
+            }
         })?,
         Some(out) => {
             let mut run = None;
@@ -179,6 +188,9 @@ pub fn run_rated(
                 let mut csv = TraceWriter::new(writer, &names)?;
                 let result = simulation.run(settings, experiment, &mut |time, values| {
                     keep(time, values);
+                    if let Some(observe) = observer.as_mut() {
+                        observe(time, values)?;
+                    }
                     csv.row(time, values)
                         .map_err(|error| format!("writing {}: {error}", out.display()))
                 });

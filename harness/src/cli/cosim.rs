@@ -271,6 +271,7 @@ pub fn run(arguments: CosimArguments) -> Result<()> {
         &experiment,
         &rating,
         arguments.out.as_deref(),
+        None,
     )?;
     let rated_names: Vec<&str> = rated
         .iter()

@@ -5,6 +5,7 @@ mod calibrate;
 mod cosim;
 mod guidance;
 mod info;
+mod monitor;
 mod optimize;
 mod reproduce;
 mod simulate;
@@ -101,6 +102,7 @@ enum Command {
     Study(study::StudyArguments),
     Guidance(guidance::GuidanceArguments),
     Calibrate(calibrate::CalibrateArguments),
+    Monitor(monitor::MonitorArguments),
     Spectrum(spectrum::SpectrumArguments),
     Reproduce(reproduce::ReproduceArguments),
     /// Answers designs for `optimize --isolate` (started by the harness, not by users).
@@ -244,6 +246,13 @@ pub fn exit_code(error: &anyhow::Error) -> u8 {
     }
 }
 
+/// Set by the first Ctrl-C or SIGTERM while [`GRACEFUL_STOP`] is: the running command ends
+/// as its input's end would end it (`monitor` prints the shift's totals and saves its state).
+pub static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Set by a command that ends gracefully on an interrupt; a second interrupt ends it at once.
+pub static GRACEFUL_STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 /// A run that ends with this exit code and no error message (`assess --exit-code`).
 #[derive(Debug)]
 pub struct ExitWith(pub u8);
@@ -266,6 +275,7 @@ pub fn run(arguments: Arguments) -> anyhow::Result<()> {
         Command::Study(arguments) => study::run(arguments),
         Command::Guidance(arguments) => guidance::run(arguments),
         Command::Calibrate(arguments) => calibrate::run(arguments),
+        Command::Monitor(arguments) => monitor::run(arguments),
         Command::Spectrum(arguments) => spectrum::run(arguments),
         Command::Reproduce(arguments) => reproduce::run(arguments),
         // The protocol leaves the standard streams before the FMU is loaded.
@@ -411,6 +421,10 @@ pub struct EvaluationArguments {
         value_parser = non_negative_seconds
     )]
     pub settle: f64,
+    /// Remove the mean of the record's first SECONDS, as a live monitor zeroes the sensor
+    /// (`harness monitor`, 1 s by default), rather than the whole record's mean.
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    pub mean_of_first: Option<f64>,
 }
 
 /// A daily exposure in hours: finite, above 0 and at most 24.
@@ -424,6 +438,18 @@ fn daily_hours(text: &str) -> Result<f64, String> {
         Err(format!(
             "{text} h is not a daily exposure: it must lie in (0, 24] hours"
         ))
+    }
+}
+
+/// A number finite and above zero (a rate, a range).
+pub fn positive_number(text: &str) -> Result<f64, String> {
+    let value: f64 = text
+        .parse()
+        .map_err(|_| format!("\"{text}\" is not a number"))?;
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(format!("{text} must be finite and above zero"))
     }
 }
 
@@ -484,6 +510,7 @@ impl EvaluationArguments {
     pub fn options(&self) -> harness_core::iso2631::EvaluationOptions {
         harness_core::iso2631::EvaluationOptions {
             settling_s: self.settle,
+            mean_of_first_s: self.mean_of_first,
             ..harness_core::iso2631::EvaluationOptions::default()
         }
     }

@@ -47,6 +47,13 @@ pub struct SimulateArguments {
     /// Variables to record, comma-separated (default: all outputs).
     #[arg(long, value_delimiter = ',', value_name = "NAMES")]
     record: Vec<String>,
+    /// Send the recorded variables as a live stream, as `harness monitor` reads one: to -
+    /// (standard output; the run's report then goes to standard error) or udp://HOST:PORT.
+    #[arg(long, value_name = "DESTINATION")]
+    stream: Option<String>,
+    /// The stream's pace: 1 is real time, 10 ten times faster, 0 as fast as it is read.
+    #[arg(long, default_value_t = 1.0, requires = "stream")]
+    speed: f64,
     #[command(flatten)]
     rating: super::RatingArguments,
     /// Print JSON instead of text.
@@ -146,8 +153,14 @@ pub fn run(mut arguments: SimulateArguments) -> Result<()> {
             RatedOutput::new(name, *axis, unit).map_err(|error| super::WrongArgument(error).into())
         })
         .collect::<Result<Vec<_>>>()?;
+    let to_stdout = arguments.stream.as_deref() == Some("-");
+    if to_stdout && arguments.json {
+        super::wrong_argument!(
+            "--stream - writes the samples to standard output: it cannot take --json too"
+        );
+    }
     let mut recorded = arguments.record.clone();
-    if arguments.out.is_none() {
+    if arguments.out.is_none() && arguments.stream.is_none() {
         // Nothing is written: only the rated outputs are read from the FMU.
         recorded.clear();
     } else if recorded.is_empty() {
@@ -175,13 +188,44 @@ pub fn run(mut arguments: SimulateArguments) -> Result<()> {
         })
         .collect();
     let rating = arguments.rating.rating(rated_units);
+    let mut stream = match &arguments.stream {
+        Some(destination) => {
+            let columns: Vec<(String, Option<String>)> = names
+                .iter()
+                .map(|name| {
+                    let unit = fmu
+                        .info
+                        .variable(name)
+                        .and_then(|variable| variable.unit.clone());
+                    (name.clone(), unit)
+                })
+                .collect();
+            Some(
+                harness_core::monitor::sender::StreamSender::open(
+                    destination,
+                    &columns,
+                    arguments.speed,
+                )
+                .map_err(super::WrongArgument)?,
+            )
+        }
+        None => None,
+    };
+    let mut send = |time: f64, values: &[f64]| match stream.as_mut() {
+        Some(stream) => stream.row(time, values),
+        None => Ok(()),
+    };
     let run = run_rated(
         &mut session,
         &settings,
         &experiment,
         &rating,
         arguments.out.as_deref(),
+        Some(&mut send),
     )?;
+    if let Some(stream) = stream.take() {
+        stream.finish().map_err(anyhow::Error::msg)?;
+    }
     let rated_names = || {
         rated
             .iter()
@@ -212,6 +256,20 @@ pub fn run(mut arguments: SimulateArguments) -> Result<()> {
             warning,
             fmu_warnings,
         });
+    }
+    if to_stdout {
+        // Standard output holds the stream: the report goes to standard error.
+        eprintln!(
+            "Simulated {} from {} s to {} s ({} samples), streamed to standard output",
+            path.display(),
+            arguments.start,
+            last_time,
+            samples
+        );
+        if let Some(assessment) = assessment.as_ref() {
+            eprint!("{}", assessment.to_text());
+        }
+        return Ok(());
     }
     println!(
         "Simulated {} from {} s to {} s with a communication step of {} s ({} samples){}",
