@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need on a fresh machine that has only the Rust
 # toolchain, gcc and Python 3: libclang and clang's resource headers (for the bindgen run
-# in fmi-sys's build script) and a Python virtual environment with the pinned fmpy.
+# in fmi-sys's build script), the win64 tools, Chromium (for the dashboard's browser test)
+# and a Python virtual environment with the pinned fmpy and Selenium.
 # Safe to run again: it installs only what is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -64,11 +65,17 @@ if [ "${SEAT_LINUX_ONLY:-0}" != 1 ]; then
     fi
 fi
 
+# The dashboard's browser test (tests/browser): the system's Chromium and its driver.
+if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then
+    apt_install chromium chromium-driver
+fi
+
 if [ ! -x .venv/bin/python ]; then
     echo "bootstrap: creating the Python virtual environment .venv"
     python3 -m venv .venv
 fi
-if ! .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt; then
+if ! .venv/bin/python -m pip install --quiet --disable-pip-version-check \
+    -r tests/fmpy/requirements.txt -r tests/browser/requirements.txt; then
     echo "bootstrap: installing the Python test requirements failed" >&2
     exit 1
 fi

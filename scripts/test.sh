@@ -1,13 +1,11 @@
 #!/usr/bin/env bash
-# Runs every test: installs what is missing, checks formatting and lints, builds and packs
-# the FMU (linux64 and win64), runs the Rust tests of the whole workspace (the win64 DLL's
-# under wine), then the fmpy conformance tests of the packed FMU and of the harness against
-# fmpy.
+# Runs every test: installs what is missing, builds and packs the FMU (linux64 and win64),
+# runs the Rust tests of the whole workspace (the win64 DLL's under wine), then the fmpy
+# conformance tests of the packed FMU and of the harness against fmpy, and the monitor's
+# dashboard in a headless browser. Formatting and lints are scripts/lint.sh's (CI runs both).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
-cargo fmt --all --check
-cargo clippy --workspace --all-targets --locked -- -D warnings
 # The win64 DLLs' tests run under wine (tests/win64.rs) on the DLLs this run builds (older
 # ones fail them); SEAT_LINUX_ONLY=1 leaves them out, and the run says so at its end.
 SEAT_WIN64_BUILT_SINCE="$(date +%s)"
@@ -28,6 +26,9 @@ cargo test --workspace --locked
 test -x target/debug/harness || cargo build --locked -p harness
 # The conftest fails the run on any skipped test (SEAT_ALLOW_SKIPS=1 lets them pass).
 HARNESS_BIN="$PWD/target/debug/harness" .venv/bin/python -m pytest tests/fmpy -q -rs
+# The dashboard in Chromium: the page shows the figures the JSON stream gives; its
+# screenshot is target/dashboard.png.
+HARNESS_BIN="$PWD/target/debug/harness" .venv/bin/python -m pytest tests/browser -q -rs
 if [ "${SEAT_LINUX_ONLY:-0}" = 1 ]; then
     echo "test.sh: WIN64 LEFT OUT: SEAT_LINUX_ONLY=1 was set, so the win64 DLLs were neither" >&2
     echo "test.sh: built nor tested (tests/win64.rs passed without running). Unset it to test them." >&2

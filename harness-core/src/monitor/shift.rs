@@ -120,7 +120,9 @@ pub struct Update {
     pub hours_to_a8_limit: Option<f64>,
     pub hours_to_vdv_action: Option<f64>,
     pub hours_to_vdv_limit: Option<f64>,
-    /// One sentence for the cab: the worst the shift has reached or is heading for.
+    /// The worst stage the shift has reached or is heading for, and one sentence for the cab
+    /// that says it.
+    pub status_level: StatusLevel,
     pub status: String,
     /// The values the doses are held against.
     pub thresholds: Thresholds,
@@ -787,10 +789,15 @@ impl ShiftMonitor {
             hours_to_vdv_action: soonest(|axis| axis.hours_to_vdv_action),
             hours_to_vdv_limit: soonest(|axis| axis.hours_to_vdv_limit),
             axes,
+            status_level: StatusLevel::Below,
             status: String::new(),
             thresholds,
         };
-        update.status = status(&update, &thresholds);
+        (update.status_level, update.status) = status(
+            (update.a8, update.a8_projected),
+            (update.vdv, update.vdv_projected),
+            &thresholds,
+        );
         Some(update)
     }
 
@@ -884,50 +891,75 @@ fn time_to(update: &Update, measure: Measure, value: super::alerts::Value) -> St
     }
 }
 
-/// The cab's one sentence for an update.
-fn status(update: &Update, thresholds: &Thresholds) -> String {
-    let worst = [
+/// How far the shift's dose has gone, for the cab's colour: the worst of both measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StatusLevel {
+    /// Below both action values, so far and at the present level.
+    Below,
+    /// An action value passed or heading to be passed by the shift's end.
+    Action,
+    /// A limit value passed or heading to be passed by the shift's end.
+    Limit,
+}
+
+/// The cab's one sentence for an update, and its level: the worst stage either measure has
+/// reached or is heading for, naming every measure at that stage.
+/// Each measure is given as (so far, projected).
+fn status(a8: (f64, f64), vdv: (f64, f64), thresholds: &Thresholds) -> (StatusLevel, String) {
+    let stages = [
         (
-            update.a8 > thresholds.a8_limit,
-            "the A(8) has passed the limit value",
+            StatusLevel::Limit,
+            a8.0 > thresholds.a8_limit,
+            vdv.0 > thresholds.vdv_limit,
+            true,
         ),
         (
-            update.vdv > thresholds.vdv_limit,
-            "the VDV has passed the limit value",
+            StatusLevel::Limit,
+            a8.1 > thresholds.a8_limit,
+            vdv.1 > thresholds.vdv_limit,
+            false,
         ),
         (
-            update.a8_projected > thresholds.a8_limit,
-            "heading above the A(8) limit value by the shift's end",
+            StatusLevel::Action,
+            a8.0 > thresholds.a8_action,
+            vdv.0 > thresholds.vdv_action,
+            true,
         ),
         (
-            update.vdv_projected > thresholds.vdv_limit,
-            "heading above the VDV limit value by the shift's end",
-        ),
-        (
-            update.a8 > thresholds.a8_action,
-            "the A(8) has passed the action value",
-        ),
-        (
-            update.vdv > thresholds.vdv_action,
-            "the VDV has passed the action value",
-        ),
-        (
-            update.a8_projected > thresholds.a8_action,
-            "heading above the A(8) action value by the shift's end",
-        ),
-        (
-            update.vdv_projected > thresholds.vdv_action,
-            "heading above the VDV action value by the shift's end",
+            StatusLevel::Action,
+            a8.1 > thresholds.a8_action,
+            vdv.1 > thresholds.vdv_action,
+            false,
         ),
     ];
-    worst
-        .iter()
-        .find(|(holds, _)| *holds)
-        .map_or(
-            "below the action values at the present level",
-            |(_, text)| text,
-        )
-        .to_string()
+    for (level, a8, vdv, passed) in stages {
+        let value = if level == StatusLevel::Limit {
+            "limit"
+        } else {
+            "action"
+        };
+        let text = match (a8, vdv, passed) {
+            (false, false, _) => continue,
+            (true, true, true) => format!("the A(8) and the VDV have passed their {value} values"),
+            (true, true, false) => {
+                format!("heading above the A(8) and the VDV {value} values by the shift's end")
+            }
+            (true, false, true) => format!("the A(8) has passed the {value} value"),
+            (false, true, true) => format!("the VDV has passed the {value} value"),
+            (true, false, false) => {
+                format!("heading above the A(8) {value} value by the shift's end")
+            }
+            (false, true, false) => {
+                format!("heading above the VDV {value} value by the shift's end")
+            }
+        };
+        return (level, text);
+    }
+    (
+        StatusLevel::Below,
+        "below the action values at the present level".to_string(),
+    )
 }
 
 /// A figure at three significant digits.
@@ -948,5 +980,46 @@ fn duration_text(seconds: f64) -> String {
     } else {
         let minutes = (seconds / 60.0).round() as u64;
         format!("{} h {} min", minutes / 60, minutes % 60)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_status_names_the_worst_stage_and_every_measure_at_it() {
+        let eu = Thresholds::default();
+        let said = |a8, vdv| status(a8, vdv, &eu);
+        assert_eq!(
+            said((0.1, 0.3), (2.0, 5.0)),
+            (
+                StatusLevel::Below,
+                "below the action values at the present level".to_string()
+            )
+        );
+        assert_eq!(
+            said((0.1, 0.7), (2.0, 11.0)),
+            (
+                StatusLevel::Action,
+                "heading above the A(8) and the VDV action values by the shift's end".to_string()
+            )
+        );
+        // Passed beats heading at the same stage; a limit ahead beats an action passed.
+        assert_eq!(
+            said((0.6, 0.7), (2.0, 11.0)).1,
+            "the A(8) has passed the action value"
+        );
+        assert_eq!(
+            said((0.6, 0.7), (10.0, 22.0)),
+            (
+                StatusLevel::Limit,
+                "heading above the VDV limit value by the shift's end".to_string()
+            )
+        );
+        assert_eq!(
+            said((1.2, 1.3), (22.0, 30.0)).1,
+            "the A(8) and the VDV have passed their limit values"
+        );
     }
 }
