@@ -124,6 +124,24 @@ fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
             "--out",
             out,
         ],
+        // monitor: no rate, a unit not known, a column the stream lacks, an address that is
+        // none, --resume without --state, columns of binary frames, a rate its time stamps
+        // deny
+        vec!["monitor", &road],
+        vec!["monitor", &road, "--rate", "1000", "--unit", "gee"],
+        vec!["monitor", &road, "--rate", "1000", "--columns", "Q"],
+        vec!["monitor", "udp://nowhere", "--rate", "1000"],
+        vec!["monitor", &road, "--rate", "1000", "--resume"],
+        vec![
+            "monitor",
+            &road,
+            "--rate",
+            "1000",
+            "--binary",
+            "--columns",
+            "X",
+        ],
+        vec!["monitor", &road, "--rate", "500"],
     ];
     for arguments in &wrong {
         let (exit, stderr) = code(arguments);
@@ -142,6 +160,7 @@ fn a_wrong_command_line_exits_with_2_and_an_input_that_cannot_be_used_with_1() {
         vec!["spectrum", not_a_zip, "--out", out],
         vec!["reproduce", not_a_zip, "--out", out],
         vec!["assess", "/no/such/record.csv", "--columns", "X"],
+        vec!["monitor", "/no/such/record.csv", "--rate", "1000"],
         vec![
             "calibrate",
             missing,

@@ -835,4 +835,29 @@ fn wrong_arguments_are_refused_with_what_to_write() {
         "--resume",
     ]);
     assert_eq!(resume.status.code(), Some(2));
+    // Time stamps at 200 Hz read at another rate would be all gaps or all steps back: the
+    // rate is refused, with the stamps' own, before any sample is taken.
+    for other in ["250", "400"] {
+        let state = folder.path().join(format!("at-{other}.state"));
+        let wrong_rate = run(&[
+            "monitor",
+            stream.to_str().unwrap(),
+            "--rate",
+            other,
+            "--state",
+            state.to_str().unwrap(),
+        ]);
+        assert_eq!(wrong_rate.status.code(), Some(2), "--rate {other}");
+        let said = String::from_utf8_lossy(&wrong_rate.stderr);
+        assert!(
+            said.contains("its time stamps are 0.005 s apart (200 Hz), but the rate given is"),
+            "{said}"
+        );
+        assert!(!said.contains("WARNING"), "{said}");
+        assert!(!state.exists(), "no state of a refused stream");
+    }
+    // A rate too low for the weighting is a wrong --rate too.
+    let low = run(&["monitor", stream.to_str().unwrap(), "--rate", "100"]);
+    assert_eq!(low.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&low.stderr).contains("--rate: sample rate 100 Hz is too low"));
 }

@@ -20,12 +20,12 @@ pub const MAX_STATE_BYTES: u64 = 64 << 20;
 /// Why a state could not be saved or read.
 #[derive(Debug, thiserror::Error)]
 pub enum CheckpointError {
-    #[error("writing the state {path}: {source}")]
+    #[error("writing the state {path}")]
     Write {
         path: String,
         source: std::io::Error,
     },
-    #[error("reading the state {path}: {source}")]
+    #[error("reading the state {path}")]
     Read {
         path: String,
         source: std::io::Error,

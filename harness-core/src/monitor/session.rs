@@ -79,6 +79,48 @@ pub enum SessionError {
     Failed { stream: String, reason: String },
     #[error("the stream {0} ended before its first sample")]
     NoSamples(String),
+    #[error(
+        "{stream}: its time stamps are {step_s} s apart ({stamps_hz} Hz), but the rate given is \
+         {rate_hz} Hz: give the rate the sensor samples at"
+    )]
+    RateMismatch {
+        stream: String,
+        step_s: String,
+        stamps_hz: String,
+        rate_hz: f64,
+    },
+}
+
+/// The time-stamped frames held at a stream's start to check their rate against the rate
+/// given (a wrong rate would read every sample as a gap or as a step back).
+const RATE_CHECK_FRAMES: usize = 101;
+
+/// How far the stamps' rate may be from the rate given, relative: time stamps rounded to a
+/// millisecond at 300 Hz are within it over 100 steps.
+const RATE_TOLERANCE: f64 = 0.02;
+
+/// Checks the held frames' time stamps against the rate: the mean step over them, or their
+/// median step (which a gap among them does not move), must be the rate's period.
+fn check_rate(held: &[Frame], rate_hz: f64, stream: &str) -> Result<(), SessionError> {
+    let times: Vec<f64> = held.iter().filter_map(|frame| frame.time).collect();
+    if times.len() < 11 {
+        return Ok(());
+    }
+    let period = 1.0 / rate_hz;
+    let mean = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
+    let mut steps: Vec<f64> = times.windows(2).map(|pair| pair[1] - pair[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    let median = steps[steps.len() / 2];
+    let near = |step: f64| ((step - period) / period).abs() <= RATE_TOLERANCE;
+    if near(mean) || near(median) || median.is_nan() || median <= 0.0 {
+        return Ok(());
+    }
+    Err(SessionError::RateMismatch {
+        stream: stream.to_string(),
+        step_s: crate::number_format::significant(median, 4),
+        stamps_hz: crate::number_format::significant(1.0 / median, 4),
+        rate_hz,
+    })
 }
 
 /// How a session ended.
@@ -168,6 +210,9 @@ struct Session<'a> {
     units: Vec<ColumnUnit>,
     events: Vec<Event>,
     unreadable_said: bool,
+    /// The first time-stamped frames, held until their rate is checked (`None` once it is),
+    /// and the stream's offset before the first of them (what a saved state has consumed).
+    rate_check: Option<(Vec<Frame>, u64)>,
 }
 
 impl Session<'_> {
@@ -234,13 +279,46 @@ impl Session<'_> {
                 }
                 Ok(())
             }
-            Line::Frame(frame) => self.take_frame(&frame),
+            Line::Frame(frame) => self.take_frame(frame),
         }
     }
 
-    fn take_frame(&mut self, frame: &Frame) -> Result<(), SessionError> {
+    fn take_frame(&mut self, frame: Frame) -> Result<(), SessionError> {
+        if frame.time.is_some() {
+            let consumed = self.consumed;
+            if let Some((held, from)) = self.rate_check.as_mut() {
+                if held.is_empty() {
+                    *from = consumed;
+                }
+                held.push(frame);
+                if held.len() >= RATE_CHECK_FRAMES {
+                    self.release_held()?;
+                }
+                return Ok(());
+            }
+        }
+        self.push(&frame)
+    }
+
+    fn push(&mut self, frame: &Frame) -> Result<(), SessionError> {
         if let Some(monitor) = self.monitor.as_mut() {
             monitor.push(frame, &mut self.events)?;
+        }
+        Ok(())
+    }
+
+    /// Checks the held frames' rate and takes them into the shift.
+    fn release_held(&mut self) -> Result<(), SessionError> {
+        let Some((held, _)) = self.rate_check.take() else {
+            return Ok(());
+        };
+        check_rate(
+            &held,
+            self.options.template.sample_rate_hz,
+            &self.options.source.describe(),
+        )?;
+        for frame in &held {
+            self.push(frame)?;
         }
         Ok(())
     }
@@ -255,7 +333,7 @@ impl Session<'_> {
             let pending = std::mem::take(&mut self.pending);
             for bytes in pending[..whole].chunks_exact(size) {
                 let frame = frames.read(bytes);
-                self.take_frame(&frame)?;
+                self.push(&frame)?;
             }
             self.consumed += whole as u64;
             self.pending = pending[whole..].to_vec();
@@ -302,12 +380,18 @@ impl Session<'_> {
         let (Some(path), Some(monitor)) = (&self.options.state, &self.monitor) else {
             return Ok(());
         };
+        // Frames held for the rate check are not in the shift yet: a resumed file reads them
+        // again.
+        let consumed = match &self.rate_check {
+            Some((held, from)) if !held.is_empty() => *from,
+            _ => self.consumed,
+        };
         checkpoint::save(
             path,
             &SavedSession {
                 shift: monitor.state(),
                 layout: self.layout().cloned(),
-                consumed: self.consumed,
+                consumed,
                 source: self.options.source.describe(),
             },
         )?;
@@ -360,6 +444,7 @@ pub fn run(
         units: Vec::new(),
         events: Vec::new(),
         unreadable_said: false,
+        rate_check: Some((Vec::new(), start)),
     };
     // A saved text layout is taken up at once, so that a resumed stream may start without
     // its header; a header that does come must then be the same.
@@ -495,6 +580,11 @@ pub fn run(
             last_save = Instant::now();
         }
     }
+    // A stream shorter than the rate check's frames: checked on what came.
+    session.release_held()?;
+    for event in session.events.drain(..) {
+        sink(&event);
+    }
     session.save()?;
     let Some(monitor) = session.monitor.as_mut() else {
         return Err(SessionError::NoSamples(options.source.describe()));
@@ -525,4 +615,39 @@ pub fn run(
         units: session.units,
         stream_ended,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stamped(times: impl Iterator<Item = f64>) -> Vec<Frame> {
+        times
+            .map(|time| Frame {
+                time: Some(time),
+                values: vec![0.0],
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_stamps_rate_is_held_to_the_rate_given_through_rounding_and_a_gap() {
+        // 300 Hz stamped to the millisecond: steps of 3 and 4 ms, 3.33 ms on average.
+        let rounded = stamped((0..101).map(|k| (k as f64 / 300.0 * 1000.0).round() / 1000.0));
+        assert!(check_rate(&rounded, 300.0, "s").is_ok());
+        // A gap of a second among the first frames: the median step is still the period.
+        let gapped = stamped((0..101).map(|k| k as f64 / 1000.0 + if k > 50 { 1.0 } else { 0.0 }));
+        assert!(check_rate(&gapped, 1000.0, "s").is_ok());
+        let fast = stamped((0..101).map(|k| k as f64 / 1000.0));
+        let error = check_rate(&fast, 500.0, "s").unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "s: its time stamps are 0.001 s apart (1000 Hz), but the rate given is 500 Hz: \
+             give the rate the sensor samples at"
+        );
+        assert!(check_rate(&fast, 1015.0, "s").is_ok(), "within 2 %");
+        assert!(check_rate(&fast, 1030.0, "s").is_err());
+        // Too few frames to judge: taken as they are.
+        assert!(check_rate(&fast[..5], 500.0, "s").is_ok());
+    }
 }

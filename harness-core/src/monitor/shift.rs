@@ -506,9 +506,14 @@ impl ShiftMonitor {
                 events.push(self.warning(
                     WarningKind::TimeBack,
                     format!(
-                        "the time stamps went back from {last} s to {time} s: frames up to \
-                         {last} s are taken once, the others passed over (a stream replayed \
-                         after a restart is carried on where it stopped)"
+                        "the time stamps {} from {last} s to {time} s: frames up to {last} s \
+                         are taken once, the others passed over (a stream replayed after a \
+                         restart is carried on where it stopped)",
+                        if step > 0.0 {
+                            "went forward by less than half a sample"
+                        } else {
+                            "went back"
+                        }
                     ),
                 ));
             }

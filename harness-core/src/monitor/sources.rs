@@ -127,7 +127,7 @@ pub enum Chunk {
 /// Why a stream could not be opened.
 #[derive(Debug, thiserror::Error)]
 pub enum SourceError {
-    #[error("opening {what}: {source}")]
+    #[error("opening {what}")]
     Open {
         what: String,
         source: std::io::Error,

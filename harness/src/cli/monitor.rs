@@ -338,9 +338,13 @@ pub fn run(arguments: MonitorArguments) -> Result<()> {
             |error| match error {
                 SessionError::Axes(_)
                 | SessionError::Layout { .. }
-                | SessionError::ResumeWithoutState => {
+                | SessionError::ResumeWithoutState
+                | SessionError::RateMismatch { .. } => {
                     anyhow::Error::new(super::WrongArgument(error.to_string()))
                 }
+                SessionError::Shift(harness_core::monitor::shift::ShiftError::Evaluation(
+                    harness_core::iso2631::Iso2631Error::SampleRateTooLow { .. },
+                )) => anyhow::Error::new(super::WrongArgument(format!("--rate: {error}"))),
                 SessionError::Shift(harness_core::monitor::shift::ShiftError::OtherSettings(_)) => {
                     anyhow::Error::new(super::WrongArgument(format!("--resume: {error}")))
                 }
