@@ -65,6 +65,8 @@ struct Cost {
 
 /// Runs the command with `header` and then `block` written `repeats` times to its standard
 /// input, as fast as it reads them, and waits for it with its own resource usage.
+// The child is waited for by wait4 (for its own resource usage), which std does not see.
+#[allow(clippy::zombie_processes)]
 fn run(command: &mut Command, header: &[u8], block: &[u8], repeats: usize) -> Cost {
     let start = Instant::now();
     let mut child = command
