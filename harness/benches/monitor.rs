@@ -147,6 +147,11 @@ fn main() {
     let folder = tempfile::tempdir().unwrap();
     let state = folder.path().join("shift.state");
     let repetitions = 2;
+    println!(
+        "the 12-hour stream: {:.2} GB of CSV, {:.2} GB of binary frames",
+        (csv.len() * 12 * blocks_per_hour) as f64 / 1e9,
+        (binary.len() * 12 * blocks_per_hour) as f64 / 1e9
+    );
 
     let pipe: Vec<Cost> = (0..repetitions)
         .map(|_| {
