@@ -184,6 +184,18 @@ fn send(sender: &SyncSender<Chunk>, chunk: Chunk) -> bool {
     sender.send(chunk).is_ok()
 }
 
+/// An empty chunk: the source is there but nothing came, so that the monitor's clock can
+/// tell a silence; `false` when the monitor has gone.
+fn heartbeat(sender: &SyncSender<Chunk>) -> bool {
+    send(
+        sender,
+        Chunk::Data {
+            bytes: Vec::new(),
+            ends_line: false,
+        },
+    )
+}
+
 fn read_to_end(mut reader: impl Read, sender: &SyncSender<Chunk>) {
     let mut buffer = vec![0u8; READ_BYTES];
     loop {
@@ -283,13 +295,7 @@ fn receive_datagrams(socket: &std::net::UdpSocket, sender: &SyncSender<Chunk>) {
             {
                 // Nothing came: the monitor's own clock says when that is a silence. A
                 // closed channel ends this thread.
-                if !send(
-                    sender,
-                    Chunk::Data {
-                        bytes: Vec::new(),
-                        ends_line: false,
-                    },
-                ) {
+                if !heartbeat(sender) {
                     return;
                 }
             }
@@ -325,13 +331,7 @@ fn read_serial(path: &str, baud: u32, sender: &SyncSender<Chunk>) {
                     }
                 }
                 std::thread::sleep(Duration::from_secs(1));
-                if !send(
-                    sender,
-                    Chunk::Data {
-                        bytes: Vec::new(),
-                        ends_line: false,
-                    },
-                ) {
+                if !heartbeat(sender) {
                     return;
                 }
                 continue;
@@ -355,13 +355,7 @@ fn read_serial(path: &str, baud: u32, sender: &SyncSender<Chunk>) {
                         std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted
                     ) =>
                 {
-                    if !send(
-                        sender,
-                        Chunk::Data {
-                            bytes: Vec::new(),
-                            ends_line: false,
-                        },
-                    ) {
+                    if !heartbeat(sender) {
                         return;
                     }
                 }
