@@ -187,6 +187,72 @@ fn ten_minutes_through_the_monitor_give_the_figures_assess_gives_the_same_sample
     );
 }
 
+/// A meter's exports streamed as they are (a metadata preamble and a units row in g;
+/// semicolons, decimal commas and a German time column; a header unit in g) give the figures
+/// `assess` gives the files.
+#[test]
+fn meter_exports_streamed_as_they_are_give_the_figures_assess_gives_the_files() {
+    let records = common::workspace_root().join("examples/records/day");
+    for name in [
+        "headland_preamble.csv",
+        "field_semicolon.csv",
+        "road_in_g.csv",
+    ] {
+        let path = records.join(name);
+        let mut monitor = harness_command()
+            .args([
+                "monitor",
+                "-",
+                "--rate",
+                "1000",
+                "--columns",
+                "X,Y,Z",
+                "--json",
+            ])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        let mut stdin = monitor.stdin.take().unwrap();
+        let writer = std::thread::spawn(move || {
+            for chunk in bytes.chunks(4099) {
+                stdin.write_all(chunk).unwrap();
+            }
+        });
+        let output = monitor.wait_with_output().unwrap();
+        writer.join().unwrap();
+        let lines = json_lines(&success(&output));
+        // Warnings of the dose only: nothing of the stream was unreadable, a gap or a step
+        // back.
+        for line in lines.iter().filter(|line| line["event"] == "warning") {
+            assert!(
+                line["kind"] == "projected" || line["kind"] == "reached",
+                "{name}: {line}"
+            );
+        }
+        let monitored = totals(&lines);
+        let assessed: Value = serde_json::from_str(&success(&run(&[
+            "assess",
+            path.to_str().unwrap(),
+            "--columns",
+            "X,Y,Z",
+            "--mean-of-first",
+            "1",
+            "--json",
+        ])))
+        .unwrap();
+        let mut compared = compare(&monitored["axes"], &assessed["axes"], name, 1e-9);
+        for figure in ["a8", "vdv_exposure", "a_v_health", "a_v_comfort"] {
+            compared += compare(&monitored[figure], &assessed[figure], figure, 1e-9);
+        }
+        assert_eq!(monitored["verdict"], assessed["verdict"], "{name}");
+        assert_eq!(monitored["units"], assessed["units"], "{name}");
+        assert!(compared > 40, "{name}: only {compared} numbers compared");
+    }
+}
+
 /// Waits until the state at `path` says it has taken at least `samples` samples.
 fn wait_for_state(path: &Path, samples: u64, child: &mut Child) {
     let deadline = Instant::now() + Duration::from_secs(60);

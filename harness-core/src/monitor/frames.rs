@@ -11,7 +11,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::record::layout::{
-    acceleration_factor, is_time_name, names_column, split_unit, time_factor,
+    acceleration_factor, is_time_name, names_column, parse_clock_time, split_unit, time_factor,
 };
 use crate::record::{ColumnUnit, UnitOrigin};
 
@@ -45,6 +45,10 @@ pub struct ColumnChoice {
 pub struct StreamLayout {
     /// The header line as received (empty for a stream without one).
     pub header: String,
+    /// Every line before the first samples (a preamble, the header, a units row): passed
+    /// over when they come again (a logger that restarted).
+    #[serde(default)]
+    pub opening: Vec<String>,
     pub delimiter: char,
     /// The time column's position (0-based) and its factor to seconds.
     pub time: Option<(usize, f64)>,
@@ -71,6 +75,12 @@ pub enum FrameError {
     UnknownTimeUnit(String),
     #[error("the stream's first line is empty")]
     Empty,
+    #[error("column {column}: the stream says \"{file}\", --unit says \"{given}\"")]
+    ConflictingUnit {
+        column: String,
+        file: String,
+        given: String,
+    },
 }
 
 /// What one line of a text stream was.
@@ -104,32 +114,141 @@ fn delimiter_of(line: &str) -> char {
         .unwrap_or(',')
 }
 
-/// Whether a line is a header: no field of it is a number.
-fn is_header(line: &str, delimiter: char) -> bool {
-    !line
-        .split(delimiter)
-        .any(|field| number(field, delimiter).is_some())
+/// A line's fields, trimmed and unquoted.
+fn fields_of(line: &str, delimiter: char) -> Vec<String> {
+    line.split(delimiter)
+        .map(|field| field.trim().trim_matches('"').trim().to_string())
+        .collect()
+}
+
+/// A field as a time stamp: a number, or a clock time (`10:32:05.125`, after a date or not).
+fn time_stamp(field: &str, delimiter: char) -> Option<f64> {
+    number(field, delimiter).or_else(|| parse_clock_time(field))
+}
+
+/// Whether a line is a line of samples: every field that is not empty reads as a number or a
+/// clock time (a meter's preamble line `Serial number,20931` is not one).
+pub fn is_samples(line: &str) -> bool {
+    let line = line.trim_end_matches(['\r', '\n']);
+    let delimiter = delimiter_of(line);
+    let mut any = false;
+    for field in line.split(delimiter) {
+        let field = field.trim().trim_matches('"').trim();
+        if field.is_empty() {
+            continue;
+        }
+        if time_stamp(field, delimiter).is_none() {
+            return false;
+        }
+        any = true;
+    }
+    any
+}
+
+/// Whether a line is a units row: every field that is not empty is a unit of acceleration or
+/// of time (`s;m/s^2;m/s^2`, `[s],[g]`).
+fn is_units_row(line: &str) -> bool {
+    let fields = fields_of(line, delimiter_of(line));
+    fields.iter().any(|field| !field.is_empty())
+        && fields.iter().all(|field| {
+            let unit = bare_unit(field);
+            unit.is_empty() || acceleration_factor(unit).is_some() || time_factor(unit).is_some()
+        })
+}
+
+/// A units row's field without its brackets.
+fn bare_unit(field: &str) -> &str {
+    field.trim_matches(|c| c == '[' || c == ']' || c == '(' || c == ')')
 }
 
 impl StreamLayout {
-    /// The layout a stream's first non-empty line gives for `choice`.
+    /// The layout of a stream whose first non-empty line is `line` (a header, or samples).
     ///
     /// # Errors
-    /// [`FrameError`] for a column the stream lacks, too many columns to guess, or a unit not
-    /// known.
+    /// As [`StreamLayout::from_opening`].
     pub fn from_first_line(line: &str, choice: &ColumnChoice) -> Result<StreamLayout, FrameError> {
-        let line = line.trim_end_matches(['\r', '\n']);
-        if line.trim().is_empty() {
-            return Err(FrameError::Empty);
+        if is_samples(line) {
+            StreamLayout::from_opening(&[], Some(line), choice)
+        } else {
+            StreamLayout::from_opening(&[line.to_string()], None, choice)
         }
-        let delimiter = delimiter_of(line);
-        let fields: Vec<String> = line
-            .split(delimiter)
-            .map(|field| field.trim().trim_matches('"').trim().to_string())
+    }
+
+    /// The layout a stream's opening gives for `choice`, found as `assess` finds a file's:
+    /// `opening` is every line before the first line of samples (a meter's metadata preamble,
+    /// the header, a units row under it), `samples` that line if it has come. The header is
+    /// the first opening line that names every column asked for by name, else the last
+    /// opening line (the one before it when the last is a units row); without an opening the
+    /// columns are named by position.
+    ///
+    /// # Errors
+    /// [`FrameError`] for a column the stream lacks, too many columns to guess, a unit not
+    /// known or one that `--unit` contradicts.
+    pub fn from_opening(
+        opening: &[String],
+        samples: Option<&str>,
+        choice: &ColumnChoice,
+    ) -> Result<StreamLayout, FrameError> {
+        let opening: Vec<&str> = opening
+            .iter()
+            .map(|line| line.trim_end_matches(['\r', '\n']))
+            .filter(|line| !line.trim().is_empty())
             .collect();
-        if !is_header(line, delimiter) {
-            return StreamLayout::by_position(&fields, delimiter, choice);
+        if opening.is_empty() {
+            let line = samples
+                .ok_or(FrameError::Empty)?
+                .trim_end_matches(['\r', '\n']);
+            let delimiter = delimiter_of(line);
+            return StreamLayout::by_position(&fields_of(line, delimiter), delimiter, choice);
         }
+        let named: Vec<&str> = choice
+            .columns
+            .iter()
+            .chain(&choice.time_column)
+            .map(String::as_str)
+            .filter(|wanted| wanted.trim().parse::<usize>().is_err())
+            .collect();
+        let last_header = {
+            let last = opening.len() - 1;
+            if last > 0 && is_units_row(opening[last]) {
+                last - 1
+            } else {
+                last
+            }
+        };
+        let header_index = if named.is_empty() {
+            last_header
+        } else {
+            opening
+                .iter()
+                .position(|line| {
+                    let fields = fields_of(line, delimiter_of(line));
+                    named
+                        .iter()
+                        .all(|wanted| fields.iter().any(|field| names_column(field, wanted)))
+                })
+                .unwrap_or(last_header)
+        };
+        let header = opening[header_index];
+        let delimiter = if [',', ';', '\t'].iter().any(|&d| header.contains(d)) {
+            delimiter_of(header)
+        } else {
+            samples.map_or(',', delimiter_of)
+        };
+        let fields = fields_of(header, delimiter);
+        let units_row: Vec<String> = opening
+            .get(header_index + 1)
+            .filter(|line| is_units_row(line))
+            .map(|line| fields_of(line, delimiter))
+            .unwrap_or_default();
+        // A unit the file gives: in the header, else in the units row.
+        let file_unit = |index: usize| -> Option<(String, UnitOrigin)> {
+            if let Some(unit) = split_unit(&fields[index]).1 {
+                return Some((unit, UnitOrigin::Header));
+            }
+            let unit = bare_unit(units_row.get(index)?);
+            (!unit.is_empty()).then(|| (unit.to_string(), UnitOrigin::UnitsRow))
+        };
         let find = |wanted: &str| -> Result<usize, FrameError> {
             if let Some(index) = fields.iter().position(|field| names_column(field, wanted)) {
                 return Ok(index);
@@ -149,9 +268,11 @@ impl StreamLayout {
         let time = match time_index {
             None => None,
             Some(index) => {
-                let factor = match split_unit(&fields[index]).1 {
+                let factor = match file_unit(index) {
                     None => 1.0,
-                    Some(unit) => time_factor(&unit).ok_or(FrameError::UnknownTimeUnit(unit))?,
+                    Some((unit, _)) => {
+                        time_factor(&unit).ok_or(FrameError::UnknownTimeUnit(unit))?
+                    }
                 };
                 Some((index, factor))
             }
@@ -174,13 +295,19 @@ impl StreamLayout {
         let mut columns = Vec::with_capacity(indices.len());
         let mut units = Vec::with_capacity(indices.len());
         for index in indices {
-            let (name, header_unit) = split_unit(&fields[index]);
-            let unit = match header_unit {
-                Some(unit) => ColumnUnit {
-                    unit,
-                    from: UnitOrigin::Header,
-                },
-                None => ColumnUnit::given_or_assumed(choice.unit.as_deref()),
+            let name = split_unit(&fields[index]).0;
+            let unit = match (file_unit(index), choice.unit.as_deref()) {
+                (Some((file, _)), Some(given))
+                    if acceleration_factor(&file) != acceleration_factor(given) =>
+                {
+                    return Err(FrameError::ConflictingUnit {
+                        column: name,
+                        file,
+                        given: given.to_string(),
+                    });
+                }
+                (Some((unit, from)), _) => ColumnUnit { unit, from },
+                (None, given) => ColumnUnit::given_or_assumed(given),
             };
             let factor =
                 acceleration_factor(&unit.unit).ok_or_else(|| FrameError::UnknownUnit {
@@ -191,7 +318,8 @@ impl StreamLayout {
             units.push(unit);
         }
         Ok(StreamLayout {
-            header: line.to_string(),
+            header: header.to_string(),
+            opening: opening.iter().map(|line| line.to_string()).collect(),
             delimiter,
             time,
             columns,
@@ -234,6 +362,7 @@ impl StreamLayout {
         })?;
         Ok(StreamLayout {
             header: String::new(),
+            opening: Vec::new(),
             delimiter,
             time: time_index.map(|index| (index, 1.0)),
             units: vec![unit; indices.len()],
@@ -264,25 +393,28 @@ impl StreamLayout {
         // it that is not a number being NaN (flagged, never weighted).
         let mut numbers = false;
         for (index, field) in line.split(self.delimiter).enumerate() {
-            let value = number(field, self.delimiter);
-            numbers |= value.is_some();
-            if let (Some((time_index, factor)), Some(value)) = (self.time, value) {
+            if let Some((time_index, factor)) = self.time {
                 if index == time_index {
-                    frame.time = Some(value * factor);
+                    let stamp = time_stamp(field, self.delimiter);
+                    numbers |= stamp.is_some();
+                    frame.time = stamp.map(|stamp| stamp * factor);
+                    continue;
                 }
             }
+            let value = number(field, self.delimiter);
+            numbers |= value.is_some();
             for (slot, (column, _, factor)) in self.columns.iter().enumerate() {
                 if let (true, Some(value)) = (*column == index, value) {
                     frame.values[slot] = value * factor;
                 }
             }
         }
+        let whole = numbers && frame.values.iter().all(|value| !value.is_nan());
+        if !whole && (line == self.header || self.opening.iter().any(|known| known == line)) {
+            return Line::Header;
+        }
         if !numbers {
-            return if line == self.header {
-                Line::Header
-            } else {
-                Line::ForeignHeader(line.to_string())
-            };
+            return Line::ForeignHeader(line.to_string());
         }
         Line::Frame(frame)
     }
@@ -411,6 +543,61 @@ mod tests {
         assert!(matches!(unit, FrameError::UnknownUnit { .. }));
         let many = StreamLayout::from_first_line("a,b,c,d", &choice(&[])).unwrap_err();
         assert_eq!(many, FrameError::TooManyColumns(4));
+    }
+
+    fn opening(text: &str) -> Vec<String> {
+        text.lines().map(String::from).collect()
+    }
+
+    #[test]
+    fn a_meter_preamble_and_a_units_row_are_read_as_assess_reads_them() {
+        let lines = opening(
+            "Instrument,Seat pad\nSerial number,20931\nDate,2026-09-14 10:32:05\n\nTime,X,Y,Z\ns,g,g,m/s^2",
+        );
+        assert!(!is_samples("Serial number,20931"));
+        assert!(is_samples("0.001,-0.5,0.25,1e-3"));
+        assert!(is_samples("10:32:05.125;0,5"));
+        let layout =
+            StreamLayout::from_opening(&lines, Some("0.000,0.1,0.2,0.3"), &choice(&["X", "Z"]))
+                .unwrap();
+        assert_eq!(layout.header, "Time,X,Y,Z");
+        assert_eq!(layout.time, Some((0, 1.0)));
+        assert_eq!(layout.units[0].unit, "g");
+        assert_eq!(layout.units[0].from, UnitOrigin::UnitsRow);
+        assert_eq!(layout.units[1].unit, "m/s^2");
+        let Line::Frame(frame) = layout.read("0.001,0.1,0.2,0.3") else {
+            panic!("not a frame")
+        };
+        assert_eq!(frame.values, vec![0.1 * 9.806_65, 0.3]);
+        // The opening again (a logger that restarted) is passed over, the preamble's
+        // numbers never read as samples.
+        assert_eq!(layout.read("Serial number,20931"), Line::Header);
+        assert_eq!(layout.read("s,g,g,m/s^2"), Line::Header);
+        // Without columns named the header is the line before the units row.
+        let unnamed = StreamLayout::from_opening(&lines, Some("0,1,2,3"), &choice(&[])).unwrap();
+        assert_eq!(unnamed.axes(), 3);
+        assert_eq!(unnamed.units[2].from, UnitOrigin::UnitsRow);
+        // A unit the stream gives and --unit contradicts is refused.
+        let mut in_mg = choice(&["X"]);
+        in_mg.unit = Some("mg".into());
+        assert_eq!(
+            StreamLayout::from_opening(&lines, None, &in_mg).unwrap_err(),
+            FrameError::ConflictingUnit {
+                column: "X".into(),
+                file: "g".into(),
+                given: "mg".into()
+            }
+        );
+    }
+
+    #[test]
+    fn clock_time_stamps_are_read_as_seconds() {
+        let layout = StreamLayout::from_first_line("Uhrzeit;az [g]", &choice(&[])).unwrap();
+        let Line::Frame(frame) = layout.read("10:32:05,125;0,5") else {
+            panic!("not a frame")
+        };
+        assert_eq!(frame.time, Some(10.0 * 3600.0 + 32.0 * 60.0 + 5.125));
+        assert_eq!(frame.values, vec![0.5 * 9.806_65]);
     }
 
     #[test]

@@ -11,13 +11,16 @@ use std::time::{Duration, Instant};
 use serde::{Deserialize, Serialize};
 
 use super::checkpoint::{self, CheckpointError};
-use super::frames::{BinaryFrames, ColumnChoice, Frame, FrameError, Line, StreamLayout};
+use super::frames::{
+    is_samples, BinaryFrames, ColumnChoice, Frame, FrameError, Line, StreamLayout,
+};
 use super::shift::{
     Event, MonitoredAxis, ShiftError, ShiftMonitor, ShiftSettings, ShiftState, Totals, Warning,
     WarningKind,
 };
 use super::sources::{self, Chunk, SourceError, SourceSpec};
 use crate::iso2631::{Axis, Weighting};
+use crate::record::layout::LAYOUT_LINES;
 use crate::record::ColumnUnit;
 
 /// How the stream's bytes are read.
@@ -191,8 +194,12 @@ fn column_sources(layout: &StreamLayout) -> Vec<String> {
 
 /// The reading of a stream's bytes.
 enum Reader {
-    /// The first line has not come yet.
-    AwaitingLayout(ColumnChoice),
+    /// The first line of samples has not come yet: the lines before it (a preamble, the
+    /// header, a units row) wait for it.
+    AwaitingLayout {
+        choice: ColumnChoice,
+        opening: Vec<String>,
+    },
     Text(StreamLayout),
     Binary(BinaryFrames),
 }
@@ -236,16 +243,21 @@ impl Session<'_> {
 
     fn take_line(&mut self, line: &[u8]) -> Result<(), SessionError> {
         let text = crate::record::layout::decode_line(line);
-        if let Reader::AwaitingLayout(choice) = &self.reader {
+        if let Reader::AwaitingLayout { choice, opening } = &mut self.reader {
             if text.trim().is_empty() {
                 return Ok(());
             }
-            let layout = StreamLayout::from_first_line(&text, choice).map_err(|error| {
-                SessionError::Layout {
-                    stream: self.options.source.describe(),
-                    error,
-                }
-            })?;
+            let samples = is_samples(&text);
+            if !samples && opening.len() < LAYOUT_LINES {
+                opening.push(text.into_owned());
+                return Ok(());
+            }
+            let layout =
+                StreamLayout::from_opening(opening, samples.then_some(text.as_ref()), choice)
+                    .map_err(|error| SessionError::Layout {
+                        stream: self.options.source.describe(),
+                        error,
+                    })?;
             let names = column_sources(&layout);
             self.units = layout.units.clone();
             self.reader = Reader::Text(layout);
@@ -427,7 +439,10 @@ pub fn run(
     let mut session = Session {
         options,
         reader: match &options.format {
-            StreamFormat::Text(choice) => Reader::AwaitingLayout(choice.clone()),
+            StreamFormat::Text(choice) => Reader::AwaitingLayout {
+                choice: choice.clone(),
+                opening: Vec::new(),
+            },
             StreamFormat::Binary { axes, unit } => {
                 Reader::Binary(BinaryFrames::new(*axes, unit.as_deref()).map_err(|error| {
                     SessionError::Layout {
@@ -451,7 +466,7 @@ pub fn run(
     let saved_layout = saved.as_ref().and_then(|saved| saved.layout.clone());
     session.saved = saved;
     match (&session.reader, saved_layout) {
-        (Reader::AwaitingLayout(_), Some(layout)) => {
+        (Reader::AwaitingLayout { .. }, Some(layout)) => {
             let names = column_sources(&layout);
             session.units = layout.units.clone();
             session.reader = Reader::Text(layout);
