@@ -3,7 +3,9 @@
 //! as binary f32 frames, with its state checkpointed; its speed as a multiple of real time,
 //! its processor time per second of the shift (what it takes of a core when the stream comes
 //! at real time) and its peak resident memory, for a 1-hour and a 12-hour shift (constant
-//! memory: the same peak for both). The baseline of the same run: the same CSV bytes piped
+//! memory: the same peak for both); and a minute of the CSV at real time, a line a
+//! millisecond as a sensor sends it (what it takes of a core then). The baseline of the
+//! same run: the same CSV bytes piped
 //! through a process that only reads them (`cat` to /dev/null), and `harness assess` of a
 //! 1-hour CSV file of the same samples (the same evaluation, offline).
 //!
@@ -65,9 +67,46 @@ struct Cost {
 
 /// Runs the command with `header` and then `block` written `repeats` times to its standard
 /// input, as fast as it reads them, and waits for it with its own resource usage.
+fn run(command: &mut Command, header: &[u8], block: &[u8], repeats: usize) -> Cost {
+    let header = header.to_vec();
+    let block = block.to_vec();
+    run_fed(command, move |input| {
+        input.write_all(&header).unwrap();
+        for _ in 0..repeats {
+            input.write_all(&block).unwrap();
+        }
+    })
+}
+
+/// Runs the command with `header` and then `seconds` of the block's lines written to its
+/// standard input at real time, each line alone as a sensor sends it, one a millisecond.
+fn run_at_real_time(command: &mut Command, header: &[u8], block: &[u8], seconds: usize) -> Cost {
+    let header = header.to_vec();
+    let lines: Vec<Vec<u8>> = block
+        .split_inclusive(|&byte| byte == b'\n')
+        .map(<[u8]>::to_vec)
+        .collect();
+    run_fed(command, move |input| {
+        input.write_all(&header).unwrap();
+        input.flush().unwrap();
+        let start = Instant::now();
+        for index in 0..seconds * RATE {
+            input.write_all(&lines[index % lines.len()]).unwrap();
+            input.flush().unwrap();
+            let due = start + std::time::Duration::from_micros((index as u64 + 1) * 1000);
+            if let Some(wait) = due.checked_duration_since(Instant::now()) {
+                std::thread::sleep(wait);
+            }
+        }
+    })
+}
+
 // The child is waited for by wait4 (for its own resource usage), which std does not see.
 #[allow(clippy::zombie_processes)]
-fn run(command: &mut Command, header: &[u8], block: &[u8], repeats: usize) -> Cost {
+fn run_fed(
+    command: &mut Command,
+    feed: impl FnOnce(&mut std::process::ChildStdin) + Send + 'static,
+) -> Cost {
     let start = Instant::now();
     let mut child = command
         .stdin(Stdio::piped())
@@ -76,14 +115,7 @@ fn run(command: &mut Command, header: &[u8], block: &[u8], repeats: usize) -> Co
         .spawn()
         .expect("the command starts");
     let mut input = child.stdin.take().unwrap();
-    let header = header.to_vec();
-    let block = block.to_vec();
-    let feeder = std::thread::spawn(move || {
-        input.write_all(&header).unwrap();
-        for _ in 0..repeats {
-            input.write_all(&block).unwrap();
-        }
-    });
+    let feeder = std::thread::spawn(move || feed(&mut input));
     let mut status = 0;
     // SAFETY: an all-zero rusage is a valid value for wait4 to fill.
     let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
@@ -199,6 +231,20 @@ fn main() {
             say(&format!("monitor, {name}"), hours, &costs);
             monitored.push((name, hours, costs));
         }
+    }
+
+    // At real time, a line a millisecond: the processor time it takes of a core.
+    let seconds = 60;
+    for run_index in 0..repetitions {
+        let cost = run_at_real_time(&mut monitor(false, &state), header, &csv, seconds);
+        println!(
+            "monitor, CSV at real time, a line a millisecond for {seconds} s (run {}): {:.2} % \
+             of a core ({:.3} s of processor time in {:.1} s)",
+            run_index + 1,
+            100.0 * cost.cpu_s / cost.wall_s,
+            cost.cpu_s,
+            cost.wall_s
+        );
     }
 
     let per_hour = |costs: &[Cost], hours: usize| {

@@ -13,6 +13,9 @@ use crate::fmu::csv_output::format_number;
 /// The largest datagram sent, bytes: below the Ethernet MTU, so that no datagram is split.
 pub const DATAGRAM_BYTES: usize = 1400;
 
+/// The pacing's tick: samples due within it are sent at once.
+const PACING_TICK: Duration = Duration::from_millis(5);
+
 enum Target {
     Stdout(std::io::BufWriter<std::io::Stdout>),
     Udp {
@@ -95,7 +98,9 @@ impl StreamSender {
             let first = *self.first_time.get_or_insert(time);
             let due = Duration::from_secs_f64(((time - first) / self.speed).max(0.0));
             let elapsed = self.started.elapsed();
-            if due > elapsed {
+            // Paced in ticks, as a sensor's gateway sends: what is due within a tick goes
+            // out together, a sample early by at most a tick.
+            if due > elapsed + PACING_TICK {
                 self.flush()?;
                 std::thread::sleep(due - elapsed);
             }

@@ -140,6 +140,27 @@ const READ_BYTES: usize = 1 << 16;
 /// How long a file being followed is left before it is looked at again.
 const FOLLOW_POLL: Duration = Duration::from_millis(50);
 
+/// A read of fewer bytes than this took all there was of a stream that trickles (a sensor
+/// at 1000 Hz writes about 33 kB a second); a stream read as fast as it comes (a replay, a
+/// file) brings more in one read and is read on at once.
+const TRICKLE_BYTES: usize = 16 << 10;
+
+/// The pause after a read of a trickling stream: a sensor that writes each sample as it
+/// comes would otherwise wake the monitor a thousand times a second. Its bytes wait in the pipe's or socket's buffer meanwhile (a serial
+/// port's is smaller: see [`serial_pause`]), and the updates, once a second, are late by at
+/// most this.
+const TRICKLE_PAUSE: Duration = Duration::from_millis(50);
+
+/// The pause after a datagram: shorter than a pipe's, as a socket's buffer holds some 200
+/// small datagrams (a sender of one a sample at 1000 Hz fills a fifth of it meanwhile).
+const DATAGRAM_PAUSE: Duration = Duration::from_millis(20);
+
+/// The pause for a serial port at `baud`: at most the time it takes to bring 1 KiB (a
+/// quarter of the kernel's 4 KiB buffer of a terminal line), at 10 bits a byte.
+fn serial_pause(baud: u32) -> Duration {
+    TRICKLE_PAUSE.min(Duration::from_secs_f64(1024.0 * 10.0 / f64::from(baud)))
+}
+
 /// Starts reading `spec` (a file from byte `start`) on a thread of its own.
 ///
 /// # Errors
@@ -212,6 +233,9 @@ fn read_to_end(mut reader: impl Read, sender: &SyncSender<Chunk>) {
                 if !send(sender, chunk) {
                     return;
                 }
+                if count < TRICKLE_BYTES {
+                    std::thread::sleep(TRICKLE_PAUSE);
+                }
             }
             Err(error) if error.kind() == std::io::ErrorKind::Interrupted => {}
             Err(error) => {
@@ -255,6 +279,9 @@ fn follow_file(
                 if !send(sender, chunk) {
                     return;
                 }
+                if count < TRICKLE_BYTES {
+                    std::thread::sleep(TRICKLE_PAUSE);
+                }
             }
             Err(error) if error.kind() == std::io::ErrorKind::Interrupted => {}
             Err(error) => {
@@ -277,12 +304,31 @@ fn receive_datagrams(socket: &std::net::UdpSocket, sender: &SyncSender<Chunk>) {
                 return;
             }
             Ok(count) => {
-                let chunk = Chunk::Data {
-                    bytes: buffer[..count].to_vec(),
-                    ends_line: true,
-                };
-                if !send(sender, chunk) {
-                    return;
+                // After a pause, every datagram waiting is taken too: the thread wakes a few
+                // times a second, not once a datagram. Each stays a chunk of its own, which
+                // ends a line (a binary frame is never split by what ends a line).
+                let mut datagrams = vec![buffer[..count].to_vec()];
+                std::thread::sleep(DATAGRAM_PAUSE);
+                let ended = take_waiting_datagrams(socket, &mut buffer, &mut datagrams);
+                for bytes in datagrams {
+                    let chunk = Chunk::Data {
+                        bytes,
+                        ends_line: true,
+                    };
+                    if !send(sender, chunk) {
+                        return;
+                    }
+                }
+                match ended {
+                    Ok(false) => {}
+                    Ok(true) => {
+                        send(sender, Chunk::End);
+                        return;
+                    }
+                    Err(error) => {
+                        send(sender, Chunk::Failed(format!("receiving: {error}")));
+                        return;
+                    }
                 }
             }
             Err(error)
@@ -305,6 +351,27 @@ fn receive_datagrams(socket: &std::net::UdpSocket, sender: &SyncSender<Chunk>) {
             }
         }
     }
+}
+
+/// Takes every datagram already waiting on `socket` into `datagrams`; `true` when an empty
+/// one (the stream's end) came.
+fn take_waiting_datagrams(
+    socket: &std::net::UdpSocket,
+    buffer: &mut [u8],
+    datagrams: &mut Vec<Vec<u8>>,
+) -> std::io::Result<bool> {
+    socket.set_nonblocking(true)?;
+    let taken = loop {
+        match socket.recv(buffer) {
+            Ok(0) => break Ok(true),
+            Ok(count) => datagrams.push(buffer[..count].to_vec()),
+            Err(error) if error.kind() == std::io::ErrorKind::WouldBlock => break Ok(false),
+            Err(error) if error.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(error) => break Err(error),
+        }
+    };
+    socket.set_nonblocking(false)?;
+    taken
 }
 
 fn read_serial(path: &str, baud: u32, sender: &SyncSender<Chunk>) {
@@ -347,6 +414,9 @@ fn read_serial(path: &str, baud: u32, sender: &SyncSender<Chunk>) {
                     };
                     if !send(sender, chunk) {
                         return;
+                    }
+                    if count < TRICKLE_BYTES {
+                        std::thread::sleep(serial_pause(baud));
                     }
                 }
                 Err(error)
@@ -407,6 +477,9 @@ mod tests {
             .unwrap_err()
             .contains("not a stream"));
         assert!(SourceSpec::parse("day.csv", true).unwrap().is_live());
+        // A fast serial line is read often enough not to fill its kernel buffer.
+        assert_eq!(serial_pause(115_200), TRICKLE_PAUSE);
+        assert!(serial_pause(921_600) < Duration::from_millis(12));
         assert!(!SourceSpec::parse("day.csv", false).unwrap().is_live());
     }
 }
