@@ -117,28 +117,38 @@ fn compare(actual: &Value, expected: &Value, path: &str, relative: f64) -> usize
     }
 }
 
+/// The harness run with `arguments`, `bytes` written to its standard input in pieces of
+/// `piece` bytes (lines cut anywhere) from a thread of their own; its output once it ends.
+fn fed_through_a_pipe(arguments: &[&str], bytes: Vec<u8>, piece: usize) -> std::process::Output {
+    let mut child = harness_command()
+        .args(arguments)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || {
+        for chunk in bytes.chunks(piece.max(1)) {
+            stdin.write_all(chunk).unwrap();
+        }
+    });
+    let output = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    output
+}
+
 #[test]
 fn ten_minutes_through_the_monitor_give_the_figures_assess_gives_the_same_samples() {
     let folder = tempfile::tempdir().unwrap();
     let stream = folder.path().join("ten_minutes.csv");
     simulated_stream(&stream, 600);
     // The stream through a pipe, as a logger feeds it.
-    let mut monitor = harness_command()
-        .args(["monitor", "-", "--rate", "500", "--columns", SEAT, "--json"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let bytes = std::fs::read(&stream).unwrap();
-    let mut stdin = monitor.stdin.take().unwrap();
-    let writer = std::thread::spawn(move || {
-        for chunk in bytes.chunks(7919) {
-            stdin.write_all(chunk).unwrap();
-        }
-    });
-    let output = monitor.wait_with_output().unwrap();
-    writer.join().unwrap();
+    let output = fed_through_a_pipe(
+        &["monitor", "-", "--rate", "500", "--columns", SEAT, "--json"],
+        std::fs::read(&stream).unwrap(),
+        7919,
+    );
     let lines = json_lines(&success(&output));
     let updates = lines
         .iter()
@@ -199,8 +209,8 @@ fn meter_exports_streamed_as_they_are_give_the_figures_assess_gives_the_files() 
         "road_in_g.csv",
     ] {
         let path = records.join(name);
-        let mut monitor = harness_command()
-            .args([
+        let output = fed_through_a_pipe(
+            &[
                 "monitor",
                 "-",
                 "--rate",
@@ -208,21 +218,10 @@ fn meter_exports_streamed_as_they_are_give_the_figures_assess_gives_the_files() 
                 "--columns",
                 "X,Y,Z",
                 "--json",
-            ])
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let bytes = std::fs::read(&path).unwrap();
-        let mut stdin = monitor.stdin.take().unwrap();
-        let writer = std::thread::spawn(move || {
-            for chunk in bytes.chunks(4099) {
-                stdin.write_all(chunk).unwrap();
-            }
-        });
-        let output = monitor.wait_with_output().unwrap();
-        writer.join().unwrap();
+            ],
+            std::fs::read(&path).unwrap(),
+            4099,
+        );
         let lines = json_lines(&success(&output));
         // Warnings of the dose only: nothing of the stream was unreadable, a gap or a step
         // back.
@@ -326,26 +325,17 @@ fn a_monitor_killed_mid_shift_resumes_from_its_state_to_the_same_totals() {
     wait_for_state(&state, 15_000, &mut first);
     sigkill(&mut first);
     drop(stdin);
-    let mut second = harness_command()
-        .args(
-            [
-                &["monitor", "-"][..],
-                &arguments,
-                &state_flags,
-                &["--resume"],
-            ]
-            .concat(),
-        )
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stdin = second.stdin.take().unwrap();
-    let replay = bytes.clone();
-    let writer = std::thread::spawn(move || stdin.write_all(&replay).unwrap());
-    let resumed = second.wait_with_output().unwrap();
-    writer.join().unwrap();
+    let resumed = fed_through_a_pipe(
+        &[
+            &["monitor", "-"][..],
+            &arguments,
+            &state_flags,
+            &["--resume"],
+        ]
+        .concat(),
+        bytes.clone(),
+        bytes.len(),
+    );
     let resumed_lines = json_lines(&success(&resumed));
     let carried = totals(&resumed_lines);
     assert_eq!(
@@ -806,9 +796,20 @@ fn the_dashboard_serves_its_page_and_the_updates_json_prints() {
     }
     stdin.write_all(text.as_bytes()).unwrap();
     stdin.flush().unwrap();
-    let printed = wait_for_line(&lines, 20, |line| line.contains("\"sequence\":3,"));
+    // The page gets the latest update when it connects, then each new one: the first it
+    // gets (whichever the monitor had reached, as the connection may be accepted after the
+    // stream was read) is what --json printed under the same sequence number.
     let sent = wait_for_line(&events, 20, |line| {
-        line.starts_with("data:") && line.contains("\"sequence\":3,")
+        line.starts_with("data: {\"event\":\"update\",\"sequence\":")
+    });
+    let sequence: String = sent
+        .trim_start_matches("data: {\"event\":\"update\",\"sequence\":")
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect();
+    assert!(!sequence.is_empty(), "{sent}");
+    let printed = wait_for_line(&lines, 20, |line| {
+        line.starts_with(&format!("{{\"event\":\"update\",\"sequence\":{sequence},"))
     });
     assert_eq!(
         sent.trim_start_matches("data: "),

@@ -217,6 +217,22 @@ fn heartbeat(sender: &SyncSender<Chunk>) -> bool {
     )
 }
 
+/// Sends bytes read, then pauses when the read took all there was; `false` when the monitor
+/// has stopped listening.
+fn pass_on(sender: &SyncSender<Chunk>, bytes: &[u8], pause: Duration) -> bool {
+    let chunk = Chunk::Data {
+        bytes: bytes.to_vec(),
+        ends_line: false,
+    };
+    if !send(sender, chunk) {
+        return false;
+    }
+    if bytes.len() < TRICKLE_BYTES {
+        std::thread::sleep(pause);
+    }
+    true
+}
+
 fn read_to_end(mut reader: impl Read, sender: &SyncSender<Chunk>) {
     let mut buffer = vec![0u8; READ_BYTES];
     loop {
@@ -226,15 +242,8 @@ fn read_to_end(mut reader: impl Read, sender: &SyncSender<Chunk>) {
                 return;
             }
             Ok(count) => {
-                let chunk = Chunk::Data {
-                    bytes: buffer[..count].to_vec(),
-                    ends_line: false,
-                };
-                if !send(sender, chunk) {
+                if !pass_on(sender, &buffer[..count], TRICKLE_PAUSE) {
                     return;
-                }
-                if count < TRICKLE_BYTES {
-                    std::thread::sleep(TRICKLE_PAUSE);
                 }
             }
             Err(error) if error.kind() == std::io::ErrorKind::Interrupted => {}
@@ -272,15 +281,8 @@ fn follow_file(
             }
             Ok(count) => {
                 position += count as u64;
-                let chunk = Chunk::Data {
-                    bytes: buffer[..count].to_vec(),
-                    ends_line: false,
-                };
-                if !send(sender, chunk) {
+                if !pass_on(sender, &buffer[..count], TRICKLE_PAUSE) {
                     return;
-                }
-                if count < TRICKLE_BYTES {
-                    std::thread::sleep(TRICKLE_PAUSE);
                 }
             }
             Err(error) if error.kind() == std::io::ErrorKind::Interrupted => {}
@@ -408,15 +410,8 @@ fn read_serial(path: &str, baud: u32, sender: &SyncSender<Chunk>) {
             match port.read(&mut buffer) {
                 Ok(0) => {}
                 Ok(count) => {
-                    let chunk = Chunk::Data {
-                        bytes: buffer[..count].to_vec(),
-                        ends_line: false,
-                    };
-                    if !send(sender, chunk) {
+                    if !pass_on(sender, &buffer[..count], serial_pause(baud)) {
                         return;
-                    }
-                    if count < TRICKLE_BYTES {
-                        std::thread::sleep(serial_pause(baud));
                     }
                 }
                 Err(error)
