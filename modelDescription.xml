@@ -87,7 +87,7 @@
   <LogCategories>
     <Category name="logStatusError" description="Errors: refused calls and values, failed steps"/>
     <Category name="logStatusWarning" description="Warnings"/>
-    <Category name="logCalls" description="Every call of an fmi2 function (when debug logging is on)"/>
+    <Category name="logCalls" description="Every call of an FMI function (when debug logging is on)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.002"/>
   <VendorAnnotations>

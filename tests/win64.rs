@@ -1,12 +1,16 @@
 //! The win64 DLL, tested here under wine (headless, no display):
 //!
-//! - it exports exactly the 34 `fmi2*` functions and imports only DLLs that Windows 7 ships;
+//! - it exports exactly the 34 `fmi2*` and the 75 `fmi3*` functions (one library serves the
+//!   FMI 2.0 and the FMI 3.0 archive) and imports only DLLs that Windows 7 ships;
 //! - `tests/win64/driver.c`, built with MinGW-w64, runs the lifecycle checks that matter to
 //!   importers (GUID, parameters, initialisation, 10 s of steps, outputs, FMU state
 //!   get/set/serialize/deserialize, reset, terminate, free, wrong-order calls refused) on the
 //!   DLL, and the same source built with gcc runs them on the linux64 library: the traces of
 //!   Table II, the paper's optimum, the half-car and the full vehicle (its lateral axis, which
 //!   its right wheel track drives) must be equal bit for bit;
+//! - `tests/win64/driver3.c` runs the same checks through the FMI 3.0 functions, on win64
+//!   under wine and on linux64: its traces equal each other and the FMI 2.0 ones, bit for
+//!   bit;
 //! - in the probe build (feature `panic-probe`, never packed) a panic inside the DLL is
 //!   caught at the C boundary: the call returns fmi2Error and the process goes on.
 //!
@@ -69,10 +73,15 @@ fn guid() -> String {
 
 /// Compiles the driver with `compiler` into `output`.
 fn compile(compiler: &str, output: &Path, libraries: &[&str]) {
+    compile_source("driver.c", compiler, output, libraries);
+}
+
+/// Compiles `tests/win64/<source>` with `compiler` into `output`.
+fn compile_source(source: &str, compiler: &str, output: &Path, libraries: &[&str]) {
     let status = Command::new(compiler)
         .args(["-O2", "-Wall", "-Wextra", "-Werror", "-o"])
         .arg(output)
-        .arg(root().join("tests/win64/driver.c"))
+        .arg(root().join("tests/win64").join(source))
         .args(libraries)
         .status()
         .unwrap_or_else(|error| panic!("running {compiler}: {error}"));
@@ -110,7 +119,7 @@ fn windows_path(path: &Path) -> String {
 }
 
 #[test]
-fn the_dlls_export_the_34_functions_and_import_only_windows_7_system_dlls() {
+fn the_dlls_export_the_34_and_75_functions_and_import_only_windows_7_system_dlls() {
     for name in ["seat_harvester.dll", "seat_controller.dll"] {
         let Some(dll) = dll(name) else {
             return;
@@ -138,12 +147,19 @@ fn check_exports_and_imports(dll: &Path) {
         .map(str::trim)
         .filter(|name| !name.is_empty())
         .collect();
-    let fmi: Vec<&&str> = exported
-        .iter()
-        .filter(|name| name.starts_with("fmi2"))
-        .collect();
-    assert_eq!(fmi.len(), 34, "fmi2 exports: {fmi:?}");
-    assert_eq!(exported.len(), 34, "exports beyond the 34: {exported:?}");
+    let of_version = |prefix: &str| {
+        exported
+            .iter()
+            .filter(|name| name.starts_with(prefix))
+            .count()
+    };
+    assert_eq!(of_version("fmi2"), 34, "exports: {exported:?}");
+    assert_eq!(of_version("fmi3"), 75, "exports: {exported:?}");
+    assert_eq!(
+        exported.len(),
+        34 + 75,
+        "exports beyond the 109: {exported:?}"
+    );
     let imports: Vec<String> = text
         .lines()
         .filter_map(|line| line.trim().strip_prefix("DLL Name:"))
@@ -227,6 +243,64 @@ fn under_wine_the_dll_passes_the_lifecycle_checks_with_the_linux_traces_bit_for_
         differing.len(),
         windows_traces.len(),
         differing.first()
+    );
+}
+
+/// The traces `driver` (`driver.c` or `driver3.c`) prints for `library` on this machine.
+fn linux_run(source: &str, library: &Path) -> (Vec<String>, Vec<String>) {
+    let folder = root().join("target/win64/driver");
+    std::fs::create_dir_all(&folder).unwrap();
+    let driver = folder.join(source.trim_end_matches(".c"));
+    compile_source(source, "gcc", &driver, &["-ldl", "-lm"]);
+    let output = Command::new(&driver)
+        .arg(library)
+        .arg(guid())
+        .output()
+        .unwrap();
+    let (traces, checks) = split_output(&output.stdout);
+    assert!(output.status.success(), "linux64 {source}: {checks:#?}");
+    (traces, checks)
+}
+
+#[test]
+fn under_wine_the_dll_passes_the_fmi3_checks_with_the_fmi2_and_linux_traces_bit_for_bit() {
+    let Some(dll) = dll("seat_harvester.dll") else {
+        return;
+    };
+    let linux_library = root().join("target/release/libseat_harvester.so");
+    let (linux_traces, linux_checks) = linux_run("driver3.c", &linux_library);
+    let (fmi2_traces, _) = linux_run("driver.c", &linux_library);
+    // The FMI 3.0 functions give the FMI 2.0 functions' traces (the instantiation token is
+    // the GUID).
+    assert_eq!(linux_traces.len(), 4 * 5001);
+    assert!(
+        linux_traces == fmi2_traces,
+        "FMI 3.0 and FMI 2.0 traces differ on linux64"
+    );
+
+    let folder = root().join("target/win64/driver");
+    let windows_driver = folder.join("driver3.exe");
+    compile_source("driver3.c", "x86_64-w64-mingw32-gcc", &windows_driver, &[]);
+    let windows = run_under_wine(&windows_driver, &[&windows_path(&dll), &guid()]);
+    let (windows_traces, windows_checks) = split_output(&windows.stdout);
+    assert!(
+        windows.status.success(),
+        "win64 under wine: {windows_checks:#?}\n{}",
+        String::from_utf8_lossy(&windows.stderr)
+    );
+    assert!(windows_checks
+        .iter()
+        .any(|line| line == "all checks passed"));
+    assert_eq!(windows_checks, linux_checks);
+    let differing = windows_traces
+        .iter()
+        .zip(&linux_traces)
+        .filter(|(windows, linux)| windows != linux)
+        .count();
+    assert_eq!(windows_traces.len(), linux_traces.len());
+    assert_eq!(
+        differing, 0,
+        "{differing} FMI 3.0 trace values differ between win64 and linux64"
     );
 }
 

@@ -15,13 +15,19 @@ pub mod variables;
 pub const MODEL_IDENTIFIER: &str = "SeatController";
 
 fmi2_export::export_fmi2!(crate::fmu::SeatController);
+fmi2_export::export_fmi3!(crate::fmu::SeatController);
 
 /// The model description as text.
 pub fn model_description() -> String {
     fmi2_export::description::generate::<fmu::SeatController>()
 }
 
-/// The GUID `fmi2Instantiate` requires.
+/// FMI 3.0's model description as text.
+pub fn model_description_fmi3() -> String {
+    fmi2_export::fmi3::description::generate::<fmu::SeatController>()
+}
+
+/// The GUID `fmi2Instantiate` requires (and FMI 3.0's instantiation token).
 pub fn guid() -> &'static str {
     <fmu::SeatController as fmi2_export::Model>::guid()
 }

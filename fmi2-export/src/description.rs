@@ -89,34 +89,45 @@ fn write_annotations<Q: Quantity>(
     writer: &mut Writer<Vec<u8>>,
     info: &ModelInfo<Q>,
 ) -> io::Result<()> {
-    writer
-        .create_element("VendorAnnotations")
-        .write_inner_content(|writer| {
-            for annotation in info.annotations {
-                writer
-                    .create_element("Tool")
-                    .with_attribute(("name", annotation.tool))
-                    .write_inner_content(|writer| {
-                        writer
-                            .create_element(annotation.wrapper)
-                            .write_inner_content(|writer| {
-                                for attributes in annotation.entries {
-                                    writer
-                                        .create_element(annotation.entry)
-                                        .with_attributes(attributes.iter().copied())
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+    write_tool_annotations(writer, info, ("VendorAnnotations", "Tool", "name"))
+}
+
+/// Each tool's annotation in the frame of a version: `(outer, element, key)` is FMI 2.0's
+/// `VendorAnnotations`, `Tool`, `name` or FMI 3.0's `Annotations`, `Annotation`, `type`.
+pub(crate) fn write_tool_annotations<Q: Quantity>(
+    writer: &mut Writer<Vec<u8>>,
+    info: &ModelInfo<Q>,
+    (outer, element, key): (&str, &str, &str),
+) -> io::Result<()> {
+    writer.create_element(outer).write_inner_content(|writer| {
+        for annotation in info.annotations {
+            writer
+                .create_element(element)
+                .with_attribute((key, annotation.tool))
+                .write_inner_content(|writer| {
+                    writer
+                        .create_element(annotation.wrapper)
+                        .write_inner_content(|writer| {
+                            for attributes in annotation.entries {
+                                writer
+                                    .create_element(annotation.entry)
+                                    .with_attributes(attributes.iter().copied())
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 
-fn write_units<Q: Quantity>(writer: &mut Writer<Vec<u8>>, info: &ModelInfo<Q>) -> io::Result<()> {
+pub(crate) fn write_units<Q: Quantity>(
+    writer: &mut Writer<Vec<u8>>,
+    info: &ModelInfo<Q>,
+) -> io::Result<()> {
     writer
         .create_element("UnitDefinitions")
         .write_inner_content(|writer| {
@@ -287,7 +298,7 @@ fn write_structure<Q: Quantity>(
 }
 
 /// The shortest text that reads back as the same number.
-fn format_number(value: f64, variable_type: VariableType) -> String {
+pub(crate) fn format_number(value: f64, variable_type: VariableType) -> String {
     match variable_type {
         VariableType::Integer | VariableType::Enumeration(_) => format!("{}", value as i64),
         VariableType::Real => format!("{value}"),

@@ -25,7 +25,7 @@ const ERROR: fmi2Status = fmi2Status_fmi2Error;
 /// current state. A refused call changes nothing; an error from `body` (or a panic) is
 /// logged and puts the instance in the Error state, as FMI 2.0 prescribes.
 #[inline(always)]
-unsafe fn guarded<M: Model>(
+pub(crate) unsafe fn guarded<M: Model>(
     component: fmi2Component,
     function: &str,
     allowed_states: u8,
@@ -97,7 +97,11 @@ unsafe fn recover_from_panic<M: Model>(instance_pointer: *mut Instance<M>, funct
 }
 
 /// A C array as a slice; `count == 0` allows a null pointer.
-unsafe fn slice<'a, T>(pointer: *const T, count: usize, what: &str) -> Result<&'a [T], CallError> {
+pub(crate) unsafe fn slice<'a, T>(
+    pointer: *const T,
+    count: usize,
+    what: &str,
+) -> Result<&'a [T], CallError> {
     if count == 0 {
         return Ok(&[]);
     }
@@ -115,7 +119,7 @@ fn null_array(what: &str, count: usize) -> CallError {
 }
 
 /// A writable C array as a slice; `count == 0` allows a null pointer.
-unsafe fn slice_mut<'a, T>(
+pub(crate) unsafe fn slice_mut<'a, T>(
     pointer: *mut T,
     count: usize,
     what: &str,
@@ -130,7 +134,7 @@ unsafe fn slice_mut<'a, T>(
     Ok(unsafe { std::slice::from_raw_parts_mut(pointer, count) })
 }
 
-fn unsupported(what: &str) -> Result<(), CallError> {
+pub(crate) fn unsupported(what: &str) -> Result<(), CallError> {
     Err(CallError(format!("{what} is not supported by this FMU")))
 }
 
@@ -151,7 +155,24 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetDebugLogging", allowed::ANY, |instance| {
+    set_debug_logging::<M>(
+        c,
+        loggingOn != 0,
+        nCategories,
+        categories,
+        "fmi2SetDebugLogging",
+    )
+}
+
+/// `fmi2SetDebugLogging` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: bool,
+    nCategories: usize,
+    categories: *const fmi2String,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |instance| {
         let pointers = slice(categories, nCategories, "categories")?;
         let mut names = Vec::with_capacity(pointers.len());
         for &pointer in pointers {
@@ -173,7 +194,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
         }
         instance
             .logger
-            .set_debug_logging(loggingOn != 0, &names)
+            .set_debug_logging(logging_on, &names)
             .map_err(CallError)
     })
 }
@@ -429,7 +450,16 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetFMUstate", allowed::ANY, |instance| {
+    get_fmu_state::<M>(c, FMUstate, "fmi2GetFMUstate")
+}
+
+/// `fmi2GetFMUstate` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn get_fmu_state<M: Model>(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |instance| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
@@ -448,7 +478,16 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(
 }
 
 pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetFMUstate", allowed::ANY, |instance| {
+    set_fmu_state::<M>(c, FMUstate, "fmi2SetFMUstate")
+}
+
+/// `fmi2SetFMUstate` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn set_fmu_state<M: Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |instance| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
@@ -463,7 +502,16 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2FreeFMUstate", allowed::ANY, |_| {
+    free_fmu_state::<M>(c, FMUstate, "fmi2FreeFMUstate")
+}
+
+/// `fmi2FreeFMUstate` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn free_fmu_state<M: Model>(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |_| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }
@@ -478,7 +526,7 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(
     })
 }
 
-unsafe fn saved_state<'a, M: Model>(
+pub(crate) unsafe fn saved_state<'a, M: Model>(
     FMUstate: fmi2FMUstate,
 ) -> Result<&'a SavedState<M>, CallError> {
     if FMUstate.is_null() {
@@ -493,7 +541,17 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SerializedFMUstateSize", allowed::ANY, |_| {
+    serialized_fmu_state_size::<M>(c, FMUstate, size, "fmi2SerializedFMUstateSize")
+}
+
+/// `fmi2SerializedFMUstateSize` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |_| {
         let bytes = saved_state::<M>(FMUstate)?.to_bytes();
         if size.is_null() {
             return Err(CallError("size is NULL".into()));
@@ -510,7 +568,18 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SerializeFMUstate", allowed::ANY, |_| {
+    serialize_fmu_state::<M>(c, FMUstate, serializedState, size, "fmi2SerializeFMUstate")
+}
+
+/// `fmi2SerializeFMUstate` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |_| {
         let bytes = saved_state::<M>(FMUstate)?.to_bytes();
         if size < bytes.len() {
             return Err(CallError(format!(
@@ -530,7 +599,24 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2DeSerializeFMUstate", allowed::ANY, |_| {
+    deserialize_fmu_state::<M>(
+        c,
+        serializedState,
+        size,
+        FMUstate,
+        "fmi2DeSerializeFMUstate",
+    )
+}
+
+/// `fmi2DeSerializeFMUstate` and its FMI 3.0 twin, under the name `function`.
+pub(crate) unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+    function: &str,
+) -> fmi2Status {
+    guarded::<M>(c, function, allowed::ANY, |_| {
         if FMUstate.is_null() {
             return Err(CallError("FMUstate is NULL".into()));
         }

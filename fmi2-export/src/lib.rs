@@ -1,4 +1,5 @@
-//! The FMI 2.0 Co-Simulation export layer: everything of an FMU that is not its model.
+//! The FMI 2.0 and FMI 3.0 Co-Simulation export layer: everything of an FMU that is not its
+//! model.
 //!
 //! A model implements [`Model`] (its equations, its state as bytes) and gives its
 //! [`ModelInfo`] (names, the variable table, units, enumerations, the default experiment);
@@ -14,10 +15,13 @@
 //! - [`instance`]: one instance, its checks of every call, and the FMU-state framing;
 //!   [`state_bytes`]: the pieces of a serialized state;
 //! - [`functions`]: the 34 functions, generic over the model;
-//! - [`description`] and [`guid`](mod@guid): the model description and its GUID.
+//! - [`description`] and [`guid`](mod@guid): the model description and its GUID;
+//! - [`fmi3`]: the same for FMI 3.0 ([`export_fmi3!`] and [`fmi3::description::generate`]),
+//!   over the same instance, state machine and logger.
 
 pub mod description;
 mod export_macro;
+pub mod fmi3;
 pub mod functions;
 pub mod guid;
 pub mod instance;

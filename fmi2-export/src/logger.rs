@@ -1,4 +1,4 @@
-//! Messages to the importer through its `fmi2CallbackLogger`.
+//! Messages to the importer through its `fmi2CallbackLogger` or `fmi3LogMessageCallback`.
 //!
 //! The logger is always called with the importer's `componentEnvironment`, our copy of the
 //! instance name, a declared category, and the format `"%s"` with the message as its one
@@ -6,6 +6,7 @@
 
 use std::ffi::{c_char, CString};
 
+use crate::fmi3::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 use crate::types::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Error,
     fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
@@ -20,7 +21,7 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
     ("logStatusWarning", "Warnings"),
     (
         "logCalls",
-        "Every call of an fmi2 function (when debug logging is on)",
+        "Every call of an FMI function (when debug logging is on)",
     ),
 ];
 
@@ -51,9 +52,17 @@ impl Category {
 }
 
 /// The importer's logger, bound to one instance.
+/// The importer's callback: FMI 2.0's takes the instance name and a format, FMI 3.0's the
+/// message alone.
+#[derive(Debug, Clone, Copy)]
+enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
 #[derive(Debug)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     /// Whether each category of [`LOG_CATEGORIES`] is passed on.
@@ -69,7 +78,23 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
+            environment,
+            instance_name,
+            enabled: [true, true, logging_on],
+        }
+    }
+
+    /// A logger for an FMI 3.0 instance: `callback` with the importer's
+    /// `instanceEnvironment`.
+    pub fn for_fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: fmi3InstanceEnvironment,
+        instance_name: CString,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
             environment,
             instance_name,
             enabled: [true, true, logging_on],
@@ -127,26 +152,40 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
         // A message with an interior NUL is cut there rather than lost.
         let text = message.split('\0').next().unwrap_or_default();
         let Ok(text) = CString::new(text) else {
             return;
         };
-        let format = b"%s\0";
-        // SAFETY: the importer gave us this callback for this instance; every pointer
-        // passed is a valid NUL-terminated string that outlives the call.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                category.status(),
-                category.c_name().as_ptr() as *const c_char,
-                format.as_ptr() as *const c_char,
-                text.as_ptr(),
-            );
+        let category_name = category.c_name().as_ptr() as *const c_char;
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                let format = b"%s\0";
+                // SAFETY: the importer gave us this callback for this instance; every
+                // pointer passed is a valid NUL-terminated string that outlives the call.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        category.status(),
+                        category_name,
+                        format.as_ptr() as *const c_char,
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                // SAFETY: as above; FMI 3.0's message is not a format.
+                unsafe {
+                    callback(
+                        self.environment,
+                        category.status(),
+                        category_name,
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

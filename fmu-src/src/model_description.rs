@@ -64,6 +64,11 @@ pub fn generate() -> String {
     fmi2_export::description::generate::<SeatFmu>()
 }
 
+/// FMI 3.0's model description as text.
+pub fn generate_fmi3() -> String {
+    fmi2_export::fmi3::description::generate::<SeatFmu>()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

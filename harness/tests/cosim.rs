@@ -80,6 +80,50 @@ fn a_folder_an_ssd_and_an_archive_are_the_same_system() {
     assert_eq!(run(&copy.join("SystemStructure.ssd"), "ssd.csv"), archive);
 }
 
+/// The example system with its two components' FMI 3.0 archives (`dist/fmi3/`, the same
+/// library) in place of the FMI 2.0 ones gives the same trace, byte for byte.
+#[test]
+fn a_system_of_fmi3_components_gives_the_fmi2_systems_trace() {
+    let folder = tempfile::tempdir().unwrap();
+    let two = system(folder.path(), |text| text);
+    let three = folder.path().join("system3");
+    std::fs::create_dir_all(three.join("resources")).unwrap();
+    for name in ["SystemStructure.ssd", "controller.ssv"] {
+        std::fs::copy(two.join(name), three.join(name)).unwrap();
+    }
+    let dist = packed_fmu().parent().unwrap().join("fmi3");
+    for fmu in ["SeatHarvester.fmu", "SeatController.fmu"] {
+        std::fs::copy(dist.join(fmu), three.join("resources").join(fmu)).unwrap();
+    }
+    let run = |path: &Path, name: &str| {
+        let out = folder.path().join(name);
+        let (success, stdout, stderr) = harness(&[
+            "cosim",
+            path.to_str().unwrap(),
+            "--stop",
+            "2",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(success, "{stderr}");
+        (std::fs::read_to_string(out).unwrap(), stdout)
+    };
+    let (trace_two, words_two) = run(&two, "two.csv");
+    let (trace_three, words_three) = run(&three, "three.csv");
+    assert!(
+        trace_two.lines().count() > 1000,
+        "{}",
+        trace_two.lines().count()
+    );
+    assert_eq!(trace_three, trace_two);
+    let same_names = |words: &str| {
+        words
+            .replace("system3", "system")
+            .replace("three.csv", "two.csv")
+    };
+    assert_eq!(same_names(&words_three), words_two);
+}
+
 /// Jacobi passes each value one step later; Gauss-Seidel (seat first, as in the SSD) gives
 /// the controller the seat's velocity of the same instant.
 #[test]

@@ -100,7 +100,7 @@ fn broken_xml_is_reported() {
     );
     let message = error_text(open(&path));
     assert!(
-        message.contains("not a valid FMI 2.0 model description"),
+        message.contains("not a valid FMI 2.0 or 3.0 model description"),
         "{message}"
     );
 }
@@ -111,11 +111,22 @@ fn another_fmi_version_is_reported() {
     let path = folder.path().join("model.fmu");
     common::write_zip(
         &path,
-        &[("modelDescription.xml", b"<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"x\"/>")],
+        &[("modelDescription.xml", b"<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"1.0\" modelName=\"m\" guid=\"x\"/>")],
     );
     let message = error_text(open(&path));
     assert!(
-        message.contains("FMI 3.0") && message.contains("FMI 2.0"),
+        message.contains("is FMI 1.0; this master imports FMI 2.0 and FMI 3.0"),
+        "{message}"
+    );
+    // An FMI 3.0 description is read as 3.0: one without a CoSimulation element is refused
+    // for that.
+    common::write_zip(
+        &path,
+        &[("modelDescription.xml", b"<?xml version=\"1.0\"?><fmiModelDescription fmiVersion=\"3.0\" modelName=\"m\" instantiationToken=\"x\"><ModelVariables/><ModelStructure/></fmiModelDescription>")],
+    );
+    let message = error_text(open(&path));
+    assert!(
+        message.contains("does not support Co-Simulation"),
         "{message}"
     );
 }

@@ -76,12 +76,13 @@ fn main() -> Result<()> {
             }
             let folder = dist.clone().unwrap_or_else(|| root.join("dist"));
             for product in &PRODUCTS {
-                let (fmu, platforms) = pack(&root, &folder, product, &toolchain)?;
-                println!(
-                    "{} ({})",
-                    fmu.strip_prefix(&root).unwrap_or(&fmu).display(),
-                    platforms.join(", ")
-                );
+                for (fmu, platforms) in pack(&root, &folder, product, &toolchain)? {
+                    println!(
+                        "{} ({})",
+                        fmu.strip_prefix(&root).unwrap_or(&fmu).display(),
+                        platforms.join(", ")
+                    );
+                }
             }
             if dist.is_none() {
                 for system in pack_systems(&root)? {
@@ -127,12 +128,12 @@ fn workspace_root() -> PathBuf {
 
 fn write_model_description(root: &Path) -> Result<()> {
     let path = root.join("modelDescription.xml");
-    let description = model_description(root, &PRODUCTS[0])?;
+    let description = model_description(root, &PRODUCTS[0], false)?;
     std::fs::write(&path, description).with_context(|| format!("writing {}", path.display()))
 }
 
-/// The model description of `product`, as its program prints it.
-fn model_description(root: &Path, product: &Product) -> Result<Vec<u8>> {
+/// The model description of `product`, as its program prints it: FMI 3.0's with `fmi3`.
+fn model_description(root: &Path, product: &Product, fmi3: bool) -> Result<Vec<u8>> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let output = Command::new(cargo)
         .current_dir(root)
@@ -145,6 +146,7 @@ fn model_description(root: &Path, product: &Product) -> Result<Vec<u8>> {
             "--bin",
         ])
         .arg(product.description_program)
+        .args(fmi3.then_some(["--", "--fmi3"]).into_iter().flatten())
         .stderr(std::process::Stdio::inherit())
         .output()
         .context("running cargo run")?;
@@ -247,15 +249,15 @@ fn pack_systems(root: &Path) -> Result<Vec<PathBuf>> {
     Ok(packed)
 }
 
-/// Packs the FMU of `product` into `dist` (win64 too when `toolchain` is there); returns its
-/// path and the platforms in it, read from the entries written, with what was left out and
-/// why.
+/// Packs the FMU of `product` into `dist` as FMI 2.0 and into `dist/fmi3` as FMI 3.0 (win64
+/// too when `toolchain` is there); returns each archive's path and the platforms in it, read
+/// from the entries written, with what was left out and why.
 fn pack(
     root: &Path,
     dist: &Path,
     product: &Product,
     toolchain: &std::result::Result<windows::Toolchain, String>,
-) -> Result<(PathBuf, Vec<String>)> {
+) -> Result<Vec<(PathBuf, Vec<String>)>> {
     let model_identifier = product.model_identifier;
     let mut binaries = vec![Binary {
         platform: platform_folder()?,
@@ -279,13 +281,41 @@ fn pack(
     };
     // The description is generated, not read from the committed file: the packed FMU always
     // matches the code, and a stale committed file is left for its test to find.
-    let description = model_description(root, product)?;
+    let description = model_description(root, product, false)?;
+    let description_3 = model_description(root, product, true)?;
+    // One library exports both versions' functions: the FMI 3.0 archive holds the same
+    // bytes under 3.0's platform tuples.
+    let binaries_3: Vec<Binary> = binaries
+        .iter()
+        .map(|binary| Binary {
+            platform: fmi3_platform(binary.platform),
+            file_name: binary.file_name.clone(),
+            bytes: binary.bytes.clone(),
+        })
+        .collect();
+    let mut packed = Vec::new();
+    for (folder, description, binaries) in [
+        (dist.to_path_buf(), description, binaries),
+        (dist.join("fmi3"), description_3, binaries_3),
+    ] {
+        std::fs::create_dir_all(&folder)?;
+        let fmu_path = folder.join(format!("{model_identifier}.fmu"));
+        let entries: Vec<ZipEntry> = fmu_entries(description, binaries);
+        write_zip(&fmu_path, &entries)?;
+        let mut reported = platforms(&entries);
+        reported.extend(left_out.map(String::from));
+        packed.push((fmu_path, reported));
+    }
+    Ok(packed)
+}
 
-    std::fs::create_dir_all(dist)?;
-    let fmu_path = dist.join(format!("{model_identifier}.fmu"));
-    let entries: Vec<ZipEntry> = fmu_entries(description, binaries);
-    write_zip(&fmu_path, &entries)?;
-    let mut reported = platforms(&entries);
-    reported.extend(left_out.map(String::from));
-    Ok((fmu_path, reported))
+/// FMI 3.0's platform tuple for FMI 2.0's platform folder.
+fn fmi3_platform(folder: &str) -> &'static str {
+    match folder {
+        "linux64" => "x86_64-linux",
+        "linux32" => "x86-linux",
+        "win64" => "x86_64-windows",
+        "darwin64" => "x86_64-darwin",
+        _ => "unknown",
+    }
 }

@@ -90,10 +90,9 @@ impl<'a> Run<'a> {
     fn read(&mut self, endpoint: &Endpoint, time: f64) -> Result<f64, CosimError> {
         let participant = &mut self.participants[endpoint.component];
         let value = match endpoint.value_type {
-            ValueType::Real => participant.get_real(endpoint.value_reference, time),
-            ValueType::Integer | ValueType::Enumeration => participant
-                .get_integer(endpoint.value_reference, time)
-                .map(f64::from),
+            ValueType::Real | ValueType::Integer | ValueType::Enumeration => {
+                participant.get_number(endpoint.value_reference, endpoint.value_type, time)
+            }
             ValueType::Boolean | ValueType::String => Err(FmuError::Settings(format!(
                 "{} is not a number and cannot be read here",
                 endpoint.name

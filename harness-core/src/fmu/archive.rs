@@ -1,7 +1,8 @@
-//! Opening an FMI 2.0 Co-Simulation FMU: an `.fmu` file or an unpacked folder.
+//! Opening an FMI 2.0 or FMI 3.0 Co-Simulation FMU: an `.fmu` file or an unpacked folder.
 //!
 //! An archive is unpacked here, within [`ArchiveLimits`] and after every entry name is checked
-//! (see [`super::unpack`]); the schema and the loading of the library are the `fmi` crate's.
+//! (see [`super::unpack`]); the FMI 2.0 schema and the loading of its library are the `fmi`
+//! crate's, FMI 3.0's description is read by [`super::description_fmi3`].
 //! [`describe`] reads only the model description and unpacks nothing. The model identifier
 //! must be a plain C identifier, so the library loaded is always
 //! `binaries/<platform>/<modelIdentifier>.<suffix>` inside the unpacked folder.
@@ -27,13 +28,21 @@ pub struct Fmu {
     pub limits: ArchiveLimits,
     /// The bytes it unpacked (or copied) to.
     pub unpacked_bytes: u64,
-    /// The `file:` URI of the unpacked `resources/` folder, for `fmi2Instantiate`.
+    /// For `fmi2Instantiate`, the `file:` URI of the unpacked `resources/` folder; for
+    /// `fmi3InstantiateCoSimulation`, its absolute path with a trailing separator.
     pub(super) resource_location: String,
     /// Declared before the unpacked folder, so the library is unloaded before the folder is
     /// removed.
     pub(super) library: Library,
     /// Owns the unpacked folder (a temporary folder, removed when the `Fmu` is dropped).
-    _unpacked: Fmi2Import,
+    _unpacked: Unpacked,
+}
+
+/// The unpacked folder, held by the FMI 2.0 import or, for FMI 3.0, alone.
+#[derive(Debug)]
+enum Unpacked {
+    Fmi2(#[allow(dead_code)] Box<Fmi2Import>),
+    Fmi3(#[allow(dead_code)] tempfile::TempDir),
 }
 
 /// Opens `path` (a `.fmu` file or an unpacked FMU folder) within the default limits and
@@ -55,8 +64,7 @@ pub fn open_in_budget(
     limits: &ArchiveLimits,
     already_unpacked: u64,
 ) -> Result<Fmu, FmuError> {
-    let (xml, schema) = read_description(path, limits)?;
-    let info = model_info(path, &schema, &xml)?;
+    let (xml, info) = read_description(path, limits)?;
     let model_identifier = co_simulation_identifier(path, &info)?;
     let io_error = |error: std::io::Error| FmuError::Io {
         path: path.to_path_buf(),
@@ -69,18 +77,39 @@ pub fn open_in_budget(
         let mut archive = unpack::open_checked(path, limits)?;
         unpack::unpack(path, &mut archive, folder.path(), limits, already_unpacked)?
     };
-    let import = Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
-        path: path.to_path_buf(),
-        reason: error.to_string(),
-    })?;
-    let library =
-        import
-            .shared_lib_path(&model_identifier)
-            .map_err(|error| FmuError::NoBinary {
+    let (library, resource_location, unpacked) = if info.is_fmi3() {
+        let library = PathBuf::from("binaries")
+            .join(fmi3_platform())
+            .join(format!(
+                "{model_identifier}{}",
+                std::env::consts::DLL_SUFFIX
+            ));
+        let resources = std::path::absolute(folder.path().join("resources")).map_err(io_error)?;
+        let mut location = resources.display().to_string();
+        location.push(std::path::MAIN_SEPARATOR);
+        (library, location, Unpacked::Fmi3(folder))
+    } else {
+        let import =
+            Fmi2Import::new(folder, &xml).map_err(|error| FmuError::BadModelDescription {
                 path: path.to_path_buf(),
-                expected: error.to_string(),
+                version: "2.0".into(),
+                reason: error.to_string(),
             })?;
-    let unpacked_library = import.archive_path().join(&library);
+        let library =
+            import
+                .shared_lib_path(&model_identifier)
+                .map_err(|error| FmuError::NoBinary {
+                    path: path.to_path_buf(),
+                    expected: error.to_string(),
+                })?;
+        let location = import.canonical_resource_path_string();
+        (library, location, Unpacked::Fmi2(Box::new(import)))
+    };
+    let root = match &unpacked {
+        Unpacked::Fmi2(import) => import.archive_path().to_path_buf(),
+        Unpacked::Fmi3(folder) => folder.path().to_path_buf(),
+    };
+    let unpacked_library = root.join(&library);
     let is_regular_file = std::fs::symlink_metadata(&unpacked_library)
         .map(|metadata| metadata.file_type().is_file())
         .unwrap_or(false);
@@ -90,8 +119,12 @@ pub fn open_in_budget(
             expected: library.display().to_string(),
         });
     }
-    let loaded = super::library::load(path, &unpacked_library, &library.display().to_string())?;
-    let resource_location = import.canonical_resource_path_string();
+    let loaded = super::library::load(
+        path,
+        &unpacked_library,
+        &library.display().to_string(),
+        info.is_fmi3(),
+    )?;
     Ok(Fmu {
         path: path.to_path_buf(),
         info,
@@ -99,15 +132,24 @@ pub fn open_in_budget(
         unpacked_bytes,
         resource_location,
         library: loaded,
-        _unpacked: import,
+        _unpacked: unpacked,
     })
+}
+
+/// FMI 3.0's platform tuple of this machine: the folder of `binaries/` its library is in
+/// (`x86_64-linux`, `x86_64-windows`, `aarch64-darwin`, ...).
+pub fn fmi3_platform() -> String {
+    let system = match std::env::consts::OS {
+        "macos" => "darwin",
+        other => other,
+    };
+    format!("{}-{system}", std::env::consts::ARCH)
 }
 
 /// The model description of `path` (a `.fmu` file or an unpacked folder), read within
 /// `limits` without unpacking anything else.
 pub fn describe(path: &Path, limits: &ArchiveLimits) -> Result<ModelInfo, FmuError> {
-    let (xml, schema) = read_description(path, limits)?;
-    model_info(path, &schema, &xml)
+    read_description(path, limits).map(|(_, info)| info)
 }
 
 /// The platform folders of `binaries/` that hold the library `identifier` names
@@ -155,11 +197,8 @@ pub fn binary_platforms(
     Ok(platforms)
 }
 
-/// Reads and parses the model description of an archive or folder.
-fn read_description(
-    path: &Path,
-    limits: &ArchiveLimits,
-) -> Result<(String, Fmi2ModelDescription), FmuError> {
+/// Reads the model description of an archive or folder: its text and what it declares.
+fn read_description(path: &Path, limits: &ArchiveLimits) -> Result<(String, ModelInfo), FmuError> {
     if !path.exists() {
         return Err(FmuError::NotFound {
             path: path.to_path_buf(),
@@ -193,19 +232,8 @@ fn read_description(
         }
         unpack::read_description(path, &mut archive, limits)?
     };
-    let schema = parse(path, &xml)?;
-    Ok((xml, schema))
-}
-
-fn model_info(
-    path: &Path,
-    schema: &Fmi2ModelDescription,
-    xml: &str,
-) -> Result<ModelInfo, FmuError> {
-    ModelInfo::new(schema, xml).map_err(|reason| FmuError::BadModelDescription {
-        path: path.to_path_buf(),
-        reason,
-    })
+    let info = parse(path, &xml)?;
+    Ok((xml, info))
 }
 
 /// The Co-Simulation model identifier, which names the library: it must be a C identifier
@@ -227,6 +255,7 @@ fn co_simulation_identifier(path: &Path, info: &ModelInfo) -> Result<String, Fmu
     if !is_c_identifier {
         return Err(FmuError::BadModelDescription {
             path: path.to_path_buf(),
+            version: info.fmi_version.clone(),
             reason: format!(
                 "modelIdentifier {identifier:?} is not a C identifier (letters, digits and _); \
                  it names the library and may not be a path"
@@ -236,20 +265,27 @@ fn co_simulation_identifier(path: &Path, info: &ModelInfo) -> Result<String, Fmu
     Ok(identifier.clone())
 }
 
-/// Parses the description as FMI 2.0, classifying what is wrong.
-fn parse(path: &Path, xml: &str) -> Result<Fmi2ModelDescription, FmuError> {
-    let bad = |reason: String| FmuError::BadModelDescription {
+/// Reads the description as FMI 2.0 or FMI 3.0, by its `fmiVersion`, classifying what is
+/// wrong.
+fn parse(path: &Path, xml: &str) -> Result<ModelInfo, FmuError> {
+    let bad = |version: &str, reason: String| FmuError::BadModelDescription {
         path: path.to_path_buf(),
+        version: version.to_string(),
         reason,
     };
-    let version = fmi_version(xml).map_err(bad)?;
+    let version = fmi_version(xml).map_err(|reason| bad("2.0 or 3.0", reason))?;
+    if version.starts_with("3.") {
+        return super::description_fmi3::model_info(xml).map_err(|reason| bad("3.0", reason));
+    }
     if !version.starts_with("2.") {
-        return Err(FmuError::NotFmi2 {
+        return Err(FmuError::UnsupportedVersion {
             path: path.to_path_buf(),
             version,
         });
     }
-    Fmi2ModelDescription::from_str(xml).map_err(|error| bad(error.to_string()))
+    let schema =
+        Fmi2ModelDescription::from_str(xml).map_err(|error| bad("2.0", error.to_string()))?;
+    ModelInfo::new(&schema, xml).map_err(|reason| bad("2.0", reason))
 }
 
 /// Copies an unpacked FMU into the temporary folder (symbolic links are not followed).

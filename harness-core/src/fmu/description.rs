@@ -22,6 +22,74 @@ pub enum ValueType {
     Enumeration,
 }
 
+/// The type of an FMI 3.0 variable, which names the functions that get and set it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Fmi3Type {
+    Float64,
+    Float32,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64,
+    Boolean,
+    String,
+    /// An Int64 whose values are a declared type's items.
+    Enumeration,
+}
+
+impl Fmi3Type {
+    /// The type of the FMI 3.0 element `name` (`Float64`, `Int32`, ...), if it is one the
+    /// master imports.
+    pub fn from_element(name: &str) -> Option<Fmi3Type> {
+        Some(match name {
+            "Float64" => Fmi3Type::Float64,
+            "Float32" => Fmi3Type::Float32,
+            "Int8" => Fmi3Type::Int8,
+            "UInt8" => Fmi3Type::UInt8,
+            "Int16" => Fmi3Type::Int16,
+            "UInt16" => Fmi3Type::UInt16,
+            "Int32" => Fmi3Type::Int32,
+            "UInt32" => Fmi3Type::UInt32,
+            "Int64" => Fmi3Type::Int64,
+            "UInt64" => Fmi3Type::UInt64,
+            "Boolean" => Fmi3Type::Boolean,
+            "String" => Fmi3Type::String,
+            "Enumeration" => Fmi3Type::Enumeration,
+            _ => return None,
+        })
+    }
+
+    /// The harness's kind of value for this type.
+    pub fn value_type(self) -> ValueType {
+        match self {
+            Fmi3Type::Float64 | Fmi3Type::Float32 => ValueType::Real,
+            Fmi3Type::Boolean => ValueType::Boolean,
+            Fmi3Type::String => ValueType::String,
+            Fmi3Type::Enumeration => ValueType::Enumeration,
+            _ => ValueType::Integer,
+        }
+    }
+
+    /// The values an integer of this type can hold, as far as a setting (an `i32`) reaches.
+    pub fn integer_range(self) -> Option<(i64, i64)> {
+        Some(match self {
+            Fmi3Type::Int8 => (i8::MIN.into(), i8::MAX.into()),
+            Fmi3Type::UInt8 => (0, u8::MAX.into()),
+            Fmi3Type::Int16 => (i16::MIN.into(), i16::MAX.into()),
+            Fmi3Type::UInt16 => (0, u16::MAX.into()),
+            Fmi3Type::UInt32 | Fmi3Type::UInt64 => (0, i32::MAX.into()),
+            Fmi3Type::Int32 | Fmi3Type::Int64 | Fmi3Type::Enumeration => {
+                (i32::MIN.into(), i32::MAX.into())
+            }
+            _ => return None,
+        })
+    }
+}
+
 /// One variable of the model description.
 #[derive(Debug, Clone, Serialize)]
 pub struct VariableInfo {
@@ -40,10 +108,13 @@ pub struct VariableInfo {
     pub declared_type: Option<String>,
     /// The items (name, value) of an Enumeration variable's type.
     pub items: Vec<(String, i32)>,
+    /// The FMI 3.0 type (none for an FMI 2.0 variable, whose type is `value_type`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fmi3_type: Option<Fmi3Type>,
     #[serde(skip)]
-    causality_kind: Causality,
+    pub(super) causality_kind: Causality,
     #[serde(skip)]
-    variability_kind: Variability,
+    pub(super) variability_kind: Variability,
 }
 
 impl VariableInfo {
@@ -96,6 +167,10 @@ pub struct ModelInfo {
     /// The outputs the FMU's author marks for an ISO 2631-1 rating, one per axis, in the
     /// description's order (see [`rating_annotation`]).
     pub rated_outputs: Vec<RatedOutput>,
+    /// The variables of an FMI 3.0 FMU the master does not import (arrays, Binary and Clock
+    /// variables), each with why: they are neither recorded nor set.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub not_imported: Vec<String>,
     /// For each output (by value reference), the value references its value depends on
     /// directly (`ModelStructure/Outputs/Unknown/@dependencies`); `None` where the model
     /// description does not say, which FMI 2.0 reads as "on every input".
@@ -182,6 +257,7 @@ impl ModelInfo {
                     description: variable.description.clone(),
                     declared_type,
                     items,
+                    fmi3_type: None,
                     causality_kind: variable.causality.clone(),
                     variability_kind: variable.variability.unwrap_or_default(),
                 }
@@ -192,6 +268,7 @@ impl ModelInfo {
         let output_dependencies = output_dependencies(xml, &variables)?;
         Ok(ModelInfo {
             rated_outputs,
+            not_imported: Vec::new(),
             output_dependencies,
             fmi_version: schema.fmi_version.clone(),
             model_name: schema.model_name.clone(),
@@ -223,6 +300,11 @@ impl ModelInfo {
                 }),
             variables,
         })
+    }
+
+    /// Whether the FMU is an FMI 3.0 one (else FMI 2.0).
+    pub fn is_fmi3(&self) -> bool {
+        self.fmi_version.starts_with("3.")
     }
 
     /// The output to rate: `given`, else the first the FMU marks for rating (if any).
@@ -440,6 +522,10 @@ pub fn rating_annotation(xml: &str) -> Result<Vec<RatedOutput>, String> {
                     "Tool" if in_vendor_annotations => {
                         in_rating_tool = attribute("name").as_deref() == Some(RATING_TOOL)
                     }
+                    // FMI 3.0 frames a tool's annotation as <Annotation type="tool">.
+                    "Annotation" => {
+                        in_rating_tool = attribute("type").as_deref() == Some(RATING_TOOL)
+                    }
                     "Rating" if in_rating_tool => {
                         let variable = attribute("variable").ok_or(
                             "the iso2631 Rating annotation has no variable attribute".to_string(),
@@ -452,7 +538,7 @@ pub fn rating_annotation(xml: &str) -> Result<Vec<RatedOutput>, String> {
             }
             Ok(Event::End(element)) => match element.name().as_ref() {
                 "VendorAnnotations" => in_vendor_annotations = false,
-                "Tool" => in_rating_tool = false,
+                "Tool" | "Annotation" => in_rating_tool = false,
                 _ => {}
             },
             Ok(_) => {}
@@ -517,7 +603,7 @@ fn output_dependencies(
 }
 
 /// The value of an element's attribute `key`, if it has one.
-fn attribute(element: &BytesStart, key: &str) -> Option<String> {
+pub(super) fn attribute(element: &BytesStart, key: &str) -> Option<String> {
     element
         .attributes()
         .flatten()
@@ -526,7 +612,7 @@ fn attribute(element: &BytesStart, key: &str) -> Option<String> {
 }
 
 /// A reader's error with where it happened.
-fn xml_error(reader: &Reader<&[u8]>, error: &quick_xml::Error) -> String {
+pub(super) fn xml_error(reader: &Reader<&[u8]>, error: &quick_xml::Error) -> String {
     format!("XML error at byte {}: {error}", reader.error_position())
 }
 

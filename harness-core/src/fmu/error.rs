@@ -20,10 +20,18 @@ pub enum FmuError {
     },
     #[error("{path}: refused: {what}; raise the limit if this FMU is genuine (see --help)")]
     LimitExceeded { path: PathBuf, what: String },
-    #[error("{path}: modelDescription.xml is not a valid FMI 2.0 model description: {reason}")]
-    BadModelDescription { path: PathBuf, reason: String },
-    #[error("{path}: the model description is FMI {version}; this master imports FMI 2.0")]
-    NotFmi2 { path: PathBuf, version: String },
+    #[error(
+        "{path}: modelDescription.xml is not a valid FMI {version} model description: {reason}"
+    )]
+    BadModelDescription {
+        path: PathBuf,
+        version: String,
+        reason: String,
+    },
+    #[error(
+        "{path}: the model description is FMI {version}; this master imports FMI 2.0 and FMI 3.0"
+    )]
+    UnsupportedVersion { path: PathBuf, version: String },
     #[error("{path}: the FMU does not support Co-Simulation (no <CoSimulation> element)")]
     NoCoSimulation { path: PathBuf },
     #[error("{path}: no binary for this platform: expected {expected}")]

@@ -1,5 +1,5 @@
 //! Loading an FMU's shared library safely: its file format and CPU are checked before it is
-//! loaded (a library for another machine can crash the loader), and every FMI 2.0
+//! loaded (a library for another machine can crash the loader), and every FMI 2.0 or FMI 3.0
 //! Co-Simulation function the master calls must be present before any is called.
 
 use std::path::Path;
@@ -9,9 +9,16 @@ use object::{Architecture, BinaryFormat, Object, ObjectSection, ObjectSegment};
 
 use super::error::FmuError;
 
+/// The functions of the library, by the FMI version its model description declares.
+#[derive(Clone, Copy)]
+pub(crate) enum Functions {
+    Fmi2(Fmi2Functions),
+    Fmi3(super::fmi3_functions::Fmi3Functions),
+}
+
 /// The FMI 2.0 functions the master calls, resolved once.
 #[derive(Clone, Copy)]
-pub(crate) struct Functions {
+pub(crate) struct Fmi2Functions {
     pub instantiate: unsafe extern "C" fn(
         binding::fmi2String,
         binding::fmi2Type,
@@ -105,7 +112,13 @@ pub(crate) struct Functions {
 /// A loaded library and its functions; the library stays loaded while this lives.
 pub(crate) struct Library {
     pub functions: Functions,
-    _binding: Fmi2Binding,
+    _loaded: Loaded,
+}
+
+/// What keeps the library loaded.
+enum Loaded {
+    Fmi2(#[allow(dead_code)] Box<Fmi2Binding>),
+    Fmi3(#[allow(dead_code)] libloading::Library),
 }
 
 impl std::fmt::Debug for Library {
@@ -115,9 +128,22 @@ impl std::fmt::Debug for Library {
 }
 
 /// Checks the file at `library` (inside the unpacked FMU `fmu`), loads it and resolves the
-/// functions.
-pub(crate) fn load(fmu: &Path, library: &Path, shown_name: &str) -> Result<Library, FmuError> {
+/// functions of FMI 3.0 (`fmi3`) or FMI 2.0.
+pub(crate) fn load(
+    fmu: &Path,
+    library: &Path,
+    shown_name: &str,
+    fmi3: bool,
+) -> Result<Library, FmuError> {
     check_machine(fmu, library, shown_name)?;
+    if fmi3 {
+        return super::fmi3_functions::load(fmu, library, shown_name).map(|(functions, loaded)| {
+            Library {
+                functions: Functions::Fmi3(functions),
+                _loaded: Loaded::Fmi3(loaded),
+            }
+        });
+    }
     // SAFETY: loading runs the library's initialisers; the file is the FMU's binary for this
     // platform and machine, which is what importing an FMU means.
     let binding = unsafe { Fmi2Binding::new(library) }.map_err(|error| FmuError::BadBinary {
@@ -155,7 +181,7 @@ pub(crate) fn load(fmu: &Path, library: &Path, shown_name: &str) -> Result<Libra
     let set_string = required!(fmi2SetString);
     let do_step = required!(fmi2DoStep);
     let functions = (|| {
-        Some(Functions {
+        Some(Fmi2Functions {
             instantiate: instantiate?,
             free_instance: free_instance?,
             setup_experiment: setup_experiment?,
@@ -177,8 +203,8 @@ pub(crate) fn load(fmu: &Path, library: &Path, shown_name: &str) -> Result<Libra
     })();
     match functions {
         Some(functions) => Ok(Library {
-            functions,
-            _binding: binding,
+            functions: Functions::Fmi2(functions),
+            _loaded: Loaded::Fmi2(Box::new(binding)),
         }),
         None => Err(FmuError::BadBinary {
             path: fmu.to_path_buf(),

@@ -4,6 +4,7 @@
 
 use super::archive::Fmu;
 use super::assignment::{set_value, Assignment};
+use super::description::ValueType;
 use super::error::FmuError;
 use super::instance::{Fault, Instance};
 use super::stepping::StepOutcome;
@@ -15,7 +16,8 @@ pub struct Participant<'a> {
 }
 
 impl<'a> Participant<'a> {
-    /// `fmi2Instantiate` as Co-Simulation, with `name` as the instance name.
+    /// Instantiates the FMU as Co-Simulation (`fmi2Instantiate`, `fmi3InstantiateCoSimulation`),
+    /// with `name` as the instance name.
     pub fn new(fmu: &'a Fmu, name: &str) -> Result<Participant<'a>, FmuError> {
         let instance = Instance::new(
             &fmu.library.functions,
@@ -25,7 +27,10 @@ impl<'a> Participant<'a> {
             false,
             &fmu.path.display().to_string(),
         )
-        .map_err(|failure| FmuError::call(&fmu.path, "fmi2Instantiate", None, failure.reason))?;
+        .map_err(|failure| {
+            let call = named(fmu, "fmi2Instantiate");
+            FmuError::call(&fmu.path, call, None, failure.reason)
+        })?;
         Ok(Participant { fmu, instance })
     }
 
@@ -42,11 +47,12 @@ impl<'a> Participant<'a> {
     /// The error of `call` at `time` that returned `fault`, with the FMU's own last message
     /// when it logged one.
     fn failure(&self, call: &'static str, time: Option<f64>, fault: Fault) -> FmuError {
+        let fault = fault.describe(self.fmu.info.is_fmi3());
         let reason = match self.instance.take_last_error() {
             Some(message) => format!("{fault}: {message}"),
             None => format!("it returned {fault}"),
         };
-        FmuError::call(&self.fmu.path, call, time, reason)
+        FmuError::call(&self.fmu.path, named(self.fmu, call), time, reason)
     }
 
     /// Calls the instance through `function`; a fault is the error of `call` at `time`.
@@ -87,9 +93,20 @@ impl<'a> Participant<'a> {
         Ok(value[0])
     }
 
-    pub fn get_integer(&mut self, reference: u32, time: f64) -> Result<i32, FmuError> {
-        self.call("fmi2GetInteger", Some(time), |instance| {
-            instance.get_integer(reference)
+    /// One number of the variable's type (a Boolean as 0 or 1).
+    pub fn get_number(
+        &mut self,
+        reference: u32,
+        value_type: ValueType,
+        time: f64,
+    ) -> Result<f64, FmuError> {
+        let call = match value_type {
+            ValueType::Real => "fmi2GetReal",
+            ValueType::Boolean => "fmi2GetBoolean",
+            _ => "fmi2GetInteger",
+        };
+        self.call(call, Some(time), |instance| {
+            instance.get_number(reference, value_type)
         })
     }
 
@@ -140,5 +157,14 @@ impl<'a> Participant<'a> {
     /// The warnings the FMU logged since they were last taken, each once.
     pub fn take_warnings(&self) -> Vec<String> {
         self.instance.take_warnings()
+    }
+}
+
+/// The FMI 2.0 function `call` as the FMU's version names it.
+pub(super) fn named(fmu: &Fmu, call: &'static str) -> &'static str {
+    if fmu.info.is_fmi3() {
+        super::call_names::in_fmi3(call)
+    } else {
+        call
     }
 }

@@ -5,7 +5,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::archive::Fmu;
 use super::assignment::{find_variable, Assignment};
-use super::description::{ModelInfo, ValueType, VariableInfo};
+use super::description::{Fmi3Type, ModelInfo, ValueType, VariableInfo};
 use super::error::FmuError;
 use super::experiment::Experiment;
 use super::memory::fits_in_memory;
@@ -82,6 +82,8 @@ impl TraceColumns {
 struct Recorded {
     value_reference: u32,
     value_type: ValueType,
+    /// Read with the others of its kind in one call (FMI 2.0 Reals, FMI 3.0 Float64s).
+    in_bulk: bool,
 }
 
 /// One instance of an FMU, reusable for many runs (through `fmi2Reset`).
@@ -129,10 +131,14 @@ impl<'a> Session<'a> {
             INSTANCE_COUNTER.fetch_add(1, Ordering::Relaxed)
         );
         let participant = Participant::new(fmu, &name)?;
+        let in_bulk = |variable: &VariableInfo| {
+            variable.value_type == ValueType::Real
+                && matches!(variable.fmi3_type, None | Some(Fmi3Type::Float64))
+        };
         let real_positions: Vec<usize> = chosen
             .iter()
             .enumerate()
-            .filter(|(_, variable)| variable.value_type == ValueType::Real)
+            .filter(|(_, variable)| in_bulk(variable))
             .map(|(position, _)| position)
             .collect();
         Ok(Session {
@@ -152,6 +158,7 @@ impl<'a> Session<'a> {
                 .map(|variable| Recorded {
                     value_reference: variable.value_reference,
                     value_type: variable.value_type,
+                    in_bulk: in_bulk(variable),
                 })
                 .collect(),
             used: false,
@@ -231,9 +238,9 @@ impl<'a> Session<'a> {
         if self.is_lost() {
             return Err(FmuError::call(
                 &self.fmu().path,
-                "fmi2Reset",
+                super::participant::named(self.fmu(), "fmi2Reset"),
                 None,
-                "the instance returned fmi2Fatal earlier and may not be called again",
+                "the instance returned Fatal earlier and may not be called again",
             ));
         }
         // The watchdog holds this run's calls to its limit, from the reset on.
@@ -263,7 +270,8 @@ impl<'a> Session<'a> {
 impl Stepper for Session<'_> {
     type Error = FmuError;
 
-    /// Every recorded variable: all reals in one `fmi2GetReal`, others one by one.
+    /// Every recorded variable: all reals in one `fmi2GetReal` (FMI 3.0: all Float64s in one
+    /// `fmi3GetFloat64`), others one by one.
     #[inline]
     fn read(&mut self, time: f64, values: &mut [f64]) -> Result<(), FmuError> {
         let (recorded, references) = (&self.recorded, &self.real_references);
@@ -279,15 +287,8 @@ impl Stepper for Session<'_> {
                 return Ok(());
             }
             for (slot, recorded) in values.iter_mut().zip(recorded) {
-                match recorded.value_type {
-                    ValueType::Real | ValueType::String => {}
-                    ValueType::Integer | ValueType::Enumeration => {
-                        *slot = f64::from(instance.get_integer(recorded.value_reference)?);
-                    }
-                    ValueType::Boolean => {
-                        *slot =
-                            f64::from(u8::from(instance.get_boolean(recorded.value_reference)?));
-                    }
+                if !recorded.in_bulk && recorded.value_type != ValueType::String {
+                    *slot = instance.get_number(recorded.value_reference, recorded.value_type)?;
                 }
             }
             Ok(())
@@ -302,7 +303,9 @@ impl Stepper for Session<'_> {
     }
 
     fn finish(&mut self, time: f64) -> Result<(), FmuError> {
-        if self.ended {
+        // An FMI 2.0 FMU that ended the run is in its stepFailed state, where terminating
+        // is the importer's choice; an FMI 3.0 one that asked to end it is terminated.
+        if self.ended && !self.fmu().info.is_fmi3() {
             return Ok(());
         }
         self.participant.terminate(time)

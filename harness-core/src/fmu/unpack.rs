@@ -159,6 +159,7 @@ pub(super) fn read_description(
         .map_err(|error| description_error(path, &bounded, error, limits))?;
     String::from_utf8(bytes).map_err(|error| FmuError::BadModelDescription {
         path: path.to_path_buf(),
+        version: "2.0 or 3.0".into(),
         reason: format!("it is not UTF-8 text: {error}"),
     })
 }
@@ -189,6 +190,7 @@ pub(super) fn read_description_file(
     let bytes = std::fs::read(&description_path).map_err(io_error)?;
     String::from_utf8(bytes).map_err(|error| FmuError::BadModelDescription {
         path: folder.to_path_buf(),
+        version: "2.0 or 3.0".into(),
         reason: format!("it is not UTF-8 text: {error}"),
     })
 }

@@ -57,6 +57,20 @@ impl Call {
         Call::FreeInstance,
     ];
 
+    /// Every call, in code order.
+    pub fn all() -> [Call; 17] {
+        Call::ALL
+    }
+
+    /// The function's name in FMI 3.0 (`fmi3`) or FMI 2.0.
+    pub fn name_in(self, fmi3: bool) -> &'static str {
+        if fmi3 {
+            super::call_names::in_fmi3(self.name())
+        } else {
+            self.name()
+        }
+    }
+
     /// The function's name in the FMI 2.0 standard.
     pub fn name(self) -> &'static str {
         match self {
@@ -95,6 +109,8 @@ pub struct HungCall {
     pub fmu: String,
     pub instance: String,
     pub call: Call,
+    /// Whether the FMU is an FMI 3.0 one (the call is named as FMI 3.0 names it).
+    pub fmi3: bool,
     /// The run's time limit.
     pub limit: Duration,
 }
@@ -106,7 +122,7 @@ impl std::fmt::Display for HungCall {
             "{} (instance {}): {} did not return within the run's time limit of {} s",
             self.fmu,
             self.instance,
-            self.call.name(),
+            self.call.name_in(self.fmi3),
             self.limit.as_secs_f64()
         )
     }
@@ -117,6 +133,7 @@ impl std::fmt::Display for HungCall {
 pub struct CallSlot {
     fmu: String,
     instance: String,
+    fmi3: bool,
     call: AtomicU8,
     /// Milliseconds after the watchdog's epoch; 0: no deadline.
     deadline_ms: AtomicU64,
@@ -124,11 +141,13 @@ pub struct CallSlot {
 }
 
 impl CallSlot {
-    /// A slot for instance `instance` of the FMU `fmu`, watched once [`install`] has run.
-    pub fn new(fmu: &str, instance: &str) -> Arc<CallSlot> {
+    /// A slot for instance `instance` of the FMU `fmu` (an FMI 3.0 one if `fmi3`), watched
+    /// once [`install`] has run.
+    pub fn new(fmu: &str, instance: &str, fmi3: bool) -> Arc<CallSlot> {
         let slot = Arc::new(CallSlot {
             fmu: fmu.to_string(),
             instance: instance.to_string(),
+            fmi3,
             call: AtomicU8::new(Call::None as u8),
             deadline_ms: AtomicU64::new(0),
             limit_ms: AtomicU64::new(0),
@@ -173,6 +192,7 @@ impl CallSlot {
                 fmu: self.fmu.clone(),
                 instance: self.instance.clone(),
                 call,
+                fmi3: self.fmi3,
                 limit: Duration::from_millis(self.limit_ms.load(Ordering::Relaxed)),
             },
         )
@@ -233,7 +253,7 @@ mod tests {
 
     #[test]
     fn a_call_past_its_deadline_and_grace_is_hung_and_no_other() {
-        let slot = CallSlot::new("a.fmu", "a");
+        let slot = CallSlot::new("a.fmu", "a", false);
         slot.begin_run(Some(Duration::from_millis(1000)));
         let deadline = slot.deadline_ms.load(Ordering::Relaxed);
         slot.enter(Call::DoStep);

@@ -165,7 +165,14 @@ fn describe(info: &ModelInfo, platforms: &[String]) -> String {
     let mut line = |label: &str, value: String| text.push_str(&format!("  {label:<44} {value}\n"));
     line("FMI version", info.fmi_version.clone());
     line("Model name", info.model_name.clone());
-    line("GUID", info.guid.clone());
+    line(
+        if info.is_fmi3() {
+            "Instantiation token"
+        } else {
+            "GUID"
+        },
+        info.guid.clone(),
+    );
     line("Description", or_dash(info.description.as_ref()));
     line("Generation tool", or_dash(info.generation_tool.as_ref()));
     line("Variables", info.variables.len().to_string());
@@ -233,7 +240,10 @@ fn describe(info: &ModelInfo, platforms: &[String]) -> String {
         text.push_str(&format!(
             "  {:<20} {:<12} {:<11} {:<11} {:<8} {:>20} {:>8} {:>8} {:<7} {}\n",
             variable.name,
-            format!("{:?}", variable.value_type),
+            variable.fmi3_type.map_or_else(
+                || format!("{:?}", variable.value_type),
+                |fmi3_type| format!("{fmi3_type:?}")
+            ),
             variable.causality,
             variable.variability,
             variable.value_reference,
@@ -243,6 +253,12 @@ fn describe(info: &ModelInfo, platforms: &[String]) -> String {
             or_dash(variable.unit.as_ref()),
             variable.description.as_deref().unwrap_or("")
         ));
+    }
+    if !info.not_imported.is_empty() {
+        text.push_str("\nNot imported (neither recorded nor set by this master)\n\n");
+        for variable in &info.not_imported {
+            text.push_str(&format!("  {variable}\n"));
+        }
     }
     let enumerations: Vec<_> = info
         .variables

@@ -20,8 +20,8 @@ use harness_core::fmu::ArchiveLimits;
 #[command(
     name = "harness",
     version,
-    about = "FMI 2.0 master with ISO 2631-1 whole-body vibration evaluation and seat optimisation",
-    long_about = "Simulates FMI 2.0 Co-Simulation FMUs (by default the seat-harvester FMU in dist/), \
+    about = "FMI 2.0 and 3.0 master with ISO 2631-1 whole-body vibration evaluation and seat optimisation",
+    long_about = "Simulates FMI 2.0 and FMI 3.0 Co-Simulation FMUs (by default the seat-harvester FMU in dist/), \
                   rates acceleration by ISO 2631-1:1997, optimises designs, and reproduces the \
                   onion-harvester paper."
 )]
