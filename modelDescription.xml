@@ -271,13 +271,13 @@
     <ScalarVariable name="seat_damper_force" valueReference="56" description="Force of the seat damper on the seat, -c (z2&apos; - seat_mount_velocity), with the coefficient in use" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="bf" valueReference="57" description="Front track width, between the front tyres&apos; centres (full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bf" valueReference="57" description="Front track width, between the front tyres&apos; centres (full_vehicle; assumed, see docs/src/model/choices.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.5" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="br" valueReference="58" description="Rear track width, between the rear tyres&apos; centres (full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="br" valueReference="58" description="Rear track width, between the rear tyres&apos; centres (full_vehicle; assumed, see docs/src/model/choices.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.5" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="I1_roll" valueReference="59" description="Roll moment of inertia of the harvester body (full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="I1_roll" valueReference="59" description="Roll moment of inertia of the harvester body (full_vehicle; assumed, see docs/src/model/choices.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="170" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="ys" valueReference="60" description="Seat mounting position left of the frame&apos;s centre line (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
@@ -346,16 +346,16 @@
     <ScalarVariable name="front_axle" valueReference="81" description="How the front axle is carried: pivoting about a longitudinal pin (an oscillating axle; default) or rigid (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FrontAxle" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="hf" valueReference="82" description="Height of the floor at the seat mounting above the frame&apos;s pitch axis, for the floor&apos;s fore-aft and lateral axes (half_car, full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hf" valueReference="82" description="Height of the floor at the seat mounting above the frame&apos;s pitch axis, for the floor&apos;s fore-aft and lateral axes (half_car, full_vehicle; assumed, see docs/src/model/choices.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="xd" valueReference="83" description="Position of the second frame measurement point (the digging unit) ahead of the frame&apos;s centre of mass (assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="xd" valueReference="83" description="Position of the second frame measurement point (the digging unit) ahead of the frame&apos;s centre of mass (assumed, see docs/src/model/choices.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="yd" valueReference="84" description="Position of the second frame measurement point left of the frame&apos;s centre line (full_vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hd" valueReference="85" description="Height of the second frame measurement point above the frame&apos;s pitch axis (half_car, full_vehicle; assumed, see the README)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hd" valueReference="85" description="Height of the second frame measurement point above the frame&apos;s pitch axis (half_car, full_vehicle; assumed, see docs/src/model/choices.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-0.3"/>
     </ScalarVariable>
     <ScalarVariable name="Gd0" valueReference="86" description="Road roughness Gd(n0), the displacement PSD at n0 = 0.1 cycles/m; 0 (the default): the road class&apos;s value (half_car, full_vehicle)" causality="parameter" variability="fixed" initial="exact">

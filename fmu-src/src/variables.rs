@@ -1,5 +1,5 @@
 //! The one table of the FMU's variables. Value references are the indices of [`VARIABLES`];
-//! the model description, its GUID, the get/set code and the README's table are all derived
+//! the model description, its GUID, the get/set code and the guide's table (docs/src/model/fmu.md) are all derived
 //! from it. The parameters' rows come from the parameter table of [`crate::model::parameters`].
 
 use crate::model::{Output, ParameterId, Parameters, StaticDeflections};
@@ -622,7 +622,7 @@ pub fn by_name(name: &str) -> Option<(u32, &'static Variable)> {
     fmi2_export::variable::by_name(&VARIABLES, name)
 }
 
-/// The variable table as Markdown, for the README (a test keeps the two equal).
+/// The variable table as Markdown, for docs/src/model/fmu.md (a test keeps the two equal).
 pub fn markdown_table() -> String {
     fmi2_export::variable::markdown_table(&VARIABLES)
 }

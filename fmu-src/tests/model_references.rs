@@ -388,12 +388,12 @@ fn the_committed_model_description_is_the_generated_one() {
 }
 
 #[test]
-fn the_readme_shows_the_variable_table() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md");
-    let readme = std::fs::read_to_string(&path).expect("README.md at the workspace root");
+fn the_model_page_shows_the_variable_table() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/src/model/fmu.md");
+    let page = std::fs::read_to_string(&path).expect("the guide's model page");
     assert!(
-        readme.contains(&seat_harvester::variables::markdown_table()),
-        "the README's variable table is out of date: paste `cargo xtask variable-table`"
+        page.contains(&seat_harvester::variables::markdown_table()),
+        "the variable table of docs/src/model/fmu.md is out of date: paste `cargo xtask variable-table`"
     );
 }
 

@@ -1,4 +1,4 @@
-//! One rule for the exit codes, for every command (the README's *Exit codes*): 0 done, 1 an
+//! One rule for the exit codes, for every command (docs/src/reference/exit-codes.md): 0 done, 1 an
 //! input that cannot be read or run, 2 a wrong command line (the argument parser's own
 //! errors, and an option's value that is malformed, out of its range, or names what the
 //! input does not have).

@@ -1,7 +1,7 @@
 //! Build tasks of the workspace, run as `cargo xtask <task>`:
 //!
 //! - `model-description`: writes the top-level `modelDescription.xml` from the variable table;
-//! - `variable-table`: prints the variable table as Markdown, for the README;
+//! - `variable-table`: prints the variable table as Markdown, for docs/src/model/fmu.md;
 //! - `pack [--linux-only] [--dist FOLDER]`: builds each FMU's library ([`PRODUCTS`]: the seat
 //!   model and the seat controller) in release mode for linux64 and, when the cross toolchain
 //!   is installed ([`windows`]), for win64, and packs them into `dist/<modelIdentifier>.fmu`

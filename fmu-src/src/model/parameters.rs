@@ -274,7 +274,7 @@ macro_rules! parameter_table {
 
         impl Default for Parameters {
             /// Table II of the paper, with the interpretation choices documented in the
-            /// README: I1 = 500 kg·m², l1 = l2 = 0.75 m, λ = 1 m, τ = 0.1 s, seed 1.
+            /// docs/src/model/choices.md: I1 = 500 kg·m², l1 = l2 = 0.75 m, λ = 1 m, τ = 0.1 s, seed 1.
             fn default() -> Self {
                 Parameters {
                     $($field: $default,)*
@@ -408,13 +408,13 @@ parameter_table! {
         "Highest damping coefficient the seat damper can be set to, the upper bound of c2_command (default: Table III's upper bound of c2)";
     FrontTrackWidth: front_track_width: f64 = 1.5,
         "bf", 57, Real, "m", fixed, Positive,
-        "Front track width, between the front tyres' centres (full_vehicle; assumed, see the README)";
+        "Front track width, between the front tyres' centres (full_vehicle; assumed, see docs/src/model/choices.md)";
     RearTrackWidth: rear_track_width: f64 = 1.5,
         "br", 58, Real, "m", fixed, Positive,
-        "Rear track width, between the rear tyres' centres (full_vehicle; assumed, see the README)";
+        "Rear track width, between the rear tyres' centres (full_vehicle; assumed, see docs/src/model/choices.md)";
     FrameRollInertia: frame_roll_inertia: f64 = 170.0,
         "I1_roll", 59, Real, "kg.m2", fixed, Positive,
-        "Roll moment of inertia of the harvester body (full_vehicle; assumed, see the README)";
+        "Roll moment of inertia of the harvester body (full_vehicle; assumed, see docs/src/model/choices.md)";
     SeatLateralPosition: seat_lateral_position: f64 = 0.0,
         "ys", 60, Real, "m", fixed, Any,
         "Seat mounting position left of the frame's centre line (full_vehicle)";
@@ -438,16 +438,16 @@ parameter_table! {
         "How the front axle is carried: pivoting about a longitudinal pin (an oscillating axle; default) or rigid (full_vehicle)";
     FloorHeight: floor_height: f64 = 0.5,
         "hf", 82, Real, "m", fixed, Any,
-        "Height of the floor at the seat mounting above the frame's pitch axis, for the floor's fore-aft and lateral axes (half_car, full_vehicle; assumed, see the README)";
+        "Height of the floor at the seat mounting above the frame's pitch axis, for the floor's fore-aft and lateral axes (half_car, full_vehicle; assumed, see docs/src/model/choices.md)";
     DiggingUnitPosition: digging_unit_position: f64 = 1.2,
         "xd", 83, Real, "m", fixed, Any,
-        "Position of the second frame measurement point (the digging unit) ahead of the frame's centre of mass (assumed, see the README)";
+        "Position of the second frame measurement point (the digging unit) ahead of the frame's centre of mass (assumed, see docs/src/model/choices.md)";
     DiggingUnitLateralPosition: digging_unit_lateral_position: f64 = 0.0,
         "yd", 84, Real, "m", fixed, Any,
         "Position of the second frame measurement point left of the frame's centre line (full_vehicle)";
     DiggingUnitHeight: digging_unit_height: f64 = -0.3,
         "hd", 85, Real, "m", fixed, Any,
-        "Height of the second frame measurement point above the frame's pitch axis (half_car, full_vehicle; assumed, see the README)";
+        "Height of the second frame measurement point above the frame's pitch axis (half_car, full_vehicle; assumed, see docs/src/model/choices.md)";
     RoadRoughness: road_roughness: f64 = 0.0,
         "Gd0", 86, Real, "m3", fixed, NonNegative,
         "Road roughness Gd(n0), the displacement PSD at n0 = 0.1 cycles/m; 0 (the default): the road class's value (half_car, full_vehicle)";

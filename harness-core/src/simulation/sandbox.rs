@@ -14,7 +14,7 @@
 //! by a killed child leaves nothing behind.
 //!
 //! The cost is one process start (and FMU unpacking) per child and one round trip of a
-//! short line per request; see the README's "Security and limits" for measurements.
+//! short line per request; see docs/src/reference/limits.md for measurements.
 
 use std::ffi::OsString;
 use std::io::{BufRead, BufReader, Read, Write};
