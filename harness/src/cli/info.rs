@@ -193,34 +193,49 @@ fn describe(info: &ModelInfo, platforms: &[String]) -> String {
                 platforms.join(", ")
             },
         );
-        line(
-            "canHandleVariableCommunicationStepSize",
-            capabilities
-                .can_handle_variable_communication_step_size
-                .to_string(),
-        );
-        line(
-            "canGetAndSetFMUstate",
-            capabilities.can_get_and_set_fmu_state.to_string(),
-        );
-        line(
-            "canSerializeFMUstate",
-            capabilities.can_serialize_fmu_state.to_string(),
-        );
-        line(
-            "canInterpolateInputs",
-            capabilities.can_interpolate_inputs.to_string(),
-        );
-        line(
+        // The capabilities under the names the FMU's version gives them (FMI 3.0 has no
+        // canInterpolateInputs).
+        let fmi3 = info.is_fmi3();
+        let mut flags = vec![
+            (
+                "canHandleVariableCommunicationStepSize",
+                capabilities.can_handle_variable_communication_step_size,
+            ),
+            (
+                if fmi3 {
+                    "canGetAndSetFMUState"
+                } else {
+                    "canGetAndSetFMUstate"
+                },
+                capabilities.can_get_and_set_fmu_state,
+            ),
+            (
+                if fmi3 {
+                    "canSerializeFMUState"
+                } else {
+                    "canSerializeFMUstate"
+                },
+                capabilities.can_serialize_fmu_state,
+            ),
+        ];
+        if !fmi3 {
+            flags.push(("canInterpolateInputs", capabilities.can_interpolate_inputs));
+        }
+        flags.push((
             "canBeInstantiatedOnlyOncePerProcess",
-            capabilities
-                .can_be_instantiated_only_once_per_process
-                .to_string(),
-        );
-        line(
-            "providesDirectionalDerivative",
-            capabilities.provides_directional_derivative.to_string(),
-        );
+            capabilities.can_be_instantiated_only_once_per_process,
+        ));
+        flags.push((
+            if fmi3 {
+                "providesDirectionalDerivatives"
+            } else {
+                "providesDirectionalDerivative"
+            },
+            capabilities.provides_directional_derivative,
+        ));
+        for (name, value) in flags {
+            line(name, value.to_string());
+        }
     }
     let mut text = format!("Model info\n\n{text}\nVariables\n\n");
     text.push_str(&format!(
