@@ -198,62 +198,47 @@ fn under_wine_the_dll_passes_the_lifecycle_checks_with_the_linux_traces_bit_for_
     let Some(dll) = dll("seat_harvester.dll") else {
         return;
     };
-    let folder = root().join("target/win64/driver");
-    std::fs::create_dir_all(&folder).unwrap();
-    // linux64: the release library `cargo xtask pack` built.
-    let linux_library = root().join("target/release/libseat_harvester.so");
-    assert!(
-        linux_library.is_file(),
-        "cargo xtask pack builds {}",
-        linux_library.display()
-    );
-    let linux_driver = folder.join("driver-linux");
-    compile("gcc", &linux_driver, &["-ldl", "-lm"]);
-    let linux = Command::new(&linux_driver)
-        .arg(&linux_library)
-        .arg(guid())
-        .output()
-        .unwrap();
-    let (linux_traces, linux_checks) = split_output(&linux.stdout);
-    assert!(linux.status.success(), "linux64: {linux_checks:#?}");
-
-    let windows_driver = folder.join("driver.exe");
-    compile("x86_64-w64-mingw32-gcc", &windows_driver, &[]);
-    let windows = run_under_wine(&windows_driver, &[&windows_path(&dll), &guid()]);
-    let (windows_traces, windows_checks) = split_output(&windows.stdout);
-    assert!(
-        windows.status.success(),
-        "win64 under wine: {windows_checks:#?}\n{}",
-        String::from_utf8_lossy(&windows.stderr)
-    );
-    assert!(windows_checks
-        .iter()
-        .any(|line| line == "all checks passed"));
+    let (linux_traces, linux_checks) = linux_run("driver.c");
+    let (windows_traces, windows_checks) = wine_run("driver.c", &dll);
     // The same checks passed, with the same r.m.s. values printed.
     assert_eq!(windows_checks, linux_checks);
-    assert_eq!(windows_traces.len(), 4 * 5001);
-    let differing: Vec<(&String, &String)> = windows_traces
-        .iter()
-        .zip(&linux_traces)
-        .filter(|(windows, linux)| windows != linux)
-        .collect();
-    assert!(
-        differing.is_empty(),
-        "{} of {} trace values differ between win64 and linux64, the first: {:?}",
-        differing.len(),
-        windows_traces.len(),
-        differing.first()
-    );
+    assert_same_traces(&windows_traces, &linux_traces);
 }
 
-/// The traces `driver` (`driver.c` or `driver3.c`) prints for `library` on this machine.
-fn linux_run(source: &str, library: &Path) -> (Vec<String>, Vec<String>) {
+#[test]
+fn under_wine_the_dll_passes_the_fmi3_checks_with_the_fmi2_and_linux_traces_bit_for_bit() {
+    let Some(dll) = dll("seat_harvester.dll") else {
+        return;
+    };
+    let (linux_traces, linux_checks) = linux_run("driver3.c");
+    let (fmi2_traces, _) = linux_run("driver.c");
+    // The FMI 3.0 functions give the FMI 2.0 functions' traces (the instantiation token is
+    // the GUID).
+    assert_eq!(linux_traces.len(), 4 * 5001);
+    assert!(
+        linux_traces == fmi2_traces,
+        "FMI 3.0 and FMI 2.0 traces differ on linux64"
+    );
+    let (windows_traces, windows_checks) = wine_run("driver3.c", &dll);
+    assert_eq!(windows_checks, linux_checks);
+    assert_same_traces(&windows_traces, &linux_traces);
+}
+
+/// The traces and the checks `source` (`driver.c` or `driver3.c`), built with gcc, prints for
+/// the linux64 release library `cargo xtask pack` built; the checks must pass.
+fn linux_run(source: &str) -> (Vec<String>, Vec<String>) {
+    let library = root().join("target/release/libseat_harvester.so");
+    assert!(
+        library.is_file(),
+        "cargo xtask pack builds {}",
+        library.display()
+    );
     let folder = root().join("target/win64/driver");
     std::fs::create_dir_all(&folder).unwrap();
-    let driver = folder.join(source.trim_end_matches(".c"));
+    let driver = folder.join(format!("{}-linux", source.trim_end_matches(".c")));
     compile_source(source, "gcc", &driver, &["-ldl", "-lm"]);
     let output = Command::new(&driver)
-        .arg(library)
+        .arg(&library)
         .arg(guid())
         .output()
         .unwrap();
@@ -262,45 +247,39 @@ fn linux_run(source: &str, library: &Path) -> (Vec<String>, Vec<String>) {
     (traces, checks)
 }
 
-#[test]
-fn under_wine_the_dll_passes_the_fmi3_checks_with_the_fmi2_and_linux_traces_bit_for_bit() {
-    let Some(dll) = dll("seat_harvester.dll") else {
-        return;
-    };
-    let linux_library = root().join("target/release/libseat_harvester.so");
-    let (linux_traces, linux_checks) = linux_run("driver3.c", &linux_library);
-    let (fmi2_traces, _) = linux_run("driver.c", &linux_library);
-    // The FMI 3.0 functions give the FMI 2.0 functions' traces (the instantiation token is
-    // the GUID).
-    assert_eq!(linux_traces.len(), 4 * 5001);
-    assert!(
-        linux_traces == fmi2_traces,
-        "FMI 3.0 and FMI 2.0 traces differ on linux64"
-    );
-
+/// The traces and the checks `source`, built with MinGW-w64, prints under wine for `dll`;
+/// every check must pass.
+fn wine_run(source: &str, dll: &Path) -> (Vec<String>, Vec<String>) {
     let folder = root().join("target/win64/driver");
-    let windows_driver = folder.join("driver3.exe");
-    compile_source("driver3.c", "x86_64-w64-mingw32-gcc", &windows_driver, &[]);
-    let windows = run_under_wine(&windows_driver, &[&windows_path(&dll), &guid()]);
-    let (windows_traces, windows_checks) = split_output(&windows.stdout);
+    std::fs::create_dir_all(&folder).unwrap();
+    let driver = folder.join(format!("{}.exe", source.trim_end_matches(".c")));
+    compile_source(source, "x86_64-w64-mingw32-gcc", &driver, &[]);
+    let output = run_under_wine(&driver, &[&windows_path(dll), &guid()]);
+    let (traces, checks) = split_output(&output.stdout);
     assert!(
-        windows.status.success(),
-        "win64 under wine: {windows_checks:#?}\n{}",
-        String::from_utf8_lossy(&windows.stderr)
+        output.status.success(),
+        "win64 under wine, {source}: {checks:#?}\n{}",
+        String::from_utf8_lossy(&output.stderr)
     );
-    assert!(windows_checks
+    assert!(checks.iter().any(|line| line == "all checks passed"));
+    (traces, checks)
+}
+
+/// The four runs' traces of win64 and linux64 are the same, bit for bit.
+fn assert_same_traces(windows: &[String], linux: &[String]) {
+    assert_eq!(windows.len(), 4 * 5001);
+    assert_eq!(linux.len(), windows.len());
+    let differing: Vec<(&String, &String)> = windows
         .iter()
-        .any(|line| line == "all checks passed"));
-    assert_eq!(windows_checks, linux_checks);
-    let differing = windows_traces
-        .iter()
-        .zip(&linux_traces)
+        .zip(linux)
         .filter(|(windows, linux)| windows != linux)
-        .count();
-    assert_eq!(windows_traces.len(), linux_traces.len());
-    assert_eq!(
-        differing, 0,
-        "{differing} FMI 3.0 trace values differ between win64 and linux64"
+        .collect();
+    assert!(
+        differing.is_empty(),
+        "{} of {} trace values differ between win64 and linux64, the first: {:?}",
+        differing.len(),
+        windows.len(),
+        differing.first()
     );
 }
 

@@ -24,12 +24,6 @@ fn write_document<Q: Quantity>(
     guid: &str,
 ) -> io::Result<()> {
     writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let experiment = info.default_experiment;
-    let (start, stop, step) = (
-        experiment.start_time.to_string(),
-        experiment.stop_time.to_string(),
-        experiment.step_size.to_string(),
-    );
     writer
         .create_element("fmiModelDescription")
         .with_attributes([
@@ -57,31 +51,48 @@ fn write_document<Q: Quantity>(
             if !info.enumerations.is_empty() {
                 write_type_definitions(writer, info)?;
             }
-            writer
-                .create_element("LogCategories")
-                .write_inner_content(|writer| {
-                    for (name, description) in LOG_CATEGORIES {
-                        writer
-                            .create_element("Category")
-                            .with_attributes([("name", name), ("description", description)])
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-            writer
-                .create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", start.as_str()),
-                    ("stopTime", stop.as_str()),
-                    ("stepSize", step.as_str()),
-                ])
-                .write_empty()?;
+            write_log_categories(writer)?;
+            write_default_experiment(writer, info)?;
             if !info.annotations.is_empty() {
                 write_annotations(writer, info)?;
             }
             write_variables(writer, info)?;
             write_structure(writer, info)
         })?;
+    Ok(())
+}
+
+/// The log categories every FMU of this layer declares (`LogCategories`, the same element in
+/// FMI 2.0 and 3.0).
+pub(crate) fn write_log_categories(writer: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    writer
+        .create_element("LogCategories")
+        .write_inner_content(|writer| {
+            for (name, description) in LOG_CATEGORIES {
+                writer
+                    .create_element("Category")
+                    .with_attributes([("name", name), ("description", description)])
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The model's `DefaultExperiment` (the same element in FMI 2.0 and 3.0).
+pub(crate) fn write_default_experiment<Q: Quantity>(
+    writer: &mut Writer<Vec<u8>>,
+    info: &ModelInfo<Q>,
+) -> io::Result<()> {
+    let experiment = info.default_experiment;
+    writer
+        .create_element("DefaultExperiment")
+        .with_attributes([
+            ("startTime", experiment.start_time.to_string().as_str()),
+            ("stopTime", experiment.stop_time.to_string().as_str()),
+            ("stepSize", experiment.step_size.to_string().as_str()),
+        ])
+        .write_empty()?;
     Ok(())
 }
 

@@ -9,8 +9,10 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::description::{format_number, write_tool_annotations, write_units};
-use crate::logger::LOG_CATEGORIES;
+use crate::description::{
+    format_number, write_default_experiment, write_log_categories, write_tool_annotations,
+    write_units,
+};
 use crate::model::{Model, ModelInfo};
 use crate::variable::{Causality, Quantity, VariableType};
 
@@ -36,12 +38,6 @@ fn write_document<Q: Quantity>(
     added_time: Option<u32>,
 ) -> io::Result<()> {
     writer.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let experiment = info.default_experiment;
-    let (start, stop, step) = (
-        experiment.start_time.to_string(),
-        experiment.stop_time.to_string(),
-        experiment.step_size.to_string(),
-    );
     writer
         .create_element("fmiModelDescription")
         .with_attributes([
@@ -70,25 +66,8 @@ fn write_document<Q: Quantity>(
             if !info.enumerations.is_empty() {
                 write_type_definitions(writer, info)?;
             }
-            writer
-                .create_element("LogCategories")
-                .write_inner_content(|writer| {
-                    for (name, description) in LOG_CATEGORIES {
-                        writer
-                            .create_element("Category")
-                            .with_attributes([("name", name), ("description", description)])
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-            writer
-                .create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", start.as_str()),
-                    ("stopTime", stop.as_str()),
-                    ("stepSize", step.as_str()),
-                ])
-                .write_empty()?;
+            write_log_categories(writer)?;
+            write_default_experiment(writer, info)?;
             write_variables(writer, info, added_time)?;
             write_structure(writer, info)?;
             if !info.annotations.is_empty() {

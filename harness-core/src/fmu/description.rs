@@ -392,18 +392,7 @@ pub fn type_attributes(xml: &str) -> Result<Vec<HashMap<String, String>>, String
                         "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
                     )
                 {
-                    let mut attributes = HashMap::new();
-                    for attribute in element.attributes() {
-                        let attribute =
-                            attribute.map_err(|error| format!("XML attribute error: {error}"))?;
-                        let key = attribute.key.as_ref().to_string();
-                        let value = attribute
-                            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                            .map_err(|error| format!("XML attribute error: {error}"))?
-                            .into_owned();
-                        attributes.insert(key, value);
-                    }
-                    all.push(attributes);
+                    all.push(all_attributes(&element)?);
                     found_type = true;
                 }
             }
@@ -600,6 +589,21 @@ fn output_dependencies(
             Ok(_) => {}
         }
     }
+}
+
+/// Every attribute of an element, unescaped.
+pub(super) fn all_attributes(element: &BytesStart) -> Result<HashMap<String, String>, String> {
+    let mut attributes = HashMap::new();
+    for attribute in element.attributes() {
+        let attribute = attribute.map_err(|error| format!("XML attribute error: {error}"))?;
+        let key = attribute.key.as_ref().to_string();
+        let value = attribute
+            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+            .map_err(|error| format!("XML attribute error: {error}"))?
+            .into_owned();
+        attributes.insert(key, value);
+    }
+    Ok(attributes)
 }
 
 /// The value of an element's attribute `key`, if it has one.

@@ -12,11 +12,11 @@ use std::collections::{BTreeMap, HashMap};
 use std::str::FromStr;
 
 use fmi_schema::fmi2::{Causality, Variability};
-use quick_xml::events::{BytesStart, Event};
+use quick_xml::events::Event;
 use quick_xml::Reader;
 
 use super::description::{
-    rating_annotation, xml_error, Capabilities, Fmi3Type, ModelInfo, VariableInfo,
+    all_attributes, rating_annotation, xml_error, Capabilities, Fmi3Type, ModelInfo, VariableInfo,
 };
 
 /// Where the reader is.
@@ -91,7 +91,7 @@ pub fn model_info(xml: &str) -> Result<ModelInfo, String> {
             _ => continue,
         };
         let name = element.name().as_ref().to_string();
-        let attributes = attributes_of(&element)?;
+        let attributes = all_attributes(&element)?;
         match (depth, name.as_str()) {
             (0, "fmiModelDescription") => root = Some(attributes),
             (0, other) => {
@@ -256,21 +256,6 @@ pub fn model_info(xml: &str) -> Result<ModelInfo, String> {
         output_dependencies,
         variables,
     })
-}
-
-/// Every attribute of an element, unescaped.
-fn attributes_of(element: &BytesStart) -> Result<HashMap<String, String>, String> {
-    let mut attributes = HashMap::new();
-    for attribute in element.attributes() {
-        let attribute = attribute.map_err(|error| format!("XML attribute error: {error}"))?;
-        let key = attribute.key.as_ref().to_string();
-        let value = attribute
-            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-            .map_err(|error| format!("XML attribute error: {error}"))?
-            .into_owned();
-        attributes.insert(key, value);
-    }
-    Ok(attributes)
 }
 
 /// An unsigned attribute the element must have.

@@ -19,6 +19,12 @@ pub(crate) type Reference = u32;
 pub(crate) type LogMessage =
     unsafe extern "C" fn(*mut c_void, Status, *const c_char, *const c_char);
 
+/// `fmi3DoStep`: the instance, the communication point and step,
+/// noSetFMUStatePriorToCurrentPoint, and eventHandlingNeeded, terminateSimulation, earlyReturn
+/// and lastSuccessfulTime, which the FMU writes.
+pub(crate) type DoStep =
+    unsafe extern "C" fn(Instance, f64, f64, u8, *mut u8, *mut u8, *mut u8, *mut f64) -> Status;
+
 type Get<T> = unsafe extern "C" fn(Instance, *const Reference, usize, *mut T, usize) -> Status;
 type Set<T> = unsafe extern "C" fn(Instance, *const Reference, usize, *const T, usize) -> Status;
 
@@ -46,8 +52,7 @@ pub(crate) struct Fmi3Functions {
     pub terminate: unsafe extern "C" fn(Instance) -> Status,
     pub reset: unsafe extern "C" fn(Instance) -> Status,
     #[allow(clippy::type_complexity)]
-    pub do_step:
-        unsafe extern "C" fn(Instance, f64, f64, u8, *mut u8, *mut u8, *mut u8, *mut f64) -> Status,
+    pub do_step: DoStep,
     pub get_float64: Get<f64>,
     pub get_float32: Get<f32>,
     pub get_int8: Get<i8>,

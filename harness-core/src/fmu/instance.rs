@@ -645,40 +645,18 @@ impl<'a> Instance<'a> {
     /// standard way an FMU stops a run early. FMI 3.0: `fmi3DoStep` says both itself.
     #[inline]
     pub fn step(&mut self, time: f64, step: f64) -> Result<StepOutcome, Fault> {
-        if let Api::Fmi3 { functions, .. } = &self.api {
-            self.usable()?;
-            let function = functions.do_step;
-            let (mut event, mut terminate, mut early) = (0u8, 0u8, 0u8);
-            let mut reached = time;
-            self.watch.enter(Call::DoStep);
-            // SAFETY: a live instance; the flags are bytes (see `fmi3_functions`).
-            let status = unsafe {
-                function(
-                    self.component,
-                    time,
-                    step,
-                    1,
-                    &mut event,
-                    &mut terminate,
-                    &mut early,
-                    &mut reached,
-                )
-            };
-            let result = self.call(status);
-            let ended = terminate != 0 && matches!(result, Ok(()) | Err(Fault::Discard));
-            return if ended {
-                Ok(StepOutcome::Ended {
-                    reached: if reached.is_finite() {
-                        reached.max(time)
-                    } else {
-                        time
-                    },
-                })
-            } else {
-                result.map(|()| StepOutcome::Completed)
-            };
-        }
-        match self.do_step(time, step) {
+        self.usable()?;
+        let function = match &self.api {
+            Api::Fmi2 { functions, .. } => functions.do_step,
+            Api::Fmi3 { functions, .. } => {
+                let function = functions.do_step;
+                return self.fmi3_step(function, time, step);
+            }
+        };
+        // SAFETY: a live component.
+        self.watch.enter(Call::DoStep);
+        let status = unsafe { function(self.component, time, step, 1) };
+        match self.call(status) {
             Ok(()) => Ok(StepOutcome::Completed),
             Err(Fault::Discard) if self.terminated().unwrap_or(false) => {
                 let reached = self.last_successful_time().unwrap_or(time);
@@ -690,17 +668,42 @@ impl<'a> Instance<'a> {
         }
     }
 
-    /// `fmi2DoStep` (an FMI 3.0 instance steps through [`Instance::step`]).
-    fn do_step(&mut self, time: f64, step: f64) -> Result<(), Fault> {
-        self.usable()?;
-        let Api::Fmi2 { functions, .. } = &self.api else {
-            return self.step(time, step).map(|_| ());
-        };
-        let function = functions.do_step;
-        // SAFETY: a live component.
+    /// `fmi3DoStep`, which says itself whether the FMU ended the simulation and where.
+    fn fmi3_step(
+        &mut self,
+        function: super::fmi3_functions::DoStep,
+        time: f64,
+        step: f64,
+    ) -> Result<StepOutcome, Fault> {
+        let (mut event, mut terminate, mut early) = (0u8, 0u8, 0u8);
+        let mut reached = time;
         self.watch.enter(Call::DoStep);
-        let status = unsafe { function(self.component, time, step, 1) };
-        self.call(status)
+        // SAFETY: a live instance; the flags are bytes (see `fmi3_functions`).
+        let status = unsafe {
+            function(
+                self.component,
+                time,
+                step,
+                1,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut reached,
+            )
+        };
+        let result = self.call(status);
+        let ended = terminate != 0 && matches!(result, Ok(()) | Err(Fault::Discard));
+        if ended {
+            Ok(StepOutcome::Ended {
+                reached: if reached.is_finite() {
+                    reached.max(time)
+                } else {
+                    time
+                },
+            })
+        } else {
+            result.map(|()| StepOutcome::Completed)
+        }
     }
 
     /// Reals in one call: `fmi2GetReal`, or `fmi3GetFloat64` (every reference a Float64).
